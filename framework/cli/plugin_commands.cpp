@@ -1,0 +1,163 @@
+// `infosched plugins list|describe|check`.
+
+#include <iomanip>
+#include <iostream>
+#include <nlohmann/json.hpp>
+
+#include "commands.hpp"
+#include "infosched/conformance/plugin_checks.hpp"
+#include "infosched/errors.hpp"
+#include "infosched/plugin/abi.hpp"
+#include "infosched/plugin/plugin_registry.hpp"
+#include "infosched/util/suggest.hpp"
+
+namespace infosched::cli {
+
+namespace {
+
+nlohmann::json value_json(const ParameterValue& v) {
+  return std::visit([](const auto& x) { return nlohmann::json(x); }, v);
+}
+
+nlohmann::json plugin_json(const PluginInfo& p) {
+  const auto& d = *p.descriptor;
+  nlohmann::json params = nlohmann::json::array();
+  for (const auto& s : d.parameters) {
+    nlohmann::json j{{"name", s.name},       {"type", to_string(s.type)},
+                     {"required", s.required()}, {"unit", s.unit},
+                     {"doc", s.doc},         {"allowed", s.allowed()}};
+    if (s.default_value) j["default"] = value_json(*s.default_value);
+    if (s.min) j[s.min_exclusive ? "exclusive_min" : "min"] = *s.min;
+    if (s.max) j[s.max_exclusive ? "exclusive_max" : "max"] = *s.max;
+    if (!s.choices.empty()) j["choices"] = s.choices;
+    params.push_back(j);
+  }
+  return {{"kind", to_string(d.kind)},       {"name", d.name},
+          {"version", d.version},            {"description", d.description},
+          {"library", p.library->path().string()}, {"parameters", params}};
+}
+
+void warn_load_problems(const PluginRegistry& registry) {
+  for (const auto& problem : registry.load_problems()) {
+    std::cerr << "infosched: warning: " << problem << "\n";
+  }
+}
+
+int list(bool json) {
+  PluginRegistry registry = PluginRegistry::with_default_paths();
+  warn_load_problems(registry);
+  const auto plugins = registry.plugins();
+  if (json) {
+    nlohmann::json out = nlohmann::json::array();
+    for (const auto& p : plugins) out.push_back(plugin_json(p));
+    std::cout << out.dump(2) << "\n";
+    return 0;
+  }
+  if (plugins.empty()) std::cout << "no plugins found\n";
+  for (const auto& p : plugins) {
+    std::cout << std::left << std::setw(8) << to_string(p.descriptor->kind) << std::setw(16)
+              << p.descriptor->name << std::setw(9) << p.descriptor->version
+              << p.descriptor->description << "\n";
+  }
+  return 0;
+}
+
+void print_schema(const PluginDescriptor& d, const std::string& library) {
+  std::cout << d.name << " (" << to_string(d.kind) << " plugin, version " << d.version << ")\n"
+            << "  " << d.description << "\n  library: " << library << "\n";
+  if (d.parameters.empty()) {
+    std::cout << "  parameters: none\n";
+    return;
+  }
+  std::cout << "  parameters:\n";
+  for (const auto& s : d.parameters) {
+    std::cout << "    " << s.name << ": " << s.allowed();
+    if (s.default_value) {
+      std::cout << ", default " << format_value(*s.default_value);
+    } else {
+      std::cout << ", required";
+    }
+    std::cout << "\n      " << s.doc << "\n";
+  }
+}
+
+int describe(const std::string& name, const std::string& kind_name, bool json) {
+  PluginRegistry registry = PluginRegistry::with_default_paths();
+  warn_load_problems(registry);
+  std::vector<PluginInfo> matches;
+  std::vector<std::string> names;
+  for (const auto& p : registry.plugins()) {
+    const bool kind_ok = kind_name.empty() || to_string(p.descriptor->kind) == kind_name;
+    if (kind_ok && p.descriptor->name == name) matches.push_back(p);
+    if (kind_ok) names.push_back(p.descriptor->name);
+  }
+  if (matches.empty()) {
+    const std::string hint = closest_match(name, names);
+    throw UnknownPluginError({}, "no plugin named '" + name + "'" +
+                                     (hint.empty() ? "" : " (did you mean '" + hint + "'?)") +
+                                     "; known plugins: " + join(names));
+  }
+  if (json) {
+    nlohmann::json out = nlohmann::json::array();
+    for (const auto& p : matches) out.push_back(plugin_json(p));
+    std::cout << out.dump(2) << "\n";
+    return 0;
+  }
+  for (const auto& p : matches) print_schema(*p.descriptor, p.library->path().string());
+  return 0;
+}
+
+int check(const std::string& library) {
+  // Only the library under test: a clean registry, so its names cannot clash
+  // with the built-ins.
+  PluginRegistry registry;
+  const auto lib = registry.add_library(library);
+  std::cout << "library " << lib->path().string() << ": manifest OK (ABI "
+            << framework_abi_version() << ", built against infosched " << lib->framework_version()
+            << "), " << lib->plugins().size() << " plugin(s)\n";
+  bool ok = true;
+  for (const auto& p : registry.plugins()) {
+    std::cout << to_string(p.descriptor->kind) << " plugin '" << p.descriptor->name << "':\n";
+    for (const auto& r : conformance::check_plugin(p)) {
+      const char* status = r.skipped ? "SKIP" : (r.passed ? "PASS" : "FAIL");
+      std::cout << "  " << status << "  " << r.name;
+      if (!r.detail.empty()) std::cout << ": " << r.detail;
+      std::cout << "\n";
+      ok = ok && r.passed;
+    }
+  }
+  std::cout << (ok ? "all checks passed\n" : "some checks FAILED\n");
+  return ok ? 0 : 1;
+}
+
+}  // namespace
+
+void add_plugin_commands(CLI::App& app, Command& selected) {
+  auto* plugins = app.add_subcommand("plugins", "list, describe and check plugins");
+  plugins->require_subcommand(1);
+
+  auto* list_cmd = plugins->add_subcommand("list", "list every plugin found on the plugin path");
+  auto json_list = std::make_shared<bool>(false);
+  list_cmd->add_flag("--json", *json_list, "print as JSON, with the parameter schemas");
+  list_cmd->callback([&selected, json_list] { selected = [json_list] { return list(*json_list); }; });
+
+  auto* describe_cmd = plugins->add_subcommand("describe", "print a plugin's parameter schema");
+  auto name = std::make_shared<std::string>();
+  auto kind = std::make_shared<std::string>();
+  auto json_describe = std::make_shared<bool>(false);
+  describe_cmd->add_option("NAME", *name, "plugin name")->required();
+  describe_cmd->add_option("--kind", *kind, "only plugins of this kind")
+      ->check(CLI::IsMember({"sensor", "reward", "search"}));
+  describe_cmd->add_flag("--json", *json_describe, "print as JSON");
+  describe_cmd->callback([&selected, name, kind, json_describe] {
+    selected = [name, kind, json_describe] { return describe(*name, *kind, *json_describe); };
+  });
+
+  auto* check_cmd = plugins->add_subcommand(
+      "check", "load a plugin library, validate its manifest and run the conformance checks");
+  auto library = std::make_shared<std::string>();
+  check_cmd->add_option("LIBRARY", *library, "path of the plugin library (.so)")->required();
+  check_cmd->callback([&selected, library] { selected = [library] { return check(*library); }; });
+}
+
+}  // namespace infosched::cli

@@ -1,0 +1,76 @@
+#pragma once
+// The typed, validated content of an experiment config file. Every value has
+// passed the schema; every plugin reference is resolved and its parameters are
+// validated against the plugin's declared schema.
+
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "infosched/errors.hpp"
+#include "infosched/plugin/parameter.hpp"
+#include "infosched/plugin/plugin_registry.hpp"
+
+namespace infosched {
+
+// A plugin named in the config, with its validated parameters.
+struct PluginReference {
+  std::string reference;  // as written: "aoa" or "lib.so:name"
+  PluginInfo plugin;
+  ParameterSet parameters;
+  SourceLocation where;  // of the mapping holding `plugin:`
+};
+
+struct ExperimentSettings {
+  std::string name;
+  std::int64_t realisations = 1;
+  std::uint64_t seed = 1;
+  std::int64_t threads = 1;
+  std::filesystem::path output_dir;  // default: results/<name>
+};
+
+struct SensorConfig {
+  PluginReference model;
+};
+
+struct PlatformConfig {
+  std::string name;
+  std::vector<SensorConfig> sensors;
+};
+
+struct PolicyConfig {
+  std::string name;
+  std::optional<PluginReference> reward;  // baselines need none
+  PluginReference search;
+};
+
+struct ExperimentConfig {
+  std::filesystem::path file;
+  std::string description;
+  ExperimentSettings experiment;
+  std::vector<std::filesystem::path> plugin_paths;  // absolute
+  std::vector<PlatformConfig> platforms;
+  std::vector<PolicyConfig> policies;
+};
+
+// Reads and validates `file`. Plugin paths it names are added to `registry`
+// (relative paths are taken from the config file's directory) before its
+// plugin references are resolved. Throws ConfigError (file:line:col, key path,
+// what is allowed) for every schema violation and for plugin problems met while
+// resolving a reference.
+ExperimentConfig load_experiment_config(const std::filesystem::path& file,
+                                        PluginRegistry& registry);
+
+// The same, from YAML text; `name` stands for the file name in messages.
+ExperimentConfig load_experiment_config_from_string(const std::string& text,
+                                                    const std::string& name,
+                                                    PluginRegistry& registry);
+
+// Runs every plugin factory the config names once, so that a parameter
+// combination a plugin refuses is reported now (as a ConfigError at the
+// plugin's location), not in the middle of a run.
+void instantiate_plugins(const ExperimentConfig& config);
+
+}  // namespace infosched

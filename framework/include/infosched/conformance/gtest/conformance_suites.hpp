@@ -1,0 +1,121 @@
+#pragma once
+// Typed GoogleTest suites over the conformance checks. A plugin author enrols a
+// plugin with one line per kind, naming a factory type with a static make():
+//
+//   struct MySensorFactory {
+//     static std::shared_ptr<const infosched::SensorModel> make() { ... }
+//   };
+//   INSTANTIATE_TYPED_TEST_SUITE_P(Mine, SensorConformance, ::testing::Types<MySensorFactory>);
+//
+// The same for RewardConformance (make() returns a Reward) and SearchConformance
+// (an ActionSearch). Options can be tuned by giving the factory a static
+// `options()` returning the kind's *CheckOptions.
+
+#include <gtest/gtest.h>
+
+#include <memory>
+#include <type_traits>
+
+#include "infosched/conformance/reward_checks.hpp"
+#include "infosched/conformance/search_checks.hpp"
+#include "infosched/conformance/sensor_checks.hpp"
+
+namespace infosched::conformance {
+
+namespace detail {
+template <typename Factory, typename Options>
+Options options_of() {
+  if constexpr (requires { Factory::options(); }) {
+    return Factory::options();
+  } else {
+    return Options{};
+  }
+}
+}  // namespace detail
+
+#define INFOSCHED_EXPECT_CHECK(call)                       \
+  do {                                                     \
+    const ::infosched::conformance::CheckResult r_ = call; \
+    EXPECT_TRUE(r_.passed) << r_.name << ": " << r_.detail; \
+    if (r_.skipped) GTEST_SKIP() << r_.detail;             \
+  } while (0)
+
+template <typename Factory>
+class SensorConformance : public ::testing::Test {
+ protected:
+  std::shared_ptr<const SensorModel> sensor_ = Factory::make();
+  SensorCheckOptions options_ = detail::options_of<Factory, SensorCheckOptions>();
+};
+TYPED_TEST_SUITE_P(SensorConformance);
+TYPED_TEST_P(SensorConformance, JacobianMatchesFiniteDifferences) {
+  INFOSCHED_EXPECT_CHECK(check_sensor_jacobian(*this->sensor_, this->options_));
+}
+TYPED_TEST_P(SensorConformance, ResidualWrapsAngles) {
+  INFOSCHED_EXPECT_CHECK(check_sensor_residual(*this->sensor_, this->options_));
+}
+TYPED_TEST_P(SensorConformance, NoiseIsSpdAndDetectionIsAProbability) {
+  INFOSCHED_EXPECT_CHECK(check_sensor_noise_and_detection(*this->sensor_, this->options_));
+}
+TYPED_TEST_P(SensorConformance, SamplingMatchesNoiseModel) {
+  INFOSCHED_EXPECT_CHECK(check_sensor_sampling(*this->sensor_, this->options_));
+}
+TYPED_TEST_P(SensorConformance, BirthDensityCoversTruth) {
+  INFOSCHED_EXPECT_CHECK(check_sensor_birth(*this->sensor_, this->options_));
+}
+TYPED_TEST_P(SensorConformance, DegenerateGeometryIsReported) {
+  INFOSCHED_EXPECT_CHECK(check_sensor_degenerate_geometry(*this->sensor_, this->options_));
+}
+REGISTER_TYPED_TEST_SUITE_P(SensorConformance, JacobianMatchesFiniteDifferences,
+                            ResidualWrapsAngles, NoiseIsSpdAndDetectionIsAProbability,
+                            SamplingMatchesNoiseModel, BirthDensityCoversTruth,
+                            DegenerateGeometryIsReported);
+
+template <typename Factory>
+class RewardConformance : public ::testing::Test {
+ protected:
+  std::shared_ptr<const Reward> reward_ = Factory::make();
+  RewardCheckOptions options_ = detail::options_of<Factory, RewardCheckOptions>();
+};
+TYPED_TEST_SUITE_P(RewardConformance);
+TYPED_TEST_P(RewardConformance, FiniteAndNonnegative) {
+  INFOSCHED_EXPECT_CHECK(check_reward_finite_nonnegative(*this->reward_, this->options_));
+}
+TYPED_TEST_P(RewardConformance, UninformativeMeasurementGivesZero) {
+  INFOSCHED_EXPECT_CHECK(check_reward_uninformative(*this->reward_, this->options_));
+}
+TYPED_TEST_P(RewardConformance, MonotoneInNoise) {
+  INFOSCHED_EXPECT_CHECK(check_reward_monotone_in_noise(*this->reward_, this->options_));
+}
+TYPED_TEST_P(RewardConformance, Deterministic) {
+  INFOSCHED_EXPECT_CHECK(check_reward_deterministic(*this->reward_, this->options_));
+}
+TYPED_TEST_P(RewardConformance, SeparableWhenDeclared) {
+  INFOSCHED_EXPECT_CHECK(check_reward_separable(*this->reward_, this->options_));
+}
+REGISTER_TYPED_TEST_SUITE_P(RewardConformance, FiniteAndNonnegative,
+                            UninformativeMeasurementGivesZero, MonotoneInNoise, Deterministic,
+                            SeparableWhenDeclared);
+
+template <typename Factory>
+class SearchConformance : public ::testing::Test {
+ protected:
+  std::shared_ptr<const ActionSearch> search_ = Factory::make();
+  SearchCheckOptions options_ = detail::options_of<Factory, SearchCheckOptions>();
+};
+TYPED_TEST_SUITE_P(SearchConformance);
+TYPED_TEST_P(SearchConformance, ResultInsideActionSpace) {
+  INFOSCHED_EXPECT_CHECK(check_search_inside_space(*this->search_, this->options_));
+}
+TYPED_TEST_P(SearchConformance, DeterministicForASeed) {
+  INFOSCHED_EXPECT_CHECK(check_search_deterministic(*this->search_, this->options_));
+}
+TYPED_TEST_P(SearchConformance, FindsOptimum) {
+  INFOSCHED_EXPECT_CHECK(check_search_finds_optimum(*this->search_, this->options_));
+}
+TYPED_TEST_P(SearchConformance, ReportedRewardMatchesObjective) {
+  INFOSCHED_EXPECT_CHECK(check_search_reports_reward(*this->search_, this->options_));
+}
+REGISTER_TYPED_TEST_SUITE_P(SearchConformance, ResultInsideActionSpace, DeterministicForASeed,
+                            FindsOptimum, ReportedRewardMatchesObjective);
+
+}  // namespace infosched::conformance

@@ -1,0 +1,51 @@
+#pragma once
+// The contract every sensor-model plugin must meet, as checks over random
+// geometries with a fixed seed. False-alarm rates of the statistical checks are
+// stated per check; with the fixed seed the outcome is deterministic.
+
+#include <cstdint>
+
+#include "infosched/conformance/check_result.hpp"
+#include "infosched/sensing/birth_options.hpp"
+#include "infosched/sensing/sensor_model.hpp"
+
+namespace infosched::conformance {
+
+struct SensorCheckOptions {
+  std::uint64_t seed = 20261213;
+  int geometries = 200;       // random (state, pose, setting) cases per check
+  int samples = 4000;         // noisy draws per geometry in the sampling check
+  int sampling_geometries = 5;
+  // Relative tolerance of the Jacobian against central differences, per row.
+  double jacobian_tolerance = 1e-5;
+  BirthOptions birth{8, 100.0, 20000.0, 30.0};
+  // The birth density must cover the truth in at least this share of cases.
+  double birth_coverage = 0.95;
+};
+
+// Analytic Jacobian vs central finite differences of measure().
+CheckResult check_sensor_jacobian(const SensorModel& sensor, const SensorCheckOptions& o = {});
+// residual(z, z) = 0, angle components wrapped to (-pi, pi] (also across +-pi),
+// linear components antisymmetric.
+CheckResult check_sensor_residual(const SensorModel& sensor, const SensorCheckOptions& o = {});
+// R symmetric positive definite with the declared dimension; P_D in [0, 1].
+CheckResult check_sensor_noise_and_detection(const SensorModel& sensor,
+                                             const SensorCheckOptions& o = {});
+// Sample mean and variance of noisy measurements match h(x) and R: mean
+// residual by a chi-square test, each variance by a normal approximation of
+// the chi-square, each at a false-alarm rate of 1e-4 per geometry.
+CheckResult check_sensor_sampling(const SensorModel& sensor, const SensorCheckOptions& o = {});
+// The birth density from a noisy measurement of a target at a range inside
+// [2 r_min, r_max / 2] has a component whose 99.9% position ellipse holds the
+// truth, in at least birth_coverage of the geometries; weights are normalised
+// and covariances SPD.
+CheckResult check_sensor_birth(const SensorModel& sensor, const SensorCheckOptions& o = {});
+// Degenerate geometry (target at the sensor, NaN state) is reported as
+// DegenerateGeometryError, not returned as NaN.
+CheckResult check_sensor_degenerate_geometry(const SensorModel& sensor,
+                                             const SensorCheckOptions& o = {});
+
+// All of the above.
+CheckReport check_sensor(const SensorModel& sensor, const SensorCheckOptions& o = {});
+
+}  // namespace infosched::conformance

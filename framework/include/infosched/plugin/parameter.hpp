@@ -1,0 +1,96 @@
+#pragma once
+// Plugin parameters, declared once: the declaration gives the config schema,
+// the validation, the defaults and the documentation (`plugins describe`).
+
+#include <cstdint>
+#include <map>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <variant>
+#include <vector>
+
+namespace infosched {
+
+enum class ParameterType { kReal, kInteger, kBoolean, kString, kRealList };
+
+// "real", "integer", "boolean", "string", "list of reals".
+std::string_view to_string(ParameterType type);
+
+using ParameterValue = std::variant<double, std::int64_t, bool, std::string, std::vector<double>>;
+
+// One declared parameter. Build with the named constructors and chain the
+// constraints, e.g. ParameterSpec::real("sigma_deg", "deg", "bearing noise std")
+//                       .defaults_to(3.0).greater_than(0.0)
+struct ParameterSpec {
+  std::string name;
+  ParameterType type = ParameterType::kReal;
+  std::optional<ParameterValue> default_value;  // none: the parameter is required
+  std::optional<double> min;                    // numbers and list elements
+  bool min_exclusive = false;
+  std::optional<double> max;
+  bool max_exclusive = false;
+  std::vector<std::string> choices;  // strings: the allowed values (empty: any)
+  std::string unit;                  // e.g. "deg", "m", "" for none
+  std::string doc;                   // one line
+
+  static ParameterSpec real(std::string name, std::string unit, std::string doc);
+  static ParameterSpec integer(std::string name, std::string unit, std::string doc);
+  static ParameterSpec boolean(std::string name, std::string doc);
+  static ParameterSpec string(std::string name, std::string doc);
+  static ParameterSpec real_list(std::string name, std::string unit, std::string doc);
+
+  ParameterSpec& defaults_to(ParameterValue value);
+  ParameterSpec& at_least(double bound);
+  ParameterSpec& greater_than(double bound);
+  ParameterSpec& at_most(double bound);
+  ParameterSpec& less_than(double bound);
+  ParameterSpec& one_of(std::vector<std::string> allowed);
+
+  bool required() const { return !default_value.has_value(); }
+
+  // What values are allowed, for messages and docs: "a real number > 0 (deg)".
+  std::string allowed() const;
+
+  // Empty if `value` has the right type and satisfies the constraints, else
+  // what is wrong ("must be > 0, got -1").
+  std::string check(const ParameterValue& value) const;
+};
+
+using ParameterSchema = std::vector<ParameterSpec>;
+
+// The spec named `name`, or nullptr.
+const ParameterSpec* find_parameter(const ParameterSchema& schema, std::string_view name);
+
+// A value as YAML would spell it: 3, 0.5, true, "aoa", [1, 2].
+std::string format_value(const ParameterValue& value);
+
+// Validated parameter values handed to a plugin's factory: every declared
+// parameter is present (defaults filled in) with its declared type.
+class ParameterSet {
+ public:
+  ParameterSet() = default;
+
+  // Validates `given` against `schema`, fills defaults. Throws ParameterError on
+  // an unknown, missing, mistyped or out-of-range parameter (message names the
+  // parameter and what is allowed). Integers are accepted for real parameters.
+  static ParameterSet resolve(const ParameterSchema& schema,
+                              const std::map<std::string, ParameterValue>& given);
+
+  bool has(std::string_view name) const;
+  // Typed access; throw ParameterError if absent or of another type.
+  double real(std::string_view name) const;
+  std::int64_t integer(std::string_view name) const;
+  bool boolean(std::string_view name) const;
+  const std::string& string(std::string_view name) const;
+  const std::vector<double>& real_list(std::string_view name) const;
+
+  const std::map<std::string, ParameterValue, std::less<>>& values() const { return values_; }
+  void set(std::string name, ParameterValue value) { values_[std::move(name)] = std::move(value); }
+
+ private:
+  const ParameterValue& at(std::string_view name) const;
+  std::map<std::string, ParameterValue, std::less<>> values_;
+};
+
+}  // namespace infosched

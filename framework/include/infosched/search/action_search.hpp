@@ -1,0 +1,51 @@
+#pragma once
+// The interface of an action-search plugin (kind "search").
+//
+// A search picks a joint action from an action space, usually by maximising an
+// objective. Implementations are immutable after construction and safe to call
+// from several threads; randomness comes only from the generator passed in.
+
+#include <optional>
+#include <span>
+
+#include "infosched/math/random.hpp"
+#include "infosched/search/action_space.hpp"
+#include "infosched/search/objective.hpp"
+#include "infosched/search/platform_action.hpp"
+
+namespace infosched {
+
+// What a search promises, so that the framework and the conformance suite
+// know what to expect of it.
+struct SearchCapabilities {
+  // Tries to maximise the objective (false for baselines like fixed/random).
+  bool optimises = true;
+  // Reaches the global optimum over the discrete set (exhaustive searches).
+  bool exhaustive = false;
+  // May return velocities off the discrete set, inside |v| <= max_speed_mps.
+  bool continuous_velocity = false;
+};
+
+struct SearchResult {
+  JointAction action;
+  std::optional<double> reward;  // objective value of `action`, if evaluated
+  int evaluations = 0;           // objective evaluations spent
+};
+
+class ActionSearch {
+ public:
+  virtual ~ActionSearch();
+
+  virtual SearchCapabilities capabilities() const = 0;
+
+  // Chooses a joint action in `space`. `previous` is the action chosen at the
+  // last decision (one per platform; valid in `space`), a starting point for
+  // local searches. Returns an action contained in `space`. May throw
+  // ParameterError if the search cannot work on this space (for example an
+  // exhaustive search over a product set that is too large).
+  virtual SearchResult search(const Objective& objective, const ActionSpace& space,
+                              std::span<const PlatformAction> previous,
+                              RandomGenerator& rng) const = 0;
+};
+
+}  // namespace infosched

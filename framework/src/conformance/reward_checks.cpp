@@ -1,0 +1,189 @@
+#include "infosched/conformance/reward_checks.hpp"
+
+#include <cmath>
+#include <sstream>
+
+#include "conformance/geometry_sampler.hpp"
+#include "infosched/conformance/linear_position_sensor.hpp"
+
+namespace infosched::conformance {
+
+using detail::uniform;
+
+namespace {
+
+// A belief of one or two hypotheses with one or two targets of up to three
+// components, positions within a few km, position std 50-500 m.
+BeliefView random_belief(RandomGenerator& rng) {
+  BeliefView b;
+  b.time_s = 10.0;
+  const int hypotheses = 1 + static_cast<int>(uniform01(rng) * 2);
+  double total = 0.0;
+  for (int h = 0; h < hypotheses; ++h) {
+    b.hypothesis_probabilities.push_back(uniform(rng, 0.2, 1.0));
+    total += b.hypothesis_probabilities.back();
+  }
+  for (auto& p : b.hypothesis_probabilities) p /= total;
+  for (int h = 0; h < hypotheses; ++h) {
+    const int targets = 1 + static_cast<int>(uniform01(rng) * 2);
+    for (int t = 0; t < targets; ++t) {
+      const int components = 1 + static_cast<int>(uniform01(rng) * 3);
+      for (int a = 0; a < components; ++a) {
+        BeliefComponent c;
+        c.hypothesis = h;
+        c.target = t;
+        c.weight = b.hypothesis_probabilities[h] / (components * targets);
+        c.mean << uniform(rng, -3000, 3000), uniform(rng, -30, 30), uniform(rng, -3000, 3000),
+            uniform(rng, -30, 30);
+        Eigen::Matrix4d a_mat;
+        for (int i = 0; i < 16; ++i) a_mat(i) = uniform(rng, -1.0, 1.0);
+        c.covariance = a_mat * a_mat.transpose() * 0.1 + Eigen::Matrix4d::Identity();
+        const double s = uniform(rng, 50, 500);
+        c.covariance(0, 0) += s * s;
+        c.covariance(2, 2) += s * s;
+        c.covariance(1, 1) += 100;
+        c.covariance(3, 3) += 100;
+        b.components.push_back(c);
+      }
+    }
+  }
+  return b;
+}
+
+std::vector<PlannedMeasurement> plan_for(const std::vector<const SensorModel*>& sensors) {
+  std::vector<PlannedMeasurement> plan;
+  for (std::size_t i = 0; i < sensors.size(); ++i) {
+    PlannedMeasurement m;
+    m.platform = static_cast<int>(i);
+    m.model = sensors[i];
+    m.pose.position = {1000.0 * static_cast<double>(i), -500.0};
+    m.pose.time_s = 10.0;
+    plan.push_back(m);
+  }
+  return plan;
+}
+
+std::string number(double v) {
+  std::ostringstream s;
+  s.precision(10);
+  s << v;
+  return s.str();
+}
+
+}  // namespace
+
+CheckResult check_reward_finite_nonnegative(const Reward& reward, const RewardCheckOptions& o) {
+  const std::string name = "finite_and_nonnegative";
+  auto rng = make_keyed_generator(o.seed, 11);
+  const LinearPositionSensor a(20.0), b(200.0, 0.7);
+  for (int k = 0; k < o.beliefs; ++k) {
+    const BeliefView belief = random_belief(rng);
+    for (const auto& sensors : {std::vector<const SensorModel*>{&a},
+                                std::vector<const SensorModel*>{&a, &b}}) {
+      const auto plan = plan_for(sensors);
+      const double v = reward.evaluate(belief, plan, rng).value;
+      if (!std::isfinite(v) || v < -1e-12) {
+        return CheckResult::fail(name, "reward " + number(v) + " on random belief " +
+                                           std::to_string(k));
+      }
+    }
+  }
+  return CheckResult::pass(name);
+}
+
+CheckResult check_reward_uninformative(const Reward& reward, const RewardCheckOptions& o) {
+  const std::string name = "uninformative_measurement_gives_zero";
+  auto rng = make_keyed_generator(o.seed, 12);
+  const LinearPositionSensor sharp(10.0), blind(5e7);
+  for (int k = 0; k < o.beliefs; ++k) {
+    const BeliefView belief = random_belief(rng);
+    const double informative = reward.evaluate(belief, plan_for({&sharp}), rng).value;
+    const double uninformative = reward.evaluate(belief, plan_for({&blind}), rng).value;
+    if (!(uninformative <= 1e-6 * informative + 1e-12)) {
+      return CheckResult::fail(name, "noise std 5e7 m gives reward " + number(uninformative) +
+                                         " against " + number(informative) +
+                                         " for noise std 10 m; expected about zero");
+    }
+  }
+  return CheckResult::pass(name);
+}
+
+CheckResult check_reward_monotone_in_noise(const Reward& reward, const RewardCheckOptions& o) {
+  const std::string name = "monotone_in_noise";
+  auto rng = make_keyed_generator(o.seed, 13);
+  const std::vector<double> sigmas{1.0, 10.0, 100.0, 1000.0, 10000.0};
+  for (int k = 0; k < o.beliefs; ++k) {
+    const BeliefView belief = random_belief(rng);
+    double previous = std::numeric_limits<double>::infinity();
+    double previous_error = 0.0;
+    for (double s : sigmas) {
+      const LinearPositionSensor sensor(s);
+      const RewardEstimate e = reward.evaluate(belief, plan_for({&sensor}), rng);
+      // Allow Monte Carlo rewards their standard error.
+      if (e.value > previous + 3.0 * (e.std_error + previous_error) + 1e-12 * std::abs(previous)) {
+        return CheckResult::fail(name, "reward grew from " + number(previous) + " to " +
+                                           number(e.value) + " as the noise std grew to " +
+                                           number(s) + " m");
+      }
+      previous = e.value;
+      previous_error = e.std_error;
+    }
+  }
+  return CheckResult::pass(name);
+}
+
+CheckResult check_reward_deterministic(const Reward& reward, const RewardCheckOptions& o) {
+  const std::string name = "deterministic";
+  if (!reward.properties().deterministic) {
+    return CheckResult::skip(name, "the reward declares itself non-deterministic");
+  }
+  auto rng = make_keyed_generator(o.seed, 14);
+  const LinearPositionSensor sensor(30.0);
+  for (int k = 0; k < o.beliefs; ++k) {
+    const BeliefView belief = random_belief(rng);
+    auto r1 = make_keyed_generator(o.seed, 15, static_cast<std::uint64_t>(k));
+    auto r2 = make_keyed_generator(o.seed, 16, static_cast<std::uint64_t>(k));
+    const double a = reward.evaluate(belief, plan_for({&sensor}), r1).value;
+    const double b = reward.evaluate(belief, plan_for({&sensor}), r2).value;
+    if (a != b) {
+      return CheckResult::fail(name, "two evaluations of the same inputs gave " + number(a) +
+                                         " and " + number(b));
+    }
+  }
+  return CheckResult::pass(name);
+}
+
+CheckResult check_reward_separable(const Reward& reward, const RewardCheckOptions& o) {
+  const std::string name = "separable_when_declared";
+  if (!reward.properties().separable) {
+    return CheckResult::skip(name, "the reward does not declare itself separable");
+  }
+  auto rng = make_keyed_generator(o.seed, 17);
+  const LinearPositionSensor a(20.0), b(80.0);
+  for (int k = 0; k < o.beliefs; ++k) {
+    const BeliefView belief = random_belief(rng);
+    auto both = plan_for({&a, &b});
+    const RewardEstimate joint = reward.evaluate(belief, both, rng);
+    // Each single measurement evaluated as part of a two-sensor plan with an
+    // uninformative partner contributes its own share.
+    const LinearPositionSensor blind(1e12);
+    auto first = plan_for({&a, &blind});
+    auto second = plan_for({&blind, &b});
+    const double sum =
+        reward.evaluate(belief, first, rng).value + reward.evaluate(belief, second, rng).value;
+    const double tolerance = 1e-9 * std::abs(joint.value) + 3.0 * joint.std_error + 1e-12;
+    if (std::abs(joint.value - sum) > tolerance) {
+      return CheckResult::fail(name, "plan of two gives " + number(joint.value) +
+                                         ", sum of singles " + number(sum));
+    }
+  }
+  return CheckResult::pass(name);
+}
+
+CheckReport check_reward(const Reward& reward, const RewardCheckOptions& o) {
+  return {check_reward_finite_nonnegative(reward, o), check_reward_uninformative(reward, o),
+          check_reward_monotone_in_noise(reward, o), check_reward_deterministic(reward, o),
+          check_reward_separable(reward, o)};
+}
+
+}  // namespace infosched::conformance

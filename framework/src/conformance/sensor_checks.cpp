@@ -1,0 +1,318 @@
+#include "infosched/conformance/sensor_checks.hpp"
+
+#include <cmath>
+#include <sstream>
+
+#include "conformance/geometry_sampler.hpp"
+#include "infosched/errors.hpp"
+#include "infosched/math/spd.hpp"
+
+namespace infosched::conformance {
+
+using detail::Geometry;
+using detail::random_geometry;
+
+namespace {
+std::string describe(const Geometry& g) {
+  std::ostringstream s;
+  s << "state [" << g.state.transpose() << "], sensor at [" << g.pose.position.transpose()
+    << "]";
+  if (g.setting.size() > 0) {
+    s << ", setting [";
+    for (int i = 0; i < g.setting.size(); ++i) s << (i ? ", " : "") << g.setting[i];
+    s << "]";
+  }
+  return s.str();
+}
+}  // namespace
+
+CheckResult check_sensor_jacobian(const SensorModel& sensor, const SensorCheckOptions& o) {
+  const std::string name = "jacobian_matches_finite_differences";
+  auto rng = make_keyed_generator(o.seed, 1);
+  const int d = sensor.measurement_dimension();
+  double worst = 0.0;
+  int tested = 0;
+  for (int k = 0; k < o.geometries; ++k) {
+    const Geometry g = random_geometry(sensor, rng, 200.0, 20000.0);
+    MeasurementJacobian analytic;
+    MeasurementJacobian numeric(d, kStateDim);
+    try {
+      analytic = sensor.jacobian(g.state, g.pose, g.setting);
+      for (int j = 0; j < kStateDim; ++j) {
+        const double h = 1e-3 * std::max(1.0, std::abs(g.state[j])) * 1e-2;
+        StateVector plus = g.state, minus = g.state;
+        plus[j] += h;
+        minus[j] -= h;
+        const MeasurementVector diff = sensor.residual(sensor.measure(plus, g.pose, g.setting),
+                                                       sensor.measure(minus, g.pose, g.setting));
+        numeric.col(j) = diff / (2.0 * h);
+      }
+    } catch (const DegenerateGeometryError&) {
+      continue;
+    }
+    if (analytic.rows() != d || analytic.cols() != kStateDim) {
+      return CheckResult::fail(name, "jacobian() returned " + std::to_string(analytic.rows()) +
+                                         "x" + std::to_string(analytic.cols()) + ", expected " +
+                                         std::to_string(d) + "x4");
+    }
+    ++tested;
+    for (int r = 0; r < d; ++r) {
+      const double scale = numeric.row(r).norm();
+      const double err = (analytic.row(r) - numeric.row(r)).norm() / std::max(scale, 1e-300);
+      if (!std::isfinite(err) || err > o.jacobian_tolerance) {
+        std::ostringstream s;
+        s << "row " << r << " differs from central differences by " << err
+          << " (relative; tolerance " << o.jacobian_tolerance << ") at " << describe(g)
+          << ": analytic [" << analytic.row(r) << "], numeric [" << numeric.row(r) << "]";
+        return CheckResult::fail(name, s.str());
+      }
+      worst = std::max(worst, err);
+    }
+  }
+  if (tested < o.geometries / 2) {
+    return CheckResult::fail(name, "only " + std::to_string(tested) + " of " +
+                                       std::to_string(o.geometries) +
+                                       " random geometries could be evaluated");
+  }
+  std::ostringstream s;
+  s << tested << " geometries, worst relative error " << worst;
+  return CheckResult::pass(name, s.str());
+}
+
+CheckResult check_sensor_residual(const SensorModel& sensor, const SensorCheckOptions& o) {
+  const std::string name = "residual_wraps_angles";
+  auto rng = make_keyed_generator(o.seed, 2);
+  const int d = sensor.measurement_dimension();
+  for (int k = 0; k < o.geometries; ++k) {
+    const Geometry g = random_geometry(sensor, rng, 200.0, 20000.0);
+    MeasurementVector z;
+    try {
+      z = sensor.measure(g.state, g.pose, g.setting);
+    } catch (const DegenerateGeometryError&) {
+      continue;
+    }
+    if (z.size() != d) {
+      return CheckResult::fail(name, "measure() returned " + std::to_string(z.size()) +
+                                         " components, measurement_dimension() says " +
+                                         std::to_string(d));
+    }
+    const MeasurementVector zero = sensor.residual(z, z);
+    if (zero.size() != d || zero.cwiseAbs().maxCoeff() > 1e-12 * (1.0 + z.cwiseAbs().maxCoeff())) {
+      return CheckResult::fail(name, "residual(z, z) is not zero at " + describe(g));
+    }
+    const MeasurementSpace space = sensor.measurement_space(g.pose, g.setting);
+    for (int i = 0; i < d; ++i) {
+      const auto& c = space.components[i];
+      if (!c.is_angle) {
+        MeasurementVector a = z, b = z;
+        b[i] += 0.1 * (std::abs(z[i]) + 1e-9);
+        const double ab = sensor.residual(a, b)[i], ba = sensor.residual(b, a)[i];
+        if (std::abs(ab + ba) > 1e-12 * (std::abs(ab) + 1e-300)) {
+          return CheckResult::fail(name, "residual of linear component " + std::to_string(i) +
+                                             " is not antisymmetric");
+        }
+        continue;
+      }
+      MeasurementVector a = z, b = z;
+      a[i] = kPi - 0.1;
+      b[i] = -kPi + 0.1;
+      const double across = sensor.residual(a, b)[i];
+      if (std::abs(across - (-0.2)) > 1e-9) {
+        return CheckResult::fail(name, "angle component " + std::to_string(i) +
+                                           ": residual(pi - 0.1, -pi + 0.1) = " +
+                                           std::to_string(across) + ", expected -0.2 (wrapped)");
+      }
+      a[i] = 3.0;
+      b[i] = -3.0;
+      const double r = sensor.residual(a, b)[i];
+      if (!(r > -kPi && r <= kPi)) {
+        return CheckResult::fail(name, "angle residual " + std::to_string(r) +
+                                           " is outside (-pi, pi]");
+      }
+    }
+  }
+  return CheckResult::pass(name);
+}
+
+CheckResult check_sensor_noise_and_detection(const SensorModel& sensor,
+                                             const SensorCheckOptions& o) {
+  const std::string name = "noise_spd_and_detection_probability";
+  auto rng = make_keyed_generator(o.seed, 3);
+  const int d = sensor.measurement_dimension();
+  if (d < 1 || d > kMaxMeasurementDim) {
+    return CheckResult::fail(name, "measurement_dimension() = " + std::to_string(d) +
+                                       ", must be 1 or 2");
+  }
+  for (int k = 0; k < o.geometries; ++k) {
+    const Geometry g = random_geometry(sensor, rng, 200.0, 20000.0);
+    try {
+      const MeasurementMatrix r = sensor.noise_covariance(g.state, g.pose, g.setting);
+      if (r.rows() != d || r.cols() != d) {
+        return CheckResult::fail(name, "noise_covariance() has the wrong size");
+      }
+      if (!is_symmetric_positive_definite(r, 1e-12)) {
+        return CheckResult::fail(name, "noise covariance is not symmetric positive definite at " +
+                                           describe(g));
+      }
+      const double pd = sensor.detection_probability(g.state, g.pose, g.setting);
+      if (!(pd >= 0.0 && pd <= 1.0)) {
+        return CheckResult::fail(name, "detection probability " + std::to_string(pd) +
+                                           " is outside [0, 1] at " + describe(g));
+      }
+    } catch (const DegenerateGeometryError&) {
+      continue;
+    }
+  }
+  return CheckResult::pass(name);
+}
+
+CheckResult check_sensor_sampling(const SensorModel& sensor, const SensorCheckOptions& o) {
+  const std::string name = "sampling_matches_noise_model";
+  auto rng = make_keyed_generator(o.seed, 4);
+  const int d = sensor.measurement_dimension();
+  // chi-square quantiles at 1 - 1e-4 for 1 and 2 degrees of freedom.
+  const double mean_threshold = d == 1 ? 15.137 : 18.421;
+  const double variance_z_threshold = 3.891;  // two-sided normal, 1e-4
+  std::ostringstream summary;
+  for (int k = 0; k < o.sampling_geometries; ++k) {
+    const Geometry g = random_geometry(sensor, rng, 500.0, 10000.0);
+    MeasurementVector truth;
+    MeasurementMatrix r;
+    try {
+      truth = sensor.measure(g.state, g.pose, g.setting);
+      r = sensor.noise_covariance(g.state, g.pose, g.setting);
+    } catch (const DegenerateGeometryError&) {
+      continue;
+    }
+    MeasurementVector mean = MeasurementVector::Zero(d);
+    MeasurementMatrix scatter = MeasurementMatrix::Zero(d, d);
+    std::vector<MeasurementVector> residuals;
+    residuals.reserve(o.samples);
+    for (int s = 0; s < o.samples; ++s) {
+      residuals.push_back(sensor.residual(sensor.sample(g.state, g.pose, g.setting, rng), truth));
+      mean += residuals.back();
+    }
+    mean /= o.samples;
+    for (const auto& e : residuals) scatter += (e - mean) * (e - mean).transpose();
+    scatter /= (o.samples - 1);
+    const double n = o.samples;
+    const double mean_stat = n * mean.dot(r.llt().solve(mean));
+    if (!(mean_stat < mean_threshold)) {
+      std::ostringstream s;
+      s << "sample mean of the residuals is biased: n m' R^-1 m = " << mean_stat
+        << " exceeds the chi-square(" << d << ") 1e-4 quantile " << mean_threshold << " at "
+        << describe(g);
+      return CheckResult::fail(name, s.str());
+    }
+    for (int i = 0; i < d; ++i) {
+      const double ratio = scatter(i, i) / r(i, i);
+      const double z = (ratio - 1.0) / std::sqrt(2.0 / (n - 1.0));
+      if (!(std::abs(z) < variance_z_threshold)) {
+        std::ostringstream s;
+        s << "sample variance of component " << i << " is " << ratio
+          << " times the declared noise variance (z = " << z << ") at " << describe(g);
+        return CheckResult::fail(name, s.str());
+      }
+    }
+    summary << (k ? ", " : "") << mean_stat;
+  }
+  return CheckResult::pass(name, "mean statistics: " + summary.str());
+}
+
+CheckResult check_sensor_birth(const SensorModel& sensor, const SensorCheckOptions& o) {
+  const std::string name = "birth_density_covers_truth";
+  auto rng = make_keyed_generator(o.seed, 5);
+  const std::string invalid = o.birth.validate();
+  if (!invalid.empty()) return CheckResult::fail(name, "bad check options: " + invalid);
+  int covered = 0, tested = 0;
+  std::string first_miss;
+  for (int k = 0; k < o.geometries; ++k) {
+    const Geometry g =
+        random_geometry(sensor, rng, 2.0 * o.birth.min_range_m, 0.5 * o.birth.max_range_m);
+    GaussianMixture birth;
+    try {
+      const MeasurementVector z = sensor.sample(g.state, g.pose, g.setting, rng);
+      birth = sensor.birth_density(z, g.pose, g.setting, o.birth);
+    } catch (const DegenerateGeometryError&) {
+      continue;
+    }
+    ++tested;
+    if (birth.empty()) return CheckResult::fail(name, "birth density has no components");
+    if (std::abs(birth.total_weight() - 1.0) > 1e-9) {
+      return CheckResult::fail(name, "birth weights sum to " + std::to_string(birth.total_weight()));
+    }
+    double best = std::numeric_limits<double>::infinity();
+    for (const auto& c : birth.components()) {
+      if (!is_symmetric_positive_definite(c.covariance)) {
+        return CheckResult::fail(name, "a birth component covariance is not SPD at " + describe(g));
+      }
+      const Vector2 dp = position_of(g.state) - position_of(c.mean);
+      Matrix2 p;
+      p << c.covariance(kX, kX), c.covariance(kX, kY), c.covariance(kY, kX),
+          c.covariance(kY, kY);
+      best = std::min(best, dp.dot(p.llt().solve(dp)));
+    }
+    if (best <= 13.816) {  // chi-square(2) 0.999 quantile
+      ++covered;
+    } else if (first_miss.empty()) {
+      first_miss = describe(g) + " (closest component at squared distance " +
+                   std::to_string(best) + ")";
+    }
+  }
+  if (tested < o.geometries / 2) {
+    return CheckResult::fail(name, "only " + std::to_string(tested) + " geometries could be used");
+  }
+  const double share = static_cast<double>(covered) / tested;
+  std::ostringstream s;
+  s << covered << " of " << tested << " geometries covered (" << 100.0 * share << "%)";
+  if (share < o.birth_coverage) {
+    return CheckResult::fail(name, s.str() + ", required " + std::to_string(100 * o.birth_coverage) +
+                                       "%; first miss: " + first_miss);
+  }
+  return CheckResult::pass(name, s.str());
+}
+
+CheckResult check_sensor_degenerate_geometry(const SensorModel& sensor,
+                                             const SensorCheckOptions& o) {
+  const std::string name = "degenerate_geometry_is_reported";
+  auto rng = make_keyed_generator(o.seed, 6);
+  Geometry g = random_geometry(sensor, rng, 1000.0, 2000.0);
+  const auto expect_error_or_finite = [&](const StateVector& x,
+                                          const std::string& what) -> std::string {
+    try {
+      const MeasurementVector z = sensor.measure(x, g.pose, g.setting);
+      const MeasurementJacobian j = sensor.jacobian(x, g.pose, g.setting);
+      if (!z.allFinite() || !j.allFinite()) {
+        return what + ": returned non-finite values instead of throwing DegenerateGeometryError";
+      }
+    } catch (const DegenerateGeometryError&) {
+    } catch (const std::exception& e) {
+      return what + ": threw '" + e.what() + "', expected DegenerateGeometryError";
+    }
+    return {};
+  };
+  StateVector at_sensor = g.state;
+  at_sensor[kX] = g.pose.position.x();
+  at_sensor[kY] = g.pose.position.y();
+  std::string problem = expect_error_or_finite(at_sensor, "target at the sensor position");
+  if (problem.empty()) {
+    StateVector nan_state = g.state;
+    nan_state[kX] = std::numeric_limits<double>::quiet_NaN();
+    try {
+      sensor.measure(nan_state, g.pose, g.setting);
+      problem = "NaN state: measure() did not throw DegenerateGeometryError";
+    } catch (const DegenerateGeometryError&) {
+    } catch (const std::exception& e) {
+      problem = std::string("NaN state: threw '") + e.what() + "', expected DegenerateGeometryError";
+    }
+  }
+  return problem.empty() ? CheckResult::pass(name) : CheckResult::fail(name, problem);
+}
+
+CheckReport check_sensor(const SensorModel& sensor, const SensorCheckOptions& o) {
+  return {check_sensor_jacobian(sensor, o),       check_sensor_residual(sensor, o),
+          check_sensor_noise_and_detection(sensor, o), check_sensor_sampling(sensor, o),
+          check_sensor_birth(sensor, o),          check_sensor_degenerate_geometry(sensor, o)};
+}
+
+}  // namespace infosched::conformance

@@ -1,0 +1,29 @@
+// Out-of-line destructors and defaults of the plugin interfaces, so their
+// vtables and type information live in the core library (one definition for
+// the framework and every plugin).
+
+#include "infosched/reward/reward.hpp"
+#include "infosched/search/action_search.hpp"
+#include "infosched/search/objective.hpp"
+#include "infosched/sensing/sensor_model.hpp"
+
+#include <vector>
+
+namespace infosched {
+
+SensorModel::~SensorModel() = default;
+Reward::~Reward() = default;
+Objective::~Objective() = default;
+ActionSearch::~ActionSearch() = default;
+
+void Objective::evaluate_platform(int platform, std::span<const PlatformAction> base,
+                                  std::span<const PlatformAction> candidates,
+                                  std::span<double> rewards) const {
+  std::vector<PlatformAction> joint(base.begin(), base.end());
+  for (std::size_t i = 0; i < candidates.size(); ++i) {
+    joint[static_cast<std::size_t>(platform)] = candidates[i];
+    rewards[i] = evaluate(joint);
+  }
+}
+
+}  // namespace infosched

@@ -1,0 +1,4 @@
+# Built-in plugins: each its own shared library, built only against the public
+# infosched::core API with infosched_add_plugin(), exactly as out of tree.
+add_subdirectory(search/fixed)
+add_subdirectory(search/random)
