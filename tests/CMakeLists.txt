@@ -1,1 +1,21 @@
+include(GoogleTest)
+add_subdirectory(plugins)
 
+set(TEST_PLUGIN_DIR ${PROJECT_BINARY_DIR}/test_plugins)
+file(GLOB UNIT_SOURCES CONFIGURE_DEPENDS unit/*.cpp conformance/*.cpp)
+add_executable(infosched_tests ${UNIT_SOURCES})
+target_link_libraries(infosched_tests PRIVATE infosched::core GTest::gtest_main infosched_warnings)
+target_compile_definitions(infosched_tests PRIVATE
+  INFOSCHED_TEST_PLUGIN_DIR="${TEST_PLUGIN_DIR}"
+  INFOSCHED_BUILTIN_PLUGIN_DIR="${INFOSCHED_PLUGIN_OUTPUT_DIR}"
+  INFOSCHED_TEST_CONFIG_DIR="${CMAKE_CURRENT_SOURCE_DIR}/configs")
+set_target_properties(infosched_tests PROPERTIES BUILD_RPATH "${PROJECT_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
+# The plugins must exist before the tests run.
+add_dependencies(infosched_tests infosched_test_no_manifest infosched_test_wrong_abi
+  infosched_test_wrong_compiler infosched_test_duplicate_names infosched_test_clashing_name
+  infosched_test_manifest_throws infosched_test_test_plugins
+  infosched_sensor_aoa infosched_search_fixed infosched_search_random)
+gtest_discover_tests(infosched_tests DISCOVERY_TIMEOUT 120
+  PROPERTIES ENVIRONMENT "INFOSCHED_PLUGIN_PATH=")
+
+add_subdirectory(integration)

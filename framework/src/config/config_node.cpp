@@ -176,6 +176,7 @@ std::vector<double> ConfigNode::as_real_list() const {
 
 static std::string bound_text(std::optional<double> min, std::optional<double> max) {
   std::ostringstream s;
+  s.precision(12);
   if (min && max) {
     s << "in [" << *min << ", " << *max << "]";
   } else if (min) {

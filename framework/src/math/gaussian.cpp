@@ -11,8 +11,8 @@ namespace {
 template <typename Vec, typename Mat>
 double log_density_impl(const Vec& r, const Mat& covariance, std::string_view what) {
   const auto llt = checked_cholesky(covariance, what);
-  const auto white = llt.matrixL().solve(r);
-  const double log_det = 2.0 * llt.matrixL().toDenseMatrix().diagonal().array().log().sum();
+  const typename Vec::PlainObject white = llt.matrixL().solve(r);
+  const double log_det = 2.0 * llt.matrixLLT().diagonal().array().log().sum();
   const double d = static_cast<double>(r.size());
   return -0.5 * (white.squaredNorm() + log_det + d * std::log(2.0 * kPi));
 }

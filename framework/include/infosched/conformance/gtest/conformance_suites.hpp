@@ -5,7 +5,7 @@
 //   struct MySensorFactory {
 //     static std::shared_ptr<const infosched::SensorModel> make() { ... }
 //   };
-//   INSTANTIATE_TYPED_TEST_SUITE_P(Mine, SensorConformance, ::testing::Types<MySensorFactory>);
+//   INSTANTIATE_TYPED_TEST_SUITE_P(Mine, SensorConformance, MySensorFactory);
 //
 // The same for RewardConformance (make() returns a Reward) and SearchConformance
 // (an ActionSearch). Options can be tuned by giving the factory a static
@@ -117,5 +117,10 @@ TYPED_TEST_P(SearchConformance, ReportedRewardMatchesObjective) {
 }
 REGISTER_TYPED_TEST_SUITE_P(SearchConformance, ResultInsideActionSpace, DeterministicForASeed,
                             FindsOptimum, ReportedRewardMatchesObjective);
+
+// A test program need not instantiate every kind.
+GTEST_ALLOW_UNINSTANTIATED_PARAMETERIZED_TEST(SensorConformance);
+GTEST_ALLOW_UNINSTANTIATED_PARAMETERIZED_TEST(RewardConformance);
+GTEST_ALLOW_UNINSTANTIATED_PARAMETERIZED_TEST(SearchConformance);
 
 }  // namespace infosched::conformance

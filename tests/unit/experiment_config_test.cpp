@@ -1,0 +1,180 @@
+// The config reader: typed values from a good file, and for each kind of bad
+// input an error naming file, line, column, key path and what is allowed.
+
+#include "infosched/config/experiment_config.hpp"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+namespace infosched {
+namespace {
+
+const std::filesystem::path kTestPlugins = INFOSCHED_TEST_PLUGIN_DIR;
+const std::filesystem::path kBuiltins = INFOSCHED_BUILTIN_PLUGIN_DIR;
+
+PluginRegistry registry() {
+  PluginRegistry r;
+  r.add_directory(kBuiltins);
+  r.add_library(kTestPlugins / "infosched_test_test_plugins.so");
+  return r;
+}
+
+const char* kGood = R"(experiment:
+  name: demo
+  realisations: 4
+  seed: 9
+platforms:
+  - name: east
+    sensors:
+      - plugin: aoa
+        params: {sigma_deg: 2.5}
+  - name: west
+    sensors:
+      - plugin: aoa
+policies:
+  - name: baseline
+    search: {plugin: fixed}
+  - name: demo
+    search:
+      plugin: schema_demo
+      params: {gain: 2, mode: exact, weights: [1, 2.5]}
+)";
+
+ConfigError error_of(const std::string& text) {
+  auto r = registry();
+  try {
+    load_experiment_config_from_string(text, "bad.yaml", r);
+  } catch (const ConfigError& e) {
+    return e;
+  }
+  ADD_FAILURE() << "no ConfigError for:\n" << text;
+  return ConfigError({}, "none");
+}
+
+// Replace the first occurrence of `from` in the good config.
+std::string good_with(const std::string& from, const std::string& to) {
+  std::string s = kGood;
+  const auto at = s.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  return s.replace(at, from.size(), to);
+}
+
+TEST(ExperimentConfig, ReadsAGoodConfig) {
+  auto r = registry();
+  const auto cfg = load_experiment_config_from_string(kGood, "good.yaml", r);
+  EXPECT_EQ(cfg.experiment.name, "demo");
+  EXPECT_EQ(cfg.experiment.realisations, 4);
+  EXPECT_EQ(cfg.experiment.seed, 9u);
+  EXPECT_EQ(cfg.experiment.threads, 1);
+  EXPECT_EQ(cfg.experiment.output_dir, std::filesystem::path("results/demo"));
+  ASSERT_EQ(cfg.platforms.size(), 2u);
+  EXPECT_DOUBLE_EQ(cfg.platforms[0].sensors[0].model.parameters.real("sigma_deg"), 2.5);
+  EXPECT_DOUBLE_EQ(cfg.platforms[1].sensors[0].model.parameters.real("sigma_deg"), 3.0);
+  ASSERT_EQ(cfg.policies.size(), 2u);
+  const auto& demo = cfg.policies[1].search.parameters;
+  EXPECT_DOUBLE_EQ(demo.real("gain"), 2.0);
+  EXPECT_EQ(demo.integer("count"), 3);
+  EXPECT_TRUE(demo.boolean("enabled"));
+  EXPECT_EQ(demo.string("mode"), "exact");
+  EXPECT_EQ(demo.real_list("weights"), (std::vector<double>{1.0, 2.5}));
+  EXPECT_NO_THROW(instantiate_plugins(cfg));
+}
+
+TEST(ExperimentConfig, UnknownKeyHasLocationPathAndSuggestion) {
+  const auto e = error_of(good_with("  seed: 9", "  sed: 9"));
+  EXPECT_EQ(e.where().line, 4);
+  EXPECT_EQ(e.where().column, 3);
+  EXPECT_EQ(e.where().key_path, "experiment.sed");
+  EXPECT_NE(e.problem().find("unknown key 'sed' (did you mean 'seed'?)"), std::string::npos);
+  EXPECT_NE(e.problem().find("allowed keys: name, realisations, seed, threads, output_dir"), std::string::npos);
+  EXPECT_NE(std::string(e.what()).find("bad.yaml:4:3: experiment.sed: "), std::string::npos) << e.what();
+}
+
+TEST(ExperimentConfig, UnknownPluginParameter) {
+  const auto e = error_of(good_with("{sigma_deg: 2.5}", "{sigma_dg: 2.5}"));
+  EXPECT_EQ(e.where().key_path, "platforms[0].sensors[0].params.sigma_dg");
+  EXPECT_EQ(e.where().line, 9);
+  EXPECT_NE(e.problem().find("did you mean 'sigma_deg'?"), std::string::npos);
+}
+
+TEST(ExperimentConfig, OutOfRangePluginParameter) {
+  const auto e = error_of(good_with("{sigma_deg: 2.5}", "{sigma_deg: -1}"));
+  EXPECT_EQ(e.where().key_path, "platforms[0].sensors[0].params.sigma_deg");
+  EXPECT_NE(e.problem().find("must be a real number in (0, 180) (deg), got -1"), std::string::npos) << e.problem();
+}
+
+TEST(ExperimentConfig, WrongTypePluginParameter) {
+  const auto e = error_of(good_with("{sigma_deg: 2.5}", "{sigma_deg: wide}"));
+  EXPECT_NE(e.problem().find("expected a real number"), std::string::npos) << e.problem();
+  EXPECT_NE(e.problem().find("'wide'"), std::string::npos);
+  const auto e2 = error_of(good_with("gain: 2,", "gain: 2, count: 1.5,"));
+  EXPECT_EQ(e2.where().key_path, "policies[1].search.params.count");
+  EXPECT_NE(e2.problem().find("expected an integer"), std::string::npos) << e2.problem();
+}
+
+TEST(ExperimentConfig, MissingRequiredPluginParameter) {
+  const auto e = error_of(good_with("gain: 2, ", ""));
+  EXPECT_EQ(e.where().key_path, "policies[1].search.params.gain");
+  EXPECT_NE(e.problem().find("missing required parameter 'gain' of search plugin 'schema_demo'"), std::string::npos)
+      << e.problem();
+}
+
+TEST(ExperimentConfig, UnknownPluginName) {
+  const auto e = error_of(good_with("plugin: aoa", "plugin: aoaa"));
+  EXPECT_EQ(e.where().key_path, "platforms[0].sensors[0].plugin");
+  EXPECT_NE(e.problem().find("unknown sensor plugin 'aoaa' (did you mean 'aoa'?)"), std::string::npos);
+}
+
+TEST(ExperimentConfig, FrameworkValuesAreRangeChecked) {
+  const auto e = error_of(good_with("realisations: 4", "realisations: 0"));
+  EXPECT_EQ(e.where().key_path, "experiment.realisations");
+  EXPECT_NE(e.problem().find("must be an integer in [1, 1000000], got 0"), std::string::npos) << e.problem();
+  const auto dup = error_of(good_with("name: west", "name: east"));
+  EXPECT_NE(dup.problem().find("already named 'east'"), std::string::npos);
+  const auto missing = error_of(good_with("policies:", "polices:"));
+  EXPECT_NE(missing.problem().find("did you mean 'policies'?"), std::string::npos);
+}
+
+TEST(ExperimentConfig, FactoryRefusalIsReportedAtThePluginLocation) {
+  auto r = registry();
+  const auto cfg = load_experiment_config_from_string(
+      good_with("plugin: fixed", "plugin: throws_on_create"), "bad.yaml", r);
+  try {
+    instantiate_plugins(cfg);
+    FAIL() << "expected ConfigError";
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(e.where().line, 15);
+    EXPECT_NE(e.problem().find("gain and mode do not go together"), std::string::npos);
+  }
+}
+
+TEST(ExperimentConfig, BadFiles) {
+  auto r = registry();
+  const auto dir = std::filesystem::temp_directory_path() / "infosched_config_test";
+  std::filesystem::create_directories(dir);
+  const auto write = [&](const std::string& name, const std::string& text) {
+    std::ofstream(dir / name) << text;
+    return dir / name;
+  };
+  const auto message = [&](const std::filesystem::path& p) -> std::string {
+    try {
+      load_experiment_config(p, r);
+    } catch (const ConfigError& e) {
+      return e.what();
+    }
+    return "no error";
+  };
+  EXPECT_NE(message(dir / "missing.yaml").find("missing.yaml: no such file"), std::string::npos);
+  EXPECT_NE(message(dir).find("is a directory"), std::string::npos);
+  EXPECT_NE(message(write("empty.yaml", "")).find("the file is empty"), std::string::npos);
+  EXPECT_NE(message(write("list.yaml", "- a\n- b\n")).find("top level must be a mapping"), std::string::npos);
+  const std::string invalid = message(write("invalid.yaml", "experiment:\n  name: [unclosed\n"));
+  EXPECT_NE(invalid.find("invalid YAML"), std::string::npos) << invalid;
+  EXPECT_NE(invalid.find("invalid.yaml:3:"), std::string::npos) << invalid;
+  std::filesystem::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace infosched

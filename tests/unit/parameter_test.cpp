@@ -1,0 +1,56 @@
+#include "infosched/plugin/parameter.hpp"
+
+#include <gtest/gtest.h>
+
+#include "infosched/errors.hpp"
+
+namespace infosched {
+namespace {
+
+ParameterSchema schema() {
+  return {ParameterSpec::real("sigma_deg", "deg", "noise").defaults_to(3.0).greater_than(0.0),
+          ParameterSpec::integer("count", "", "n").at_least(1),
+          ParameterSpec::string("mode", "m").defaults_to(std::string("fast")).one_of({"fast", "exact"})};
+}
+
+std::string message_of(const std::map<std::string, ParameterValue>& given) {
+  try {
+    ParameterSet::resolve(schema(), given);
+  } catch (const ParameterError& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+TEST(ParameterSet, FillsDefaultsAndConvertsIntegersToReals) {
+  const auto p = ParameterSet::resolve(schema(), {{"count", std::int64_t{2}}, {"sigma_deg", std::int64_t{5}}});
+  EXPECT_DOUBLE_EQ(p.real("sigma_deg"), 5.0);
+  EXPECT_EQ(p.integer("count"), 2);
+  EXPECT_EQ(p.string("mode"), "fast");
+}
+
+TEST(ParameterSet, NamesEachProblem) {
+  EXPECT_NE(message_of({{"count", std::int64_t{1}}, {"sigma_dg", 1.0}}).find("unknown parameter 'sigma_dg' (did you mean 'sigma_deg'?)"), std::string::npos);
+  EXPECT_NE(message_of({}).find("missing required parameter 'count'"), std::string::npos);
+  EXPECT_NE(message_of({{"count", 1.5}}).find("must be an integer >= 1"), std::string::npos);
+  EXPECT_NE(message_of({{"count", std::int64_t{0}}}).find("got 0"), std::string::npos);
+  EXPECT_NE(message_of({{"count", std::int64_t{1}}, {"sigma_deg", -1.0}}).find("must be a real number > 0 (deg), got -1"), std::string::npos);
+  EXPECT_NE(message_of({{"count", std::int64_t{1}}, {"mode", std::string("exakt")}}).find("did you mean \"exact\""), std::string::npos);
+}
+
+TEST(ParameterSpec, DescribesWhatIsAllowed) {
+  auto s = ParameterSpec::real("alpha", "", "order").greater_than(0).less_than(1);
+  EXPECT_EQ(s.allowed(), "a real number in (0, 1)");
+  EXPECT_EQ(s.check(1.0), "must be a real number in (0, 1), got 1");
+  EXPECT_EQ(s.check(std::string("x")), "must be a real number in (0, 1), got \"x\"");
+  EXPECT_EQ(s.check(0.5), "");
+}
+
+TEST(ParameterSet, TypedAccessRejectsTheWrongType) {
+  const auto p = ParameterSet::resolve(schema(), {{"count", std::int64_t{2}}});
+  EXPECT_THROW(p.boolean("count"), ParameterError);
+  EXPECT_THROW(p.real("nope"), ParameterError);
+}
+
+}  // namespace
+}  // namespace infosched

@@ -1,0 +1,173 @@
+// Every failure mode of the plugin loader gives a typed error naming the
+// library (and never a crash), and created objects keep their library loaded.
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "infosched/errors.hpp"
+#include "infosched/plugin/abi.hpp"
+#include "infosched/plugin/plugin_registry.hpp"
+#include "infosched/search/action_search.hpp"
+
+namespace infosched {
+namespace {
+
+const std::filesystem::path kTestPlugins = INFOSCHED_TEST_PLUGIN_DIR;
+const std::filesystem::path kBuiltins = INFOSCHED_BUILTIN_PLUGIN_DIR;
+
+std::filesystem::path test_lib(const std::string& name) {
+  return kTestPlugins / ("infosched_test_" + name + ".so");
+}
+
+template <typename E>
+std::string load_error(const std::filesystem::path& file) {
+  try {
+    PluginLibrary::load(file);
+  } catch (const E& e) {
+    return e.what();
+  } catch (const std::exception& e) {
+    return std::string("wrong error type: ") + e.what();
+  }
+  return "no error";
+}
+
+void expect_contains(const std::string& text, const std::string& part) {
+  EXPECT_NE(text.find(part), std::string::npos) << "message: " << text << "\nexpected: " << part;
+}
+
+TEST(PluginLoader, MissingFile) {
+  const auto msg = load_error<LibraryLoadError>(kTestPlugins / "nowhere.so");
+  expect_contains(msg, "nowhere.so");
+  expect_contains(msg, "does not exist");
+}
+
+TEST(PluginLoader, FileThatIsNotASharedLibrary) {
+  const auto msg = load_error<LibraryLoadError>(kTestPlugins / "not_a_library.so");
+  expect_contains(msg, "not_a_library.so");
+  expect_contains(msg, "not a shared library");
+}
+
+TEST(PluginLoader, LibraryWithoutManifest) {
+  const auto msg = load_error<ManifestError>(test_lib("no_manifest"));
+  expect_contains(msg, "infosched_test_no_manifest.so");
+  expect_contains(msg, "does not export the 'infosched_plugins' alias");
+}
+
+TEST(PluginLoader, AbiMismatchNamesBothVersions) {
+  const auto msg = load_error<AbiMismatchError>(test_lib("wrong_abi"));
+  expect_contains(msg, "infosched_test_wrong_abi.so");
+  expect_contains(msg, "ABI version 999");
+  expect_contains(msg, "this framework uses ABI version " + std::to_string(kPluginAbiVersion));
+}
+
+TEST(PluginLoader, CompilerMismatch) {
+  const auto msg = load_error<AbiMismatchError>(test_lib("wrong_compiler"));
+  expect_contains(msg, "msvc-19/msvcstl");
+  expect_contains(msg, INFOSCHED_COMPILER_TAG);
+}
+
+TEST(PluginLoader, TwoPluginsWithOneNameInOneLibrary) {
+  const auto msg = load_error<ManifestError>(test_lib("duplicate_names"));
+  expect_contains(msg, "infosched_test_duplicate_names.so");
+  expect_contains(msg, "two plugins share the name 'twin'");
+}
+
+TEST(PluginLoader, ManifestFunctionThatThrows) {
+  const auto msg = load_error<ManifestError>(test_lib("manifest_throws"));
+  expect_contains(msg, "plugin list exploded");
+}
+
+TEST(PluginRegistry, NameClashAcrossLibrariesNamesBoth) {
+  PluginRegistry registry;
+  registry.add_directory(kBuiltins);
+  try {
+    registry.add_library(test_lib("clashing_name"));
+    FAIL() << "expected ManifestError";
+  } catch (const ManifestError& e) {
+    expect_contains(e.what(), "infosched_test_clashing_name.so");
+    expect_contains(e.what(), "infosched_search_fixed.so");
+    expect_contains(e.what(), "search plugin 'fixed'");
+  }
+}
+
+TEST(PluginRegistry, UnknownNameSuggestsAndListsKnownNames) {
+  PluginRegistry registry;
+  registry.add_directory(kBuiltins);
+  try {
+    registry.resolve(PluginKind::kSearch, "randm");
+    FAIL() << "expected UnknownPluginError";
+  } catch (const UnknownPluginError& e) {
+    expect_contains(e.what(), "unknown search plugin 'randm' (did you mean 'random'?)");
+    expect_contains(e.what(), "known search plugins: fixed, random");
+  }
+}
+
+TEST(PluginRegistry, ReferenceToAPluginInAParticularLibrary) {
+  PluginRegistry registry;
+  const auto p = registry.resolve(PluginKind::kSearch, test_lib("test_plugins").string() + ":schema_demo");
+  EXPECT_EQ(p.descriptor->name, "schema_demo");
+  EXPECT_THROW(registry.resolve(PluginKind::kSearch, test_lib("test_plugins").string() + ":schema_dem"),
+               UnknownPluginError);
+  EXPECT_THROW(registry.resolve(PluginKind::kSearch, (kTestPlugins / "gone.so:x").string()),
+               LibraryLoadError);
+}
+
+TEST(PluginRegistry, FactoryThatThrowsCarriesTheMessage) {
+  PluginRegistry registry;
+  const auto p = registry.resolve(PluginKind::kSearch, test_lib("test_plugins").string() + ":throws_on_create");
+  try {
+    PluginRegistry::create_search(p, ParameterSet{});
+    FAIL() << "expected PluginFactoryError";
+  } catch (const PluginFactoryError& e) {
+    expect_contains(e.what(), "infosched_test_test_plugins.so");
+    expect_contains(e.what(), "search plugin 'throws_on_create' refused to start: gain and mode do not go together");
+  }
+}
+
+TEST(PluginRegistry, BrokenLibrariesOnTheSearchPathAreReportedNotFatal) {
+  PluginRegistry registry;
+  registry.add_directory(kTestPlugins);
+  // The well-formed libraries loaded; each broken one left a message.
+  EXPECT_NO_THROW(registry.resolve(PluginKind::kSearch, "schema_demo"));
+  EXPECT_GE(registry.load_problems().size(), 5u);
+  try {
+    registry.resolve(PluginKind::kSearch, "nothing_like_it");
+  } catch (const UnknownPluginError& e) {
+    expect_contains(e.what(), "failed to load");
+  }
+}
+
+TEST(PluginRegistry, ObjectsKeepTheirLibraryLoaded) {
+  std::shared_ptr<ActionSearch> search;
+  std::weak_ptr<const PluginLibrary> library;
+  {
+    PluginRegistry registry;
+    registry.add_directory(kBuiltins);
+    const auto p = registry.resolve(PluginKind::kSearch, "fixed");
+    library = p.library;
+    search = PluginRegistry::create_search(p, ParameterSet::resolve(p.descriptor->parameters, {}));
+  }
+  // The registry is gone; the object still holds the library.
+  ASSERT_FALSE(library.expired());
+  EXPECT_FALSE(search->capabilities().optimises);  // calls into the plugin's code
+  search.reset();
+  EXPECT_TRUE(library.expired());
+}
+
+TEST(PluginRegistry, LoadingTheSameFileTwiceIsANoOp) {
+  PluginRegistry registry;
+  const auto a = registry.add_library(kBuiltins / "infosched_search_fixed.so");
+  const auto b = registry.add_library(kBuiltins / "infosched_search_fixed.so");
+  EXPECT_EQ(a.get(), b.get());
+  EXPECT_EQ(registry.plugins().size(), 1u);
+}
+
+TEST(PluginRegistry, WrongKindIsReported) {
+  PluginRegistry registry;
+  registry.add_directory(kBuiltins);
+  EXPECT_THROW(registry.resolve(PluginKind::kSensor, "fixed"), UnknownPluginError);
+}
+
+}  // namespace
+}  // namespace infosched
