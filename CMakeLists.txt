@@ -58,7 +58,8 @@ install(EXPORT infoschedTargets NAMESPACE infosched::
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/infosched)
 configure_package_config_file(cmake/infoschedConfig.cmake.in
   ${PROJECT_BINARY_DIR}/infoschedConfig.cmake
-  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/infosched)
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/infosched
+  PATH_VARS INFOSCHED_PLUGIN_INSTALL_DIR)
 write_basic_package_version_file(${PROJECT_BINARY_DIR}/infoschedConfigVersion.cmake
   COMPATIBILITY SameMinorVersion)
 install(FILES ${PROJECT_BINARY_DIR}/infoschedConfig.cmake

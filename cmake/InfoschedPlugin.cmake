@@ -29,6 +29,8 @@ function(infosched_add_plugin name)
     set_target_properties(${name} PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${ARG_OUTPUT_DIRECTORY})
   endif()
   if(ARG_INSTALL AND DEFINED INFOSCHED_PLUGIN_INSTALL_DIR)
+    # Installed plugins sit in <libdir>/infosched/plugins, two levels below the core.
+    set_target_properties(${name} PROPERTIES INSTALL_RPATH "$ORIGIN/../..")
     install(TARGETS ${name} LIBRARY DESTINATION ${INFOSCHED_PLUGIN_INSTALL_DIR})
   endif()
 endfunction()

@@ -1,1 +1,47 @@
+# The `infosched` program end to end: exit status and messages for good and
+# bad input. Bad input exits 2 and names the file:line:col and key, or the library.
+set(TEST_PLUGIN_DIR ${PROJECT_BINARY_DIR}/test_plugins)
+set(CONFIGS ${CMAKE_CURRENT_SOURCE_DIR}/../configs)
 
+function(cli_test name exit_code expect)
+  cmake_parse_arguments(ARG "" "ENV" "ARGS" ${ARGN})
+  add_test(NAME cli.${name}
+    COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:infosched>;${ARG_ARGS}"
+            -DEXIT_CODE=${exit_code} "-DEXPECT=${expect}"
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/expect.cmake)
+  set(env "INFOSCHED_PLUGIN_PATH=${ARG_ENV}")
+  set_tests_properties(cli.${name} PROPERTIES ENVIRONMENT "${env}")
+endfunction()
+
+set(TESTLIB ${TEST_PLUGIN_DIR}/infosched_test_test_plugins.so)
+set(BUILTIN ${INFOSCHED_PLUGIN_OUTPUT_DIR})
+
+cli_test(version 0 "infosched 0\\.1\\.0" ARGS --version)
+cli_test(bad_usage 2 "frobnicate" ARGS frobnicate)
+cli_test(plugins_list 0 "sensor +aoa.*search +fixed.*search +random" ARGS plugins list)
+cli_test(plugins_list_json 0 "\"name\": \"sigma_deg\"" ARGS plugins list --json)
+cli_test(describe 0 "sigma_deg: a real number in \\(0, 180\\) \\(deg\\), default 3" ARGS plugins describe aoa)
+cli_test(describe_unknown 2 "no plugin named 'aoo' \\(did you mean 'aoa'\\?\\)" ARGS plugins describe aoo)
+cli_test(check_builtin_sensor 0 "all checks passed" ARGS plugins check ${BUILTIN}/infosched_sensor_aoa.so)
+cli_test(check_builtin_search 0 "all checks passed" ARGS plugins check ${BUILTIN}/infosched_search_fixed.so)
+cli_test(check_wrong_plugins 1 "FAIL  jacobian_matches_finite_differences.*FAIL  result_inside_action_space" ARGS plugins check ${TESTLIB})
+cli_test(check_missing_file 2 "nowhere\\.so': file does not exist" ARGS plugins check ${TEST_PLUGIN_DIR}/nowhere.so)
+cli_test(check_not_a_library 2 "not_a_library\\.so': not a shared library" ARGS plugins check ${TEST_PLUGIN_DIR}/not_a_library.so)
+cli_test(check_no_manifest 2 "does not export the 'infosched_plugins' alias" ARGS plugins check ${TEST_PLUGIN_DIR}/infosched_test_no_manifest.so)
+cli_test(check_wrong_abi 2 "ABI version 999, but this framework uses ABI version 1" ARGS plugins check ${TEST_PLUGIN_DIR}/infosched_test_wrong_abi.so)
+cli_test(check_duplicate 2 "two plugins share the name 'twin'" ARGS plugins check ${TEST_PLUGIN_DIR}/infosched_test_duplicate_names.so)
+cli_test(broken_library_on_path_warns 0 "search +fixed.*warning: .*no_manifest" ARGS plugins list ENV ${TEST_PLUGIN_DIR}/infosched_test_no_manifest.so)
+
+cli_test(validate_good 0 "good\\.yaml: OK \\(2 platform\\(s\\), 2 policies" ARGS validate ${CONFIGS}/good.yaml ENV ${TESTLIB})
+cli_test(validate_missing_file 2 "nothing\\.yaml: no such file" ARGS validate ${CONFIGS}/nothing.yaml)
+cli_test(validate_directory 2 "is a directory" ARGS validate ${CONFIGS})
+cli_test(validate_empty 2 "empty\\.yaml: the file is empty" ARGS validate ${CONFIGS}/bad/empty.yaml)
+cli_test(validate_invalid_yaml 2 "invalid_yaml\\.yaml:[0-9]+:[0-9]+: invalid YAML" ARGS validate ${CONFIGS}/bad/invalid_yaml.yaml)
+cli_test(validate_not_mapping 2 "not_mapping\\.yaml:1:1: the top level must be a mapping" ARGS validate ${CONFIGS}/bad/not_mapping.yaml)
+cli_test(validate_unknown_key 2 "unknown_key\\.yaml:4:3: experiment\\.realisatons: unknown key 'realisatons' \\(did you mean 'realisations'\\?\\)" ARGS validate ${CONFIGS}/bad/unknown_key.yaml)
+cli_test(validate_param_unknown 2 "param_unknown\\.yaml:9:[0-9]+: platforms\\[1\\]\\.sensors\\[0\\]\\.params\\.sigma: unknown parameter 'sigma' for sensor plugin 'aoa' \\(did you mean 'sigma_deg'\\?\\)" ARGS validate ${CONFIGS}/bad/param_unknown.yaml)
+cli_test(validate_param_range 2 "param_range\\.yaml:9:[0-9]+: platforms\\[1\\]\\.sensors\\[0\\]\\.params\\.sigma_deg: must be a real number in \\(0, 180\\) \\(deg\\), got 0" ARGS validate ${CONFIGS}/bad/param_range.yaml)
+cli_test(validate_param_type 2 "param_type\\.yaml:9:[0-9]+: platforms\\[1\\]\\.sensors\\[0\\]\\.params\\.sigma_deg: expected a real number" ARGS validate ${CONFIGS}/bad/param_type.yaml)
+cli_test(validate_param_missing 2 "param_missing\\.yaml:[0-9]+:[0-9]+: policies\\[0\\]\\.search\\.params\\.gain: missing required parameter 'gain'" ARGS validate ${CONFIGS}/bad/param_missing.yaml ENV ${TESTLIB})
+cli_test(validate_unknown_plugin 2 "unknown_plugin\\.yaml:13:15: policies\\[0\\]\\.search\\.plugin: unknown search plugin 'fixd' \\(did you mean 'fixed'\\?\\); known search plugins: fixed, random" ARGS validate ${CONFIGS}/bad/unknown_plugin.yaml)
+cli_test(validate_factory_throws 2 "factory_throws\\.yaml:[0-9]+:[0-9]+: .*refused to start: gain and mode do not go together" ARGS validate ${CONFIGS}/bad/factory_throws.yaml ENV ${TESTLIB})

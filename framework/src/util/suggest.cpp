@@ -26,6 +26,12 @@ int edit_distance(std::string_view a, std::string_view b) {
 std::string closest_match(std::string_view word, std::span<const std::string> candidates) {
   std::string best;
   int best_distance = std::max<int>(1, static_cast<int>(word.size()) / 3) + 1;
+  // A truncated name ("sigma" for "sigma_deg") is a likely slip too.
+  if (word.size() >= 3) {
+    for (const auto& c : candidates) {
+      if (c.size() > word.size() && c.compare(0, word.size(), word) == 0) return c;
+    }
+  }
   for (const auto& c : candidates) {
     const int d = edit_distance(word, c);
     if (d < best_distance) {

@@ -12,7 +12,8 @@ namespace infosched {
 int edit_distance(std::string_view a, std::string_view b);
 
 // The closest of `candidates` to `word` if it is close enough to be a likely
-// misspelling (distance <= max(1, size/3)), else empty.
+// misspelling (distance <= max(1, size/3), or `word` is a prefix of it),
+// else empty.
 std::string closest_match(std::string_view word, std::span<const std::string> candidates);
 
 // "a, b, c".

@@ -5,7 +5,9 @@
 //   struct MySensorFactory {
 //     static std::shared_ptr<const infosched::SensorModel> make() { ... }
 //   };
+//   namespace infosched::conformance {
 //   INSTANTIATE_TYPED_TEST_SUITE_P(Mine, SensorConformance, MySensorFactory);
+//   }
 //
 // The same for RewardConformance (make() returns a Reward) and SearchConformance
 // (an ActionSearch). Options can be tuned by giving the factory a static

@@ -1,0 +1,13 @@
+experiment:
+  name: bad
+  realisations: 2
+platforms:
+  - name: a
+    sensors: [{plugin: aoa}]
+  - name: b
+    sensors:
+      - {plugin: aoa}
+policies:
+  - name: p
+    search:
+      plugin: throws_on_create

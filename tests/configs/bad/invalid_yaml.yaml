@@ -1,0 +1,3 @@
+experiment:
+  name: [oops
+platforms: {

@@ -1,0 +1,6 @@
+experiment:
+  name: bad
+  seed: 1
+  realisatons: 5
+platforms: []
+policies: []
