@@ -150,6 +150,11 @@ TEST(ExperimentConfig, FactoryRefusalIsReportedAtThePluginLocation) {
   }
 }
 
+TEST(ExperimentConfig, ComplexKeyIsAConfigError) {
+  const auto e = error_of("experiment:\n  ? {a: 1}\n  : 2\n");
+  EXPECT_GT(e.where().line, 0);
+}
+
 TEST(ExperimentConfig, BadFiles) {
   auto r = registry();
   const auto dir = std::filesystem::temp_directory_path() / "infosched_config_test";

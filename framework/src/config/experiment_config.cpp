@@ -137,15 +137,29 @@ void try_create(const PluginReference& ref, Create create) {
 
 }  // namespace
 
+// yaml-cpp may still throw on odd input (a mapping used as a key, say); report
+// it like every other config error.
+template <typename Read>
+ExperimentConfig guarded(const std::string& name, Read read_config) {
+  try {
+    return read_config();
+  } catch (const YAML::Exception& e) {
+    throw ConfigError(SourceLocation{name, e.mark.line + 1, e.mark.column + 1, ""},
+                      "unsupported YAML here: " + e.msg);
+  }
+}
+
 ExperimentConfig load_experiment_config(const std::filesystem::path& file,
                                         PluginRegistry& registry) {
-  return read(ConfigNode::load_file(file), file, registry);
+  return guarded(file.string(), [&] { return read(ConfigNode::load_file(file), file, registry); });
 }
 
 ExperimentConfig load_experiment_config_from_string(const std::string& text,
                                                     const std::string& name,
                                                     PluginRegistry& registry) {
-  return read(ConfigNode::load_string(text, name), std::filesystem::path(name), registry);
+  return guarded(name, [&] {
+    return read(ConfigNode::load_string(text, name), std::filesystem::path(name), registry);
+  });
 }
 
 void instantiate_plugins(const ExperimentConfig& config) {
