@@ -1,5 +1,6 @@
 # Built-in plugins: each its own shared library, built only against the public
 # infosched::core API with infosched_add_plugin(), exactly as out of tree.
 add_subdirectory(sensors/aoa)
+add_subdirectory(sensors/tdoa)
 add_subdirectory(search/fixed)
 add_subdirectory(search/random)

@@ -1,8 +1,12 @@
-add_executable(infosched main.cpp plugin_commands.cpp validate_command.cpp)
+add_executable(infosched main.cpp plugin_commands.cpp validate_command.cpp simulate_command.cpp
+  plot_script.cpp)
+target_compile_definitions(infosched PRIVATE INFOSCHED_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(infosched PRIVATE infosched::core CLI11::CLI11 nlohmann_json::nlohmann_json
+                                        Boost::filesystem
                                         infosched_warnings)
 # Find libinfosched_core next to the program in the build tree and once installed.
 set_target_properties(infosched PROPERTIES
   BUILD_RPATH "${PROJECT_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}"
   INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 install(TARGETS infosched RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(FILES ${PROJECT_SOURCE_DIR}/scripts/infosched_plot.py DESTINATION ${CMAKE_INSTALL_DATADIR}/infosched)

@@ -14,6 +14,7 @@ int main(int argc, char** argv) {
   infosched::cli::Command selected;
   infosched::cli::add_plugin_commands(app, selected);
   infosched::cli::add_validate_command(app, selected);
+  infosched::cli::add_simulate_command(app, selected);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

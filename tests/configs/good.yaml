@@ -6,12 +6,19 @@ experiment:
   realisations: 3
   seed: 42
   threads: 2
+scenario:
+  duration_s: 20
+  targets:
+    - name: t1
+      initial_state: [0, 10, 3000, -5]
 platforms:
   - name: north
+    motion: {type: static, position: [0, 5000]}
     sensors:
       - plugin: aoa
         params: {sigma_deg: 3}
   - name: south
+    motion: {type: controlled, position: [0, 0], max_speed_mps: 50}
     sensors:
       - plugin: aoa
         params:

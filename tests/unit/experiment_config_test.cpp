@@ -30,9 +30,11 @@ platforms:
     sensors:
       - plugin: aoa
         params: {sigma_deg: 2.5}
+    motion: {type: static, position: [0, 0]}
   - name: west
     sensors:
       - plugin: aoa
+    motion: {type: controlled, position: [100, 0], max_speed_mps: 80}
 policies:
   - name: baseline
     search: {plugin: fixed}
@@ -40,6 +42,10 @@ policies:
     search:
       plugin: schema_demo
       params: {gain: 2, mode: exact, weights: [1, 2.5]}
+scenario:
+  duration_s: 30
+  targets:
+    - {name: t1, initial_state: [1000, 5, 2000, -5]}
 )";
 
 ConfigError error_of(const std::string& text) {
@@ -145,7 +151,7 @@ TEST(ExperimentConfig, FactoryRefusalIsReportedAtThePluginLocation) {
     instantiate_plugins(cfg);
     FAIL() << "expected ConfigError";
   } catch (const ConfigError& e) {
-    EXPECT_EQ(e.where().line, 15);
+    EXPECT_EQ(e.where().line, 17);
     EXPECT_NE(e.problem().find("gain and mode do not go together"), std::string::npos);
   }
 }

@@ -213,6 +213,12 @@ std::int64_t ConfigNode::integer(std::string_view key, std::int64_t fallback,
   return v;
 }
 
+double ConfigNode::required_real(std::string_view key, std::optional<double> min,
+                                 std::optional<double> max) const {
+  require(key);
+  return real(key, 0.0, min, max);
+}
+
 std::string ConfigNode::string(std::string_view key, std::string fallback) const {
   auto child = get(key);
   return child ? child->as_string() : fallback;

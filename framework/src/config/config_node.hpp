@@ -66,6 +66,9 @@ class ConfigNode {
                        std::optional<std::int64_t> min = {},
                        std::optional<std::int64_t> max = {}) const;
   std::string string(std::string_view key, std::string fallback) const;
+  // A required real in [min, max].
+  double required_real(std::string_view key, std::optional<double> min = {},
+                       std::optional<double> max = {}) const;
 
  private:
   std::string describe_found() const;

@@ -1,11 +1,14 @@
 #include "infosched/config/experiment_config.hpp"
 
+#include <algorithm>
+#include <limits>
 #include <set>
 
 #include "config/config_node.hpp"
 #include "infosched/reward/reward.hpp"
 #include "infosched/search/action_search.hpp"
 #include "infosched/sensing/sensor_model.hpp"
+#include "infosched/util/suggest.hpp"
 
 namespace infosched {
 
@@ -13,11 +16,13 @@ using config::ConfigNode;
 
 namespace {
 
+// `extra_keys`: keys the caller reads from the same mapping (and checks).
 PluginReference read_plugin_reference(const ConfigNode& node, PluginKind kind,
                                       PluginRegistry& registry,
-                                      const std::filesystem::path& base_directory) {
+                                      const std::filesystem::path& base_directory,
+                                      std::initializer_list<std::string_view> extra_keys = {}) {
   node.expect_map();
-  node.allow_keys({"plugin", "params"});
+  if (extra_keys.size() == 0) node.allow_keys({"plugin", "params"});
   const ConfigNode plugin_node = node.require("plugin");
   PluginReference ref;
   ref.reference = plugin_node.as_string();
@@ -44,13 +49,226 @@ std::string unique_name(const ConfigNode& owner, std::set<std::string>& seen,
   return name;
 }
 
+Vector2 read_point(const ConfigNode& node) {
+  const auto v = node.as_real_list();
+  if (v.size() != 2) node.fail("expected a point [x, y] in m, got " + std::to_string(v.size()) + " numbers");
+  return {v[0], v[1]};
+}
+
+PlatformMotion read_motion(const ConfigNode& node) {
+  node.expect_map();
+  const ConfigNode type_node = node.require("type");
+  const std::string type = type_node.as_string();
+  try {
+    if (type == "static") {
+      node.allow_keys({"type", "position"});
+      return PlatformMotion::fixed_at(read_point(node.require("position")));
+    }
+    if (type == "waypoints") {
+      node.allow_keys({"type", "waypoints", "speed_mps"});
+      std::vector<Vector2> points;
+      const ConfigNode list = node.require("waypoints");
+      for (const auto& item : list.items()) points.push_back(read_point(item));
+      if (points.size() < 2) list.fail("a scripted path needs at least two waypoints");
+      return PlatformMotion::waypoints(std::move(points), node.required_real("speed_mps", 1e-6));
+    }
+    if (type == "controlled") {
+      node.allow_keys({"type", "position", "max_speed_mps"});
+      return PlatformMotion::controlled(read_point(node.require("position")),
+                                        node.required_real("max_speed_mps", 1e-6));
+    }
+  } catch (const ParameterError& e) {
+    node.fail(e.what());
+  }
+  const std::vector<std::string> kinds{"static", "waypoints", "controlled"};
+  const std::string hint = closest_match(type, kinds);
+  type_node.fail("unknown motion type '" + type + "'" +
+                 (hint.empty() ? "" : " (did you mean '" + hint + "'?)") +
+                 "; allowed: static, waypoints, controlled");
+}
+
+ScenarioConfig read_scenario(const ConfigNode& node) {
+  node.expect_map();
+  node.allow_keys({"duration_s", "truth_step_s", "scan_period_s", "targets"});
+  ScenarioConfig sc;
+  sc.duration_s = node.required_real("duration_s", 1e-6, 1e7);
+  sc.truth_step_s = node.real("truth_step_s", 0.5, 1e-6, 1e4);
+  const double scan = node.real("scan_period_s", 2.0, 1e-6, 1e6);
+  std::set<std::string> names;
+  const ConfigNode targets = node.require("targets");
+  for (const auto& t : targets.items()) {
+    t.expect_map();
+    t.allow_keys({"name", "initial_state", "appear_s", "disappear_s", "process_noise_q",
+                  "scan_period_s"});
+    TargetConfig tc;
+    tc.name = unique_name(t, names, "target");
+    const ConfigNode state = t.require("initial_state");
+    const auto v = state.as_real_list();
+    if (v.size() != 4) state.fail("expected [x, vx, y, vy] (m, m/s), got " + std::to_string(v.size()) + " numbers");
+    tc.spec.initial_state << v[0], v[1], v[2], v[3];
+    tc.spec.appear_s = t.real("appear_s", 0.0, 0.0);
+    tc.spec.disappear_s = t.real("disappear_s", std::numeric_limits<double>::infinity(), 0.0);
+    if (tc.spec.disappear_s <= tc.spec.appear_s) t.require("disappear_s").fail("must be later than appear_s");
+    tc.spec.process_noise_q = t.real("process_noise_q", 0.0, 0.0);
+    tc.spec.scan_period_s = t.real("scan_period_s", scan, 1e-6, 1e6);
+    sc.targets.push_back(std::move(tc));
+  }
+  return sc;
+}
+
+// The values of one setting: a list, or {count: n} for n evenly spaced values
+// over [min, max) of the setting's declared interval (e.g. q_phi orientations).
+std::vector<double> read_setting_values(const ConfigNode& node, const SettingSpec& spec) {
+  std::vector<double> values;
+  if (node.is_map()) {
+    node.allow_keys({"count"});
+    const auto count = node.integer("count", 1, 1, 10000);
+    for (std::int64_t i = 0; i < count; ++i) {
+      values.push_back(spec.min + (spec.max - spec.min) * static_cast<double>(i) / static_cast<double>(count));
+    }
+  } else {
+    values = node.as_real_list();
+    if (values.empty()) node.fail("give at least one value");
+  }
+  for (const double v : values) {
+    if (v < spec.min || v > spec.max) {
+      node.fail("value " + std::to_string(v) + " is outside " + spec.name + "'s range [" +
+                std::to_string(spec.min) + ", " + std::to_string(spec.max) + "] (" + spec.unit + ")");
+    }
+  }
+  return values;
+}
+
+PlatformChoices read_choices(const std::optional<ConfigNode>& node, const PlatformConfig& platform) {
+  PlatformChoices choices;
+  std::vector<std::string> sensor_names;
+  for (const auto& s : platform.sensors) sensor_names.push_back(s.name);
+  std::vector<int> chosen;
+  if (node && node->get("sensors")) {
+    for (const auto& item : node->require("sensors").items()) {
+      const std::string name = item.as_string();
+      const auto it = std::find(sensor_names.begin(), sensor_names.end(), name);
+      if (it == sensor_names.end()) {
+        const std::string hint = closest_match(name, sensor_names);
+        item.fail("platform '" + platform.name + "' has no sensor '" + name + "'" +
+                  (hint.empty() ? "" : " (did you mean '" + hint + "'?)") + "; it has: " + join(sensor_names));
+      }
+      const int index = static_cast<int>(it - sensor_names.begin());
+      if (std::find(chosen.begin(), chosen.end(), index) != chosen.end()) item.fail("sensor listed twice");
+      chosen.push_back(index);
+    }
+    if (chosen.empty()) node->require("sensors").fail("list at least one sensor");
+  } else {
+    for (std::size_t i = 0; i < platform.sensors.size(); ++i) chosen.push_back(static_cast<int>(i));
+  }
+  const std::optional<ConfigNode> settings = node ? node->get("settings") : std::nullopt;
+  if (settings) {
+    settings->expect_map();
+    for (const auto& [sensor_name, unused] : settings->entries()) {
+      const auto it = std::find(sensor_names.begin(), sensor_names.end(), sensor_name);
+      if (it == sensor_names.end() ||
+          std::find(chosen.begin(), chosen.end(), static_cast<int>(it - sensor_names.begin())) == chosen.end()) {
+        unused.fail("settings for '" + sensor_name + "', which is not among this policy's sensors of platform '" +
+                    platform.name + "'");
+      }
+    }
+  }
+  for (const int index : chosen) {
+    const SensorConfig& sensor = platform.sensors[static_cast<std::size_t>(index)];
+    const auto specs = sensor.object->settings();
+    // Cartesian product of each declared setting's allowed values.
+    std::vector<SensorSetting> combos{SensorSetting{}};
+    const std::optional<ConfigNode> own = settings ? settings->get(sensor.name) : std::nullopt;
+    if (own) {
+      own->expect_map();
+      for (const auto& [key, value] : own->entries()) {
+        bool known = false;
+        for (const auto& spec : specs) known = known || spec.name == key;
+        if (!known) {
+          std::vector<std::string> names;
+          for (const auto& spec : specs) names.push_back(spec.name);
+          value.fail("sensor '" + sensor.name + "' has no setting '" + key + "'; its settings: " +
+                     (names.empty() ? std::string("none") : join(names)));
+        }
+      }
+    }
+    for (const auto& spec : specs) {
+      std::vector<double> values{spec.default_value};
+      if (own) {
+        if (auto v = own->get(spec.name)) values = read_setting_values(*v, spec);
+      }
+      std::vector<SensorSetting> next;
+      for (const auto& base : combos) {
+        for (double v : values) {
+          SensorSetting s = base;
+          s.push_back(v);
+          next.push_back(s);
+        }
+      }
+      combos = std::move(next);
+    }
+    choices.sensors.push_back(SensorChoice{index, std::move(combos)});
+  }
+  if (node) {
+    if (auto v = node->get("velocities")) {
+      v->expect_map();
+      v->allow_keys({"directions", "speeds", "continuous"});
+      if (!platform.motion.controllable()) {
+        v->fail("platform '" + platform.name + "' is not velocity-controlled (motion type 'controlled')");
+      }
+      choices.directions = static_cast<int>(v->integer("directions", 8, 1, 1000));
+      choices.speeds = static_cast<int>(v->integer("speeds", 1, 1, 1000));
+      if (auto c = v->get("continuous")) choices.continuous_velocity = c->as_bool();
+    }
+  }
+  return choices;
+}
+
+PolicyConfig read_policy(const ConfigNode& p, std::set<std::string>& names,
+                         const std::vector<PlatformConfig>& platforms, PluginRegistry& registry,
+                         const std::filesystem::path& base) {
+  p.expect_map();
+  p.allow_keys({"name", "reward", "search", "lookahead_s", "actions"});
+  PolicyConfig policy;
+  policy.name = unique_name(p, names, "policy");
+  if (auto reward = p.get("reward")) {
+    policy.reward = read_plugin_reference(*reward, PluginKind::kReward, registry, base);
+  }
+  policy.search = read_plugin_reference(p.require("search"), PluginKind::kSearch, registry, base);
+  policy.lookahead_s = p.real("lookahead_s", 2.0, 0.0, 1e6);
+  std::vector<std::optional<ConfigNode>> per_platform(platforms.size());
+  if (auto actions = p.get("actions")) {
+    for (const auto& a : actions->items()) {
+      a.expect_map();
+      a.allow_keys({"platform", "sensors", "settings", "velocities"});
+      const ConfigNode name_node = a.require("platform");
+      const std::string name = name_node.as_string();
+      std::vector<std::string> platform_names;
+      for (const auto& pc : platforms) platform_names.push_back(pc.name);
+      const auto it = std::find(platform_names.begin(), platform_names.end(), name);
+      if (it == platform_names.end()) {
+        const std::string hint = closest_match(name, platform_names);
+        name_node.fail("no platform named '" + name + "'" + (hint.empty() ? "" : " (did you mean '" + hint + "'?)") +
+                       "; platforms: " + join(platform_names));
+      }
+      auto& slot = per_platform[static_cast<std::size_t>(it - platform_names.begin())];
+      if (slot) name_node.fail("actions for platform '" + name + "' given twice");
+      slot = a;
+    }
+  }
+  for (std::size_t i = 0; i < platforms.size(); ++i) {
+    policy.platforms.push_back(read_choices(per_platform[i], platforms[i]));
+  }
+  return policy;
+}
+
 ExperimentConfig read(const ConfigNode& root, const std::filesystem::path& file,
                       PluginRegistry& registry) {
   ExperimentConfig cfg;
   cfg.file = file;
   const auto base = file.has_parent_path() ? std::filesystem::absolute(file).parent_path()
                                            : std::filesystem::current_path();
-  root.allow_keys({"description", "experiment", "plugin_paths", "platforms", "policies"});
+  root.allow_keys({"description", "experiment", "plugin_paths", "scenario", "platforms", "policies"});
   cfg.description = root.string("description", "");
 
   const ConfigNode exp = root.require("experiment");
@@ -89,21 +307,41 @@ ExperimentConfig read(const ConfigNode& root, const std::filesystem::path& file,
     }
   }
 
+  cfg.scenario = read_scenario(root.require("scenario"));
+
   const ConfigNode platforms = root.require("platforms");
   std::set<std::string> platform_names;
   const auto platform_items = platforms.items();
   if (platform_items.empty()) platforms.fail("at least one platform is required");
   for (const auto& p : platform_items) {
     p.expect_map();
-    p.allow_keys({"name", "sensors"});
+    p.allow_keys({"name", "motion", "sensors"});
     PlatformConfig platform;
     platform.name = unique_name(p, platform_names, "platform");
+    platform.motion = read_motion(p.require("motion"));
     const ConfigNode sensors = p.require("sensors");
     const auto sensor_items = sensors.items();
     if (sensor_items.empty()) sensors.fail("a platform needs at least one sensor");
+    std::set<std::string> sensor_names;
     for (const auto& s : sensor_items) {
-      platform.sensors.push_back(
-          SensorConfig{read_plugin_reference(s, PluginKind::kSensor, registry, base)});
+      s.expect_map();
+      s.allow_keys({"name", "plugin", "params", "false_alarm_rate_hz"});
+      SensorConfig sc;
+      sc.model = read_plugin_reference(s, PluginKind::kSensor, registry, base,
+                                       {"name", "false_alarm_rate_hz"});
+      sc.name = s.get("name") ? s.require("name").as_string() : sc.model.plugin.descriptor->name;
+      if (!sensor_names.insert(sc.name).second) {
+        (s.get("name") ? s.require("name") : s.require("plugin"))
+            .fail("platform '" + platform.name + "' already has a sensor named '" + sc.name +
+                  "'; give each a distinct `name`");
+      }
+      sc.false_alarm_rate_hz = s.real("false_alarm_rate_hz", 0.0, 0.0, 1e6);
+      try {
+        sc.object = PluginRegistry::create_sensor(sc.model.plugin, sc.model.parameters);
+      } catch (const PluginError& e) {
+        throw ConfigError(sc.model.where, e.what());
+      }
+      platform.sensors.push_back(std::move(sc));
     }
     cfg.platforms.push_back(std::move(platform));
   }
@@ -113,23 +351,15 @@ ExperimentConfig read(const ConfigNode& root, const std::filesystem::path& file,
   const auto policy_items = policies.items();
   if (policy_items.empty()) policies.fail("at least one policy is required");
   for (const auto& p : policy_items) {
-    p.expect_map();
-    p.allow_keys({"name", "reward", "search"});
-    PolicyConfig policy;
-    policy.name = unique_name(p, policy_names, "policy");
-    if (auto reward = p.get("reward")) {
-      policy.reward = read_plugin_reference(*reward, PluginKind::kReward, registry, base);
-    }
-    policy.search = read_plugin_reference(p.require("search"), PluginKind::kSearch, registry, base);
-    cfg.policies.push_back(std::move(policy));
+    cfg.policies.push_back(read_policy(p, policy_names, cfg.platforms, registry, base));
   }
   return cfg;
 }
 
 template <typename Create>
-void try_create(const PluginReference& ref, Create create) {
+auto try_create(const PluginReference& ref, Create create) {
   try {
-    create(ref.plugin, ref.parameters);
+    return create(ref.plugin, ref.parameters);
   } catch (const PluginError& e) {
     throw ConfigError(ref.where, e.what());
   }
@@ -162,14 +392,35 @@ ExperimentConfig load_experiment_config_from_string(const std::string& text,
   });
 }
 
-void instantiate_plugins(const ExperimentConfig& config) {
-  for (const auto& platform : config.platforms)
-    for (const auto& sensor : platform.sensors)
-      try_create(sensor.model, &PluginRegistry::create_sensor);
-  for (const auto& policy : config.policies) {
-    if (policy.reward) try_create(*policy.reward, &PluginRegistry::create_reward);
-    try_create(policy.search, &PluginRegistry::create_search);
+void instantiate_plugins(const ExperimentConfig& config) { build_policies(config); }
+
+Scenario build_scenario(const ExperimentConfig& config) {
+  Scenario s;
+  s.duration_s = config.scenario.duration_s;
+  s.truth_step_s = config.scenario.truth_step_s;
+  for (const auto& t : config.scenario.targets) s.targets.push_back(TargetInstance{t.name, t.spec});
+  for (const auto& p : config.platforms) {
+    PlatformSpec spec{p.name, p.motion, {}};
+    for (const auto& sensor : p.sensors) {
+      spec.sensors.push_back(SensorInstance{sensor.name, sensor.object, sensor.false_alarm_rate_hz});
+    }
+    s.platforms.push_back(std::move(spec));
   }
+  return s;
+}
+
+std::vector<Policy> build_policies(const ExperimentConfig& config) {
+  std::vector<Policy> out;
+  for (const auto& pc : config.policies) {
+    Policy p;
+    p.name = pc.name;
+    p.lookahead_s = pc.lookahead_s;
+    p.platforms = pc.platforms;
+    if (pc.reward) p.reward = try_create(*pc.reward, &PluginRegistry::create_reward);
+    p.search = try_create(pc.search, &PluginRegistry::create_search);
+    out.push_back(std::move(p));
+  }
+  return out;
 }
 
 }  // namespace infosched

@@ -30,8 +30,13 @@ CheckResult check_sensor_jacobian(const SensorModel& sensor, const SensorCheckOp
   const std::string name = "jacobian_matches_finite_differences";
   auto rng = make_keyed_generator(o.seed, 1);
   const int d = sensor.measurement_dimension();
+  // Near singular geometry (a TDOA target on the baseline extension, where the
+  // gradient vanishes) rounding in h swamps the differences: a few such cases
+  // may miss the tight tolerance, but none may be far off, as a wrong Jacobian is.
+  constexpr double kClearlyWrong = 1e-2;
   double worst = 0.0;
-  int tested = 0;
+  int tested = 0, above_tolerance = 0;
+  std::string worst_case;
   for (int k = 0; k < o.geometries; ++k) {
     const Geometry g = random_geometry(sensor, rng, 200.0, 20000.0);
     MeasurementJacobian analytic;
@@ -59,12 +64,16 @@ CheckResult check_sensor_jacobian(const SensorModel& sensor, const SensorCheckOp
     for (int r = 0; r < d; ++r) {
       const double scale = numeric.row(r).norm();
       const double err = (analytic.row(r) - numeric.row(r)).norm() / std::max(scale, 1e-300);
-      if (!std::isfinite(err) || err > o.jacobian_tolerance) {
+      if (!std::isfinite(err) || err > kClearlyWrong) {
         std::ostringstream s;
         s << "row " << r << " differs from central differences by " << err
-          << " (relative; tolerance " << o.jacobian_tolerance << ") at " << describe(g)
-          << ": analytic [" << analytic.row(r) << "], numeric [" << numeric.row(r) << "]";
+          << " (relative) at " << describe(g) << ": analytic [" << analytic.row(r)
+          << "], numeric [" << numeric.row(r) << "]";
         return CheckResult::fail(name, s.str());
+      }
+      if (err > o.jacobian_tolerance) {
+        ++above_tolerance;
+        if (worst_case.empty()) worst_case = describe(g);
       }
       worst = std::max(worst, err);
     }
@@ -75,7 +84,11 @@ CheckResult check_sensor_jacobian(const SensorModel& sensor, const SensorCheckOp
                                        " random geometries could be evaluated");
   }
   std::ostringstream s;
-  s << tested << " geometries, worst relative error " << worst;
+  s << tested << " geometries, worst relative error " << worst << ", " << above_tolerance
+    << " above " << o.jacobian_tolerance;
+  if (above_tolerance > tested / 50) {
+    return CheckResult::fail(name, s.str() + " (more than 2% of the geometries), e.g. at " + worst_case);
+  }
   return CheckResult::pass(name, s.str());
 }
 

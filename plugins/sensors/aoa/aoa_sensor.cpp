@@ -7,6 +7,8 @@
 #include "infosched/errors.hpp"
 #include "infosched/math/angles.hpp"
 #include "infosched/plugin/manifest.hpp"
+#include "infosched/sensing/detection_model.hpp"
+#include "infosched/sensing/range_parameterisation.hpp"
 #include "infosched/sensing/sensor_model.hpp"
 
 namespace {
@@ -20,8 +22,7 @@ class AoaSensor final : public SensorModel {
  public:
   explicit AoaSensor(const ParameterSet& p)
       : sigma_rad_(deg_to_rad(p.real("sigma_deg"))),
-        detection_probability_(p.real("detection_probability")),
-        detection_half_range_m_(p.real("detection_half_range_m")) {}
+        detection_(p) {}
 
   int measurement_dimension() const override { return 1; }
   std::span<const SettingSpec> settings() const override { return {}; }
@@ -64,9 +65,7 @@ class AoaSensor final : public SensorModel {
 
   double detection_probability(const StateVector& x, const PlatformPose& pose,
                                const SensorSetting&) const override {
-    if (detection_half_range_m_ <= 0.0) return detection_probability_;
-    const double ratio = offset(x, pose).norm() / detection_half_range_m_;
-    return detection_probability_ * std::exp2(-ratio * ratio);
+    return detection_.at_range(offset(x, pose).norm());
   }
 
   MeasurementVector sample(const StateVector& x, const PlatformPose& pose,
@@ -78,34 +77,19 @@ class AoaSensor final : public SensorModel {
 
   GaussianMixture birth_density(const MeasurementVector& z, const PlatformPose& pose,
                                 const SensorSetting&, const BirthOptions& o) const override {
-    const std::string invalid = o.validate();
-    if (!invalid.empty()) throw ParameterError("aoa birth: " + invalid);
     if (z.size() != 1 || !std::isfinite(z[0])) {
       throw DegenerateGeometryError("aoa birth: the bearing is not a finite scalar");
     }
-    // Geometrically spaced range intervals of equal coefficient of variation.
-    const double n = o.components;
-    const double rho = std::pow(o.max_range_m / o.min_range_m, 1.0 / n);
-    const double cv = 2.0 * (rho - 1.0) / ((rho + 1.0) * std::sqrt(12.0));
+    const auto ranges = range_parameterisation(o);
     const Vector2 along(std::cos(z[0]), std::sin(z[0]));
     const Vector2 across(-along.y(), along.x());
     GaussianMixture mixture;
-    for (int i = 1; i <= o.components; ++i) {
-      const double r = 0.5 * o.min_range_m * (std::pow(rho, i) + std::pow(rho, i - 1));
-      const double range_std = cv * r;
+    for (const auto& [r, range_std] : ranges) {
       const double cross_std = r * sigma_rad_;
       const Matrix2 position_cov = range_std * range_std * along * along.transpose() +
                                    cross_std * cross_std * across * across.transpose();
-      GaussianComponent c;
-      c.weight = 1.0 / n;
-      const Vector2 p = pose.position + r * along;
-      c.mean << p.x(), 0.0, p.y(), 0.0;
-      c.covariance.setZero();
-      c.covariance(kX, kX) = position_cov(0, 0);
-      c.covariance(kX, kY) = c.covariance(kY, kX) = position_cov(0, 1);
-      c.covariance(kY, kY) = position_cov(1, 1);
-      c.covariance(kVx, kVx) = c.covariance(kVy, kVy) = o.velocity_std_mps * o.velocity_std_mps;
-      mixture.add(c);
+      mixture.add(birth_component(1.0 / static_cast<double>(ranges.size()),
+                                  pose.position + r * along, position_cov, o.velocity_std_mps));
     }
     return mixture;
   }
@@ -123,25 +107,17 @@ class AoaSensor final : public SensorModel {
   }
 
   double sigma_rad_;
-  double detection_probability_;
-  double detection_half_range_m_;
+  RangeDetectionModel detection_;
 };
 
 std::vector<PluginDescriptor> plugins() {
-  return {sensor_plugin<AoaSensor>(
-      "aoa", "1.0.0", "Passive bearings (angle-of-arrival) receiver",
-      {ParameterSpec::real("sigma_deg", "deg", "bearing noise standard deviation")
-           .defaults_to(3.0)
-           .greater_than(0.0)
-           .less_than(180.0),
-       ParameterSpec::real("detection_probability", "", "P_D of a pulse at close range")
-           .defaults_to(1.0)
-           .at_least(0.0)
-           .at_most(1.0),
-       ParameterSpec::real("detection_half_range_m", "m",
-                           "range at which P_D has halved (P_D * 2^-(r/r_half)^2); 0: constant")
-           .defaults_to(0.0)
-           .at_least(0.0)})};
+  ParameterSchema schema{ParameterSpec::real("sigma_deg", "deg", "bearing noise standard deviation")
+                             .defaults_to(3.0)
+                             .greater_than(0.0)
+                             .less_than(180.0)};
+  for (auto& p : RangeDetectionModel::parameters()) schema.push_back(std::move(p));
+  return {sensor_plugin<AoaSensor>("aoa", "1.0.0", "Passive bearings (angle-of-arrival) receiver",
+                                   std::move(schema))};
 }
 
 }  // namespace

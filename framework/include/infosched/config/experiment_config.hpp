@@ -10,8 +10,12 @@
 #include <vector>
 
 #include "infosched/errors.hpp"
+#include "infosched/model/platform_motion.hpp"
+#include "infosched/model/target_trajectory.hpp"
 #include "infosched/plugin/parameter.hpp"
 #include "infosched/plugin/plugin_registry.hpp"
+#include "infosched/policy/policy.hpp"
+#include "infosched/sim/scenario.hpp"
 
 namespace infosched {
 
@@ -32,18 +36,35 @@ struct ExperimentSettings {
 };
 
 struct SensorConfig {
+  std::string name;  // unique on its platform; defaults to the plugin name
   PluginReference model;
+  std::shared_ptr<const SensorModel> object;  // created while reading (its settings are needed)
+  double false_alarm_rate_hz = 0.0;
 };
 
 struct PlatformConfig {
   std::string name;
+  PlatformMotion motion;
   std::vector<SensorConfig> sensors;
+};
+
+struct TargetConfig {
+  std::string name;
+  TargetSpec spec;
+};
+
+struct ScenarioConfig {
+  double duration_s = 60.0;
+  double truth_step_s = 0.5;
+  std::vector<TargetConfig> targets;
 };
 
 struct PolicyConfig {
   std::string name;
   std::optional<PluginReference> reward;  // baselines need none
   PluginReference search;
+  double lookahead_s = 2.0;
+  std::vector<PlatformChoices> platforms;  // one per platform, resolved from `actions`
 };
 
 struct ExperimentConfig {
@@ -51,6 +72,7 @@ struct ExperimentConfig {
   std::string description;
   ExperimentSettings experiment;
   std::vector<std::filesystem::path> plugin_paths;  // absolute
+  ScenarioConfig scenario;
   std::vector<PlatformConfig> platforms;
   std::vector<PolicyConfig> policies;
 };
@@ -70,7 +92,14 @@ ExperimentConfig load_experiment_config_from_string(const std::string& text,
 
 // Runs every plugin factory the config names once, so that a parameter
 // combination a plugin refuses is reported now (as a ConfigError at the
-// plugin's location), not in the middle of a run.
+// plugin's location), not in the middle of a run. (Sensors are created while
+// reading.)
 void instantiate_plugins(const ExperimentConfig& config);
+
+// The simulation objects the config describes.
+Scenario build_scenario(const ExperimentConfig& config);
+// Creates each policy's reward and search; throws ConfigError like
+// instantiate_plugins.
+std::vector<Policy> build_policies(const ExperimentConfig& config);
 
 }  // namespace infosched

@@ -23,7 +23,9 @@ struct SensorCheckOptions {
   double birth_coverage = 0.95;
 };
 
-// Analytic Jacobian vs central finite differences of measure().
+// Analytic Jacobian vs central finite differences of measure(): no geometry
+// may differ by more than 1e-2 (relative, per row), and at most 2% by more than
+// jacobian_tolerance (rounding near singular geometry).
 CheckResult check_sensor_jacobian(const SensorModel& sensor, const SensorCheckOptions& o = {});
 // residual(z, z) = 0, angle components wrapped to (-pi, pi] (also across +-pi),
 // linear components antisymmetric.

@@ -1,0 +1,89 @@
+// `infosched simulate CONFIG --out DIR`: the world alone, for one policy —
+// truth, platform paths and measurements as CSV, and a scenario plot.
+
+#include <cstdlib>
+#include <iostream>
+
+#include "commands.hpp"
+#include "infosched/config/experiment_config.hpp"
+#include "infosched/io/atomic_file.hpp"
+#include "infosched/io/simulation_csv.hpp"
+#include "infosched/sim/parallel_runner.hpp"
+#include "infosched/util/suggest.hpp"
+#include "plot_script.hpp"
+
+namespace infosched::cli {
+
+namespace {
+
+struct SimulateOptions {
+  std::string config;
+  std::string out;
+  std::string policy;
+  int runs = 1;
+  int threads = 0;  // 0: the config's
+  bool plot = true;
+};
+
+int simulate(const SimulateOptions& o) {
+  PluginRegistry registry = PluginRegistry::with_default_paths();
+  for (const auto& problem : registry.load_problems()) std::cerr << "infosched: warning: " << problem << "\n";
+  const ExperimentConfig config = load_experiment_config(o.config, registry);
+  const Scenario scenario = build_scenario(config);
+  const std::vector<Policy> policies = build_policies(config);
+  const Policy* policy = &policies.front();
+  if (!o.policy.empty()) {
+    policy = nullptr;
+    std::vector<std::string> names;
+    for (const auto& p : policies) {
+      if (p.name == o.policy) policy = &p;
+      names.push_back(p.name);
+    }
+    if (policy == nullptr) {
+      throw ConfigError(SourceLocation{o.config, 0, 0, "policies"},
+                        "no policy named '" + o.policy + "'; the config has: " + join(names));
+    }
+  }
+  const int threads = o.threads > 0 ? o.threads : static_cast<int>(config.experiment.threads);
+  const auto runs = run_realisations<SimulatedRealisation>(
+      static_cast<std::size_t>(o.runs), threads, [&](std::size_t r) {
+        Truth truth(scenario, config.experiment.seed, r);
+        RunRecord record = run_policy(scenario, truth, *policy, nullptr);
+        return SimulatedRealisation{r, std::move(truth), std::move(record)};
+      });
+  const std::filesystem::path out = o.out;
+  write_file_atomically(out / "truth.csv", truth_csv(scenario, runs));
+  write_file_atomically(out / "platforms.csv", platforms_csv(scenario, runs));
+  write_file_atomically(out / "measurements.csv", measurements_csv(scenario, runs));
+  std::size_t measurements = 0;
+  for (const auto& r : runs) measurements += r.record.measurements.size();
+  std::cout << "simulated " << runs.size() << " realisation(s) of policy '" << policy->name << "': "
+            << measurements << " measurements\n"
+            << "wrote " << (out / "truth.csv").string() << ", platforms.csv, measurements.csv\n";
+  if (o.plot) {
+    const int status = run_plot_script({"scenario", out.string()});
+    if (status != 0) {
+      std::cerr << "infosched: warning: the scenario plot failed (exit " << status
+                << "); the CSV files are complete\n";
+    } else {
+      std::cout << "plot: " << (out / "scenario.png").string() << "\n";
+    }
+  }
+  return 0;
+}
+
+}  // namespace
+
+void add_simulate_command(CLI::App& app, Command& selected) {
+  auto* cmd = app.add_subcommand("simulate", "simulate targets, platforms and measurements for one policy");
+  auto o = std::make_shared<SimulateOptions>();
+  cmd->add_option("CONFIG", o->config, "experiment config (YAML)")->required();
+  cmd->add_option("--out", o->out, "output directory")->required();
+  cmd->add_option("--policy", o->policy, "policy to fly (default: the first)");
+  cmd->add_option("--runs", o->runs, "realisations to simulate")->check(CLI::Range(1, 100000));
+  cmd->add_option("--threads", o->threads, "threads (default: the config's)")->check(CLI::Range(1, 256));
+  cmd->add_flag("!--no-plot", o->plot, "skip the scenario plot");
+  cmd->callback([&selected, o] { selected = [o] { return simulate(*o); }; });
+}
+
+}  // namespace infosched::cli

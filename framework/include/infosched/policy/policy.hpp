@@ -1,0 +1,37 @@
+#pragma once
+// A policy = reward + search + action space + look-ahead (SPEC sections 4-5).
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "infosched/reward/reward.hpp"
+#include "infosched/search/action_search.hpp"
+#include "infosched/search/action_space.hpp"
+
+namespace infosched {
+
+// What one platform may choose under the policy.
+struct PlatformChoices {
+  std::vector<SensorChoice> sensors;  // non-empty
+  // Velocity grid for controlled platforms: p directions x q speeds (SPEC 4),
+  // v = (j v_max / q) [cos(2 pi i / p), sin(2 pi i / p)]. 0 directions: hold
+  // the platform still (a controlled platform) or follow its script.
+  int directions = 0;
+  int speeds = 0;
+  // Offer the whole disk |v| <= v_max to continuous searches.
+  bool continuous_velocity = false;
+};
+
+struct Policy {
+  std::string name;
+  std::shared_ptr<const Reward> reward;  // null: baselines that ignore the belief
+  std::shared_ptr<const ActionSearch> search;
+  double lookahead_s = 2.0;  // T: rewards are evaluated at t_k + T
+  std::vector<PlatformChoices> platforms;  // one per scenario platform
+};
+
+// The p x q velocity grid of SPEC section 4.
+std::vector<Vector2> velocity_grid(int directions, int speeds, double max_speed_mps);
+
+}  // namespace infosched

@@ -1,0 +1,54 @@
+#pragma once
+// The objective a search maximises at one decision: the policy's reward of the
+// measurements a joint action would plan, each taken from the platform's pose
+// at t_k + T (a controlled platform moves to rho + v T).
+
+#include <span>
+#include <vector>
+
+#include "infosched/model/platform_pose.hpp"
+#include "infosched/reward/reward.hpp"
+#include "infosched/search/objective.hpp"
+
+namespace infosched {
+
+class SensorModel;
+
+struct PlatformAtDecision {
+  PlatformPose now;               // pose at t_k
+  PlatformPose scripted_future;   // pose at t_k + T if the platform is not controlled
+  bool controlled = false;
+  std::vector<const SensorModel*> sensors;  // by index on the platform
+};
+
+class RewardObjective final : public Objective {
+ public:
+  // `belief` is predicted to t_k + T. All references must outlive the object.
+  RewardObjective(const Reward& reward, const BeliefView& belief,
+                  std::span<const PlatformAtDecision> platforms, double lookahead_s,
+                  RandomGenerator& rng);
+
+  int platform_count() const override { return static_cast<int>(platforms_.size()); }
+  double evaluate(std::span<const PlatformAction> joint) const override;
+
+ private:
+  const Reward& reward_;
+  const BeliefView& belief_;
+  std::span<const PlatformAtDecision> platforms_;
+  double lookahead_s_;
+  RandomGenerator& rng_;
+  mutable std::vector<PlannedMeasurement> plan_;  // reused: no allocation per evaluation
+};
+
+// For policies without a reward: every action scores zero.
+class ZeroObjective final : public Objective {
+ public:
+  explicit ZeroObjective(int platforms) : platforms_(platforms) {}
+  int platform_count() const override { return platforms_; }
+  double evaluate(std::span<const PlatformAction>) const override { return 0.0; }
+
+ private:
+  int platforms_;
+};
+
+}  // namespace infosched

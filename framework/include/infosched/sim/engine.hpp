@@ -1,0 +1,44 @@
+#pragma once
+// The event loop of one realisation under one policy, in time order:
+//   a pulse reaches a platform's active sensor (or a false alarm occurs)
+//   -> detected with P_D -> estimator update -> scheduling decision
+//   -> platforms fly and sensors switch until the next event.
+// A decision is also taken at t = 0 to choose the first actions.
+
+#include <optional>
+#include <vector>
+
+#include "infosched/policy/policy.hpp"
+#include "infosched/sim/estimator.hpp"
+#include "infosched/sim/measurement.hpp"
+#include "infosched/sim/scenario.hpp"
+#include "infosched/sim/truth.hpp"
+
+namespace infosched {
+
+struct Decision {
+  double time_s = 0.0;
+  JointAction action;
+  std::optional<double> reward;
+  double wall_us = 0.0;  // decision latency (not part of the repeatable results)
+};
+
+struct RunRecord {
+  std::vector<Measurement> measurements;
+  std::vector<Decision> decisions;
+  int missed_detections = 0;    // pulses that reached a receiver but were not detected
+  int degenerate_pulses = 0;    // pulses dropped for degenerate geometry
+};
+
+// Runs `policy` on `truth`. `estimator` may be null (measurements are only
+// recorded). Throws Error if the search returns an action outside the action
+// space.
+RunRecord run_policy(const Scenario& scenario, const Truth& truth, const Policy& policy,
+                     Estimator* estimator);
+
+// The platforms' poses at time t given the decisions of a run (replays the
+// velocity commands).
+std::vector<PlatformPose> platform_poses(const Scenario& scenario,
+                                         const std::vector<Decision>& decisions, double t);
+
+}  // namespace infosched

@@ -1,0 +1,21 @@
+#pragma once
+// What the engine feeds measurements to and asks for a belief: the tracker
+// implements it. A scheduling decision reads belief(t_k + T).
+
+#include "infosched/reward/belief_view.hpp"
+#include "infosched/sim/measurement.hpp"
+
+namespace infosched {
+
+class SensorModel;
+
+class Estimator {
+ public:
+  virtual ~Estimator();
+  // Incorporates one measurement taken by `sensor` (time order is guaranteed).
+  virtual void update(const Measurement& measurement, const SensorModel& sensor) = 0;
+  // The belief predicted to time t (>= the last update's time).
+  virtual BeliefView belief(double t) const = 0;
+};
+
+}  // namespace infosched

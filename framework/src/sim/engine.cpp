@@ -1,0 +1,219 @@
+#include "infosched/sim/engine.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <limits>
+
+#include "infosched/errors.hpp"
+#include "infosched/math/angles.hpp"
+#include "infosched/policy/reward_objective.hpp"
+
+namespace infosched {
+
+namespace {
+
+constexpr double kNever = std::numeric_limits<double>::infinity();
+
+// The state of the world under one policy as the loop advances.
+class Run {
+ public:
+  Run(const Scenario& scenario, const Truth& truth, const Policy& policy, Estimator* estimator)
+      : scenario_(scenario), truth_(truth), policy_(policy), estimator_(estimator) {
+    if (policy_.platforms.size() != scenario_.platforms.size()) {
+      throw ParameterError("policy '" + policy_.name + "' has choices for " +
+                           std::to_string(policy_.platforms.size()) + " platforms, the scenario has " +
+                           std::to_string(scenario_.platforms.size()));
+    }
+    for (const auto& p : scenario_.platforms) motions_.push_back(p.motion);
+    next_clutter_.assign(scenario_.platforms.size(), 0);
+  }
+
+  RunRecord execute() {
+    decide(0.0);
+    double now = 0.0;
+    while (true) {
+      const Event e = next_event(now);
+      if (!(e.time_s <= scenario_.duration_s)) break;
+      now = e.time_s;
+      if (handle(e)) decide(now);
+    }
+    return std::move(record_);
+  }
+
+ private:
+  struct Event {
+    double time_s = kNever;
+    int platform = -1;
+    int target = -1;  // -1: false alarm
+    std::int64_t sweep = 0;
+  };
+
+  Event next_event(double after) {
+    Event best;
+    for (std::size_t p = 0; p < motions_.size(); ++p) {
+      for (std::size_t i = 0; i < truth_.targets().size(); ++i) {
+        const TargetTrajectory& target = truth_.targets()[i];
+        if (after > target.spec().disappear_s) continue;
+        const double from = std::max(after, target.spec().appear_s);
+        const PlatformMotion& motion = motions_[p];
+        const auto bearing = [&](double t) {
+          const Vector2 d = motion.pose(t).position - position_of(target.state(t));
+          return std::atan2(d.y(), d.x());
+        };
+        Pulse pulse = truth_.emitters()[i].next_pulse(from, bearing);
+        if (!target.present(pulse.time_s)) continue;
+        // Ties (simultaneous pulses) go to the lower platform, then target index.
+        if (pulse.time_s < best.time_s) {
+          best = Event{pulse.time_s, static_cast<int>(p), static_cast<int>(i), pulse.sweep};
+        }
+      }
+      const auto& clutter = truth_.clutter_times()[p];
+      auto& k = next_clutter_[p];
+      while (k < clutter.size() && clutter[k] <= after) ++k;
+      if (k < clutter.size() && clutter[k] < best.time_s) {
+        best = Event{clutter[k], static_cast<int>(p), -1, static_cast<std::int64_t>(k)};
+      }
+    }
+    return best;
+  }
+
+  // Returns true if a measurement was received (and a decision is due).
+  bool handle(const Event& e) {
+    const auto p = static_cast<std::size_t>(e.platform);
+    const PlatformAction& active = current_[p];
+    const SensorInstance& sensor = scenario_.platforms[p].sensors[static_cast<std::size_t>(active.sensor)];
+    Measurement m;
+    m.time_s = e.time_s;
+    m.platform = e.platform;
+    m.sensor = active.sensor;
+    m.setting = active.setting;
+    m.pose = motions_[p].pose(e.time_s);
+    if (e.target < 0) {
+      // Candidate false alarm at the platform's highest rate, thinned to the
+      // active sensor's rate.
+      auto rng = truth_.generator(Stream::kClutterValue, p, static_cast<std::uint64_t>(e.sweep));
+      if (uniform01(rng) * truth_.clutter_max_rate_hz()[p] >= sensor.false_alarm_rate_hz) {
+        return false;
+      }
+      const MeasurementSpace space = sensor.model->measurement_space(m.pose, m.setting);
+      m.value.resize(space.dimension);
+      for (int d = 0; d < space.dimension; ++d) {
+        const auto& c = space.components[static_cast<std::size_t>(d)];
+        m.value[d] = c.min + (c.max - c.min) * uniform01(rng);
+      }
+      m.origin = -1;
+    } else {
+      const StateVector x = truth_.targets()[static_cast<std::size_t>(e.target)].state(e.time_s);
+      const auto key_target = static_cast<std::uint64_t>(e.target);
+      const auto key_sweep = static_cast<std::uint64_t>(e.sweep);
+      try {
+        auto detect = truth_.generator(Stream::kDetection, key_target, p, key_sweep);
+        if (uniform01(detect) >= sensor.model->detection_probability(x, m.pose, m.setting)) {
+          ++record_.missed_detections;
+          return false;
+        }
+        auto noise = truth_.generator(Stream::kMeasurementNoise, key_target, p, key_sweep);
+        m.value = sensor.model->sample(x, m.pose, m.setting, noise);
+        m.true_value = sensor.model->measure(x, m.pose, m.setting);
+      } catch (const DegenerateGeometryError&) {
+        ++record_.degenerate_pulses;
+        return false;
+      }
+      m.origin = e.target;
+    }
+    if (estimator_ != nullptr) estimator_->update(m, *sensor.model);
+    record_.measurements.push_back(m);
+    return true;
+  }
+
+  void decide(double t) {
+    const auto started = std::chrono::steady_clock::now();
+    const std::size_t n = motions_.size();
+    std::vector<PlatformActionSpace> spaces;
+    std::vector<PlatformAtDecision> at;
+    for (std::size_t p = 0; p < n; ++p) {
+      const PlatformChoices& choices = policy_.platforms[p];
+      const PlatformMotion& motion = motions_[p];
+      PlatformAtDecision a;
+      a.now = motion.pose(t);
+      a.scripted_future = motion.pose(t + policy_.lookahead_s);
+      a.controlled = motion.controllable();
+      for (const auto& s : scenario_.platforms[p].sensors) a.sensors.push_back(s.model.get());
+      std::vector<Vector2> velocities;
+      double continuous = 0.0;
+      if (motion.controllable() && choices.directions > 0) {
+        velocities = velocity_grid(choices.directions, choices.speeds, motion.max_speed_mps());
+        if (choices.continuous_velocity) continuous = motion.max_speed_mps();
+      } else {
+        velocities = {motion.controllable() ? Vector2::Zero() : a.now.velocity};
+      }
+      spaces.emplace_back(choices.sensors, std::move(velocities), continuous);
+      at.push_back(std::move(a));
+    }
+    const ActionSpace space(std::move(spaces));
+    if (current_.empty()) {
+      for (std::size_t p = 0; p < n; ++p) current_.push_back(space.platform(static_cast<int>(p)).action(0));
+    }
+    auto rng = truth_.generator(Stream::kSearch, record_.decisions.size());
+    SearchResult result;
+    if (policy_.reward && estimator_ != nullptr) {
+      const BeliefView belief = estimator_->belief(t + policy_.lookahead_s);
+      const RewardObjective objective(*policy_.reward, belief, at, policy_.lookahead_s, rng);
+      result = policy_.search->search(objective, space, current_, rng);
+    } else {
+      const ZeroObjective objective(static_cast<int>(n));
+      result = policy_.search->search(objective, space, current_, rng);
+    }
+    std::string why;
+    if (!space.contains(result.action, 1e-6, &why)) {
+      throw Error("policy '" + policy_.name + "': the search returned an action outside the action space at t = " +
+                  std::to_string(t) + " s: " + why);
+    }
+    for (std::size_t p = 0; p < n; ++p) {
+      if (motions_[p].controllable()) motions_[p].command_velocity(t, result.action[p].velocity);
+    }
+    current_ = result.action;
+    Decision d;
+    d.time_s = t;
+    d.action = result.action;
+    d.reward = result.reward;
+    d.wall_us = std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - started).count();
+    record_.decisions.push_back(std::move(d));
+  }
+
+  const Scenario& scenario_;
+  const Truth& truth_;
+  const Policy& policy_;
+  Estimator* estimator_;
+  std::vector<PlatformMotion> motions_;
+  std::vector<std::size_t> next_clutter_;
+  JointAction current_;
+  RunRecord record_;
+};
+
+}  // namespace
+
+Estimator::~Estimator() = default;
+
+RunRecord run_policy(const Scenario& scenario, const Truth& truth, const Policy& policy,
+                     Estimator* estimator) {
+  return Run(scenario, truth, policy, estimator).execute();
+}
+
+std::vector<PlatformPose> platform_poses(const Scenario& scenario,
+                                         const std::vector<Decision>& decisions, double t) {
+  std::vector<PlatformPose> out;
+  for (std::size_t p = 0; p < scenario.platforms.size(); ++p) {
+    PlatformMotion motion = scenario.platforms[p].motion;
+    if (motion.controllable()) {
+      for (const auto& d : decisions) {
+        if (d.time_s > t) break;
+        motion.command_velocity(d.time_s, d.action[p].velocity);
+      }
+    }
+    out.push_back(motion.pose(t));
+  }
+  return out;
+}
+
+}  // namespace infosched

@@ -1,0 +1,190 @@
+// Sensor plugin `tdoa`: a compound time-difference-of-arrival receiver. Two
+// sub-sensors at rho +- r [cos phi, sin phi] (separation 2r, orientation phi,
+// the per-measurement setting `orientation_deg`) measure
+//   h(x) = (||p - rho_1|| - ||p - rho_2||) / c,  noise std sigma_dt.
+// Birth places range-parameterised components along both arms of the
+// hyperbola branch that matches the measurement (SPEC sections 1-2).
+
+#include <array>
+#include <cmath>
+
+#include "infosched/errors.hpp"
+#include "infosched/math/angles.hpp"
+#include "infosched/plugin/manifest.hpp"
+#include "infosched/sensing/detection_model.hpp"
+#include "infosched/sensing/range_parameterisation.hpp"
+#include "infosched/sensing/sensor_model.hpp"
+
+namespace {
+
+using namespace infosched;
+
+constexpr double kMinRangeM = 1e-3;
+
+class TdoaSensor final : public SensorModel {
+ public:
+  explicit TdoaSensor(const ParameterSet& p)
+      : sigma_s_(p.real("sigma_ns") * 1e-9),
+        half_separation_m_(p.real("r_m")),
+        speed_of_light_mps_(p.real("speed_of_light_mps")),
+        detection_(p) {
+    settings_[0] = SettingSpec{"orientation_deg", "deg", 0.0, 180.0, 0.0,
+                               "baseline orientation phi, counter-clockwise from the x axis"};
+  }
+
+  int measurement_dimension() const override { return 1; }
+  std::span<const SettingSpec> settings() const override { return settings_; }
+
+  MeasurementSpace measurement_space(const PlatformPose&, const SensorSetting&) const override {
+    MeasurementSpace s;
+    const double max_s = 2.0 * half_separation_m_ / speed_of_light_mps_;
+    s.components[0] = {false, -max_s, max_s};
+    return s;
+  }
+
+  MeasurementVector measure(const StateVector& x, const PlatformPose& pose,
+                            const SensorSetting& setting) const override {
+    const Geometry g = geometry(x, pose, setting);
+    MeasurementVector z(1);
+    z[0] = (g.d1.norm() - g.d2.norm()) / speed_of_light_mps_;
+    return z;
+  }
+
+  MeasurementJacobian jacobian(const StateVector& x, const PlatformPose& pose,
+                               const SensorSetting& setting) const override {
+    const Geometry g = geometry(x, pose, setting);
+    const Vector2 grad = (g.d1 / g.d1.norm() - g.d2 / g.d2.norm()) / speed_of_light_mps_;
+    MeasurementJacobian h = MeasurementJacobian::Zero(1, kStateDim);
+    h(0, kX) = grad.x();
+    h(0, kY) = grad.y();
+    return h;
+  }
+
+  MeasurementMatrix noise_covariance(const StateVector&, const PlatformPose&,
+                                     const SensorSetting&) const override {
+    return MeasurementMatrix::Constant(1, 1, sigma_s_ * sigma_s_);
+  }
+
+  MeasurementVector residual(const MeasurementVector& a, const MeasurementVector& b) const override {
+    return a - b;
+  }
+
+  double detection_probability(const StateVector& x, const PlatformPose& pose,
+                               const SensorSetting& setting) const override {
+    const Geometry g = geometry(x, pose, setting);
+    return detection_.at_range(0.5 * (g.d1 + g.d2).norm());
+  }
+
+  MeasurementVector sample(const StateVector& x, const PlatformPose& pose,
+                           const SensorSetting& setting, RandomGenerator& rng) const override {
+    MeasurementVector z = measure(x, pose, setting);
+    z[0] += sigma_s_ * standard_normal(rng);
+    return z;
+  }
+
+  GaussianMixture birth_density(const MeasurementVector& z, const PlatformPose& pose,
+                                const SensorSetting& setting,
+                                const BirthOptions& o) const override {
+    if (z.size() != 1 || !std::isfinite(z[0])) {
+      throw DegenerateGeometryError("tdoa birth: the time difference is not a finite scalar");
+    }
+    const double r = half_separation_m_;
+    // Path difference d = ||p - rho_1|| - ||p - rho_2||; a hyperbola with foci
+    // at +-r on the baseline and semi-axes |a| = |d| / 2, b^2 = r^2 - a^2.
+    const double a = 0.5 * z[0] * speed_of_light_mps_;
+    if (!(std::abs(a) < r)) {
+      throw DegenerateGeometryError(
+          "tdoa birth: a path difference of " + std::to_string(2 * a) +
+          " m is impossible for a baseline of " + std::to_string(2 * r) +
+          " m (target on the baseline extension, or noise pushed it past the limit)");
+    }
+    const double b = std::sqrt(r * r - a * a);
+    const Vector2 axis = baseline_axis(setting);
+    const Vector2 normal(-axis.y(), axis.x());
+    const auto ranges = range_parameterisation(o);
+    const double weight = 1.0 / (2.0 * static_cast<double>(ranges.size()));
+    GaussianMixture mixture;
+    for (const auto& [range, range_std] : ranges) {
+      if (range < std::abs(a)) continue;
+      // Points of the branch at distance `range` from the centre:
+      // sinh^2 t = (range^2 - a^2) / r^2, x' = -a cosh t (closer to rho_2 when d > 0).
+      const double sh = std::sqrt((range * range - a * a) / (r * r));
+      const double ch = std::sqrt(1.0 + sh * sh);
+      for (double arm : {1.0, -1.0}) {
+        const Vector2 local(-a * ch, arm * b * sh);
+        const Vector2 p = pose.position + local.x() * axis + local.y() * normal;
+        // Across the curve the spread follows the timing noise through the
+        // gradient of the path difference; along it, the range spacing.
+        const Vector2 d1 = p - (pose.position + r * axis), d2 = p - (pose.position - r * axis);
+        const Vector2 grad = d1 / d1.norm() - d2 / d2.norm();
+        const double grad_norm = std::max(grad.norm(), 1e-6);
+        const Vector2 across = grad / grad_norm;
+        const Vector2 along(-across.y(), across.x());
+        const double across_std =
+            std::min(speed_of_light_mps_ * sigma_s_ / grad_norm, 10.0 * range_std + range);
+        const Matrix2 cov = range_std * range_std * along * along.transpose() +
+                            across_std * across_std * across * across.transpose();
+        mixture.add(birth_component(weight, p, cov, o.velocity_std_mps));
+      }
+    }
+    if (mixture.empty()) {
+      throw DegenerateGeometryError("tdoa birth: no birth range lies on the hyperbola branch");
+    }
+    mixture.normalise();
+    return mixture;
+  }
+
+ private:
+  struct Geometry {
+    Vector2 d1;  // target minus sub-sensor 1
+    Vector2 d2;  // target minus sub-sensor 2
+  };
+
+  static Vector2 baseline_axis(const SensorSetting& setting) {
+    const double phi = deg_to_rad(setting.size() > 0 ? setting[0] : 0.0);
+    return {std::cos(phi), std::sin(phi)};
+  }
+
+  Geometry geometry(const StateVector& x, const PlatformPose& pose,
+                    const SensorSetting& setting) const {
+    if (!x.allFinite() || !pose.position.allFinite() ||
+        (setting.size() > 0 && !std::isfinite(setting[0]))) {
+      throw DegenerateGeometryError("tdoa: target state, sensor position or orientation is not finite");
+    }
+    const Vector2 axis = baseline_axis(setting);
+    const Vector2 p = position_of(x);
+    Geometry g{p - (pose.position + half_separation_m_ * axis),
+               p - (pose.position - half_separation_m_ * axis)};
+    if (g.d1.norm() < kMinRangeM || g.d2.norm() < kMinRangeM) {
+      throw DegenerateGeometryError("tdoa: target at a sub-sensor position");
+    }
+    return g;
+  }
+
+  double sigma_s_;
+  double half_separation_m_;
+  double speed_of_light_mps_;
+  RangeDetectionModel detection_;
+  std::array<SettingSpec, 1> settings_;
+};
+
+std::vector<PluginDescriptor> plugins() {
+  ParameterSchema schema{
+      ParameterSpec::real("sigma_ns", "ns", "time-difference noise standard deviation")
+          .defaults_to(6.0)
+          .greater_than(0.0),
+      ParameterSpec::real("r_m", "m", "half-separation r of the two sub-sensors")
+          .defaults_to(50.0)
+          .greater_than(0.0),
+      ParameterSpec::real("speed_of_light_mps", "m/s", "propagation speed c")
+          .defaults_to(299792458.0)
+          .greater_than(0.0)};
+  for (auto& p : RangeDetectionModel::parameters()) schema.push_back(std::move(p));
+  return {sensor_plugin<TdoaSensor>("tdoa", "1.0.0",
+                                    "Compound TDOA receiver: two sub-sensors, settable orientation",
+                                    std::move(schema))};
+}
+
+}  // namespace
+
+INFOSCHED_PLUGIN_LIBRARY(plugins)
