@@ -21,12 +21,17 @@ struct AoaFactory {
     return load_sensor_plugin(kBuiltins / "infosched_sensor_aoa.so", "aoa");
   }
 };
+struct TdoaFactory {
+  static std::shared_ptr<const SensorModel> make() {
+    return load_sensor_plugin(kBuiltins / "infosched_sensor_tdoa.so", "tdoa");
+  }
+};
 struct LinearPositionFactory {
   static std::shared_ptr<const SensorModel> make() {
     return std::make_shared<LinearPositionSensor>(25.0);
   }
 };
-using SensorFactories = ::testing::Types<AoaFactory, LinearPositionFactory>;
+using SensorFactories = ::testing::Types<AoaFactory, TdoaFactory, LinearPositionFactory>;
 INSTANTIATE_TYPED_TEST_SUITE_P(Builtin, SensorConformance, SensorFactories);
 
 struct FixedFactory {

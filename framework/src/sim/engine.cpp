@@ -26,6 +26,8 @@ class Run {
     }
     for (const auto& p : scenario_.platforms) motions_.push_back(p.motion);
     next_clutter_.assign(scenario_.platforms.size(), 0);
+    last_pulse_s_.assign(scenario_.platforms.size(), std::vector<double>(scenario_.targets.size(), -kNever));
+    pulse_count_.assign(scenario_.platforms.size(), std::vector<std::int64_t>(scenario_.targets.size(), 0));
   }
 
   RunRecord execute() {
@@ -35,6 +37,11 @@ class Run {
       const Event e = next_event(now);
       if (!(e.time_s <= scenario_.duration_s)) break;
       now = e.time_s;
+      if (e.target >= 0) {
+        const auto p = static_cast<std::size_t>(e.platform), i = static_cast<std::size_t>(e.target);
+        last_pulse_s_[p][i] = e.time_s;
+        ++pulse_count_[p][i];
+      }
       if (handle(e)) decide(now);
     }
     return std::move(record_);
@@ -45,7 +52,7 @@ class Run {
     double time_s = kNever;
     int platform = -1;
     int target = -1;  // -1: false alarm
-    std::int64_t sweep = 0;
+    std::int64_t index = 0;  // pulse count of the (platform, target) pair, or clutter index
   };
 
   Event next_event(double after) {
@@ -60,11 +67,13 @@ class Run {
           const Vector2 d = motion.pose(t).position - position_of(target.state(t));
           return std::atan2(d.y(), d.x());
         };
-        Pulse pulse = truth_.emitters()[i].next_pulse(from, bearing);
-        if (!target.present(pulse.time_s)) continue;
+        // A quarter scan after this pair's last pulse: rounding cannot find it again.
+        const double not_before = last_pulse_s_[p][i] + 0.25 * truth_.emitters()[i].scan_period_s();
+        const double t = truth_.emitters()[i].next_pulse(std::max(from, not_before), bearing);
+        if (!target.present(t)) continue;
         // Ties (simultaneous pulses) go to the lower platform, then target index.
-        if (pulse.time_s < best.time_s) {
-          best = Event{pulse.time_s, static_cast<int>(p), static_cast<int>(i), pulse.sweep};
+        if (t < best.time_s) {
+          best = Event{t, static_cast<int>(p), static_cast<int>(i), pulse_count_[p][i]};
         }
       }
       const auto& clutter = truth_.clutter_times()[p];
@@ -91,7 +100,7 @@ class Run {
     if (e.target < 0) {
       // Candidate false alarm at the platform's highest rate, thinned to the
       // active sensor's rate.
-      auto rng = truth_.generator(Stream::kClutterValue, p, static_cast<std::uint64_t>(e.sweep));
+      auto rng = truth_.generator(Stream::kClutterValue, p, static_cast<std::uint64_t>(e.index));
       if (uniform01(rng) * truth_.clutter_max_rate_hz()[p] >= sensor.false_alarm_rate_hz) {
         return false;
       }
@@ -105,14 +114,14 @@ class Run {
     } else {
       const StateVector x = truth_.targets()[static_cast<std::size_t>(e.target)].state(e.time_s);
       const auto key_target = static_cast<std::uint64_t>(e.target);
-      const auto key_sweep = static_cast<std::uint64_t>(e.sweep);
+      const auto key_pulse = static_cast<std::uint64_t>(e.index);
       try {
-        auto detect = truth_.generator(Stream::kDetection, key_target, p, key_sweep);
+        auto detect = truth_.generator(Stream::kDetection, key_target, p, key_pulse);
         if (uniform01(detect) >= sensor.model->detection_probability(x, m.pose, m.setting)) {
           ++record_.missed_detections;
           return false;
         }
-        auto noise = truth_.generator(Stream::kMeasurementNoise, key_target, p, key_sweep);
+        auto noise = truth_.generator(Stream::kMeasurementNoise, key_target, p, key_pulse);
         m.value = sensor.model->sample(x, m.pose, m.setting, noise);
         m.true_value = sensor.model->measure(x, m.pose, m.setting);
       } catch (const DegenerateGeometryError&) {
@@ -187,6 +196,10 @@ class Run {
   Estimator* estimator_;
   std::vector<PlatformMotion> motions_;
   std::vector<std::size_t> next_clutter_;
+  // Per [platform][target]: the last pulse's time, and how many pulses came,
+  // which keys the detection and noise draws of the next one.
+  std::vector<std::vector<double>> last_pulse_s_;
+  std::vector<std::vector<std::int64_t>> pulse_count_;
   JointAction current_;
   RunRecord record_;
 };

@@ -6,17 +6,12 @@
 // independently of any policy, which keys its random draws (common random
 // numbers).
 
-#include <cstdint>
 #include <functional>
 
 #include "infosched/math/types.hpp"
 
 namespace infosched {
 
-struct Pulse {
-  double time_s = 0.0;
-  std::int64_t sweep = 0;  // floor((theta(t) - beta) / 2 pi) at the pulse: the turn count
-};
 
 class EmitterScan {
  public:
@@ -26,11 +21,13 @@ class EmitterScan {
   double beam_angle(double t) const;
   double scan_period_s() const { return period_s_; }
 
-  // The first pulse strictly after `after_s` reaching a receiver whose bearing
-  // from the target at time t is `bearing(t)` (a smooth function; both may
-  // move). Solved by fixed-point iteration on the sweep, exact to 1e-9 s for
-  // platform and target speeds far below the beam's sweep speed.
-  Pulse next_pulse(double after_s, const std::function<double(double)>& bearing) const;
+  // The time of the first pulse after `after_s` reaching a receiver whose
+  // bearing from the target at time t is `bearing(t)` (a smooth function; both
+  // may move). Solved by fixed-point iteration, exact to 1e-10 s for platform
+  // and target speeds far below the beam's sweep speed. To step from one pulse
+  // to the next, pass a time a fraction of a scan after the previous pulse, so
+  // rounding cannot find the same pulse twice.
+  double next_pulse(double after_s, const std::function<double(double)>& bearing) const;
 
  private:
   double phase_rad_;

@@ -2,7 +2,7 @@
 // Everything random about one realisation that does not depend on the policy:
 // target trajectories, emitter phases and false-alarm times. Every policy of a
 // realisation runs against the same Truth (common random numbers), and the
-// draws made during a run are keyed by (realisation, target, receiver, sweep),
+// draws made during a run are keyed by (realisation, target, receiver, pulse),
 // never by the order of calls.
 
 #include <cstdint>

@@ -1,0 +1,51 @@
+# Paper experiment A (Hanselmann et al., Fig. 2-5): choosing sensor type and
+# TDOA orientation. Two static sensors that can each measure AOA (3 deg) or
+# TDOA (6 ns, r = 50 m); one target passing about 80 m from the second sensor
+# at t = 39 s. The truth flies a straight line (process_noise_q = 0); the
+# tracker's q = 1 m^2/s^3 comes with the tracker section.
+#
+# Policies so far: the paper's baseline (both AOA always) and a random choice
+# of type and orientation. S1 and S2 (Renyi-scheduled) arrive with the reward
+# plugins.
+description: "Paper experiment A: sensor type and orientation"
+experiment:
+  name: type_orientation
+  realisations: 200
+  seed: 1
+  threads: 2
+scenario:
+  duration_s: 60
+  scan_period_s: 2
+  targets:
+    - name: T1
+      initial_state: [500, 50, 3500, -40]   # [x, vx, y, vy] m, m/s
+platforms:
+  - name: S1
+    motion: {type: static, position: [1000, 1000]}
+    sensors:
+      - plugin: aoa
+        params: {sigma_deg: 3}
+      - plugin: tdoa
+        params: {sigma_ns: 6, r_m: 50}
+  - name: S2
+    motion: {type: static, position: [2500, 2000]}
+    sensors:
+      - plugin: aoa
+        params: {sigma_deg: 3}
+      - plugin: tdoa
+        params: {sigma_ns: 6, r_m: 50}
+policies:
+  - name: baseline
+    search: {plugin: fixed}
+    actions:
+      - {platform: S1, sensors: [aoa]}
+      - {platform: S2, sensors: [aoa]}
+  - name: random
+    search: {plugin: random}
+    actions:
+      - platform: S1
+        sensors: [aoa, tdoa]
+        settings: {tdoa: {orientation_deg: {count: 8}}}   # q_phi = 8: 0, 22.5, ..., 157.5
+      - platform: S2
+        sensors: [aoa, tdoa]
+        settings: {tdoa: {orientation_deg: {count: 8}}}
