@@ -45,3 +45,19 @@ cli_test(validate_param_type 2 "param_type\\.yaml:10:[0-9]+: platforms\\[1\\]\\.
 cli_test(validate_param_missing 2 "param_missing\\.yaml:[0-9]+:[0-9]+: policies\\[0\\]\\.search\\.params\\.gain: missing required parameter 'gain'" ARGS validate ${CONFIGS}/bad/param_missing.yaml ENV ${TESTLIB})
 cli_test(validate_unknown_plugin 2 "unknown_plugin\\.yaml:15:15: policies\\[0\\]\\.search\\.plugin: unknown search plugin 'fixd' \\(did you mean 'fixed'\\?\\); known search plugins: fixed, random" ARGS validate ${CONFIGS}/bad/unknown_plugin.yaml)
 cli_test(validate_factory_throws 2 "factory_throws\\.yaml:[0-9]+:[0-9]+: .*refused to start: gain and mode do not go together" ARGS validate ${CONFIGS}/bad/factory_throws.yaml ENV ${TESTLIB})
+
+# `infosched simulate` on the paper scenarios: files, plot, statistics, threads.
+set(PAPER ${PROJECT_SOURCE_DIR}/configs/paper)
+set(SIM_OUT ${PROJECT_BINARY_DIR}/test_output)
+cli_test(simulate_type_orientation 0 "plot: .*scenario\\.png" ARGS simulate ${PAPER}/type_orientation.yaml --out ${SIM_OUT}/sim_a --runs 20 --policy random)
+cli_test(simulate_trajectory 0 "plot: .*scenario\\.png" ARGS simulate ${PAPER}/trajectory.yaml --out ${SIM_OUT}/sim_b --runs 10 --policy random)
+add_test(NAME sim.statistics_type_orientation
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_simulation.py ${SIM_OUT}/sim_a 2 aoa=3:deg tdoa=6:ns)
+set_tests_properties(sim.statistics_type_orientation PROPERTIES DEPENDS cli.simulate_type_orientation)
+add_test(NAME sim.statistics_trajectory
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_simulation.py ${SIM_OUT}/sim_b 2 aoa=1:deg)
+set_tests_properties(sim.statistics_trajectory PROPERTIES DEPENDS cli.simulate_trajectory)
+add_test(NAME sim.threads_bit_identical
+  COMMAND ${CMAKE_COMMAND} -DINFOSCHED=$<TARGET_FILE:infosched> -DCONFIG=${PAPER}/trajectory.yaml
+          -DOUT=${SIM_OUT}/threads -P ${CMAKE_CURRENT_SOURCE_DIR}/simulate_threads.cmake)
+cli_test(simulate_unknown_policy 2 "no policy named 'nope'; the config has: baseline, random" ARGS simulate ${PAPER}/type_orientation.yaml --out ${SIM_OUT}/x --policy nope)
