@@ -5,4 +5,4 @@ target_link_libraries(infosched_bench PRIVATE infosched::core benchmark::benchma
 target_compile_definitions(infosched_bench PRIVATE
   INFOSCHED_BUILTIN_PLUGIN_DIR="${INFOSCHED_PLUGIN_OUTPUT_DIR}")
 set_target_properties(infosched_bench PROPERTIES BUILD_RPATH "${PROJECT_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
-add_dependencies(infosched_bench infosched_sensor_aoa)
+add_dependencies(infosched_bench infosched_sensor_aoa infosched_sensor_tdoa)

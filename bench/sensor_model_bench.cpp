@@ -30,5 +30,6 @@ void BM_SensorMeasureAndJacobian(benchmark::State& state, const char* library, c
 }
 
 BENCHMARK_CAPTURE(BM_SensorMeasureAndJacobian, aoa, "infosched_sensor_aoa.so", "aoa");
+BENCHMARK_CAPTURE(BM_SensorMeasureAndJacobian, tdoa, "infosched_sensor_tdoa.so", "tdoa");
 
 }  // namespace
