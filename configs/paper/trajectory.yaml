@@ -1,7 +1,9 @@
 # Paper experiment B (Hanselmann et al., Fig. 6-8): trajectory control. Two
 # targets, three AOA sensors (1 deg): two velocity-controlled (p = 8
 # directions, q = 3 speeds, v_max = 100 m/s), one flying a scripted straight
-# path from (3000, 3000) to (600, 500) over the 80 s run.
+# path from (3000, 3000) to (600, 500) over the 80 s run. SPEC leaves q open
+# here: q = 0.25 m^2/s^3 for truth and tracker keeps the targets near the
+# paper's straight paths (about 200 m spread at the end) and the bound valid.
 #
 # Policies so far: a random velocity at each decision (the paper's baseline)
 # and a fixed heading. The Renyi-scheduled policies arrive with the reward
@@ -18,8 +20,26 @@ scenario:
   targets:
     - name: T1
       initial_state: [500, 30, 2500, 0]
+      process_noise_q: 0.25
     - name: T2
       initial_state: [2500, 0, 500, 25]
+      process_noise_q: 0.25
+tracker:
+  process_noise_q: 0.25          # m^2/s^3, the CV model of SPEC 1 (as the truth's)
+  birth:
+    components: 12            # N_r: C_r about 0.1 over [r_min, r_max]
+    min_range_m: 100
+    max_range_m: 5000
+    velocity_std_mps: 50
+    rate_hz: 0.001
+  max_hypotheses: 20
+  hypothesis_ratio: 0.001
+  death_after_s: 6
+metrics:
+  time_step_s: 1
+  ospa_cutoff_m: 500
+  ospa_order: 2
+  average_from_s: 10          # summary averages skip the initial transient
 platforms:
   - name: C1
     motion: {type: controlled, position: [500, 500], max_speed_mps: 100}

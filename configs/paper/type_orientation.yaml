@@ -1,8 +1,8 @@
 # Paper experiment A (Hanselmann et al., Fig. 2-5): choosing sensor type and
 # TDOA orientation. Two static sensors that can each measure AOA (3 deg) or
-# TDOA (6 ns, r = 50 m); one target passing about 80 m from the second sensor
-# at t = 39 s. The truth flies a straight line (process_noise_q = 0); the
-# tracker's q = 1 m^2/s^3 comes with the tracker section.
+# TDOA (6 ns, r = 50 m); one target whose mean path passes about 80 m from
+# the second sensor at t = 39 s. The truth is driven by the same process noise
+# the tracker assumes (q = 1 m^2/s^3), so the Cramer-Rao bound is a true bound.
 #
 # Policies so far: the paper's baseline (both AOA always) and a random choice
 # of type and orientation. S1 and S2 (Renyi-scheduled) arrive with the reward
@@ -19,6 +19,23 @@ scenario:
   targets:
     - name: T1
       initial_state: [500, 50, 3500, -40]   # [x, vx, y, vy] m, m/s
+      process_noise_q: 1
+tracker:
+  process_noise_q: 1          # m^2/s^3, the CV model of SPEC 1 (as the truth's)
+  birth:
+    components: 12            # N_r: C_r about 0.1 over [r_min, r_max]
+    min_range_m: 100
+    max_range_m: 6000
+    velocity_std_mps: 50
+    rate_hz: 0.001
+  max_hypotheses: 20
+  hypothesis_ratio: 0.001
+  death_after_s: 6
+metrics:
+  time_step_s: 1
+  ospa_cutoff_m: 500
+  ospa_order: 2
+  average_from_s: 10          # summary averages skip the initial transient
 platforms:
   - name: S1
     motion: {type: static, position: [1000, 1000]}

@@ -15,6 +15,7 @@ int main(int argc, char** argv) {
   infosched::cli::add_plugin_commands(app, selected);
   infosched::cli::add_validate_command(app, selected);
   infosched::cli::add_simulate_command(app, selected);
+  infosched::cli::add_run_command(app, selected);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -94,6 +94,7 @@ ScenarioConfig read_scenario(const ConfigNode& node) {
   sc.duration_s = node.required_real("duration_s", 1e-6, 1e7);
   sc.truth_step_s = node.real("truth_step_s", 0.5, 1e-6, 1e4);
   const double scan = node.real("scan_period_s", 2.0, 1e-6, 1e6);
+  sc.scan_period_s = scan;
   std::set<std::string> names;
   const ConfigNode targets = node.require("targets");
   for (const auto& t : targets.items()) {
@@ -114,6 +115,53 @@ ScenarioConfig read_scenario(const ConfigNode& node) {
     sc.targets.push_back(std::move(tc));
   }
   return sc;
+}
+
+TrackerOptions read_tracker(const std::optional<ConfigNode>& node, double scan_period_s) {
+  TrackerOptions t;
+  t.pulse_rate_hz = 1.0 / scan_period_s;
+  if (!node) return t;
+  node->expect_map();
+  node->allow_keys({"process_noise_q", "birth", "max_hypotheses", "hypothesis_ratio",
+                    "component_prune_weight", "component_merge_distance", "max_components",
+                    "death_after_s", "unscented"});
+  t.process_noise_q = node->real("process_noise_q", t.process_noise_q, 0.0);
+  if (auto b = node->get("birth")) {
+    b->expect_map();
+    b->allow_keys({"components", "min_range_m", "max_range_m", "velocity_std_mps", "rate_hz"});
+    t.birth.components = static_cast<int>(b->integer("components", t.birth.components, 1, 1000));
+    t.birth.min_range_m = b->real("min_range_m", t.birth.min_range_m, 1e-3);
+    t.birth.max_range_m = b->real("max_range_m", t.birth.max_range_m, 1e-3);
+    if (t.birth.max_range_m <= t.birth.min_range_m) b->require("max_range_m").fail("must be greater than min_range_m");
+    t.birth.velocity_std_mps = b->real("velocity_std_mps", t.birth.velocity_std_mps, 1e-6);
+    t.birth_rate_hz = b->real("rate_hz", t.birth_rate_hz, 0.0);
+  }
+  t.max_hypotheses = static_cast<int>(node->integer("max_hypotheses", t.max_hypotheses, 1, 100000));
+  t.hypothesis_ratio = node->real("hypothesis_ratio", t.hypothesis_ratio, 0.0, 0.999999);
+  t.component_prune_weight = node->real("component_prune_weight", t.component_prune_weight, 0.0, 0.999999);
+  t.component_merge_distance = node->real("component_merge_distance", t.component_merge_distance, 0.0);
+  t.max_components = static_cast<int>(node->integer("max_components", t.max_components, 1, 100000));
+  t.death_after_s = node->real("death_after_s", t.death_after_s, 1e-6);
+  if (auto u = node->get("unscented")) {
+    u->expect_map();
+    u->allow_keys({"alpha", "beta", "kappa"});
+    t.unscented.alpha = u->real("alpha", t.unscented.alpha, 1e-6);
+    t.unscented.beta = u->real("beta", t.unscented.beta);
+    t.unscented.kappa = u->real("kappa", t.unscented.kappa, -3.999);
+  }
+  return t;
+}
+
+MetricOptions read_metrics(const std::optional<ConfigNode>& node) {
+  MetricOptions m;
+  if (!node) return m;
+  node->expect_map();
+  node->allow_keys({"time_step_s", "ospa_cutoff_m", "ospa_order", "average_from_s"});
+  m.time_step_s = node->real("time_step_s", m.time_step_s, 1e-6);
+  m.ospa_cutoff_m = node->real("ospa_cutoff_m", m.ospa_cutoff_m, 1e-6);
+  m.ospa_order = node->real("ospa_order", m.ospa_order, 1.0);
+  m.average_from_s = node->real("average_from_s", m.average_from_s, 0.0);
+  return m;
 }
 
 // The values of one setting: a list, or {count: n} for n evenly spaced values
@@ -268,7 +316,8 @@ ExperimentConfig read(const ConfigNode& root, const std::filesystem::path& file,
   cfg.file = file;
   const auto base = file.has_parent_path() ? std::filesystem::absolute(file).parent_path()
                                            : std::filesystem::current_path();
-  root.allow_keys({"description", "experiment", "plugin_paths", "scenario", "platforms", "policies"});
+  root.allow_keys({"description", "experiment", "plugin_paths", "scenario", "tracker", "metrics",
+                   "platforms", "policies"});
   cfg.description = root.string("description", "");
 
   const ConfigNode exp = root.require("experiment");
@@ -308,6 +357,8 @@ ExperimentConfig read(const ConfigNode& root, const std::filesystem::path& file,
   }
 
   cfg.scenario = read_scenario(root.require("scenario"));
+  cfg.tracker = read_tracker(root.get("tracker"), cfg.scenario.scan_period_s);
+  cfg.metrics = read_metrics(root.get("metrics"));
 
   const ConfigNode platforms = root.require("platforms");
   std::set<std::string> platform_names;

@@ -17,8 +17,9 @@ constexpr double kNever = std::numeric_limits<double>::infinity();
 // The state of the world under one policy as the loop advances.
 class Run {
  public:
-  Run(const Scenario& scenario, const Truth& truth, const Policy& policy, Estimator* estimator)
-      : scenario_(scenario), truth_(truth), policy_(policy), estimator_(estimator) {
+  Run(const Scenario& scenario, const Truth& truth, const Policy& policy, Estimator* estimator,
+      const Probe& probe)
+      : scenario_(scenario), truth_(truth), policy_(policy), estimator_(estimator), probe_(probe) {
     if (policy_.platforms.size() != scenario_.platforms.size()) {
       throw ParameterError("policy '" + policy_.name + "' has choices for " +
                            std::to_string(policy_.platforms.size()) + " platforms, the scenario has " +
@@ -33,9 +34,18 @@ class Run {
   RunRecord execute() {
     decide(0.0);
     double now = 0.0;
+    std::size_t next_probe = 0;
+    const auto probe_until = [&](double t) {
+      while (next_probe < probe_.times.size() && probe_.times[next_probe] <= t) {
+        if (probe_.at) probe_.at(probe_.times[next_probe]);
+        ++next_probe;
+      }
+    };
     while (true) {
       const Event e = next_event(now);
       if (!(e.time_s <= scenario_.duration_s)) break;
+      // Probes see the belief before the measurements at or after their time.
+      probe_until(std::nextafter(e.time_s, -kNever));
       now = e.time_s;
       if (e.target >= 0) {
         const auto p = static_cast<std::size_t>(e.platform), i = static_cast<std::size_t>(e.target);
@@ -44,6 +54,7 @@ class Run {
       }
       if (handle(e)) decide(now);
     }
+    probe_until(scenario_.duration_s);
     return std::move(record_);
   }
 
@@ -113,24 +124,28 @@ class Run {
       m.origin = -1;
     } else {
       const StateVector x = truth_.targets()[static_cast<std::size_t>(e.target)].state(e.time_s);
+      PulseRecord pulse{e.time_s, e.platform, e.target, active.sensor, active.setting, m.pose, false};
       const auto key_target = static_cast<std::uint64_t>(e.target);
       const auto key_pulse = static_cast<std::uint64_t>(e.index);
       try {
         auto detect = truth_.generator(Stream::kDetection, key_target, p, key_pulse);
         if (uniform01(detect) >= sensor.model->detection_probability(x, m.pose, m.setting)) {
           ++record_.missed_detections;
+          record_.pulses.push_back(pulse);
           return false;
         }
         auto noise = truth_.generator(Stream::kMeasurementNoise, key_target, p, key_pulse);
         m.value = sensor.model->sample(x, m.pose, m.setting, noise);
         m.true_value = sensor.model->measure(x, m.pose, m.setting);
+        pulse.detected = true;
+        record_.pulses.push_back(pulse);
       } catch (const DegenerateGeometryError&) {
         ++record_.degenerate_pulses;
         return false;
       }
       m.origin = e.target;
     }
-    if (estimator_ != nullptr) estimator_->update(m, *sensor.model);
+    if (estimator_ != nullptr) estimator_->update(m, *sensor.model, sensor.false_alarm_rate_hz);
     record_.measurements.push_back(m);
     return true;
   }
@@ -194,6 +209,7 @@ class Run {
   const Truth& truth_;
   const Policy& policy_;
   Estimator* estimator_;
+  const Probe& probe_;
   std::vector<PlatformMotion> motions_;
   std::vector<std::size_t> next_clutter_;
   // Per [platform][target]: the last pulse's time, and how many pulses came,
@@ -209,8 +225,8 @@ class Run {
 Estimator::~Estimator() = default;
 
 RunRecord run_policy(const Scenario& scenario, const Truth& truth, const Policy& policy,
-                     Estimator* estimator) {
-  return Run(scenario, truth, policy, estimator).execute();
+                     Estimator* estimator, const Probe& probe) {
+  return Run(scenario, truth, policy, estimator, probe).execute();
 }
 
 std::vector<PlatformPose> platform_poses(const Scenario& scenario,

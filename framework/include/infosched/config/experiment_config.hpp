@@ -10,12 +10,14 @@
 #include <vector>
 
 #include "infosched/errors.hpp"
+#include "infosched/metrics/metric_options.hpp"
 #include "infosched/model/platform_motion.hpp"
 #include "infosched/model/target_trajectory.hpp"
 #include "infosched/plugin/parameter.hpp"
 #include "infosched/plugin/plugin_registry.hpp"
 #include "infosched/policy/policy.hpp"
 #include "infosched/sim/scenario.hpp"
+#include "infosched/tracking/tracker_options.hpp"
 
 namespace infosched {
 
@@ -55,6 +57,7 @@ struct TargetConfig {
 
 struct ScenarioConfig {
   double duration_s = 60.0;
+  double scan_period_s = 2.0;
   double truth_step_s = 0.5;
   std::vector<TargetConfig> targets;
 };
@@ -73,6 +76,8 @@ struct ExperimentConfig {
   ExperimentSettings experiment;
   std::vector<std::filesystem::path> plugin_paths;  // absolute
   ScenarioConfig scenario;
+  TrackerOptions tracker;  // pulse_rate_hz from the scenario's scan period
+  MetricOptions metrics;
   std::vector<PlatformConfig> platforms;
   std::vector<PolicyConfig> policies;
 };

@@ -5,6 +5,7 @@
 //   -> platforms fly and sensors switch until the next event.
 // A decision is also taken at t = 0 to choose the first actions.
 
+#include <functional>
 #include <optional>
 #include <vector>
 
@@ -23,8 +24,28 @@ struct Decision {
   double wall_us = 0.0;  // decision latency (not part of the repeatable results)
 };
 
+// A pulse that reached a receiver from a target, detected or not (the
+// Cramer-Rao bound is evaluated along these).
+struct PulseRecord {
+  double time_s = 0.0;
+  int platform = 0;
+  int target = 0;
+  int sensor = 0;
+  SensorSetting setting;
+  PlatformPose pose;
+  bool detected = false;
+};
+
+// Calls at(t) at each of `times` (ascending) while the run passes them, with
+// the estimator holding every measurement before t.
+struct Probe {
+  std::vector<double> times;
+  std::function<void(double)> at;
+};
+
 struct RunRecord {
   std::vector<Measurement> measurements;
+  std::vector<PulseRecord> pulses;
   std::vector<Decision> decisions;
   int missed_detections = 0;    // pulses that reached a receiver but were not detected
   int degenerate_pulses = 0;    // pulses dropped for degenerate geometry
@@ -34,7 +55,7 @@ struct RunRecord {
 // recorded). Throws Error if the search returns an action outside the action
 // space.
 RunRecord run_policy(const Scenario& scenario, const Truth& truth, const Policy& policy,
-                     Estimator* estimator);
+                     Estimator* estimator, const Probe& probe = {});
 
 // The platforms' poses at time t given the decisions of a run (replays the
 // velocity commands).

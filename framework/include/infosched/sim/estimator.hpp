@@ -12,8 +12,10 @@ class SensorModel;
 class Estimator {
  public:
   virtual ~Estimator();
-  // Incorporates one measurement taken by `sensor` (time order is guaranteed).
-  virtual void update(const Measurement& measurement, const SensorModel& sensor) = 0;
+  // Incorporates one measurement taken by `sensor`, whose receiver has false
+  // alarms at `false_alarm_rate_hz` (time order is guaranteed).
+  virtual void update(const Measurement& measurement, const SensorModel& sensor,
+                      double false_alarm_rate_hz) = 0;
   // The belief predicted to time t (>= the last update's time).
   virtual BeliefView belief(double t) const = 0;
 };

@@ -1,0 +1,172 @@
+// `infosched run CONFIG [--runs N] [--threads T] [--seed S] [--out DIR]`: every
+// policy of the config over N realisations on common random numbers, with the
+// tracker in the loop; summary.json, timeseries.csv and plots.
+
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "commands.hpp"
+#include "infosched/config/experiment_config.hpp"
+#include "infosched/io/atomic_file.hpp"
+#include "infosched/metrics/aggregate.hpp"
+#include "infosched/sim/parallel_runner.hpp"
+#include "infosched/sim/policy_evaluation.hpp"
+#include "infosched/version.hpp"
+#include "plot_script.hpp"
+
+namespace infosched::cli {
+
+namespace {
+
+struct RunOptions {
+  std::string config;
+  int runs = 0;     // 0: the config's
+  int threads = 0;  // 0: the config's
+  long long seed = -1;
+  std::string out;
+  bool plot = true;
+};
+
+// Progress on stderr: a bar with ETA on a terminal, a line per tenth otherwise.
+class Progress {
+ public:
+  explicit Progress(std::size_t total) : total_(total), tty_(isatty(STDERR_FILENO) != 0) {}
+  void step() {
+    ++done_;
+    const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+    const double eta = done_ ? elapsed * static_cast<double>(total_ - done_) / static_cast<double>(done_) : 0.0;
+    if (tty_) {
+      const int width = 30;
+      const int filled = static_cast<int>(width * done_ / total_);
+      std::fprintf(stderr, "\r[%s%s] %zu/%zu realisations, %.0f s elapsed, ETA %.0f s",
+                   std::string(static_cast<std::size_t>(filled), '#').c_str(),
+                   std::string(static_cast<std::size_t>(width - filled), '.').c_str(), done_, total_, elapsed, eta);
+      if (done_ == total_) std::fprintf(stderr, "\n");
+    } else if (done_ * 10 / total_ != (done_ - 1) * 10 / total_ || done_ == total_) {
+      std::fprintf(stderr, "%zu/%zu realisations done (%.1f s)\n", done_, total_, elapsed);
+    }
+  }
+
+ private:
+  std::size_t total_;
+  std::size_t done_ = 0;
+  bool tty_;
+  std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
+};
+
+nlohmann::json number(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
+
+std::string timeseries_csv(const std::vector<PolicySummary>& policies) {
+  std::ostringstream s;
+  s.precision(10);
+  s << "time_s,policy,rms_position_m,pcrlb_position_m,ospa_m,cardinality_mean,nees_mean\n";
+  const auto cell = [](double v) {
+    std::ostringstream c;
+    c.precision(10);
+    if (std::isfinite(v)) c << v;
+    return c.str();
+  };
+  for (const auto& p : policies) {
+    const TimeSeries& t = p.series;
+    for (std::size_t k = 0; k < t.time_s.size(); ++k) {
+      s << t.time_s[k] << ',' << p.name << ',' << cell(t.rms_position_m[k]) << ',' << cell(t.pcrlb_position_m[k])
+        << ',' << cell(t.ospa_m[k]) << ',' << cell(t.cardinality_mean[k]) << ',' << cell(t.nees_mean[k]) << '\n';
+    }
+  }
+  return s.str();
+}
+
+int run(const RunOptions& o) {
+  const auto wall_start = std::chrono::steady_clock::now();
+  PluginRegistry registry = PluginRegistry::with_default_paths();
+  for (const auto& problem : registry.load_problems()) std::cerr << "infosched: warning: " << problem << "\n";
+  const ExperimentConfig config = load_experiment_config(o.config, registry);
+  const Scenario scenario = build_scenario(config);
+  const std::vector<Policy> policies = build_policies(config);
+  const auto runs = static_cast<std::size_t>(o.runs > 0 ? o.runs : config.experiment.realisations);
+  const int threads = o.threads > 0 ? o.threads : static_cast<int>(config.experiment.threads);
+  const std::uint64_t seed = o.seed >= 0 ? static_cast<std::uint64_t>(o.seed) : config.experiment.seed;
+  const std::filesystem::path out = o.out.empty() ? config.experiment.output_dir : std::filesystem::path(o.out);
+  const std::vector<double> times = config.metrics.times(scenario.duration_s);
+
+  Progress progress(runs);
+  const auto results = run_realisations<std::vector<PolicyEvaluation>>(
+      runs, threads,
+      [&](std::size_t r) {
+        const Truth truth(scenario, seed, r);
+        std::vector<PolicyEvaluation> per_policy;
+        for (const Policy& p : policies) {
+          per_policy.push_back(evaluate_policy(scenario, truth, p, config.tracker, config.metrics));
+        }
+        return per_policy;
+      },
+      [&](std::size_t) { progress.step(); });
+
+  std::vector<PolicySummary> summaries;
+  for (std::size_t p = 0; p < policies.size(); ++p) {
+    std::vector<const PolicyEvaluation*> column;
+    for (const auto& r : results) column.push_back(&r[p]);
+    summaries.push_back(summarise(policies[p].name, times, column, config.metrics.average_from_s));
+  }
+  const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+
+  nlohmann::json summary{{"config", o.config}, {"runs", runs}, {"seed", seed}, {"threads", threads},
+                         {"wall_s", wall_s}, {"version", std::string(library_version())},
+                         {"averages_from_s", config.metrics.average_from_s}};
+  nlohmann::json list = nlohmann::json::array();
+  for (const auto& s : summaries) {
+    list.push_back({{"name", s.name},
+                    {"rms_position_m", number(s.rms_position_m)},
+                    {"rms_position_final_m", number(s.rms_position_final_m)},
+                    {"pcrlb_position_m", number(s.pcrlb_position_m)},
+                    {"rms_over_pcrlb", number(s.rms_position_m / s.pcrlb_position_m)},
+                    {"ospa_m", number(s.ospa_m)},
+                    {"cardinality_error", number(s.cardinality_error)},
+                    {"final_cardinality_correct", number(s.final_cardinality_correct)},
+                    {"nees_mean", number(s.nees_mean)},
+                    {"decision_time_us", {{"median", number(s.decision_time_median_us)},
+                                          {"p99", number(s.decision_time_p99_us)}}},
+                    {"cpu_s", number(s.cpu_s)}});
+  }
+  summary["policies"] = list;
+  write_file_atomically(out / "summary.json", summary.dump(2) + "\n");
+  write_file_atomically(out / "timeseries.csv", timeseries_csv(summaries));
+
+  std::printf("%-16s %10s %10s %10s %8s %9s %12s\n", "policy", "RMS (m)", "final (m)", "PCRLB (m)", "RMS/CRB",
+              "card.err", "decision us");
+  for (const auto& s : summaries) {
+    std::printf("%-16s %10.2f %10.2f %10.2f %8.2f %9.3f %12.1f\n", s.name.c_str(), s.rms_position_m,
+                s.rms_position_final_m, s.pcrlb_position_m, s.rms_position_m / s.pcrlb_position_m,
+                s.cardinality_error, s.decision_time_median_us);
+  }
+  std::printf("%zu realisations in %.1f s; results in %s\n", runs, wall_s, out.string().c_str());
+  if (o.plot) {
+    const int status = run_plot_script({"run", out.string()});
+    if (status != 0) {
+      std::cerr << "infosched: warning: plotting failed (exit " << status << "); the results are complete\n";
+    }
+  }
+  return 0;
+}
+
+}  // namespace
+
+void add_run_command(CLI::App& app, Command& selected) {
+  auto* cmd = app.add_subcommand("run", "run every policy of a config over Monte Carlo realisations");
+  auto o = std::make_shared<RunOptions>();
+  cmd->add_option("CONFIG", o->config, "experiment config (YAML)")->required();
+  cmd->add_option("--runs", o->runs, "realisations (default: the config's)")->check(CLI::Range(1, 1000000));
+  cmd->add_option("--threads", o->threads, "threads (default: the config's)")->check(CLI::Range(1, 256));
+  cmd->add_option("--seed", o->seed, "seed (default: the config's)")->check(CLI::NonNegativeNumber);
+  cmd->add_option("--out", o->out, "output directory (default: the config's output_dir)");
+  cmd->add_flag("!--no-plot", o->plot, "skip the plots");
+  cmd->callback([&selected, o] { selected = [o] { return run(*o); }; });
+}
+
+}  // namespace infosched::cli

@@ -1,0 +1,38 @@
+#pragma once
+// One realisation of one policy with the tracker in the loop, scored per time
+// bin: squared position error of assigned targets, OSPA, cardinality, NEES and
+// the Cramer-Rao bound along the true trajectories.
+
+#include <vector>
+
+#include "infosched/metrics/metric_options.hpp"
+#include "infosched/sim/engine.hpp"
+#include "infosched/tracking/tracker_options.hpp"
+
+namespace infosched {
+
+struct BinMetrics {
+  double squared_error_m2 = 0.0;  // sum over assigned targets
+  int assigned = 0;
+  double ospa_m = 0.0;
+  double cardinality = 0.0;       // estimated number of targets
+  double true_cardinality = 0.0;
+  double nees = 0.0;              // sum over assigned targets (4-D state)
+  int nees_count = 0;
+  double bound_m2 = 0.0;          // sum over present targets with a bound
+  int bound_count = 0;
+};
+
+struct PolicyEvaluation {
+  std::vector<BinMetrics> bins;      // at MetricOptions::times(duration)
+  std::vector<double> decision_us;   // latency of each decision
+  double cpu_s = 0.0;
+  int final_cardinality = 0;
+  int final_true_cardinality = 0;
+  std::vector<Decision> decisions;   // for action statistics
+};
+
+PolicyEvaluation evaluate_policy(const Scenario& scenario, const Truth& truth, const Policy& policy,
+                                 const TrackerOptions& tracker, const MetricOptions& metrics);
+
+}  // namespace infosched

@@ -1,0 +1,90 @@
+#include "infosched/metrics/assignment.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numeric>
+
+#include "infosched/errors.hpp"
+
+namespace infosched {
+
+namespace {
+
+// Minimises sum over i of cost(i, pick[i]) with pick injective, rows <= cols.
+// Exhaustive over permutations of the columns for small sizes.
+std::vector<int> best_injection(const std::vector<std::vector<double>>& cost, std::size_t cols) {
+  const std::size_t rows = cost.size();
+  std::vector<int> best(rows, -1);
+  if (rows == 0) return best;
+  if (cols <= 8) {
+    std::vector<int> perm(cols);
+    std::iota(perm.begin(), perm.end(), 0);
+    double best_cost = std::numeric_limits<double>::infinity();
+    do {
+      double c = 0.0;
+      for (std::size_t i = 0; i < rows; ++i) c += cost[i][static_cast<std::size_t>(perm[i])];
+      if (c < best_cost) {
+        best_cost = c;
+        std::copy(perm.begin(), perm.begin() + static_cast<std::ptrdiff_t>(rows), best.begin());
+      }
+      // Only the first `rows` entries matter: skip permutations of the tail.
+      std::reverse(perm.begin() + static_cast<std::ptrdiff_t>(rows), perm.end());
+    } while (std::next_permutation(perm.begin(), perm.end()));
+    return best;
+  }
+  std::vector<bool> used(cols, false);
+  for (std::size_t i = 0; i < rows; ++i) {
+    int pick = -1;
+    for (std::size_t j = 0; j < cols; ++j) {
+      if (!used[j] && (pick < 0 || cost[i][j] < cost[i][static_cast<std::size_t>(pick)])) pick = static_cast<int>(j);
+    }
+    best[i] = pick;
+    used[static_cast<std::size_t>(pick)] = true;
+  }
+  return best;
+}
+
+}  // namespace
+
+std::vector<int> assign_estimates(std::span<const Vector2> truth, std::span<const Vector2> estimates,
+                                  double cutoff_m) {
+  std::vector<int> out(truth.size(), -1);
+  if (truth.empty() || estimates.empty()) return out;
+  const bool truth_rows = truth.size() <= estimates.size();
+  const auto rows = truth_rows ? truth : estimates;
+  const auto cols = truth_rows ? estimates : truth;
+  std::vector<std::vector<double>> cost(rows.size(), std::vector<double>(cols.size()));
+  for (std::size_t i = 0; i < rows.size(); ++i)
+    for (std::size_t j = 0; j < cols.size(); ++j) cost[i][j] = std::pow(std::min((rows[i] - cols[j]).norm(), cutoff_m), 2);
+  const auto pick = best_injection(cost, cols.size());
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    const auto j = static_cast<std::size_t>(pick[i]);
+    if ((rows[i] - cols[j]).norm() >= cutoff_m) continue;
+    if (truth_rows) {
+      out[i] = static_cast<int>(j);
+    } else {
+      out[j] = static_cast<int>(i);
+    }
+  }
+  return out;
+}
+
+double ospa_distance(std::span<const Vector2> a, std::span<const Vector2> b, double cutoff_m,
+                     double order) {
+  if (!(cutoff_m > 0.0) || !(order >= 1.0)) throw ParameterError("OSPA needs cutoff > 0 and order >= 1");
+  if (a.empty() && b.empty()) return 0.0;
+  if (a.empty() || b.empty()) return cutoff_m;
+  const auto small = a.size() <= b.size() ? a : b;
+  const auto large = a.size() <= b.size() ? b : a;
+  std::vector<std::vector<double>> cost(small.size(), std::vector<double>(large.size()));
+  for (std::size_t i = 0; i < small.size(); ++i)
+    for (std::size_t j = 0; j < large.size(); ++j) cost[i][j] = std::pow(std::min((small[i] - large[j]).norm(), cutoff_m), order);
+  const auto pick = best_injection(cost, large.size());
+  double total = 0.0;
+  for (std::size_t i = 0; i < small.size(); ++i) total += cost[i][static_cast<std::size_t>(pick[i])];
+  total += std::pow(cutoff_m, order) * static_cast<double>(large.size() - small.size());
+  return std::pow(total / static_cast<double>(large.size()), 1.0 / order);
+}
+
+}  // namespace infosched

@@ -1,0 +1,76 @@
+#include "infosched/metrics/position_bound.hpp"
+
+#include <Eigen/LU>
+#include <cmath>
+#include <limits>
+
+#include "infosched/errors.hpp"
+#include "infosched/math/spd.hpp"
+#include "infosched/model/constant_velocity.hpp"
+
+namespace infosched {
+
+namespace {
+
+// Covariance form of the prediction keeps the recursion stable: P = J^-1.
+StateMatrix predict_covariance(const StateMatrix& p, double q, double tau) {
+  if (tau <= 0.0) return p;
+  const StateMatrix f = cv_transition(tau);
+  return symmetrised(StateMatrix(f * p * f.transpose() + cv_process_noise(q, tau)));
+}
+
+}  // namespace
+
+std::vector<std::vector<double>> position_bound_mse(const Scenario& scenario, const Truth& truth,
+                                                    const std::vector<PulseRecord>& pulses,
+                                                    const std::vector<double>& times,
+                                                    const BirthOptions& birth) {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const std::size_t n = scenario.targets.size();
+  std::vector<std::vector<double>> out(times.size(), std::vector<double>(n, nan));
+  for (std::size_t i = 0; i < n; ++i) {
+    const TargetTrajectory& target = truth.targets()[i];
+    const double q = target.spec().process_noise_q;
+    bool started = false;
+    StateMatrix p = StateMatrix::Identity();
+    double t_p = 0.0;
+    std::size_t k = 0;
+    const auto emit_until = [&](double t) {
+      for (; k < times.size() && times[k] < t; ++k) {
+        if (started && target.present(times[k])) {
+          const StateMatrix pk = predict_covariance(p, q, times[k] - t_p);
+          out[k][i] = pk(kX, kX) + pk(kY, kY);
+        }
+      }
+    };
+    for (const PulseRecord& pulse : pulses) {
+      if (pulse.target != static_cast<int>(i)) continue;
+      emit_until(pulse.time_s);
+      const SensorModel& sensor =
+          *scenario.platforms[static_cast<std::size_t>(pulse.platform)].sensors[static_cast<std::size_t>(pulse.sensor)].model;
+      const StateVector x = target.state(pulse.time_s);
+      try {
+        if (!started) {
+          if (!pulse.detected) continue;
+          const MeasurementVector z = sensor.measure(x, pulse.pose, pulse.setting);
+          p = sensor.birth_density(z, pulse.pose, pulse.setting, birth).covariance();
+          started = true;
+        } else {
+          const StateMatrix pred = predict_covariance(p, q, pulse.time_s - t_p);
+          const MeasurementJacobian h = sensor.jacobian(x, pulse.pose, pulse.setting);
+          const MeasurementMatrix r = sensor.noise_covariance(x, pulse.pose, pulse.setting);
+          const double pd = sensor.detection_probability(x, pulse.pose, pulse.setting);
+          const StateMatrix j = StateMatrix(pred.inverse()) + pd * h.transpose() * r.inverse() * h;
+          p = symmetrised(StateMatrix(j.inverse()));
+        }
+        t_p = pulse.time_s;
+      } catch (const DegenerateGeometryError&) {
+        continue;
+      }
+    }
+    emit_until(std::numeric_limits<double>::infinity());
+  }
+  return out;
+}
+
+}  // namespace infosched
