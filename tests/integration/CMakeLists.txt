@@ -61,3 +61,26 @@ add_test(NAME sim.threads_bit_identical
   COMMAND ${CMAKE_COMMAND} -DINFOSCHED=$<TARGET_FILE:infosched> -DCONFIG=${PAPER}/trajectory.yaml
           -DOUT=${SIM_OUT}/threads -P ${CMAKE_CURRENT_SOURCE_DIR}/simulate_threads.cmake)
 cli_test(simulate_unknown_policy 2 "no policy named 'nope'; the config has: baseline, random" ARGS simulate ${PAPER}/type_orientation.yaml --out ${SIM_OUT}/x --policy nope)
+
+# `infosched run` with the tracker in the loop, at fewer realisations than the
+# paper: tracker quality against the Cramer-Rao bound and NEES consistency
+# (scenario A, baseline), cardinality (scenario B, random velocities, also with
+# P_D = 0.9 and 0.2 false alarms per second per sensor).
+set(RUN_OUT ${PROJECT_BINARY_DIR}/test_output)
+cli_test(run_type_orientation 0 "baseline .*realisations in" ARGS run ${PAPER}/type_orientation.yaml --runs 60 --out ${RUN_OUT}/run_a --no-plot)
+# Mean NEES over 60 runs x 51 bins of a 4-D state: 4 +- 1.96 sqrt(8 / 60) per bin.
+add_test(NAME run.tracker_quality_type_orientation
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_summary.py ${RUN_OUT}/run_a
+          baseline rms_over_pcrlb "<" 1.5  baseline nees_mean ">" 3.29  baseline nees_mean "<" 4.71
+          baseline final_cardinality_correct ">=" 0.95)
+set_tests_properties(run.tracker_quality_type_orientation PROPERTIES DEPENDS cli.run_type_orientation)
+cli_test(run_trajectory 0 "random .*realisations in" ARGS run ${PAPER}/trajectory.yaml --runs 60 --out ${RUN_OUT}/run_b --no-plot)
+add_test(NAME run.cardinality_trajectory
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_summary.py ${RUN_OUT}/run_b
+          random final_cardinality_correct ">=" 0.93)
+set_tests_properties(run.cardinality_trajectory PROPERTIES DEPENDS cli.run_trajectory)
+cli_test(run_trajectory_clutter 0 "random .*realisations in" ARGS run ${CMAKE_CURRENT_SOURCE_DIR}/../configs/trajectory_clutter.yaml --runs 60 --out ${RUN_OUT}/run_c --no-plot)
+add_test(NAME run.cardinality_with_clutter
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_summary.py ${RUN_OUT}/run_c
+          random final_cardinality_correct ">=" 0.9  random rms_position_m "<" 100)
+set_tests_properties(run.cardinality_with_clutter PROPERTIES DEPENDS cli.run_trajectory_clutter)

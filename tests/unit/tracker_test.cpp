@@ -1,0 +1,242 @@
+// The tracker's building blocks against independent computations: the UKF
+// against the exact Kalman filter, the birth formulas, hypothesis
+// probabilities by hand, and the Cramer-Rao bound against the Kalman
+// covariance in the linear-Gaussian case.
+
+#include <gtest/gtest.h>
+
+#include <Eigen/LU>
+#include <cmath>
+
+#include "infosched/conformance/linear_position_sensor.hpp"
+#include "infosched/math/angles.hpp"
+#include "infosched/math/gaussian.hpp"
+#include "infosched/metrics/assignment.hpp"
+#include "infosched/metrics/position_bound.hpp"
+#include "infosched/model/constant_velocity.hpp"
+#include "infosched/sensing/range_parameterisation.hpp"
+#include "infosched/tracking/mht_tracker.hpp"
+#include "infosched/tracking/ukf_update.hpp"
+
+namespace infosched {
+namespace {
+
+using conformance::LinearPositionSensor;
+
+GaussianComponent test_component() {
+  GaussianComponent c;
+  c.mean << 100, 5, -40, 2;
+  c.covariance << 400, 20, 10, 0, 20, 25, 0, 1, 10, 0, 900, 15, 0, 1, 15, 16;
+  return c;
+}
+
+TEST(UkfUpdate, EqualsTheKalmanFilterForALinearMeasurement) {
+  const LinearPositionSensor sensor(12.0);
+  const UnscentedTransform ut;
+  const GaussianComponent prior = test_component();
+  MeasurementVector z(2);
+  z << 110, -20;
+  const UkfUpdate u = ukf_update(prior, z, sensor, PlatformPose{}, SensorSetting{}, ut);
+  // Exact Kalman filter.
+  Eigen::Matrix<double, 2, 4> h = Eigen::Matrix<double, 2, 4>::Zero();
+  h(0, kX) = h(1, kY) = 1.0;
+  const Eigen::Matrix2d r = Eigen::Matrix2d::Identity() * 144.0;
+  const Eigen::Matrix2d s = h * prior.covariance * h.transpose() + r;
+  const Eigen::Matrix<double, 4, 2> k = prior.covariance * h.transpose() * s.inverse();
+  const Eigen::Vector2d innovation = z - h * prior.mean;
+  const StateVector mean = prior.mean + k * innovation;
+  const StateMatrix cov = (StateMatrix::Identity() - k * h) * prior.covariance;
+  EXPECT_LT((u.posterior.mean - mean).norm(), 1e-9);
+  EXPECT_LT((u.posterior.covariance - cov).norm(), 1e-8);
+  const double log_likelihood = -0.5 * innovation.dot(s.inverse() * innovation) -
+                                0.5 * std::log(s.determinant()) - std::log(2 * kPi);
+  EXPECT_NEAR(u.log_likelihood, log_likelihood, 1e-10);
+}
+
+TEST(PredictComponent, UsesTheCvModel) {
+  const GaussianComponent c = test_component();
+  const GaussianComponent p = predict_component(c, 0.7, 2.5);
+  const StateMatrix f = cv_transition(2.5);
+  EXPECT_LT((p.mean - f * c.mean).norm(), 1e-12);
+  EXPECT_LT((p.covariance - (f * c.covariance * f.transpose() + cv_process_noise(0.7, 2.5))).norm(), 1e-9);
+}
+
+TEST(RangeParameterisation, FollowsTheSpecFormulas) {
+  BirthOptions o;
+  o.components = 4;
+  o.min_range_m = 100;
+  o.max_range_m = 1600;
+  const auto r = range_parameterisation(o);
+  ASSERT_EQ(r.size(), 4u);
+  // rho = 16^(1/4) = 2: centres 150, 300, 600, 1200; C_r = 2 (2-1) / (3 sqrt 12).
+  const double cv = 2.0 / (3.0 * std::sqrt(12.0));
+  const double centres[] = {150, 300, 600, 1200};
+  for (int i = 0; i < 4; ++i) {
+    EXPECT_NEAR(r[i].range_m, centres[i], 1e-9);
+    EXPECT_NEAR(r[i].range_std_m, cv * centres[i], 1e-9);
+  }
+  // Each component's std is that of a uniform spread over its interval
+  // [r_min rho^(i-1), r_min rho^i]: width / sqrt(12).
+  EXPECT_NEAR(r[1].range_std_m, (400.0 - 200.0) / std::sqrt(12.0), 1e-9);
+}
+
+TEST(MhtTracker, HypothesisProbabilitiesMatchAHandComputation) {
+  // Two measurements at t = 0 from a linear position sensor with false alarms.
+  const double sigma = 10.0, beta = 0.01, lambda = 0.2, pulse_rate = 0.5;
+  const LinearPositionSensor sensor(sigma);
+  TrackerOptions o;
+  o.birth_rate_hz = beta;
+  o.pulse_rate_hz = pulse_rate;
+  o.max_hypotheses = 100;
+  o.hypothesis_ratio = 0.0;
+  o.component_prune_weight = 0.0;
+  MhtTracker tracker(o);
+  const double volume = sensor.measurement_space(PlatformPose{}, SensorSetting{}).volume();
+  Measurement m1;
+  m1.value = MeasurementVector::Zero(2);
+  tracker.update(m1, sensor, lambda);
+  ASSERT_EQ(tracker.hypotheses().size(), 2u);
+  EXPECT_NEAR(tracker.best_probability(), lambda / (lambda + beta), 1e-12);  // clutter first
+
+  Measurement m2 = m1;
+  m2.value << 15.0, 0.0;
+  tracker.update(m2, sensor, lambda);
+  // Parent "m1 was a target" (prob beta / (beta + lambda)): children clutter,
+  // birth, or from that target: pulse rate x N(m2; m1, 2 sigma^2 I).
+  // Parent "m1 was clutter": children clutter, birth.
+  const double pa = beta / (beta + lambda), pb = lambda / (beta + lambda);
+  const Matrix2 s = Matrix2::Identity() * 2.0 * sigma * sigma;
+  const double from_target = pulse_rate * std::exp(log_normal_density(Vector2(15.0, 0.0), s));
+  std::vector<double> expected{pa * lambda / volume, pa * beta / volume, pa * from_target,
+                               pb * lambda / volume, pb * beta / volume};
+  double total = 0;
+  for (double e : expected) total += e;
+  std::vector<double> got;
+  for (const auto& h : tracker.hypotheses()) got.push_back(std::exp(h.log_weight));
+  std::sort(expected.begin(), expected.end(), std::greater<>());
+  ASSERT_EQ(got.size(), expected.size());
+  for (std::size_t i = 0; i < got.size(); ++i) EXPECT_NEAR(got[i], expected[i] / total, 1e-12) << i;
+}
+
+TEST(MhtTracker, KeepsTheBestKAndDropsUnlikelyHypotheses) {
+  const LinearPositionSensor sensor(10.0);
+  TrackerOptions o;
+  o.max_hypotheses = 3;
+  o.hypothesis_ratio = 0.05;
+  MhtTracker tracker(o);
+  Measurement m;
+  m.value = MeasurementVector::Zero(2);
+  for (int k = 0; k < 5; ++k) {
+    m.time_s = k;
+    tracker.update(m, sensor, 0.5);
+    ASSERT_LE(tracker.hypotheses().size(), 3u);
+    double total = 0;
+    for (const auto& h : tracker.hypotheses()) {
+      total += std::exp(h.log_weight);
+      EXPECT_GE(h.log_weight, tracker.hypotheses().front().log_weight + std::log(0.05) - 1e-12);
+    }
+    EXPECT_NEAR(total, 1.0, 1e-12);
+  }
+}
+
+TEST(MhtTracker, TracksDieWhenUnobserved) {
+  const LinearPositionSensor sensor(10.0);
+  TrackerOptions o;
+  o.death_after_s = 5.0;
+  MhtTracker tracker(o);
+  Measurement m;
+  m.value = MeasurementVector::Zero(2);
+  tracker.update(m, sensor, 0.0);
+  EXPECT_EQ(tracker.estimates(1.0).size(), 1u);
+  m.time_s = 10.0;
+  m.value << 5000.0, 5000.0;  // far away: a new target; the first has died
+  tracker.update(m, sensor, 0.0);
+  ASSERT_EQ(tracker.estimates(10.0).size(), 1u);
+  EXPECT_NEAR(tracker.estimates(10.0)[0].mean[kX], 5000.0, 1e-6);
+}
+
+TEST(MhtTracker, RejectsOutOfOrderAndNonFiniteMeasurements) {
+  const LinearPositionSensor sensor(10.0);
+  MhtTracker tracker(TrackerOptions{});
+  Measurement m;
+  m.time_s = 5.0;
+  m.value = MeasurementVector::Zero(2);
+  tracker.update(m, sensor, 0.0);
+  m.time_s = 4.0;
+  EXPECT_THROW(tracker.update(m, sensor, 0.0), ParameterError);
+  m.time_s = 6.0;
+  m.value[0] = std::nan("");
+  EXPECT_THROW(tracker.update(m, sensor, 0.0), NumericalError);
+}
+
+TEST(PositionBound, EqualsTheKalmanCovarianceForALinearSensor) {
+  // With a linear sensor and Gaussian prior the PCRLB is the Kalman covariance.
+  Scenario s;
+  s.duration_s = 10;
+  TargetSpec t;
+  t.initial_state << 0, 10, 0, -5;
+  t.process_noise_q = 0.5;
+  s.targets.push_back({"T", t});
+  auto sensor = std::make_shared<LinearPositionSensor>(20.0);
+  s.platforms.push_back({"P", PlatformMotion::fixed_at({0, 0}), {{"lin", sensor, 0.0}}});
+  const Truth truth(s, 1, 0);
+  std::vector<PulseRecord> pulses;
+  for (double time = 0.5; time < 10; time += 1.5) pulses.push_back({time, 0, 0, 0, {}, {}, true});
+  BirthOptions birth;
+  birth.velocity_std_mps = 30;
+  const std::vector<double> times{0.0, 3.0, 9.9};
+  const auto bound = position_bound_mse(s, truth, pulses, times, birth);
+  // Kalman covariance from the same prior (the sensor's birth density).
+  MeasurementVector z0(2);
+  z0 << truth.targets()[0].state(0.5)[kX], truth.targets()[0].state(0.5)[kY];
+  StateMatrix p = sensor->birth_density(z0, {}, {}, birth).covariance();
+  double tp = 0.5;
+  Eigen::Matrix<double, 2, 4> h = Eigen::Matrix<double, 2, 4>::Zero();
+  h(0, kX) = h(1, kY) = 1;
+  const auto predict = [&](double to) {
+    const StateMatrix f = cv_transition(to - tp);
+    return StateMatrix(f * p * f.transpose() + cv_process_noise(0.5, to - tp));
+  };
+  EXPECT_TRUE(std::isnan(bound[0][0]));  // before the first pulse
+  std::size_t k = 1;
+  for (std::size_t i = 1; i < pulses.size(); ++i) {
+    while (k < times.size() && times[k] < pulses[i].time_s) {
+      const StateMatrix pk = predict(times[k]);
+      EXPECT_NEAR(bound[k][0], pk(kX, kX) + pk(kY, kY), 1e-6 * bound[k][0]) << k;
+      ++k;
+    }
+    const StateMatrix pred = predict(pulses[i].time_s);
+    const Eigen::Matrix2d sm = h * pred * h.transpose() + Eigen::Matrix2d::Identity() * 400.0;
+    p = pred - pred * h.transpose() * sm.inverse() * h * pred;
+    tp = pulses[i].time_s;
+  }
+  const StateMatrix last = predict(9.9);
+  EXPECT_NEAR(bound[2][0], last(kX, kX) + last(kY, kY), 1e-6 * bound[2][0]);
+}
+
+TEST(Ospa, MatchesHandComputedValues) {
+  const std::vector<Vector2> a{{0, 0}, {10, 0}};
+  const std::vector<Vector2> b{{1, 0}, {10, 3}};
+  // Optimal pairing (0-0: 1 m, 1-1: 3 m), p = 2: sqrt((1 + 9) / 2).
+  EXPECT_NEAR(ospa_distance(a, b, 100.0, 2.0), std::sqrt(5.0), 1e-12);
+  // A missed target costs the cut-off.
+  const std::vector<Vector2> one{{1, 0}};
+  EXPECT_NEAR(ospa_distance(a, one, 100.0, 2.0), std::sqrt((1.0 + 100.0 * 100.0) / 2.0), 1e-9);
+  EXPECT_DOUBLE_EQ(ospa_distance({}, {}, 100.0, 2.0), 0.0);
+  EXPECT_DOUBLE_EQ(ospa_distance(a, {}, 100.0, 2.0), 100.0);
+}
+
+TEST(Assignment, IsOptimalNotGreedy) {
+  // Greedy on truth 0 would take estimate 0 (distance 1) and leave truth 1 with 9.
+  const std::vector<Vector2> truth{{0, 0}, {2, 0}};
+  const std::vector<Vector2> estimates{{1, 0}, {-1.5, 0}};
+  const auto a = assign_estimates(truth, estimates, 100.0);
+  EXPECT_EQ(a[0], 1);
+  EXPECT_EQ(a[1], 0);
+  const auto gated = assign_estimates(truth, std::vector<Vector2>{{500, 0}}, 100.0);
+  EXPECT_EQ(gated[0], -1);
+  EXPECT_EQ(gated[1], -1);
+}
+
+}  // namespace
+}  // namespace infosched
