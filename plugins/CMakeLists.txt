@@ -2,5 +2,8 @@
 # infosched::core API with infosched_add_plugin(), exactly as out of tree.
 add_subdirectory(sensors/aoa)
 add_subdirectory(sensors/tdoa)
+add_subdirectory(rewards/renyi)
+add_subdirectory(rewards/kl)
+add_subdirectory(rewards/montecarlo)
 add_subdirectory(search/fixed)
 add_subdirectory(search/random)

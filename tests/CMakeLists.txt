@@ -14,7 +14,8 @@ set_target_properties(infosched_tests PROPERTIES BUILD_RPATH "${PROJECT_BINARY_D
 add_dependencies(infosched_tests infosched_test_no_manifest infosched_test_wrong_abi
   infosched_test_wrong_compiler infosched_test_duplicate_names infosched_test_clashing_name
   infosched_test_manifest_throws infosched_test_test_plugins
-  infosched_sensor_aoa infosched_sensor_tdoa infosched_search_fixed infosched_search_random)
+  infosched_sensor_aoa infosched_sensor_tdoa infosched_search_fixed infosched_search_random
+  infosched_reward_renyi infosched_reward_kl infosched_reward_montecarlo)
 gtest_discover_tests(infosched_tests DISCOVERY_TIMEOUT 120
   PROPERTIES ENVIRONMENT "INFOSCHED_PLUGIN_PATH=")
 

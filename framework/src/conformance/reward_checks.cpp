@@ -81,8 +81,10 @@ CheckResult check_reward_finite_nonnegative(const Reward& reward, const RewardCh
     for (const auto& sensors : {std::vector<const SensorModel*>{&a},
                                 std::vector<const SensorModel*>{&a, &b}}) {
       const auto plan = plan_for(sensors);
-      const double v = reward.evaluate(belief, plan, rng).value;
-      if (!std::isfinite(v) || v < -1e-12) {
+      const RewardEstimate e = reward.evaluate(belief, plan, rng);
+      const double v = e.value;
+      // Monte Carlo rewards may dip below zero by their sampling noise.
+      if (!std::isfinite(v) || v < -1e-12 - 3.0 * e.std_error) {
         return CheckResult::fail(name, "reward " + number(v) + " on random belief " +
                                            std::to_string(k));
       }
@@ -98,8 +100,9 @@ CheckResult check_reward_uninformative(const Reward& reward, const RewardCheckOp
   for (int k = 0; k < o.beliefs; ++k) {
     const BeliefView belief = random_belief(rng);
     const double informative = reward.evaluate(belief, plan_for({&sharp}), rng).value;
-    const double uninformative = reward.evaluate(belief, plan_for({&blind}), rng).value;
-    if (!(uninformative <= 1e-6 * informative + 1e-12)) {
+    const RewardEstimate blind_estimate = reward.evaluate(belief, plan_for({&blind}), rng);
+    const double uninformative = blind_estimate.value;
+    if (!(std::abs(uninformative) <= 1e-6 * informative + 1e-12 + 3.0 * blind_estimate.std_error)) {
       return CheckResult::fail(name, "noise std 5e7 m gives reward " + number(uninformative) +
                                          " against " + number(informative) +
                                          " for noise std 10 m; expected about zero");
@@ -169,9 +172,13 @@ CheckResult check_reward_separable(const Reward& reward, const RewardCheckOption
     const LinearPositionSensor blind(1e12);
     auto first = plan_for({&a, &blind});
     auto second = plan_for({&blind, &b});
-    const double sum =
-        reward.evaluate(belief, first, rng).value + reward.evaluate(belief, second, rng).value;
-    const double tolerance = 1e-9 * std::abs(joint.value) + 3.0 * joint.std_error + 1e-12;
+    const RewardEstimate a_only = reward.evaluate(belief, first, rng);
+    const RewardEstimate b_only = reward.evaluate(belief, second, rng);
+    const double sum = a_only.value + b_only.value;
+    const double tolerance =
+        1e-9 * std::abs(joint.value) + 1e-12 +
+        3.0 * std::sqrt(joint.std_error * joint.std_error + a_only.std_error * a_only.std_error +
+                        b_only.std_error * b_only.std_error);
     if (std::abs(joint.value - sum) > tolerance) {
       return CheckResult::fail(name, "plan of two gives " + number(joint.value) +
                                          ", sum of singles " + number(sum));

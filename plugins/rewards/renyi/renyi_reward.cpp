@@ -1,0 +1,29 @@
+// Reward plugin `renyi`: the expected Renyi divergence of order alpha between
+// posterior and prior, in closed form per Gaussian component (SPEC 3).
+
+#include "infosched/plugin/manifest.hpp"
+#include "infosched/reward/closed_form_reward.hpp"
+#include "infosched/reward/reward_mode_parameter.hpp"
+
+namespace {
+
+using namespace infosched;
+
+class RenyiReward final : public ClosedFormReward {
+ public:
+  explicit RenyiReward(const ParameterSet& p)
+      : ClosedFormReward(
+            reward_mode(p), [alpha = p.real("alpha")](const StackedMatrix& psi) { return expected_renyi(psi, alpha); },
+            [alpha = p.real("alpha")](double psi) { return expected_renyi(psi, alpha); }) {}
+};
+
+std::vector<PluginDescriptor> plugins() {
+  return {reward_plugin<RenyiReward>(
+      "renyi", "1.0.0", "Expected Renyi divergence (closed form per Gaussian component)",
+      {ParameterSpec::real("alpha", "", "order of the divergence").defaults_to(0.5).greater_than(0.0).less_than(1.0),
+       reward_mode_parameter()})};
+}
+
+}  // namespace
+
+INFOSCHED_PLUGIN_LIBRARY(plugins)

@@ -1,0 +1,272 @@
+// The closed-form rewards against an independent state-space computation of
+// the expected divergence between Gaussian posterior and prior, the KL limit,
+// and the Monte Carlo reference (linear-Gaussian, bearings and TDOA).
+
+#include <gtest/gtest.h>
+
+#include <Eigen/Cholesky>
+#include <Eigen/LU>
+#include <cmath>
+
+#include "infosched/conformance/gtest/conformance_suites.hpp"
+#include "infosched/conformance/load_plugin.hpp"
+#include "infosched/errors.hpp"
+#include "infosched/math/angles.hpp"
+#include "infosched/reward/reward.hpp"
+#include "infosched/sensing/sensor_model.hpp"
+
+namespace infosched {
+namespace {
+
+const std::filesystem::path kBuiltins = INFOSCHED_BUILTIN_PLUGIN_DIR;
+
+std::shared_ptr<const Reward> reward(const std::string& name, const std::map<std::string, ParameterValue>& p = {}) {
+  return conformance::load_reward_plugin(kBuiltins / ("infosched_reward_" + name + ".so"), name, p);
+}
+
+// z = H x + v, v ~ N(0, R): any H and R, for the linear-Gaussian checks.
+class MatrixSensor final : public SensorModel {
+ public:
+  MatrixSensor(MeasurementJacobian h, MeasurementMatrix r) : h_(std::move(h)), r_(std::move(r)) {}
+  int measurement_dimension() const override { return static_cast<int>(h_.rows()); }
+  std::span<const SettingSpec> settings() const override { return {}; }
+  MeasurementSpace measurement_space(const PlatformPose&, const SensorSetting&) const override {
+    MeasurementSpace s;
+    s.dimension = measurement_dimension();
+    for (int i = 0; i < s.dimension; ++i) s.components[static_cast<std::size_t>(i)] = {false, -1e6, 1e6};
+    return s;
+  }
+  MeasurementVector measure(const StateVector& x, const PlatformPose&, const SensorSetting&) const override {
+    return h_ * x;
+  }
+  MeasurementJacobian jacobian(const StateVector&, const PlatformPose&, const SensorSetting&) const override { return h_; }
+  MeasurementMatrix noise_covariance(const StateVector&, const PlatformPose&, const SensorSetting&) const override {
+    return r_;
+  }
+  MeasurementVector residual(const MeasurementVector& a, const MeasurementVector& b) const override { return a - b; }
+  double detection_probability(const StateVector&, const PlatformPose&, const SensorSetting&) const override { return 1; }
+  MeasurementVector sample(const StateVector& x, const PlatformPose& p, const SensorSetting& s,
+                           RandomGenerator& rng) const override {
+    MeasurementVector w(h_.rows());
+    for (int i = 0; i < w.size(); ++i) w[i] = standard_normal(rng);
+    return measure(x, p, s) + MeasurementMatrix(r_.llt().matrixL()) * w;
+  }
+  GaussianMixture birth_density(const MeasurementVector&, const PlatformPose&, const SensorSetting&,
+                                const BirthOptions&) const override {
+    throw DegenerateGeometryError("not used");
+  }
+
+ private:
+  MeasurementJacobian h_;
+  MeasurementMatrix r_;
+};
+
+StateMatrix random_covariance(RandomGenerator& rng) {
+  StateMatrix a;
+  for (int i = 0; i < 16; ++i) a(i) = 2.0 * uniform01(rng) - 1.0;
+  return a * a.transpose() * 50.0 + StateMatrix::Identity() * 5.0;
+}
+
+MeasurementJacobian random_h(int rows, RandomGenerator& rng) {
+  MeasurementJacobian h(rows, 4);
+  for (int i = 0; i < rows * 4; ++i) h(i) = 2.0 * uniform01(rng) - 1.0;
+  return h;
+}
+
+MeasurementMatrix random_r(int rows, RandomGenerator& rng) {
+  MeasurementMatrix a(rows, rows);
+  for (int i = 0; i < rows * rows; ++i) a(i) = uniform01(rng);
+  return a * a.transpose() * 30.0 + MeasurementMatrix::Identity(rows, rows) * 10.0;
+}
+
+// Independent: expected Renyi (or KL, alpha = 1) divergence between the Kalman
+// posterior and the prior, in state space (Gil, Alajaji and Linder 2013), with
+// the expectation over the innovation taken analytically.
+double state_space_expected_divergence(const StateMatrix& p, const Eigen::MatrixXd& h, const Eigen::MatrixXd& r,
+                                       double alpha) {
+  const Eigen::MatrixXd s = h * p * h.transpose() + r;
+  const Eigen::MatrixXd k = p * h.transpose() * s.inverse();
+  const StateMatrix post = p - k * s * k.transpose();
+  const StateMatrix spread = k * s * k.transpose();  // E[Delta Delta']
+  if (alpha == 1.0) {
+    const StateMatrix pinv = p.inverse();
+    return 0.5 * ((pinv * post).trace() + (pinv * spread).trace() - 4.0 + std::log(p.determinant() / post.determinant()));
+  }
+  const StateMatrix mix = alpha * p + (1.0 - alpha) * post;
+  return 0.5 * alpha * (mix.inverse() * spread).trace() -
+         std::log(mix.determinant() / (std::pow(post.determinant(), 1.0 - alpha) * std::pow(p.determinant(), alpha))) /
+             (2.0 * (alpha - 1.0));
+}
+
+BeliefView single_component(const StateMatrix& p, const StateVector& mean = StateVector::Zero()) {
+  BeliefView b;
+  b.hypothesis_probabilities = {1.0};
+  b.components.push_back(BeliefComponent{1.0, mean, p, 0, 0});
+  return b;
+}
+
+PlannedMeasurement planned(const SensorModel& s, Vector2 position = Vector2::Zero(), SensorSetting setting = {}) {
+  PlannedMeasurement m;
+  m.model = &s;
+  m.pose.position = position;
+  m.setting = setting;
+  return m;
+}
+
+TEST(ClosedFormRewards, MatchTheStateSpaceComputationFor1DAnd2DMeasurements) {
+  auto rng = make_keyed_generator(17);
+  const auto renyi = reward("renyi", {{"alpha", 0.5}});
+  const auto renyi_low = reward("renyi", {{"alpha", 0.2}});
+  const auto kl = reward("kl");
+  for (int trial = 0; trial < 20; ++trial) {
+    for (int d : {1, 2}) {
+      const StateMatrix p = random_covariance(rng);
+      const MatrixSensor sensor(random_h(d, rng), random_r(d, rng));
+      const BeliefView b = single_component(p);
+      const std::vector<PlannedMeasurement> plan{planned(sensor)};
+      const Eigen::MatrixXd h = sensor.jacobian({}, {}, {}), r = sensor.noise_covariance({}, {}, {});
+      for (const auto& [rw, alpha] : {std::pair{renyi, 0.5}, std::pair{renyi_low, 0.2}, std::pair{kl, 1.0}}) {
+        const double expected = state_space_expected_divergence(p, h, r, alpha);
+        const double got = rw->evaluate(b, plan, rng).value;
+        EXPECT_NEAR(got, expected, 1e-9 * std::abs(expected)) << "d = " << d << ", alpha = " << alpha;
+      }
+    }
+  }
+}
+
+TEST(ClosedFormRewards, JointModeMatchesTheStackedStateSpaceComputation) {
+  auto rng = make_keyed_generator(19);
+  const auto renyi = reward("renyi", {{"alpha", 0.5}, {"mode", std::string("joint")}});
+  const auto separable = reward("renyi", {{"alpha", 0.5}});
+  for (int trial = 0; trial < 10; ++trial) {
+    const StateMatrix p = random_covariance(rng);
+    const MatrixSensor a(random_h(1, rng), random_r(1, rng)), b(random_h(2, rng), random_r(2, rng));
+    Eigen::MatrixXd h(3, 4), r = Eigen::MatrixXd::Zero(3, 3);
+    h << Eigen::MatrixXd(a.jacobian({}, {}, {})), Eigen::MatrixXd(b.jacobian({}, {}, {}));
+    r.topLeftCorner(1, 1) = a.noise_covariance({}, {}, {});
+    r.bottomRightCorner(2, 2) = b.noise_covariance({}, {}, {});
+    const std::vector<PlannedMeasurement> plan{planned(a), planned(b)};
+    const double expected = state_space_expected_divergence(p, h, r, 0.5);
+    EXPECT_NEAR(renyi->evaluate(single_component(p), plan, rng).value, expected, 1e-9 * expected);
+    // Diminishing returns: jointly less than the two alone added up (the
+    // separable sum without its 1/m).
+    const double alone = 2.0 * separable->evaluate(single_component(p), plan, rng).value;
+    EXPECT_LT(expected, alone);
+  }
+}
+
+TEST(ClosedFormRewards, RenyiTendsToKlAsAlphaTendsToOne) {
+  auto rng = make_keyed_generator(23);
+  const StateMatrix p = random_covariance(rng);
+  const MatrixSensor sensor(random_h(2, rng), random_r(2, rng));
+  const std::vector<PlannedMeasurement> plan{planned(sensor)};
+  const double kl = reward("kl")->evaluate(single_component(p), plan, rng).value;
+  double previous_gap = std::numeric_limits<double>::infinity();
+  for (double alpha : {0.9, 0.99, 0.999, 0.9999}) {
+    const double v = reward("renyi", {{"alpha", alpha}})->evaluate(single_component(p), plan, rng).value;
+    const double gap = std::abs(v - kl);
+    EXPECT_LT(gap, previous_gap);
+    previous_gap = gap;
+  }
+  EXPECT_LT(previous_gap, 1e-3 * kl);
+}
+
+TEST(ClosedFormRewards, WeightsAndDetectionProbabilityScaleTheSum) {
+  auto rng = make_keyed_generator(29);
+  const StateMatrix p = random_covariance(rng);
+  const MatrixSensor sensor(random_h(1, rng), random_r(1, rng));
+  const std::vector<PlannedMeasurement> one{planned(sensor)}, two{planned(sensor), planned(sensor)};
+  const auto renyi = reward("renyi");
+  BeliefView b = single_component(p);
+  const double base = renyi->evaluate(b, one, rng).value;
+  b.components[0].weight = 0.25;
+  EXPECT_NEAR(renyi->evaluate(b, one, rng).value, 0.25 * base, 1e-12);
+  // Separable: the same sensor twice, each with P(j) = 1/2.
+  EXPECT_NEAR(renyi->evaluate(b, two, rng).value, 0.25 * base, 1e-12);
+}
+
+double relative(double a, double b) { return std::abs(a - b) / std::abs(b); }
+
+TEST(MonteCarloReward, AgreesWithTheClosedFormInTheLinearGaussianCase) {
+  auto rng = make_keyed_generator(31);
+  const auto mc = reward("montecarlo", {{"samples", std::int64_t{3000}}, {"inner_samples", std::int64_t{300}}});
+  const auto renyi = reward("renyi");
+  for (int d : {1, 2}) {
+    const StateMatrix p = random_covariance(rng);
+    const MatrixSensor sensor(random_h(d, rng), random_r(d, rng));
+    const std::vector<PlannedMeasurement> plan{planned(sensor)};
+    const double exact = renyi->evaluate(single_component(p), plan, rng).value;
+    const RewardEstimate e = mc->evaluate(single_component(p), plan, rng);
+    EXPECT_NEAR(e.value, exact, 3.0 * e.std_error) << "d = " << d << ", standard error " << e.std_error;
+    EXPECT_LT(e.std_error, 0.05 * exact);
+  }
+}
+
+TEST(MonteCarloReward, AgreesWithRenyiForBearingsAndTdoaAtSmallPsi) {
+  // A target 2.5 km away, position std 30 m: the bearing spread (0.012 rad) is
+  // small against the 3 degree noise, and the TDOA baseline (oriented across
+  // the line of sight) sees a path-difference spread of about 1 m against its
+  // 1.8 m noise, so linearisation holds.
+  auto rng = make_keyed_generator(37);
+  const auto mc = reward("montecarlo", {{"samples", std::int64_t{8000}}, {"inner_samples", std::int64_t{200}}});
+  const auto renyi = reward("renyi");
+  StateMatrix p = StateMatrix::Identity() * 25.0;
+  p(kX, kX) = p(kY, kY) = 30.0 * 30.0;
+  StateVector mean;
+  mean << 2000, 10, 1500, -5;
+  const auto aoa = conformance::load_sensor_plugin(kBuiltins / "infosched_sensor_aoa.so", "aoa");
+  const auto tdoa = conformance::load_sensor_plugin(kBuiltins / "infosched_sensor_tdoa.so", "tdoa");
+  for (const auto& [sensor, setting] : {std::pair{aoa, SensorSetting{}}, std::pair{tdoa, SensorSetting{127.0}}}) {
+    const std::vector<PlannedMeasurement> plan{planned(*sensor, Vector2::Zero(), setting)};
+    const double closed = renyi->evaluate(single_component(p, mean), plan, rng).value;
+    const RewardEstimate e = mc->evaluate(single_component(p, mean), plan, rng);
+    EXPECT_LT(relative(e.value, closed), 0.05) << "closed " << closed << ", Monte Carlo " << e.value << " +- "
+                                               << e.std_error;
+  }
+}
+
+TEST(MonteCarloReward, DocumentsWhereLinearisationBreaksDown) {
+  // Position std 800 m at 1 km: the bearing spread is far from linear; the
+  // closed form (linearised at the mean) overstates the information by more
+  // than the 5% tolerance of the small-Psi case.
+  auto rng = make_keyed_generator(41);
+  const auto mc = reward("montecarlo", {{"samples", std::int64_t{3000}}, {"inner_samples", std::int64_t{200}}});
+  const auto renyi = reward("renyi");
+  StateMatrix p = StateMatrix::Identity() * 25.0;
+  p(kX, kX) = p(kY, kY) = 800.0 * 800.0;
+  StateVector mean;
+  mean << 1000, 0, 0, 0;
+  const auto aoa = conformance::load_sensor_plugin(kBuiltins / "infosched_sensor_aoa.so", "aoa");
+  const std::vector<PlannedMeasurement> plan{planned(*aoa)};
+  const double closed = renyi->evaluate(single_component(p, mean), plan, rng).value;
+  const RewardEstimate e = mc->evaluate(single_component(p, mean), plan, rng);
+  RecordProperty("closed_form", std::to_string(closed));
+  RecordProperty("monte_carlo", std::to_string(e.value));
+  EXPECT_GT(relative(e.value, closed), 0.05) << "closed " << closed << ", Monte Carlo " << e.value;
+}
+
+// The conformance suites on the reward plugins.
+struct RenyiFactory {
+  static std::shared_ptr<const Reward> make() { return reward("renyi"); }
+};
+struct RenyiJointFactory {
+  static std::shared_ptr<const Reward> make() { return reward("renyi", {{"mode", std::string("joint")}}); }
+};
+struct KlFactory {
+  static std::shared_ptr<const Reward> make() { return reward("kl"); }
+};
+struct MonteCarloFactory {
+  static std::shared_ptr<const Reward> make() {
+    return reward("montecarlo", {{"samples", std::int64_t{300}}, {"inner_samples", std::int64_t{100}}});
+  }
+  static conformance::RewardCheckOptions options() { return {.seed = 5, .beliefs = 4}; }
+};
+
+}  // namespace
+
+namespace conformance {
+using RewardFactories = ::testing::Types<RenyiFactory, RenyiJointFactory, KlFactory, MonteCarloFactory>;
+INSTANTIATE_TYPED_TEST_SUITE_P(Builtin, RewardConformance, RewardFactories);
+}  // namespace conformance
+
+}  // namespace infosched
