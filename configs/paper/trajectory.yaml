@@ -5,9 +5,9 @@
 # here: q = 0.25 m^2/s^3 for truth and tracker keeps the targets near the
 # paper's straight paths (about 200 m spread at the end) and the bound valid.
 #
-# Policies so far: a random velocity at each decision (the paper's baseline)
-# and a fixed heading. The Renyi-scheduled policies arrive with the reward
-# and search plugins.
+# Policies: random velocities (the paper's reference), Renyi-scheduled
+# coordinate search over the grid (the paper's), and the quasi-continuous
+# weighted-best and continuous NLopt variants.
 description: "Paper experiment B: trajectory control"
 experiment:
   name: trajectory
@@ -58,13 +58,29 @@ platforms:
       - plugin: aoa
         params: {sigma_deg: 1}
 policies:
-  - name: random
+  - name: random            # a random grid velocity at each decision
     search: {plugin: random}
     actions:
       - {platform: C1, velocities: {directions: 8, speeds: 3}}
       - {platform: C2, velocities: {directions: 8, speeds: 3}}
-  - name: fixed_heading
-    search: {plugin: fixed}
+  - name: scheduled         # Renyi, alpha = 0.5, coordinate search over the p x q grid
+    reward: {plugin: renyi, params: {alpha: 0.5}}
+    search: {plugin: coordinate}
+    lookahead_s: 2
     actions:
       - {platform: C1, velocities: {directions: 8, speeds: 3}}
       - {platform: C2, velocities: {directions: 8, speeds: 3}}
+  - name: weighted_best     # blend of the best 3 grid velocities
+    reward: {plugin: renyi, params: {alpha: 0.5}}
+    search: {plugin: weighted_best, params: {k: 3}}
+    lookahead_s: 2
+    actions:
+      - {platform: C1, velocities: {directions: 8, speeds: 3, continuous: true}}
+      - {platform: C2, velocities: {directions: 8, speeds: 3, continuous: true}}
+  - name: nlopt             # continuous velocity from the best grid action
+    reward: {plugin: renyi, params: {alpha: 0.5}}
+    search: {plugin: nlopt, params: {algorithm: LN_BOBYQA, max_evaluations: 20}}
+    lookahead_s: 2
+    actions:
+      - {platform: C1, velocities: {directions: 8, speeds: 3, continuous: true}}
+      - {platform: C2, velocities: {directions: 8, speeds: 3, continuous: true}}

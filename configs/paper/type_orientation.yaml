@@ -4,9 +4,8 @@
 # the second sensor at t = 39 s. The truth is driven by the same process noise
 # the tracker assumes (q = 1 m^2/s^3), so the Cramer-Rao bound is a true bound.
 #
-# Policies so far: the paper's baseline (both AOA always) and a random choice
-# of type and orientation. S1 and S2 (Renyi-scheduled) arrive with the reward
-# plugins.
+# Policies: the paper's baseline, S1 and S2 (Renyi, alpha = 0.5, exhaustive
+# over each sensor's choices), and a uniformly random choice for reference.
 description: "Paper experiment A: sensor type and orientation"
 experiment:
   name: type_orientation
@@ -52,17 +51,27 @@ platforms:
       - plugin: tdoa
         params: {sigma_ns: 6, r_m: 50}
 policies:
-  - name: baseline
+  - name: baseline          # both sensors AOA always
     search: {plugin: fixed}
     actions:
       - {platform: S1, sensors: [aoa]}
       - {platform: S2, sensors: [aoa]}
-  - name: random
+  - name: S1                # choose AOA or TDOA, orientation fixed at 0 deg
+    reward: {plugin: renyi, params: {alpha: 0.5}}
+    search: {plugin: grid}
+    lookahead_s: 2
+    actions:
+      - {platform: S1, sensors: [aoa, tdoa], settings: {tdoa: {orientation_deg: [0]}}}
+      - {platform: S2, sensors: [aoa, tdoa], settings: {tdoa: {orientation_deg: [0]}}}
+  - name: S2                # choose type and orientation, q_phi = 8: 0, 22.5, ..., 157.5 deg
+    reward: {plugin: renyi, params: {alpha: 0.5}}
+    search: {plugin: grid}
+    lookahead_s: 2
+    actions:
+      - {platform: S1, sensors: [aoa, tdoa], settings: {tdoa: {orientation_deg: {count: 8}}}}
+      - {platform: S2, sensors: [aoa, tdoa], settings: {tdoa: {orientation_deg: {count: 8}}}}
+  - name: random            # uniformly random type and orientation (reference)
     search: {plugin: random}
     actions:
-      - platform: S1
-        sensors: [aoa, tdoa]
-        settings: {tdoa: {orientation_deg: {count: 8}}}   # q_phi = 8: 0, 22.5, ..., 157.5
-      - platform: S2
-        sensors: [aoa, tdoa]
-        settings: {tdoa: {orientation_deg: {count: 8}}}
+      - {platform: S1, sensors: [aoa, tdoa], settings: {tdoa: {orientation_deg: {count: 8}}}}
+      - {platform: S2, sensors: [aoa, tdoa], settings: {tdoa: {orientation_deg: {count: 8}}}}

@@ -154,19 +154,37 @@ void MhtTracker::remove_dead_tracks(double t) {
 BeliefView MhtTracker::belief(double t) const {
   BeliefView view;
   view.time_s = t;
+  // Hypotheses share unchanged tracks; a shared track's components appear once
+  // with the summed share (rewards are linear in the component weights), under
+  // the hypothesis and target index of its first occurrence.
+  struct Entry {
+    std::size_t first_component;
+    double share;
+  };
+  std::vector<std::pair<const Track*, Entry>> seen;
+  std::vector<double> shares;
   for (std::size_t h = 0; h < hypotheses_.size(); ++h) {
     const Hypothesis& hyp = hypotheses_[h];
     const double p = std::exp(hyp.log_weight);
     view.hypothesis_probabilities.push_back(p);
     const double per_target = hyp.tracks.empty() ? 0.0 : p / static_cast<double>(hyp.tracks.size());
     for (std::size_t i = 0; i < hyp.tracks.size(); ++i) {
-      const Track& track = *hyp.tracks[i];
-      for (const auto& c : track.density.components()) {
-        const GaussianComponent pc = predict_component(c, options_.process_noise_q, t - track.time_s);
-        view.components.push_back(BeliefComponent{per_target * c.weight, pc.mean, pc.covariance,
-                                                  static_cast<int>(h), static_cast<int>(i)});
+      const Track* track = hyp.tracks[i].get();
+      auto it = std::find_if(seen.begin(), seen.end(), [&](const auto& e) { return e.first == track; });
+      if (it != seen.end()) {
+        it->second.share += per_target;
+        continue;
+      }
+      seen.push_back({track, Entry{view.components.size(), per_target}});
+      for (const auto& c : track->density.components()) {
+        const GaussianComponent pc = predict_component(c, options_.process_noise_q, t - track->time_s);
+        view.components.push_back(BeliefComponent{c.weight, pc.mean, pc.covariance, static_cast<int>(h),
+                                                  static_cast<int>(i)});
       }
     }
+  }
+  for (const auto& [track, entry] : seen) {
+    for (std::size_t k = 0; k < track->density.size(); ++k) view.components[entry.first_component + k].weight *= entry.share;
   }
   return view;
 }

@@ -30,6 +30,11 @@ class RewardObjective final : public Objective {
 
   int platform_count() const override { return static_cast<int>(platforms_.size()); }
   double evaluate(std::span<const PlatformAction> joint) const override;
+  // For a separable reward, the other platforms' terms are computed once and
+  // each candidate costs one sensor's term.
+  void evaluate_platform(int platform, std::span<const PlatformAction> base,
+                         std::span<const PlatformAction> candidates,
+                         std::span<double> rewards) const override;
 
  private:
   const Reward& reward_;
@@ -37,6 +42,7 @@ class RewardObjective final : public Objective {
   std::span<const PlatformAtDecision> platforms_;
   double lookahead_s_;
   RandomGenerator& rng_;
+  PlannedMeasurement planned(std::size_t platform, const PlatformAction& a) const;
   mutable std::vector<PlannedMeasurement> plan_;  // reused: no allocation per evaluation
 };
 

@@ -1,0 +1,119 @@
+// Search plugin `nlopt`: continuous velocity inside the disk |v| <= v_max.
+// Starts from the best grid action (a coordinate pass over the discrete set),
+// then for each velocity-controlled platform in turn (others held) maximises
+// the objective over (speed, heading) in [0, v_max] x [-pi, pi] with a
+// derivative-free NLopt algorithm. A result below the grid's is discarded, so
+// it never scores below the best grid action.
+
+#include <nlopt.hpp>
+
+#include <cmath>
+#include <map>
+
+#include "infosched/math/angles.hpp"
+#include "infosched/plugin/manifest.hpp"
+#include "infosched/search/action_search.hpp"
+#include "infosched/search/coordinate_step.hpp"
+
+namespace {
+
+using namespace infosched;
+
+const std::map<std::string, nlopt::algorithm>& algorithms() {
+  static const std::map<std::string, nlopt::algorithm> table{
+      {"LN_BOBYQA", nlopt::LN_BOBYQA},   {"LN_COBYLA", nlopt::LN_COBYLA}, {"LN_NELDERMEAD", nlopt::LN_NELDERMEAD},
+      {"LN_SBPLX", nlopt::LN_SBPLX},     {"LN_PRAXIS", nlopt::LN_PRAXIS}, {"GN_DIRECT_L", nlopt::GN_DIRECT_L},
+      {"GN_CRS2_LM", nlopt::GN_CRS2_LM},
+  };
+  return table;
+}
+
+std::vector<std::string> algorithm_names() {
+  std::vector<std::string> names;
+  for (const auto& [name, unused] : algorithms()) names.push_back(name);
+  return names;
+}
+
+struct PlatformProblem {
+  const Objective* objective;
+  JointAction* joint;
+  std::size_t platform;
+  int evaluations = 0;
+};
+
+double polar_objective(unsigned, const double* x, double*, void* data) {
+  auto* p = static_cast<PlatformProblem*>(data);
+  (*p->joint)[p->platform].velocity = {x[0] * std::cos(x[1]), x[0] * std::sin(x[1])};
+  ++p->evaluations;
+  return p->objective->evaluate(*p->joint);
+}
+
+class NloptSearch final : public ActionSearch {
+ public:
+  explicit NloptSearch(const ParameterSet& p)
+      : algorithm_(algorithms().at(p.string("algorithm"))),
+        xtol_rel_(p.real("xtol_rel")),
+        max_evaluations_(static_cast<int>(p.integer("max_evaluations"))) {}
+
+  SearchCapabilities capabilities() const override {
+    return {.optimises = true, .exhaustive = false, .continuous_velocity = true};
+  }
+
+  SearchResult search(const Objective& objective, const ActionSpace& space,
+                      std::span<const PlatformAction> previous, RandomGenerator&) const override {
+    SearchResult r;
+    r.action = starting_point(space, previous);
+    coordinate_pass(objective, space, r.action, r.evaluations);
+    double best = objective.evaluate(r.action);
+    ++r.evaluations;
+    for (int p = 0; p < space.platform_count(); ++p) {
+      const PlatformActionSpace& s = space.platform(p);
+      if (!s.continuous_velocity()) continue;
+      JointAction trial = r.action;
+      PlatformProblem problem{&objective, &trial, static_cast<std::size_t>(p)};
+      const Vector2 v0 = r.action[static_cast<std::size_t>(p)].velocity;
+      std::vector<double> x{std::min(v0.norm(), s.max_speed_mps()), v0.norm() > 0 ? std::atan2(v0.y(), v0.x()) : 0.0};
+      try {
+        nlopt::opt opt(algorithm_, 2);
+        opt.set_lower_bounds({0.0, -kPi});
+        opt.set_upper_bounds({s.max_speed_mps(), kPi});
+        opt.set_max_objective(polar_objective, &problem);
+        opt.set_xtol_rel(xtol_rel_);
+        opt.set_maxeval(max_evaluations_);
+        opt.set_initial_step({0.25 * s.max_speed_mps(), 0.5});
+        double value = 0.0;
+        opt.optimize(x, value);
+        // Score the final point itself (the optimiser's value may be of another iterate).
+        trial[static_cast<std::size_t>(p)].velocity = {x[0] * std::cos(x[1]), x[0] * std::sin(x[1])};
+        value = objective.evaluate(trial);
+        ++problem.evaluations;
+        if (value > best) {
+          best = value;
+          r.action = trial;
+        }
+      } catch (const std::exception&) {
+        // Roundoff or a failed optimiser: keep the grid's action for this platform.
+      }
+      r.evaluations += problem.evaluations;
+    }
+    r.reward = best;
+    return r;
+  }
+
+ private:
+  nlopt::algorithm algorithm_;
+  double xtol_rel_;
+  int max_evaluations_;
+};
+
+std::vector<PluginDescriptor> plugins() {
+  return {search_plugin<NloptSearch>(
+      "nlopt", "1.0.0", "Continuous velocity in |v| <= v_max by NLopt, from the best grid action",
+      {ParameterSpec::string("algorithm", "derivative-free NLopt algorithm").defaults_to(std::string("LN_BOBYQA")).one_of(algorithm_names()),
+       ParameterSpec::real("xtol_rel", "", "relative tolerance on (speed, heading)").defaults_to(1e-3).greater_than(0.0),
+       ParameterSpec::integer("max_evaluations", "", "objective evaluations per platform").defaults_to(std::int64_t{60}).at_least(1)})};
+}
+
+}  // namespace
+
+INFOSCHED_PLUGIN_LIBRARY(plugins)

@@ -1,0 +1,2 @@
+infosched_add_plugin(infosched_search_weighted_best SOURCES weighted_best_search.cpp
+  OUTPUT_DIRECTORY ${INFOSCHED_PLUGIN_OUTPUT_DIR} INSTALL)
