@@ -4,6 +4,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -17,6 +18,7 @@
 #include "infosched/metrics/aggregate.hpp"
 #include "infosched/sim/parallel_runner.hpp"
 #include "infosched/sim/policy_evaluation.hpp"
+#include "infosched/util/suggest.hpp"
 #include "infosched/version.hpp"
 #include "plot_script.hpp"
 
@@ -30,6 +32,7 @@ struct RunOptions {
   int threads = 0;  // 0: the config's
   long long seed = -1;
   std::string out;
+  std::vector<std::string> policies;  // empty: all
   bool plot = true;
 };
 
@@ -88,7 +91,21 @@ int run(const RunOptions& o) {
   for (const auto& problem : registry.load_problems()) std::cerr << "infosched: warning: " << problem << "\n";
   const ExperimentConfig config = load_experiment_config(o.config, registry);
   const Scenario scenario = build_scenario(config);
-  const std::vector<Policy> policies = build_policies(config);
+  std::vector<Policy> policies = build_policies(config);
+  if (!o.policies.empty()) {
+    std::vector<Policy> chosen;
+    std::vector<std::string> names;
+    for (const auto& p : policies) names.push_back(p.name);
+    for (const auto& wanted : o.policies) {
+      const auto it = std::find_if(policies.begin(), policies.end(), [&](const Policy& p) { return p.name == wanted; });
+      if (it == policies.end()) {
+        throw ConfigError(SourceLocation{o.config, 0, 0, "policies"},
+                          "no policy named '" + wanted + "'; the config has: " + join(names));
+      }
+      chosen.push_back(*it);
+    }
+    policies = std::move(chosen);
+  }
   const auto runs = static_cast<std::size_t>(o.runs > 0 ? o.runs : config.experiment.realisations);
   const int threads = o.threads > 0 ? o.threads : static_cast<int>(config.experiment.threads);
   const std::uint64_t seed = o.seed >= 0 ? static_cast<std::uint64_t>(o.seed) : config.experiment.seed;
@@ -165,6 +182,7 @@ void add_run_command(CLI::App& app, Command& selected) {
   cmd->add_option("--threads", o->threads, "threads (default: the config's)")->check(CLI::Range(1, 256));
   cmd->add_option("--seed", o->seed, "seed (default: the config's)")->check(CLI::NonNegativeNumber);
   cmd->add_option("--out", o->out, "output directory (default: the config's output_dir)");
+  cmd->add_option("--policy", o->policies, "run only this policy (repeatable; default: all)");
   cmd->add_flag("!--no-plot", o->plot, "skip the plots");
   cmd->callback([&selected, o] { selected = [o] { return run(*o); }; });
 }

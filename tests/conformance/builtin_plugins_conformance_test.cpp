@@ -45,7 +45,17 @@ struct RandomFactory {
                               {{"continuous", true}});
   }
 };
-using SearchFactories = ::testing::Types<FixedFactory, RandomFactory>;
+template <const char* Name>
+struct BuiltinSearchFactory {
+  static std::shared_ptr<const ActionSearch> make() {
+    return load_search_plugin(kBuiltins / ("infosched_search_" + std::string(Name) + ".so"), Name);
+  }
+};
+constexpr char kGrid[] = "grid", kCoordinate[] = "coordinate", kJoint[] = "joint", kWeightedBest[] = "weighted_best",
+               kNlopt[] = "nlopt";
+using SearchFactories =
+    ::testing::Types<FixedFactory, RandomFactory, BuiltinSearchFactory<kGrid>, BuiltinSearchFactory<kCoordinate>,
+                     BuiltinSearchFactory<kJoint>, BuiltinSearchFactory<kWeightedBest>, BuiltinSearchFactory<kNlopt>>;
 INSTANTIATE_TYPED_TEST_SUITE_P(Builtin, SearchConformance, SearchFactories);
 
 TEST(ConformanceCanFail, SensorWithWrongJacobianFailsTheJacobianCheck) {

@@ -43,7 +43,7 @@ cli_test(validate_param_unknown 2 "param_unknown\\.yaml:10:[0-9]+: platforms\\[1
 cli_test(validate_param_range 2 "param_range\\.yaml:10:[0-9]+: platforms\\[1\\]\\.sensors\\[0\\]\\.params\\.sigma_deg: must be a real number in \\(0, 180\\) \\(deg\\), got 0" ARGS validate ${CONFIGS}/bad/param_range.yaml)
 cli_test(validate_param_type 2 "param_type\\.yaml:10:[0-9]+: platforms\\[1\\]\\.sensors\\[0\\]\\.params\\.sigma_deg: expected a real number" ARGS validate ${CONFIGS}/bad/param_type.yaml)
 cli_test(validate_param_missing 2 "param_missing\\.yaml:[0-9]+:[0-9]+: policies\\[0\\]\\.search\\.params\\.gain: missing required parameter 'gain'" ARGS validate ${CONFIGS}/bad/param_missing.yaml ENV ${TESTLIB})
-cli_test(validate_unknown_plugin 2 "unknown_plugin\\.yaml:15:15: policies\\[0\\]\\.search\\.plugin: unknown search plugin 'fixd' \\(did you mean 'fixed'\\?\\); known search plugins: fixed, random" ARGS validate ${CONFIGS}/bad/unknown_plugin.yaml)
+cli_test(validate_unknown_plugin 2 "unknown_plugin\\.yaml:15:15: policies\\[0\\]\\.search\\.plugin: unknown search plugin 'fixd' \\(did you mean 'fixed'\\?\\); known search plugins: coordinate, fixed, grid, joint, nlopt, random, weighted_best" ARGS validate ${CONFIGS}/bad/unknown_plugin.yaml)
 cli_test(validate_factory_throws 2 "factory_throws\\.yaml:[0-9]+:[0-9]+: .*refused to start: gain and mode do not go together" ARGS validate ${CONFIGS}/bad/factory_throws.yaml ENV ${TESTLIB})
 
 # `infosched simulate` on the paper scenarios: files, plot, statistics, threads.
@@ -60,7 +60,7 @@ set_tests_properties(sim.statistics_trajectory PROPERTIES DEPENDS cli.simulate_t
 add_test(NAME sim.threads_bit_identical
   COMMAND ${CMAKE_COMMAND} -DINFOSCHED=$<TARGET_FILE:infosched> -DCONFIG=${PAPER}/trajectory.yaml
           -DOUT=${SIM_OUT}/threads -P ${CMAKE_CURRENT_SOURCE_DIR}/simulate_threads.cmake)
-cli_test(simulate_unknown_policy 2 "no policy named 'nope'; the config has: baseline, random" ARGS simulate ${PAPER}/type_orientation.yaml --out ${SIM_OUT}/x --policy nope)
+cli_test(simulate_unknown_policy 2 "no policy named 'nope'; the config has: baseline, S1, S2, random" ARGS simulate ${PAPER}/type_orientation.yaml --out ${SIM_OUT}/x --policy nope)
 
 # `infosched run` with the tracker in the loop, at fewer realisations than the
 # paper: tracker quality against the Cramer-Rao bound and NEES consistency
@@ -74,7 +74,7 @@ add_test(NAME run.tracker_quality_type_orientation
           baseline rms_over_pcrlb "<" 1.5  baseline nees_mean ">" 3.29  baseline nees_mean "<" 4.71
           baseline final_cardinality_correct ">=" 0.95)
 set_tests_properties(run.tracker_quality_type_orientation PROPERTIES DEPENDS cli.run_type_orientation)
-cli_test(run_trajectory 0 "random .*realisations in" ARGS run ${PAPER}/trajectory.yaml --runs 60 --out ${RUN_OUT}/run_b --no-plot)
+cli_test(run_trajectory 0 "random .*realisations in" ARGS run ${PAPER}/trajectory.yaml --runs 60 --policy random --policy scheduled --out ${RUN_OUT}/run_b --no-plot)
 add_test(NAME run.cardinality_trajectory
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_summary.py ${RUN_OUT}/run_b
           random final_cardinality_correct ">=" 0.93)
