@@ -14,5 +14,6 @@ void add_plugin_commands(CLI::App& app, Command& selected);
 void add_validate_command(CLI::App& app, Command& selected);
 void add_simulate_command(CLI::App& app, Command& selected);
 void add_run_command(CLI::App& app, Command& selected);
+void add_reward_command(CLI::App& app, Command& selected);
 
 }  // namespace infosched::cli

@@ -84,3 +84,10 @@ add_test(NAME run.cardinality_with_clutter
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_summary.py ${RUN_OUT}/run_c
           random final_cardinality_correct ">=" 0.9  random rms_position_m "<" 100)
 set_tests_properties(run.cardinality_with_clutter PROPERTIES DEPENDS cli.run_trajectory_clutter)
+
+# `infosched reward CASE.json`.
+set(CASES ${CMAKE_CURRENT_SOURCE_DIR}/../configs/reward)
+cli_test(reward_case 0 "\"rewards\": \\[[^]]*0\\.0145005" ARGS reward ${CASES}/bearing_case.json)
+cli_test(reward_bad_covariance 2 "belief\\.hypotheses\\[0\\]\\.targets\\[0\\]\\.components\\[0\\]\\.covariance: must be symmetric positive definite" ARGS reward ${CASES}/bad_covariance.json)
+cli_test(reward_bad_sensor_index 2 "actions\\[0\\]\\[0\\]\\.sensor: must be an index below 2" ARGS reward ${CASES}/bad_sensor_index.json)
+cli_test(reward_missing_file 2 "nowhere\\.json: cannot be read" ARGS reward ${CASES}/nowhere.json)

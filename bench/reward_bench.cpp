@@ -1,0 +1,168 @@
+// Reward kernels and whole scheduling decisions:
+// - closed-form component-action evaluations per second (renyi, kl; separable
+//   and joint), on a belief of many components and a bearings plan;
+// - one decision of scenario A (S2: grid over type and 8 orientations) and of
+//   scenario B (coordinate grid, weighted-best, NLopt), on a belief taken from
+//   the tracker mid-run;
+// - the Monte Carlo reward on the same decision at about 1% standard error.
+#include <benchmark/benchmark.h>
+
+#include "infosched/config/experiment_config.hpp"
+#include "infosched/conformance/load_plugin.hpp"
+#include "infosched/policy/reward_objective.hpp"
+#include "infosched/search/action_search.hpp"
+#include "infosched/sim/engine.hpp"
+#include "infosched/tracking/mht_tracker.hpp"
+
+namespace {
+
+using namespace infosched;
+
+const std::string kPlugins = INFOSCHED_BUILTIN_PLUGIN_DIR;
+
+BeliefView many_components(int n) {
+  BeliefView b;
+  b.hypothesis_probabilities = {1.0};
+  for (int i = 0; i < n; ++i) {
+    BeliefComponent c;
+    c.weight = 1.0 / n;
+    c.mean << 1000.0 + 10.0 * i, 5.0, 2000.0 - 7.0 * i, -3.0;
+    c.covariance = StateMatrix::Identity() * 100.0;
+    c.covariance(kX, kX) = c.covariance(kY, kY) = 400.0 + i;
+    b.components.push_back(c);
+  }
+  return b;
+}
+
+void BM_ClosedFormComponentEvaluations(benchmark::State& state, const char* reward_name, const char* mode) {
+  const auto reward = conformance::load_reward_plugin(kPlugins + "/infosched_reward_" + reward_name + ".so",
+                                                      reward_name, {{"mode", std::string(mode)}});
+  const auto aoa = conformance::load_sensor_plugin(kPlugins + "/infosched_sensor_aoa.so", "aoa");
+  const BeliefView belief = many_components(256);
+  std::vector<PlannedMeasurement> plan(2);
+  for (int j = 0; j < 2; ++j) {
+    plan[static_cast<std::size_t>(j)].model = aoa.get();
+    plan[static_cast<std::size_t>(j)].pose.position = {0.0, 500.0 * j};
+  }
+  auto rng = make_keyed_generator(1);
+  for (auto _ : state) {
+    plan[0].pose.position.x() += 1e-6;
+    benchmark::DoNotOptimize(reward->evaluate(belief, plan, rng).value);
+  }
+  // One component-action pair: one component scored for one planned sensor.
+  state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(belief.components.size() * plan.size()));
+}
+BENCHMARK_CAPTURE(BM_ClosedFormComponentEvaluations, renyi_separable, "renyi", "separable");
+BENCHMARK_CAPTURE(BM_ClosedFormComponentEvaluations, renyi_joint, "renyi", "joint");
+BENCHMARK_CAPTURE(BM_ClosedFormComponentEvaluations, kl_separable, "kl", "separable");
+BENCHMARK_CAPTURE(BM_ClosedFormComponentEvaluations, kl_joint, "kl", "joint");
+
+// The state of a decision mid-run: the tracker after `until_s` of the first
+// policy's measurements, and the platforms there.
+struct Decision {
+  ExperimentConfig config;
+  Scenario scenario;
+  std::vector<Policy> policies;
+  std::unique_ptr<MhtTracker> tracker;
+  double time_s = 0.0;
+  std::vector<PlatformAtDecision> platforms;
+  JointAction previous;
+};
+
+std::unique_ptr<Decision> decision_at(const char* config_name, const char* policy, double until_s) {
+  auto d = std::make_unique<Decision>();
+  PluginRegistry registry = PluginRegistry::with_default_paths();
+  d->config = load_experiment_config(std::string(INFOSCHED_SOURCE_DIR) + "/configs/paper/" + config_name, registry);
+  d->scenario = build_scenario(d->config);
+  d->policies = build_policies(d->config);
+  const Policy* p = nullptr;
+  for (const auto& candidate : d->policies)
+    if (candidate.name == policy) p = &candidate;
+  const Truth truth(d->scenario, 1, 0);
+  d->tracker = std::make_unique<MhtTracker>(d->config.tracker);
+  const RunRecord record = run_policy(d->scenario, truth, *p, d->tracker.get(), Probe{});
+  // Replay into a fresh tracker up to the decision time.
+  d->tracker = std::make_unique<MhtTracker>(d->config.tracker);
+  for (const auto& m : record.measurements) {
+    if (m.time_s > until_s) break;
+    const auto& sensor = d->scenario.platforms[static_cast<std::size_t>(m.platform)].sensors[static_cast<std::size_t>(m.sensor)];
+    d->tracker->update(m, *sensor.model, sensor.false_alarm_rate_hz);
+    d->time_s = m.time_s;
+  }
+  const auto poses = platform_poses(d->scenario, record.decisions, d->time_s);
+  for (std::size_t j = 0; j < d->scenario.platforms.size(); ++j) {
+    PlatformAtDecision a;
+    a.now = poses[j];
+    a.scripted_future = d->scenario.platforms[j].motion.pose(d->time_s + p->lookahead_s);
+    a.controlled = d->scenario.platforms[j].motion.controllable();
+    for (const auto& s : d->scenario.platforms[j].sensors) a.sensors.push_back(s.model.get());
+    d->platforms.push_back(a);
+  }
+  return d;
+}
+
+ActionSpace space_for(const Decision& d, const Policy& p) {
+  std::vector<PlatformActionSpace> spaces;
+  for (std::size_t j = 0; j < d.platforms.size(); ++j) {
+    const PlatformChoices& c = p.platforms[j];
+    const auto& motion = d.scenario.platforms[j].motion;
+    std::vector<Vector2> velocities = motion.controllable() && c.directions > 0
+                                          ? velocity_grid(c.directions, c.speeds, motion.max_speed_mps())
+                                          : std::vector<Vector2>{d.platforms[j].now.velocity};
+    spaces.emplace_back(c.sensors, velocities, c.continuous_velocity ? motion.max_speed_mps() : 0.0);
+  }
+  return ActionSpace(std::move(spaces));
+}
+
+void BM_Decision(benchmark::State& state, const char* config_name, const char* policy_name, double until_s) {
+  const auto d = decision_at(config_name, policy_name, until_s);
+  const Policy* p = nullptr;
+  for (const auto& candidate : d->policies)
+    if (candidate.name == policy_name) p = &candidate;
+  const ActionSpace space = space_for(*d, *p);
+  JointAction previous;
+  for (int j = 0; j < space.platform_count(); ++j) previous.push_back(space.platform(j).action(0));
+  auto rng = make_keyed_generator(2);
+  for (auto _ : state) {
+    const BeliefView belief = d->tracker->belief(d->time_s + p->lookahead_s);
+    const RewardObjective objective(*p->reward, belief, d->platforms, p->lookahead_s, rng);
+    benchmark::DoNotOptimize(p->search->search(objective, space, previous, rng).reward);
+  }
+  state.counters["belief_components"] =
+      static_cast<double>(d->tracker->belief(d->time_s + p->lookahead_s).components.size());
+}
+BENCHMARK_CAPTURE(BM_Decision, scenario_a_S2, "type_orientation.yaml", "S2", 30.0)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_Decision, scenario_b_coordinate, "trajectory.yaml", "scheduled", 30.0)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_Decision, scenario_b_weighted_best, "trajectory.yaml", "weighted_best", 30.0)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_Decision, scenario_b_nlopt, "trajectory.yaml", "nlopt", 30.0)->Unit(benchmark::kMicrosecond);
+
+// The Monte Carlo reward against renyi on one scenario A plan (S1 with TDOA at
+// 127 deg, S2 AOA), with enough samples for about 1% standard error.
+void BM_RewardOnADecision(benchmark::State& state, const char* reward_name, std::int64_t samples) {
+  const auto d = decision_at("type_orientation.yaml", "S2", 30.0);
+  std::map<std::string, ParameterValue> params;
+  if (samples > 0) params = {{"samples", samples}, {"inner_samples", std::int64_t{200}}};
+  const auto reward =
+      conformance::load_reward_plugin(kPlugins + "/infosched_reward_" + reward_name + ".so", reward_name, params);
+  const BeliefView belief = d->tracker->belief(d->time_s + 2.0);
+  std::vector<PlannedMeasurement> plan(2);
+  for (std::size_t j = 0; j < 2; ++j) {
+    plan[j].platform = static_cast<int>(j);
+    plan[j].sensor = j == 0 ? 1 : 0;
+    plan[j].model = d->platforms[j].sensors[static_cast<std::size_t>(plan[j].sensor)];
+    plan[j].setting = j == 0 ? SensorSetting{127.0} : SensorSetting{};
+    plan[j].pose = d->platforms[j].scripted_future;
+  }
+  auto rng = make_keyed_generator(3);
+  RewardEstimate e;
+  for (auto _ : state) {
+    e = reward->evaluate(belief, plan, rng);
+    benchmark::DoNotOptimize(e.value);
+  }
+  state.counters["value"] = e.value;
+  state.counters["relative_std_error"] = e.value != 0.0 ? e.std_error / e.value : 0.0;
+}
+BENCHMARK_CAPTURE(BM_RewardOnADecision, renyi, "renyi", 0)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_RewardOnADecision, montecarlo, "montecarlo", 6000)->Unit(benchmark::kMillisecond)->Iterations(3);
+
+}  // namespace
