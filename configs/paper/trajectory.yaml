@@ -40,6 +40,8 @@ metrics:
   ospa_cutoff_m: 500
   ospa_order: 2
   average_from_s: 10          # summary averages skip the initial transient
+  windows:                    # paired comparisons against the first policy
+    - {name: first_half, from_s: 0, to_s: 40}
 platforms:
   - name: C1
     motion: {type: controlled, position: [500, 500], max_speed_mps: 100}

@@ -35,6 +35,8 @@ metrics:
   ospa_cutoff_m: 500
   ospa_order: 2
   average_from_s: 10          # summary averages skip the initial transient
+  windows:                    # paired comparisons against the first policy
+    - {name: last_40s, from_s: 20, to_s: 60}
 platforms:
   - name: S1
     motion: {type: static, position: [1000, 1000]}

@@ -65,6 +65,47 @@ class Progress {
 
 nlohmann::json number(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
 
+nlohmann::json paired_json(const std::vector<PairedComparison>& comparisons) {
+  nlohmann::json out = nlohmann::json::object();
+  for (const auto& c : comparisons) {
+    out[c.window] = {{"from_s", c.from_s},
+                     {"to_s", c.to_s},
+                     {"rms_position_m", number(c.rms_position_m)},
+                     {"reference_rms_position_m", number(c.reference_rms_position_m)},
+                     {"mse_difference_m2", number(c.mse_difference_m2)},
+                     {"mse_difference_ci95_m2", number(c.mse_difference_ci95_m2)},
+                     {"realisations", c.realisations}};
+  }
+  return out;
+}
+
+// One row per realisation and policy, for users' own statistics.
+std::string runs_csv(const std::vector<std::string>& names, const std::vector<double>& times, double from_s,
+                     const std::vector<std::vector<PolicyEvaluation>>& results) {
+  std::ostringstream s;
+  s.precision(10);
+  s << "realisation,policy,mean_squared_position_error_m2,final_squared_position_error_m2,ospa_m,"
+       "final_cardinality_correct\n";
+  for (std::size_t r = 0; r < results.size(); ++r) {
+    for (std::size_t p = 0; p < names.size(); ++p) {
+      const PolicyEvaluation& e = results[r][p];
+      const BinMetrics& last = e.bins.back();
+      double ospa = 0.0;
+      int n = 0;
+      for (std::size_t k = 0; k < times.size(); ++k) {
+        if (times[k] < from_s) continue;
+        ospa += e.bins[k].ospa_m;
+        ++n;
+      }
+      const double mse = realisation_mse(e, times, from_s, times.back());
+      s << r << ',' << names[p] << ',' << (std::isfinite(mse) ? std::to_string(mse) : "") << ','
+        << (last.assigned ? std::to_string(last.squared_error_m2 / last.assigned) : "") << ',' << (n ? ospa / n : 0.0)
+        << ',' << (e.final_cardinality == e.final_true_cardinality ? 1 : 0) << '\n';
+    }
+  }
+  return s.str();
+}
+
 std::string timeseries_csv(const std::vector<PolicySummary>& policies) {
   std::ostringstream s;
   s.precision(10);
@@ -126,10 +167,17 @@ int run(const RunOptions& o) {
       [&](std::size_t) { progress.step(); });
 
   std::vector<PolicySummary> summaries;
+  std::vector<std::vector<const PolicyEvaluation*>> columns(policies.size());
   for (std::size_t p = 0; p < policies.size(); ++p) {
-    std::vector<const PolicyEvaluation*> column;
-    for (const auto& r : results) column.push_back(&r[p]);
-    summaries.push_back(summarise(policies[p].name, times, column, config.metrics.average_from_s));
+    for (const auto& r : results) columns[p].push_back(&r[p]);
+    summaries.push_back(summarise(policies[p].name, times, columns[p], config.metrics.average_from_s));
+  }
+  std::vector<ComparisonWindow> windows{{"all", config.metrics.average_from_s, scenario.duration_s}};
+  windows.insert(windows.end(), config.metrics.windows.begin(), config.metrics.windows.end());
+  for (std::size_t p = 0; p < policies.size(); ++p) {
+    for (const auto& w : windows) {
+      summaries[p].comparisons.push_back(compare(w.name, w.from_s, w.to_s, times, columns[p], columns[0]));
+    }
   }
   const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
 
@@ -149,11 +197,15 @@ int run(const RunOptions& o) {
                     {"nees_mean", number(s.nees_mean)},
                     {"decision_time_us", {{"median", number(s.decision_time_median_us)},
                                           {"p99", number(s.decision_time_p99_us)}}},
-                    {"cpu_s", number(s.cpu_s)}});
+                    {"cpu_s", number(s.cpu_s)},
+                    {"paired_vs_" + summaries.front().name, paired_json(s.comparisons)}});
   }
   summary["policies"] = list;
   write_file_atomically(out / "summary.json", summary.dump(2) + "\n");
   write_file_atomically(out / "timeseries.csv", timeseries_csv(summaries));
+  std::vector<std::string> names;
+  for (const auto& p : policies) names.push_back(p.name);
+  write_file_atomically(out / "runs.csv", runs_csv(names, times, config.metrics.average_from_s, results));
 
   std::printf("%-16s %10s %10s %10s %8s %9s %12s\n", "policy", "RMS (m)", "final (m)", "PCRLB (m)", "RMS/CRB",
               "card.err", "decision us");

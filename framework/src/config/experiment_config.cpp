@@ -156,11 +156,24 @@ MetricOptions read_metrics(const std::optional<ConfigNode>& node) {
   MetricOptions m;
   if (!node) return m;
   node->expect_map();
-  node->allow_keys({"time_step_s", "ospa_cutoff_m", "ospa_order", "average_from_s"});
+  node->allow_keys({"time_step_s", "ospa_cutoff_m", "ospa_order", "average_from_s", "windows"});
   m.time_step_s = node->real("time_step_s", m.time_step_s, 1e-6);
   m.ospa_cutoff_m = node->real("ospa_cutoff_m", m.ospa_cutoff_m, 1e-6);
   m.ospa_order = node->real("ospa_order", m.ospa_order, 1.0);
   m.average_from_s = node->real("average_from_s", m.average_from_s, 0.0);
+  if (auto windows = node->get("windows")) {
+    std::set<std::string> names{"all"};
+    for (const auto& w : windows->items()) {
+      w.expect_map();
+      w.allow_keys({"name", "from_s", "to_s"});
+      ComparisonWindow cw;
+      cw.name = unique_name(w, names, "window");
+      cw.from_s = w.required_real("from_s", 0.0);
+      cw.to_s = w.required_real("to_s", 0.0);
+      if (cw.to_s <= cw.from_s) w.require("to_s").fail("must be later than from_s");
+      m.windows.push_back(cw);
+    }
+  }
   return m;
 }
 

@@ -30,6 +30,45 @@ double time_average(const std::vector<double>& time_s, const std::vector<double>
   return n ? sum / n : kNaN;
 }
 
+double realisation_mse(const PolicyEvaluation& run, const std::vector<double>& times, double from_s, double to_s) {
+  double sum = 0.0;
+  int n = 0;
+  for (std::size_t k = 0; k < times.size(); ++k) {
+    if (times[k] < from_s || times[k] > to_s || run.bins[k].assigned == 0) continue;
+    sum += run.bins[k].squared_error_m2 / run.bins[k].assigned;
+    ++n;
+  }
+  return n ? sum / n : kNaN;
+}
+
+PairedComparison compare(const std::string& window, double from_s, double to_s, const std::vector<double>& times,
+                         const std::vector<const PolicyEvaluation*>& policy,
+                         const std::vector<const PolicyEvaluation*>& reference) {
+  PairedComparison c{window, from_s, to_s};
+  double sum = 0.0, sum_sq = 0.0, mse_p = 0.0, mse_r = 0.0;
+  for (std::size_t r = 0; r < policy.size(); ++r) {
+    const double a = realisation_mse(*policy[r], times, from_s, to_s);
+    const double b = realisation_mse(*reference[r], times, from_s, to_s);
+    if (std::isnan(a) || std::isnan(b)) continue;
+    sum += a - b;
+    sum_sq += (a - b) * (a - b);
+    mse_p += a;
+    mse_r += b;
+    ++c.realisations;
+  }
+  const double n = c.realisations;
+  if (n < 2) {
+    c.mse_difference_m2 = c.mse_difference_ci95_m2 = c.rms_position_m = c.reference_rms_position_m = kNaN;
+    return c;
+  }
+  c.mse_difference_m2 = sum / n;
+  const double variance = std::max(0.0, (sum_sq / n - c.mse_difference_m2 * c.mse_difference_m2) * n / (n - 1.0));
+  c.mse_difference_ci95_m2 = 1.96 * std::sqrt(variance / n);
+  c.rms_position_m = std::sqrt(mse_p / n);
+  c.reference_rms_position_m = std::sqrt(mse_r / n);
+  return c;
+}
+
 PolicySummary summarise(const std::string& name, const std::vector<double>& times,
                         const std::vector<const PolicyEvaluation*>& runs, double from_s) {
   PolicySummary s;

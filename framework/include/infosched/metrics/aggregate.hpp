@@ -19,6 +19,27 @@ struct TimeSeries {
   std::vector<double> nees_mean;
 };
 
+// A policy against the reference policy over one window, realisation by
+// realisation: the mean and 95% interval of the difference in time-averaged
+// squared position error (policy minus reference; negative: better).
+struct PairedComparison {
+  std::string window;
+  double from_s = 0.0, to_s = 0.0;
+  double rms_position_m = 0.0;            // of this policy over the window
+  double reference_rms_position_m = 0.0;
+  double mse_difference_m2 = 0.0;
+  double mse_difference_ci95_m2 = 0.0;    // half-width
+  int realisations = 0;
+};
+
+// Per realisation: the time average over [from_s, to_s] of the squared
+// position error per assigned target (NaN if none was assigned).
+double realisation_mse(const PolicyEvaluation& run, const std::vector<double>& times, double from_s, double to_s);
+
+PairedComparison compare(const std::string& window, double from_s, double to_s, const std::vector<double>& times,
+                         const std::vector<const PolicyEvaluation*>& policy,
+                         const std::vector<const PolicyEvaluation*>& reference);
+
 struct PolicySummary {
   std::string name;
   TimeSeries series;
@@ -32,6 +53,7 @@ struct PolicySummary {
   double decision_time_median_us = 0.0;
   double decision_time_p99_us = 0.0;
   double cpu_s = 0.0;
+  std::vector<PairedComparison> comparisons;  // against the first policy
 };
 
 // `runs[r]` is the evaluation of this policy in realisation r.
