@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <map>
 #include <cmath>
 #include <cstdio>
 #include <iostream>
@@ -101,6 +102,79 @@ std::string runs_csv(const std::vector<std::string>& names, const std::vector<do
       s << r << ',' << names[p] << ',' << (std::isfinite(mse) ? std::to_string(mse) : "") << ','
         << (last.assigned ? std::to_string(last.squared_error_m2 / last.assigned) : "") << ',' << (n ? ospa / n : 0.0)
         << ',' << (e.final_cardinality == e.final_true_cardinality ? 1 : 0) << '\n';
+    }
+  }
+  return s.str();
+}
+
+// Per policy, time bin and platform: the most selected sensor (and its share
+// of realisations), the most selected setting of that sensor, and the mean
+// position. The paper's Fig. 4 and 5.
+std::string actions_csv(const Scenario& scenario, const std::vector<std::string>& names,
+                        const std::vector<double>& times, const std::vector<std::vector<PolicyEvaluation>>& results) {
+  std::ostringstream s;
+  s.precision(10);
+  s << "time_s,policy,platform,sensor,sensor_share,setting,setting_share,mean_x_m,mean_y_m\n";
+  const double n = static_cast<double>(results.size());
+  for (std::size_t p = 0; p < names.size(); ++p) {
+    for (std::size_t k = 0; k < times.size(); ++k) {
+      for (std::size_t j = 0; j < scenario.platforms.size(); ++j) {
+        std::map<int, int> sensors;
+        Vector2 mean = Vector2::Zero();
+        for (const auto& r : results) {
+          const PlatformSnapshot& snap = r[p].platforms[k][j];
+          ++sensors[snap.sensor];
+          mean += snap.position / n;
+        }
+        const auto top = std::max_element(sensors.begin(), sensors.end(),
+                                          [](const auto& a, const auto& b) { return a.second < b.second; });
+        std::map<double, int> settings;
+        for (const auto& r : results) {
+          const PlatformSnapshot& snap = r[p].platforms[k][j];
+          if (snap.sensor == top->first && snap.setting.size() > 0) ++settings[snap.setting[0]];
+        }
+        std::string setting, setting_share;
+        if (!settings.empty()) {
+          const auto best = std::max_element(settings.begin(), settings.end(),
+                                             [](const auto& a, const auto& b) { return a.second < b.second; });
+          std::ostringstream v;
+          v.precision(10);
+          v << best->first;
+          setting = v.str();
+          setting_share = std::to_string(best->second / static_cast<double>(top->second));
+        }
+        s << times[k] << ',' << names[p] << ',' << scenario.platforms[j].name << ','
+          << scenario.platforms[j].sensors[static_cast<std::size_t>(top->first)].name << ',' << top->second / n << ','
+          << setting << ',' << setting_share << ',' << mean.x() << ',' << mean.y() << '\n';
+      }
+    }
+  }
+  return s.str();
+}
+
+// Every realisation's platform positions and the targets' true positions at
+// the metric times (the paper's Fig. 8 and the density of paths).
+std::string paths_csv(const Scenario& scenario, const std::vector<std::string>& names,
+                      const std::vector<double>& times, std::uint64_t seed,
+                      const std::vector<std::vector<PolicyEvaluation>>& results) {
+  std::ostringstream s;
+  s.precision(8);
+  s << "realisation,policy,kind,name,time_s,x_m,y_m\n";
+  for (std::size_t r = 0; r < results.size(); ++r) {
+    const Truth truth(scenario, seed, r);
+    for (std::size_t k = 0; k < times.size(); ++k) {
+      for (std::size_t i = 0; i < scenario.targets.size(); ++i) {
+        if (!truth.targets()[i].present(times[k])) continue;
+        const StateVector x = truth.targets()[i].state(times[k]);
+        s << r << ",," << "target," << scenario.targets[i].name << ',' << times[k] << ',' << x[kX] << ',' << x[kY] << '\n';
+      }
+      for (std::size_t p = 0; p < names.size(); ++p) {
+        for (std::size_t j = 0; j < scenario.platforms.size(); ++j) {
+          const Vector2& pos = results[r][p].platforms[k][j].position;
+          s << r << ',' << names[p] << ",platform," << scenario.platforms[j].name << ',' << times[k] << ',' << pos.x()
+            << ',' << pos.y() << '\n';
+        }
+      }
     }
   }
   return s.str();
@@ -206,6 +280,8 @@ int run(const RunOptions& o) {
   std::vector<std::string> names;
   for (const auto& p : policies) names.push_back(p.name);
   write_file_atomically(out / "runs.csv", runs_csv(names, times, config.metrics.average_from_s, results));
+  write_file_atomically(out / "actions.csv", actions_csv(scenario, names, times, results));
+  write_file_atomically(out / "paths.csv", paths_csv(scenario, names, times, seed, results));
 
   std::printf("%-16s %10s %10s %10s %8s %9s %12s\n", "policy", "RMS (m)", "final (m)", "PCRLB (m)", "RMS/CRB",
               "card.err", "decision us");

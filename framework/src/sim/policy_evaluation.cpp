@@ -67,6 +67,17 @@ PolicyEvaluation evaluate_policy(const Scenario& scenario, const Truth& truth, c
     }
   }
   for (const auto& d : record.decisions) out.decision_us.push_back(d.wall_us);
+  std::size_t in_force = 0;
+  for (const double t : probe.times) {
+    while (in_force + 1 < record.decisions.size() && record.decisions[in_force + 1].time_s <= t) ++in_force;
+    const auto poses = platform_poses(scenario, record.decisions, t);
+    std::vector<PlatformSnapshot> snapshot;
+    for (std::size_t p = 0; p < poses.size(); ++p) {
+      const PlatformAction& a = record.decisions[in_force].action[p];
+      snapshot.push_back({poses[p].position, a.sensor, a.setting});
+    }
+    out.platforms.push_back(std::move(snapshot));
+  }
   out.final_cardinality = out.bins.empty() ? 0 : static_cast<int>(out.bins.back().cardinality);
   out.final_true_cardinality = out.bins.empty() ? 0 : static_cast<int>(out.bins.back().true_cardinality);
   out.decisions = std::move(record.decisions);

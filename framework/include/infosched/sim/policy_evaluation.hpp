@@ -23,6 +23,13 @@ struct BinMetrics {
   int bound_count = 0;
 };
 
+// A platform at a metric time: where it is and the action in force.
+struct PlatformSnapshot {
+  Vector2 position = Vector2::Zero();
+  int sensor = 0;
+  SensorSetting setting;
+};
+
 struct PolicyEvaluation {
   std::vector<BinMetrics> bins;      // at MetricOptions::times(duration)
   std::vector<double> decision_us;   // latency of each decision
@@ -30,6 +37,7 @@ struct PolicyEvaluation {
   int final_cardinality = 0;
   int final_true_cardinality = 0;
   std::vector<Decision> decisions;   // for action statistics
+  std::vector<std::vector<PlatformSnapshot>> platforms;  // [bin][platform]
 };
 
 PolicyEvaluation evaluate_policy(const Scenario& scenario, const Truth& truth, const Policy& policy,
