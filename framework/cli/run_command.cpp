@@ -8,7 +8,9 @@
 #include <chrono>
 #include <map>
 #include <cmath>
+#include <atomic>
 #include <cstdio>
+#include <fstream>
 #include <iostream>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -16,6 +18,7 @@
 #include "commands.hpp"
 #include "infosched/config/experiment_config.hpp"
 #include "infosched/io/atomic_file.hpp"
+#include "infosched/io/realisation_record.hpp"
 #include "infosched/metrics/aggregate.hpp"
 #include "infosched/sim/parallel_runner.hpp"
 #include "infosched/sim/policy_evaluation.hpp"
@@ -35,7 +38,20 @@ struct RunOptions {
   std::string out;
   std::vector<std::string> policies;  // empty: all
   bool plot = true;
+  bool resume = false;
 };
+
+// FNV-1a: a stable fingerprint of what a run's records depend on.
+std::string fingerprint(const std::string& text) {
+  std::uint64_t h = 1469598103934665603ull;
+  for (unsigned char c : text) {
+    h ^= c;
+    h *= 1099511628211ull;
+  }
+  char out[17];
+  std::snprintf(out, sizeof out, "%016llx", static_cast<unsigned long long>(h));
+  return out;
+}
 
 // Progress on stderr: a bar with ETA on a terminal, a line per tenth otherwise.
 class Progress {
@@ -227,18 +243,37 @@ int run(const RunOptions& o) {
   const std::filesystem::path out = o.out.empty() ? config.experiment.output_dir : std::filesystem::path(o.out);
   const std::vector<double> times = config.metrics.times(scenario.duration_s);
 
+  // Records depend on the config text, the seed and the policies run.
+  std::ifstream config_in(o.config);
+  std::stringstream config_text;
+  config_text << config_in.rdbuf();
+  std::string key = config_text.str() + "\nseed=" + std::to_string(seed);
+  for (const auto& p : policies) key += "\npolicy=" + p.name;
+  const std::string print = fingerprint(key);
+
   Progress progress(runs);
+  std::atomic<std::size_t> resumed{0};
   const auto results = run_realisations<std::vector<PolicyEvaluation>>(
       runs, threads,
       [&](std::size_t r) {
+        if (o.resume) {
+          if (auto record = read_record(out, r, print)) {
+            if (record->policies.size() == policies.size()) {
+              ++resumed;
+              return std::move(record->policies);
+            }
+          }
+        }
         const Truth truth(scenario, seed, r);
         std::vector<PolicyEvaluation> per_policy;
         for (const Policy& p : policies) {
           per_policy.push_back(evaluate_policy(scenario, truth, p, config.tracker, config.metrics));
         }
+        write_record(out, r, RealisationRecord{print, per_policy});
         return per_policy;
       },
       [&](std::size_t) { progress.step(); });
+  if (o.resume) std::printf("resumed %zu of %zu realisations from %s\n", resumed.load(), runs, (out / "records").string().c_str());
 
   std::vector<PolicySummary> summaries;
   std::vector<std::vector<const PolicyEvaluation*>> columns(policies.size());
@@ -312,6 +347,7 @@ void add_run_command(CLI::App& app, Command& selected) {
   cmd->add_option("--out", o->out, "output directory (default: the config's output_dir)");
   cmd->add_option("--policy", o->policies, "run only this policy (repeatable; default: all)");
   cmd->add_flag("!--no-plot", o->plot, "skip the plots");
+  cmd->add_flag("--resume", o->resume, "reuse the realisations already recorded under OUT/records");
   cmd->callback([&selected, o] { selected = [o] { return run(*o); }; });
 }
 

@@ -91,3 +91,8 @@ cli_test(reward_case 0 "\"rewards\": \\[[^]]*0\\.0145005" ARGS reward ${CASES}/b
 cli_test(reward_bad_covariance 2 "belief\\.hypotheses\\[0\\]\\.targets\\[0\\]\\.components\\[0\\]\\.covariance: must be symmetric positive definite" ARGS reward ${CASES}/bad_covariance.json)
 cli_test(reward_bad_sensor_index 2 "actions\\[0\\]\\[0\\]\\.sensor: must be an index below 2" ARGS reward ${CASES}/bad_sensor_index.json)
 cli_test(reward_missing_file 2 "nowhere\\.json: cannot be read" ARGS reward ${CASES}/nowhere.json)
+
+# Interrupting a run and resuming it gives the uninterrupted run's figures.
+add_test(NAME run.resume_after_kill
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/resume_test.py $<TARGET_FILE:infosched>
+          ${PAPER}/trajectory.yaml ${RUN_OUT}/resume 16)

@@ -1,0 +1,31 @@
+#pragma once
+// The record of one finished realisation (every policy's evaluation), written
+// atomically as records/rNNNNNN.json under a run's output directory so that an
+// interrupted run can resume. Numbers round-trip exactly, so a resumed run
+// aggregates to the same figures as an uninterrupted one.
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "infosched/sim/policy_evaluation.hpp"
+
+namespace infosched {
+
+struct RealisationRecord {
+  std::string fingerprint;  // of the config and seed the record belongs to
+  std::vector<PolicyEvaluation> policies;
+};
+
+std::filesystem::path record_path(const std::filesystem::path& output_dir, std::size_t realisation);
+
+void write_record(const std::filesystem::path& output_dir, std::size_t realisation, const RealisationRecord& record);
+
+// The record if it exists, is whole and carries `fingerprint`; nullopt if it
+// does not exist. Throws Error naming the file if it is unreadable or belongs
+// to another config (so a resume never mixes runs).
+std::optional<RealisationRecord> read_record(const std::filesystem::path& output_dir, std::size_t realisation,
+                                             const std::string& fingerprint);
+
+}  // namespace infosched

@@ -1,0 +1,100 @@
+#include "infosched/io/realisation_record.hpp"
+
+#include <cstdio>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "infosched/errors.hpp"
+#include "infosched/io/atomic_file.hpp"
+
+namespace infosched {
+
+namespace {
+
+using nlohmann::json;
+
+json to_json(const PolicyEvaluation& e) {
+  json bins = json::array();
+  for (const auto& b : e.bins) {
+    bins.push_back({b.squared_error_m2, b.assigned, b.ospa_m, b.cardinality, b.true_cardinality, b.nees,
+                    b.nees_count, b.bound_m2, b.bound_count});
+  }
+  json platforms = json::array();
+  for (const auto& bin : e.platforms) {
+    json row = json::array();
+    for (const auto& p : bin) {
+      std::vector<double> setting;
+      for (int i = 0; i < p.setting.size(); ++i) setting.push_back(p.setting[i]);
+      row.push_back({p.position.x(), p.position.y(), p.sensor, setting});
+    }
+    platforms.push_back(row);
+  }
+  return {{"bins", bins},
+          {"decision_us", e.decision_us},
+          {"cpu_s", e.cpu_s},
+          {"final_cardinality", e.final_cardinality},
+          {"final_true_cardinality", e.final_true_cardinality},
+          {"platforms", platforms}};
+}
+
+PolicyEvaluation from_json(const json& j) {
+  PolicyEvaluation e;
+  for (const auto& b : j.at("bins")) {
+    e.bins.push_back({b.at(0).get<double>(), b.at(1).get<int>(), b.at(2).get<double>(), b.at(3).get<double>(),
+                      b.at(4).get<double>(), b.at(5).get<double>(), b.at(6).get<int>(), b.at(7).get<double>(),
+                      b.at(8).get<int>()});
+  }
+  e.decision_us = j.at("decision_us").get<std::vector<double>>();
+  e.cpu_s = j.at("cpu_s").get<double>();
+  e.final_cardinality = j.at("final_cardinality").get<int>();
+  e.final_true_cardinality = j.at("final_true_cardinality").get<int>();
+  for (const auto& row : j.at("platforms")) {
+    std::vector<PlatformSnapshot> bin;
+    for (const auto& p : row) {
+      PlatformSnapshot s;
+      s.position = {p.at(0).get<double>(), p.at(1).get<double>()};
+      s.sensor = p.at(2).get<int>();
+      for (double v : p.at(3).get<std::vector<double>>()) s.setting.push_back(v);
+      bin.push_back(s);
+    }
+    e.platforms.push_back(std::move(bin));
+  }
+  return e;
+}
+
+}  // namespace
+
+std::filesystem::path record_path(const std::filesystem::path& output_dir, std::size_t realisation) {
+  char name[32];
+  std::snprintf(name, sizeof name, "r%06zu.json", realisation);
+  return output_dir / "records" / name;
+}
+
+void write_record(const std::filesystem::path& output_dir, std::size_t realisation, const RealisationRecord& record) {
+  json policies = json::array();
+  for (const auto& p : record.policies) policies.push_back(to_json(p));
+  write_file_atomically(record_path(output_dir, realisation),
+                        json{{"fingerprint", record.fingerprint}, {"policies", policies}}.dump());
+}
+
+std::optional<RealisationRecord> read_record(const std::filesystem::path& output_dir, std::size_t realisation,
+                                             const std::string& fingerprint) {
+  const auto path = record_path(output_dir, realisation);
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec)) return std::nullopt;
+  std::ifstream in(path);
+  try {
+    const json j = json::parse(in);
+    RealisationRecord r;
+    r.fingerprint = j.at("fingerprint").get<std::string>();
+    if (r.fingerprint != fingerprint) {
+      throw Error(path.string() + " belongs to another config or seed; remove the output directory or choose another --out");
+    }
+    for (const auto& p : j.at("policies")) r.policies.push_back(from_json(p));
+    return r;
+  } catch (const json::exception& e) {
+    throw Error("cannot read the record " + path.string() + ": " + e.what());
+  }
+}
+
+}  // namespace infosched
