@@ -184,7 +184,7 @@ def plot_paths(directory):
         ys = [float(r["y_m"]) for r in mine if r["name"] in moving]
         right.hexbin(xs, ys, gridsize=60, bins="log", cmap="Blues", mincnt=1)
         left.set_title(f"{policy}: realisation 0 (targets red)")
-        right.set_title(f"{policy}: density of the controlled platforms' paths, all realisations")
+        right.set_title(f"{policy}: density of the moving platforms' paths, all realisations")
         for ax in (left, right):
             ax.set_xlabel("x (m)")
             ax.set_ylabel("y (m)")
