@@ -185,6 +185,41 @@ TEST(ClosedFormRewards, WeightsAndDetectionProbabilityScaleTheSum) {
   EXPECT_NEAR(renyi->evaluate(b, two, rng).value, 0.25 * base, 1e-12);
 }
 
+TEST(ClosedFormRewards, UnscentedLinearisationIsExactForLinearSensors) {
+  auto rng = make_keyed_generator(43);
+  for (const std::string mode : {"separable", "joint"}) {
+    const auto jacobian = reward("renyi", {{"mode", mode}});
+    const auto unscented = reward("renyi", {{"mode", mode}, {"linearisation", std::string("unscented")}});
+    for (int trial = 0; trial < 5; ++trial) {
+      const StateMatrix p = random_covariance(rng);
+      const MatrixSensor a(random_h(1, rng), random_r(1, rng)), b(random_h(2, rng), random_r(2, rng));
+      const std::vector<PlannedMeasurement> plan{planned(a), planned(b)};
+      const double exact = jacobian->evaluate(single_component(p), plan, rng).value;
+      EXPECT_NEAR(unscented->evaluate(single_component(p), plan, rng).value, exact, 1e-9 * exact) << mode;
+    }
+  }
+}
+
+TEST(ClosedFormRewards, UnscentedLinearisationStaysBoundedAtShortRange) {
+  // A bearing 20 m from a component of 300 m position std: the Jacobian's Psi
+  // is (300 / 20)^2 / sigma^2, the unscented one is bounded by the spread of
+  // an angle.
+  auto rng = make_keyed_generator(47);
+  const auto aoa = conformance::load_sensor_plugin(kBuiltins / "infosched_sensor_aoa.so", "aoa");
+  StateMatrix p = StateMatrix::Identity() * 25.0;
+  p(kX, kX) = p(kY, kY) = 300.0 * 300.0;
+  StateVector mean;
+  mean << 20, 0, 0, 0;
+  const std::vector<PlannedMeasurement> plan{planned(*aoa)};
+  const double jacobian = reward("kl")->evaluate(single_component(p, mean), plan, rng).value;
+  const double unscented =
+      reward("kl", {{"linearisation", std::string("unscented")}})->evaluate(single_component(p, mean), plan, rng).value;
+  const double sigma = deg_to_rad(3.0);
+  EXPECT_NEAR(jacobian, 0.5 * std::log1p(std::pow(300.0 / 20.0, 2) / (sigma * sigma)), 1e-9);
+  EXPECT_LT(unscented, 0.5 * std::log1p(kPi * kPi / (sigma * sigma)));
+  EXPECT_LT(unscented, jacobian);
+}
+
 double relative(double a, double b) { return std::abs(a - b) / std::abs(b); }
 
 TEST(MonteCarloReward, AgreesWithTheClosedFormInTheLinearGaussianCase) {

@@ -3,13 +3,51 @@
 #include <cmath>
 
 #include "infosched/errors.hpp"
+#include "infosched/math/spd.hpp"
+
+#include <array>
 #include "infosched/sensing/sensor_model.hpp"
 
 namespace infosched {
 
 ClosedFormReward::ClosedFormReward(RewardMode mode, std::function<double(const StackedMatrix&)> divergence,
-                                   std::function<double(double)> scalar)
-    : mode_(mode), divergence_(std::move(divergence)), scalar_(std::move(scalar)) {}
+                                   std::function<double(double)> scalar, Linearisation linearisation)
+    : mode_(mode), linearisation_(linearisation), divergence_(std::move(divergence)), scalar_(std::move(scalar)) {}
+
+StackedMatrix ClosedFormReward::unscented_psi(const BeliefComponent& c, std::span<const PlannedMeasurement> plan) const {
+  const auto points = ut_.sigma_points(c.mean, c.covariance);
+  constexpr int n = UnscentedTransform::kPoints;
+  std::array<Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxStackedDim, 1>, n> deviations;
+  for (auto& d : deviations) d.resize(kMaxStackedDim);
+  int rows = 0;
+  for (const PlannedMeasurement& m : plan) {
+    try {
+      const double pd = m.model->detection_probability(c.mean, m.pose, m.setting);
+      if (pd <= 0.0) continue;
+      std::array<MeasurementVector, n> z;
+      for (int i = 0; i < n; ++i) z[i] = m.model->measure(points[i], m.pose, m.setting);
+      const int d = static_cast<int>(z[0].size());
+      if (rows + d > kMaxStackedDim) throw ParameterError("unscented reward: too many stacked measurement components");
+      MeasurementVector mean = z[0];
+      MeasurementVector offset = MeasurementVector::Zero(d);
+      for (int i = 0; i < n; ++i) offset += ut_.mean_weight(i) * m.model->residual(z[i], z[0]);
+      mean += offset;
+      const auto llt = checked_cholesky(m.model->noise_covariance(c.mean, m.pose, m.setting), "measurement noise");
+      const double scale = std::sqrt(pd);
+      for (int i = 0; i < n; ++i) {
+        deviations[i].segment(rows, d) = scale * llt.matrixL().solve(m.model->residual(z[i], mean));
+      }
+      rows += d;
+    } catch (const DegenerateGeometryError&) {
+    }
+  }
+  StackedMatrix psi = StackedMatrix::Zero(rows, rows);
+  for (int i = 0; i < n; ++i) {
+    const auto d = deviations[i].head(rows);
+    psi += ut_.covariance_weight(i) * d * d.transpose();
+  }
+  return symmetrised(psi);
+}
 
 RewardProperties ClosedFormReward::properties() const {
   return {.separable = mode_ == RewardMode::kSeparable, .deterministic = true};
@@ -30,6 +68,12 @@ double ClosedFormReward::separable(const BeliefView& belief, std::span<const Pla
     double sensor_total = 0.0;
     for (const BeliefComponent& c : belief.components) {
       if (c.weight <= 0.0) continue;
+      if (linearisation_ == Linearisation::kUnscented) {
+        // P_D enters the whitened deviations; Psi is PSD by construction.
+        const StackedMatrix psi = unscented_psi(c, std::span(&m, 1));
+        if (psi.rows() > 0) sensor_total += c.weight * (psi.rows() == 1 ? scalar_(psi(0, 0)) : divergence_(psi));
+        continue;
+      }
       try {
         const double pd = m.model->detection_probability(c.mean, m.pose, m.setting);
         if (pd <= 0.0) continue;
@@ -58,6 +102,11 @@ double ClosedFormReward::joint(const BeliefView& belief, std::span<const Planned
   StackedJacobian hw(kMaxStackedDim, kStateDim);
   for (const BeliefComponent& c : belief.components) {
     if (c.weight <= 0.0) continue;
+    if (linearisation_ == Linearisation::kUnscented) {
+      const StackedMatrix psi = unscented_psi(c, plan);
+      if (psi.rows() > 0) total += c.weight * divergence_(psi);
+      continue;
+    }
     int rows = 0;
     hw.resize(kMaxStackedDim, kStateDim);
     for (const PlannedMeasurement& m : plan) {

@@ -14,12 +14,13 @@ class KlReward final : public ClosedFormReward {
   explicit KlReward(const ParameterSet& p)
       : ClosedFormReward(
             reward_mode(p), [](const StackedMatrix& psi) { return expected_kl(psi); },
-            [](double psi) { return expected_kl(psi); }) {}
+            [](double psi) { return expected_kl(psi); },
+            linearisation(p)) {}
 };
 
 std::vector<PluginDescriptor> plugins() {
   return {reward_plugin<KlReward>("kl", "1.0.0", "Expected Kullback-Leibler divergence (mutual information)",
-                                  {reward_mode_parameter()})};
+                                  {reward_mode_parameter(), linearisation_parameter()})};
 }
 
 }  // namespace

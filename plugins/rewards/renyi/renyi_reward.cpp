@@ -14,14 +14,15 @@ class RenyiReward final : public ClosedFormReward {
   explicit RenyiReward(const ParameterSet& p)
       : ClosedFormReward(
             reward_mode(p), [alpha = p.real("alpha")](const StackedMatrix& psi) { return expected_renyi(psi, alpha); },
-            [alpha = p.real("alpha")](double psi) { return expected_renyi(psi, alpha); }) {}
+            [alpha = p.real("alpha")](double psi) { return expected_renyi(psi, alpha); },
+            linearisation(p)) {}
 };
 
 std::vector<PluginDescriptor> plugins() {
   return {reward_plugin<RenyiReward>(
       "renyi", "1.0.0", "Expected Renyi divergence (closed form per Gaussian component)",
       {ParameterSpec::real("alpha", "", "order of the divergence").defaults_to(0.5).greater_than(0.0).less_than(1.0),
-       reward_mode_parameter()})};
+       reward_mode_parameter(), linearisation_parameter()})};
 }
 
 }  // namespace

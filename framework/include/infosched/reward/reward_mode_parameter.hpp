@@ -1,5 +1,6 @@
 #pragma once
-// The `mode` parameter the divergence rewards share: separable or joint.
+// The parameters the closed-form divergence rewards share: the mode
+// (separable or joint) and the linearisation (Jacobian or unscented).
 
 #include "infosched/plugin/parameter.hpp"
 #include "infosched/reward/closed_form_reward.hpp"
@@ -12,6 +13,18 @@ inline ParameterSpec reward_mode_parameter() {
                                "planned sensors per component")
       .defaults_to(std::string("separable"))
       .one_of({"separable", "joint"});
+}
+
+inline ParameterSpec linearisation_parameter() {
+  return ParameterSpec::string("linearisation",
+                               "jacobian: Psi from the Jacobian at the component mean (the paper); unscented: "
+                               "from the unscented transform of the component (bounded at short range)")
+      .defaults_to(std::string("jacobian"))
+      .one_of({"jacobian", "unscented"});
+}
+
+inline Linearisation linearisation(const ParameterSet& p) {
+  return p.string("linearisation") == "unscented" ? Linearisation::kUnscented : Linearisation::kJacobian;
 }
 
 inline RewardMode reward_mode(const ParameterSet& p) {
