@@ -11,5 +11,18 @@ for config in type_orientation trajectory; do
   echo
   echo "== configs/paper/${config}.yaml"
   build/default/bin/infosched run "configs/paper/${config}.yaml" --out "results/${config}"
-  echo "plots: results/${config}/rms.png, ospa.png, cardinality.png"
 done
+
+echo
+echo "== summary (time averages from t = 10 s)"
+/usr/bin/python3 - <<'PY'
+import json
+for name in ("type_orientation", "trajectory"):
+    with open(f"results/{name}/summary.json") as f:
+        s = json.load(f)
+    print(f"\n{name}: {s['runs']} realisations, {s['wall_s']:.1f} s; plots in results/{name}/*.png")
+    print(f"  {'policy':<14} {'RMS (m)':>8} {'final (m)':>9} {'RMS/CRB':>8} {'decision us':>12}")
+    for p in s["policies"]:
+        print(f"  {p['name']:<14} {p['rms_position_m']:8.1f} {p['rms_position_final_m']:9.1f} "
+              f"{p['rms_over_pcrlb']:8.2f} {p['decision_time_us']['median']:12.1f}")
+PY
