@@ -96,3 +96,11 @@ cli_test(reward_missing_file 2 "nowhere\\.json: cannot be read" ARGS reward ${CA
 add_test(NAME run.resume_after_kill
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/resume_test.py $<TARGET_FILE:infosched>
           ${PAPER}/trajectory.yaml ${RUN_OUT}/resume 16)
+
+# Bring your own data: malformed trajectory files, and the tutorial config.
+set(CSV ${CMAKE_CURRENT_SOURCE_DIR}/../configs/csv)
+cli_test(csv_missing_column 2 "missing_column\\.csv:1:1: missing column 'y_m'" ARGS validate ${CSV}/missing_column.yaml)
+cli_test(csv_non_number 2 "non_number\\.csv:3:3: x_m: expected a number, got 'abc'" ARGS validate ${CSV}/non_number.yaml)
+cli_test(csv_backwards 2 "backwards\\.csv:4:1: time goes backwards" ARGS validate ${CSV}/backwards.yaml)
+cli_test(csv_empty 2 "empty\\.csv: the file is empty" ARGS validate ${CSV}/empty.yaml)
+cli_test(tutorial_turning_target 0 "both_aoa .*realisations in" ARGS run ${PROJECT_SOURCE_DIR}/configs/tutorial/turning_target.yaml --runs 10 --out ${RUN_OUT}/turning --no-plot)

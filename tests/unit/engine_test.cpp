@@ -34,8 +34,8 @@ Scenario scenario_a(double detection_probability = 1.0, double false_alarm_rate_
   for (const Vector2& position : {Vector2(1000, 1000), Vector2(2500, 2000)}) {
     PlatformSpec p{"S", PlatformMotion::fixed_at(position), {}};
     p.sensors.push_back({"aoa", sensor("aoa", {{"sigma_deg", 3.0}, {"detection_probability", detection_probability}}),
-                         false_alarm_rate_hz});
-    p.sensors.push_back({"tdoa", sensor("tdoa", {}), false_alarm_rate_hz});
+                         false_alarm_rate_hz, {}});
+    p.sensors.push_back({"tdoa", sensor("tdoa", {}), false_alarm_rate_hz, {}});
     s.platforms.push_back(std::move(p));
   }
   return s;

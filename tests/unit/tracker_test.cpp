@@ -178,7 +178,7 @@ TEST(PositionBound, EqualsTheKalmanCovarianceForALinearSensor) {
   t.process_noise_q = 0.5;
   s.targets.push_back({"T", t});
   auto sensor = std::make_shared<LinearPositionSensor>(20.0);
-  s.platforms.push_back({"P", PlatformMotion::fixed_at({0, 0}), {{"lin", sensor, 0.0}}});
+  s.platforms.push_back({"P", PlatformMotion::fixed_at({0, 0}), {{"lin", sensor, 0.0, {}}}});
   const Truth truth(s, 1, 0);
   std::vector<PulseRecord> pulses;
   for (double time = 0.5; time < 10; time += 1.5) pulses.push_back({time, 0, 0, 0, {}, {}, true});

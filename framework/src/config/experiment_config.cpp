@@ -8,6 +8,7 @@
 #include "infosched/reward/reward.hpp"
 #include "infosched/search/action_search.hpp"
 #include "infosched/sensing/sensor_model.hpp"
+#include "infosched/math/spd.hpp"
 #include "infosched/util/suggest.hpp"
 
 namespace infosched {
@@ -87,7 +88,7 @@ PlatformMotion read_motion(const ConfigNode& node) {
                  "; allowed: static, waypoints, controlled");
 }
 
-ScenarioConfig read_scenario(const ConfigNode& node) {
+ScenarioConfig read_scenario(const ConfigNode& node, const std::filesystem::path& base) {
   node.expect_map();
   node.allow_keys({"duration_s", "truth_step_s", "scan_period_s", "targets"});
   ScenarioConfig sc;
@@ -99,22 +100,87 @@ ScenarioConfig read_scenario(const ConfigNode& node) {
   const ConfigNode targets = node.require("targets");
   for (const auto& t : targets.items()) {
     t.expect_map();
-    t.allow_keys({"name", "initial_state", "appear_s", "disappear_s", "process_noise_q",
+    t.allow_keys({"name", "initial_state", "trajectory_file", "appear_s", "disappear_s", "process_noise_q",
                   "scan_period_s"});
     TargetConfig tc;
     tc.name = unique_name(t, names, "target");
-    const ConfigNode state = t.require("initial_state");
-    const auto v = state.as_real_list();
-    if (v.size() != 4) state.fail("expected [x, vx, y, vy] (m, m/s), got " + std::to_string(v.size()) + " numbers");
-    tc.spec.initial_state << v[0], v[1], v[2], v[3];
-    tc.spec.appear_s = t.real("appear_s", 0.0, 0.0);
-    tc.spec.disappear_s = t.real("disappear_s", std::numeric_limits<double>::infinity(), 0.0);
+    double appear = 0.0, disappear = std::numeric_limits<double>::infinity();
+    if (auto file = t.get("trajectory_file")) {
+      if (t.get("process_noise_q")) t.require("process_noise_q").fail("a target from a trajectory file has no process noise");
+      if (t.get("initial_state")) t.require("initial_state").fail("give initial_state or trajectory_file, not both");
+      std::filesystem::path path = file->as_string();
+      if (path.is_relative()) path = base / path;
+      tc.spec.table = std::make_shared<const TabulatedTrajectory>(TabulatedTrajectory::read_csv(path));
+      tc.spec.initial_state = tc.spec.table->state(tc.spec.table->start_s());
+      appear = tc.spec.table->start_s();
+      disappear = tc.spec.table->end_s();
+    } else {
+      const ConfigNode state = t.require("initial_state");
+      const auto v = state.as_real_list();
+      if (v.size() != 4) state.fail("expected [x, vx, y, vy] (m, m/s), got " + std::to_string(v.size()) + " numbers");
+      tc.spec.initial_state << v[0], v[1], v[2], v[3];
+    }
+    tc.spec.appear_s = t.real("appear_s", appear, 0.0);
+    tc.spec.disappear_s = t.real("disappear_s", disappear, 0.0);
     if (tc.spec.disappear_s <= tc.spec.appear_s) t.require("disappear_s").fail("must be later than appear_s");
     tc.spec.process_noise_q = t.real("process_noise_q", 0.0, 0.0);
     tc.spec.scan_period_s = t.real("scan_period_s", scan, 1e-6, 1e6);
     sc.targets.push_back(std::move(tc));
   }
   return sc;
+}
+
+ArrivalModel read_arrival(const ConfigNode& node) {
+  node.expect_map();
+  const std::string type = node.require("type").as_string();
+  ArrivalModel a;
+  if (type == "scan") {
+    node.allow_keys({"type"});
+    return a;
+  }
+  if (type != "fixed_rate") node.require("type").fail("unknown arrival type '" + type + "'; allowed: scan, fixed_rate");
+  node.allow_keys({"type", "period_s", "phase_s", "jitter_s"});
+  a.fixed_rate = true;
+  a.period_s = node.required_real("period_s", 1e-6);
+  a.phase_s = node.real("phase_s", 0.0, 0.0);
+  a.jitter_s = node.real("jitter_s", 0.0, 0.0);
+  if (a.jitter_s >= 0.5 * a.period_s) node.require("jitter_s").fail("must be less than half of period_s");
+  return a;
+}
+
+GaussianMixture read_mixture(const ConfigNode& node) {
+  node.expect_map();
+  GaussianMixture m;
+  const auto component = [&](const ConfigNode& c, double weight) {
+    GaussianComponent g;
+    g.weight = weight;
+    const auto mean = c.require("mean").as_real_list();
+    if (mean.size() != 4) c.require("mean").fail("expected [x, vx, y, vy]");
+    g.mean << mean[0], mean[1], mean[2], mean[3];
+    const ConfigNode cov = c.require("covariance");
+    const auto rows = cov.items();
+    if (rows.size() != 4) cov.fail("expected a 4x4 matrix (a list of 4 rows)");
+    for (int i = 0; i < 4; ++i) {
+      const auto row = rows[static_cast<std::size_t>(i)].as_real_list();
+      if (row.size() != 4) rows[static_cast<std::size_t>(i)].fail("expected 4 numbers");
+      for (int j = 0; j < 4; ++j) g.covariance(i, j) = row[static_cast<std::size_t>(j)];
+    }
+    if (!is_symmetric_positive_definite(g.covariance)) cov.fail("must be symmetric positive definite");
+    m.add(g);
+  };
+  if (auto components = node.get("components")) {
+    node.allow_keys({"components"});
+    for (const auto& c : components->items()) {
+      c.expect_map();
+      c.allow_keys({"weight", "mean", "covariance"});
+      component(c, c.real("weight", 1.0, 0.0));
+    }
+    if (m.empty()) components->fail("give at least one component");
+  } else {
+    node.allow_keys({"mean", "covariance"});
+    component(node, 1.0);
+  }
+  return m;
 }
 
 TrackerOptions read_tracker(const std::optional<ConfigNode>& node, double scan_period_s) {
@@ -124,7 +190,7 @@ TrackerOptions read_tracker(const std::optional<ConfigNode>& node, double scan_p
   node->expect_map();
   node->allow_keys({"process_noise_q", "birth", "max_hypotheses", "hypothesis_ratio",
                     "component_prune_weight", "component_merge_distance", "max_components",
-                    "death_after_s", "unscented"});
+                    "death_after_s", "unscented", "initial_tracks"});
   t.process_noise_q = node->real("process_noise_q", t.process_noise_q, 0.0);
   if (auto b = node->get("birth")) {
     b->expect_map();
@@ -142,6 +208,9 @@ TrackerOptions read_tracker(const std::optional<ConfigNode>& node, double scan_p
   t.component_merge_distance = node->real("component_merge_distance", t.component_merge_distance, 0.0);
   t.max_components = static_cast<int>(node->integer("max_components", t.max_components, 1, 100000));
   t.death_after_s = node->real("death_after_s", t.death_after_s, 1e-6);
+  if (auto tracks = node->get("initial_tracks")) {
+    for (const auto& track : tracks->items()) t.initial_tracks.push_back(read_mixture(track));
+  }
   if (auto u = node->get("unscented")) {
     u->expect_map();
     u->allow_keys({"alpha", "beta", "kappa"});
@@ -369,7 +438,7 @@ ExperimentConfig read(const ConfigNode& root, const std::filesystem::path& file,
     }
   }
 
-  cfg.scenario = read_scenario(root.require("scenario"));
+  cfg.scenario = read_scenario(root.require("scenario"), base);
   cfg.tracker = read_tracker(root.get("tracker"), cfg.scenario.scan_period_s);
   cfg.metrics = read_metrics(root.get("metrics"));
 
@@ -389,10 +458,11 @@ ExperimentConfig read(const ConfigNode& root, const std::filesystem::path& file,
     std::set<std::string> sensor_names;
     for (const auto& s : sensor_items) {
       s.expect_map();
-      s.allow_keys({"name", "plugin", "params", "false_alarm_rate_hz"});
+      s.allow_keys({"name", "plugin", "params", "false_alarm_rate_hz", "arrival"});
       SensorConfig sc;
       sc.model = read_plugin_reference(s, PluginKind::kSensor, registry, base,
-                                       {"name", "false_alarm_rate_hz"});
+                                       {"name", "false_alarm_rate_hz", "arrival"});
+      if (auto arrival = s.get("arrival")) sc.arrival = read_arrival(*arrival);
       sc.name = s.get("name") ? s.require("name").as_string() : sc.model.plugin.descriptor->name;
       if (!sensor_names.insert(sc.name).second) {
         (s.get("name") ? s.require("name") : s.require("plugin"))
@@ -466,7 +536,7 @@ Scenario build_scenario(const ExperimentConfig& config) {
   for (const auto& p : config.platforms) {
     PlatformSpec spec{p.name, p.motion, {}};
     for (const auto& sensor : p.sensors) {
-      spec.sensors.push_back(SensorInstance{sensor.name, sensor.object, sensor.false_alarm_rate_hz});
+      spec.sensors.push_back(SensorInstance{sensor.name, sensor.object, sensor.false_alarm_rate_hz, sensor.arrival});
     }
     s.platforms.push_back(std::move(spec));
   }

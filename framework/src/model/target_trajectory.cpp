@@ -12,6 +12,7 @@ namespace infosched {
 TargetTrajectory::TargetTrajectory(const TargetSpec& spec, double until_s, double step_s,
                                    RandomGenerator& rng)
     : spec_(spec), step_s_(step_s) {
+  if (spec_.table) return;
   if (!spec_.initial_state.allFinite()) throw ParameterError("target initial state is not finite");
   if (!(step_s_ > 0.0)) throw ParameterError("truth step must be > 0");
   knots_.push_back(spec_.initial_state);
@@ -27,6 +28,7 @@ TargetTrajectory::TargetTrajectory(const TargetSpec& spec, double until_s, doubl
 }
 
 StateVector TargetTrajectory::state(double t) const {
+  if (spec_.table) return spec_.table->state(t);
   const double since = std::max(0.0, t - spec_.appear_s);
   const auto k = std::min(knots_.size() - 1, static_cast<std::size_t>(std::floor(since / step_s_)));
   const double tau = since - static_cast<double>(k) * step_s_;

@@ -50,7 +50,7 @@ class Run {
       if (e.target >= 0) {
         const auto p = static_cast<std::size_t>(e.platform), i = static_cast<std::size_t>(e.target);
         last_pulse_s_[p][i] = e.time_s;
-        ++pulse_count_[p][i];
+        pulse_count_[p][i] = e.index + 1;
       }
       if (handle(e)) decide(now);
     }
@@ -78,14 +78,27 @@ class Run {
           const Vector2 d = motion.pose(t).position - position_of(target.state(t));
           return std::atan2(d.y(), d.x());
         };
-        // A quarter scan after this pair's last pulse: rounding cannot find it again.
-        const double not_before = last_pulse_s_[p][i] + 0.25 * truth_.emitters()[i].scan_period_s();
-        const double t = truth_.emitters()[i].next_pulse(std::max(from, not_before), bearing);
+        const SensorInstance& active =
+            scenario_.platforms[p].sensors[static_cast<std::size_t>(current_[p].sensor)];
+        double t = kNever;
+        std::int64_t index = pulse_count_[p][i];
+        if (active.arrival.fixed_rate) {
+          // The first sample k of this pair after `from`, keyed by k itself.
+          const ArrivalModel& a = active.arrival;
+          index = std::max<std::int64_t>(index, static_cast<std::int64_t>(std::floor((from - a.phase_s) / a.period_s)));
+          for (;; ++index) {
+            auto rng = truth_.generator(Stream::kArrivalJitter, i, p, static_cast<std::uint64_t>(index));
+            t = a.phase_s + static_cast<double>(index) * a.period_s + a.jitter_s * (2.0 * uniform01(rng) - 1.0);
+            if (t > from && t > last_pulse_s_[p][i]) break;
+          }
+        } else {
+          // A quarter scan after this pair's last pulse: rounding cannot find it again.
+          const double not_before = last_pulse_s_[p][i] + 0.25 * truth_.emitters()[i].scan_period_s();
+          t = truth_.emitters()[i].next_pulse(std::max(from, not_before), bearing);
+        }
         if (!target.present(t)) continue;
         // Ties (simultaneous pulses) go to the lower platform, then target index.
-        if (t < best.time_s) {
-          best = Event{t, static_cast<int>(p), static_cast<int>(i), pulse_count_[p][i]};
-        }
+        if (t < best.time_s) best = Event{t, static_cast<int>(p), static_cast<int>(i), index};
       }
       const auto& clutter = truth_.clutter_times()[p];
       auto& k = next_clutter_[p];

@@ -28,7 +28,15 @@ MhtTracker::MhtTracker(TrackerOptions options)
     : options_(std::move(options)), ut_(options_.unscented) {
   const std::string problem = options_.validate();
   if (!problem.empty()) throw ParameterError("tracker: " + problem);
-  hypotheses_.push_back(Hypothesis{0.0, {}});
+  Hypothesis start{0.0, {}};
+  for (const auto& mixture : options_.initial_tracks) {
+    auto t = std::make_shared<Track>();
+    t->id = next_id_++;
+    t->density = mixture;
+    t->density.normalise();
+    start.tracks.push_back(std::move(t));
+  }
+  hypotheses_.push_back(std::move(start));
 }
 
 TrackPtr MhtTracker::predicted(const TrackPtr& track, double t) const {

@@ -42,6 +42,7 @@ struct SensorConfig {
   PluginReference model;
   std::shared_ptr<const SensorModel> object;  // created while reading (its settings are needed)
   double false_alarm_rate_hz = 0.0;
+  ArrivalModel arrival;
 };
 
 struct PlatformConfig {

@@ -6,10 +6,12 @@
 // between knots, so the state at any time is exact and repeatable.
 
 #include <limits>
+#include <memory>
 #include <vector>
 
 #include "infosched/math/random.hpp"
 #include "infosched/math/types.hpp"
+#include "infosched/model/tabulated_trajectory.hpp"
 
 namespace infosched {
 
@@ -19,6 +21,8 @@ struct TargetSpec {
   double disappear_s = std::numeric_limits<double>::infinity();
   double process_noise_q = 0.0;  // truth's q (m^2/s^3); 0: straight line
   double scan_period_s = 2.0;    // emitter beam rotation period
+  // Set: the truth follows this table (initial_state and process noise unused).
+  std::shared_ptr<const TabulatedTrajectory> table;
 };
 
 class TargetTrajectory {

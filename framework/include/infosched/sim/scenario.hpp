@@ -12,10 +12,21 @@
 
 namespace infosched {
 
+// When a receiver gets a target's pulses: when the target's rotating beam
+// sweeps it (the paper's model), or at a fixed rate (classic bearings-only
+// benchmarks), t_k = phase + k period + jitter * U(-1, 1).
+struct ArrivalModel {
+  bool fixed_rate = false;
+  double period_s = 1.0;
+  double phase_s = 0.0;
+  double jitter_s = 0.0;  // < period / 2, so pulses stay in order
+};
+
 struct SensorInstance {
   std::string name;  // unique on its platform; defaults to the plugin name
   std::shared_ptr<const SensorModel> model;
   double false_alarm_rate_hz = 0.0;  // Poisson, uniform over the measurement space
+  ArrivalModel arrival;
 };
 
 struct PlatformSpec {

@@ -23,6 +23,7 @@ enum class Stream : std::uint64_t {
   kClutterTimes = 5,
   kClutterValue = 6,
   kSearch = 7,
+  kArrivalJitter = 8,
 };
 
 class Truth {

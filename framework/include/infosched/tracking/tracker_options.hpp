@@ -2,6 +2,9 @@
 // Settings of the multiple-hypothesis Gaussian-mixture tracker (SPEC 2).
 
 #include <string>
+#include <vector>
+
+#include "infosched/math/gaussian_mixture.hpp"
 
 #include "infosched/math/unscented_transform.hpp"
 #include "infosched/sensing/birth_options.hpp"
@@ -23,6 +26,9 @@ struct TrackerOptions {
   int max_components = 24;
   double death_after_s = 10.0;  // a track unobserved this long dies
   UnscentedParameters unscented;
+  // Targets known at t = 0 (each a mixture), besides or instead of birth
+  // (birth_rate_hz = 0 switches birth off).
+  std::vector<GaussianMixture> initial_tracks;
 
   // Empty if valid, else a message naming the field and the constraint.
   std::string validate() const;

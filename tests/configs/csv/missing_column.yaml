@@ -1,0 +1,9 @@
+experiment: {name: csv_missing_column}
+scenario:
+  duration_s: 10
+  targets:
+    - {name: T, trajectory_file: missing_column.csv}
+platforms:
+  - {name: P, motion: {type: static, position: [0, 0]}, sensors: [{plugin: aoa}]}
+policies:
+  - {name: p, search: {plugin: fixed}}
