@@ -15,5 +15,6 @@ void add_validate_command(CLI::App& app, Command& selected);
 void add_simulate_command(CLI::App& app, Command& selected);
 void add_run_command(CLI::App& app, Command& selected);
 void add_reward_command(CLI::App& app, Command& selected);
+void add_track_command(CLI::App& app, Command& selected);
 
 }  // namespace infosched::cli

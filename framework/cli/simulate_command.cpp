@@ -9,6 +9,7 @@
 #include "infosched/io/atomic_file.hpp"
 #include "infosched/io/simulation_csv.hpp"
 #include "infosched/sim/parallel_runner.hpp"
+#include "infosched/tracking/mht_tracker.hpp"
 #include "infosched/util/suggest.hpp"
 #include "plot_script.hpp"
 
@@ -23,6 +24,7 @@ struct SimulateOptions {
   int runs = 1;
   int threads = 0;  // 0: the config's
   bool plot = true;
+  bool tracks = false;
 };
 
 int simulate(const SimulateOptions& o) {
@@ -48,13 +50,27 @@ int simulate(const SimulateOptions& o) {
   const auto runs = run_realisations<SimulatedRealisation>(
       static_cast<std::size_t>(o.runs), threads, [&](std::size_t r) {
         Truth truth(scenario, config.experiment.seed, r);
-        RunRecord record = run_policy(scenario, truth, *policy, nullptr);
-        return SimulatedRealisation{r, std::move(truth), std::move(record)};
+        if (!o.tracks) {
+          RunRecord record = run_policy(scenario, truth, *policy, nullptr);
+          return SimulatedRealisation{r, std::move(truth), std::move(record), {}};
+        }
+        MhtTracker tracker(config.tracker);
+        std::vector<TrackSnapshot> snapshots;
+        Probe probe;
+        probe.times = config.metrics.times(scenario.duration_s);
+        probe.at = [&](double t) { snapshots.push_back({r, t, tracker.estimates(t), tracker.best_probability()}); };
+        RunRecord record = run_policy(scenario, truth, *policy, &tracker, probe);
+        return SimulatedRealisation{r, std::move(truth), std::move(record), std::move(snapshots)};
       });
   const std::filesystem::path out = o.out;
   write_file_atomically(out / "truth.csv", truth_csv(scenario, runs));
   write_file_atomically(out / "platforms.csv", platforms_csv(scenario, runs));
   write_file_atomically(out / "measurements.csv", measurements_csv(scenario, runs));
+  if (o.tracks) {
+    std::vector<TrackSnapshot> all;
+    for (const auto& r : runs) all.insert(all.end(), r.tracks.begin(), r.tracks.end());
+    write_file_atomically(out / "tracks.csv", tracks_csv(all));
+  }
   std::size_t measurements = 0;
   for (const auto& r : runs) measurements += r.record.measurements.size();
   std::cout << "simulated " << runs.size() << " realisation(s) of policy '" << policy->name << "': "
@@ -83,6 +99,7 @@ void add_simulate_command(CLI::App& app, Command& selected) {
   cmd->add_option("--runs", o->runs, "realisations to simulate")->check(CLI::Range(1, 100000));
   cmd->add_option("--threads", o->threads, "threads (default: the config's)")->check(CLI::Range(1, 256));
   cmd->add_flag("!--no-plot", o->plot, "skip the scenario plot");
+  cmd->add_flag("--tracks", o->tracks, "run the tracker in the loop and write tracks.csv");
   cmd->callback([&selected, o] { selected = [o] { return simulate(*o); }; });
 }
 

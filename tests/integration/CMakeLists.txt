@@ -104,3 +104,12 @@ cli_test(csv_non_number 2 "non_number\\.csv:3:3: x_m: expected a number, got 'ab
 cli_test(csv_backwards 2 "backwards\\.csv:4:1: time goes backwards" ARGS validate ${CSV}/backwards.yaml)
 cli_test(csv_empty 2 "empty\\.csv: the file is empty" ARGS validate ${CSV}/empty.yaml)
 cli_test(tutorial_turning_target 0 "both_aoa .*realisations in" ARGS run ${PROJECT_SOURCE_DIR}/configs/tutorial/turning_target.yaml --runs 10 --out ${RUN_OUT}/turning --no-plot)
+
+# Replay: `track` on `simulate`'s measurements reproduces the closed-loop estimates.
+add_test(NAME track.round_trip_type_orientation
+  COMMAND ${CMAKE_COMMAND} -DINFOSCHED=$<TARGET_FILE:infosched> -DCONFIG=${PAPER}/type_orientation.yaml -DPOLICY=S2
+          -DOUT=${RUN_OUT}/round_trip_a -P ${CMAKE_CURRENT_SOURCE_DIR}/track_round_trip.cmake)
+add_test(NAME track.round_trip_trajectory
+  COMMAND ${CMAKE_COMMAND} -DINFOSCHED=$<TARGET_FILE:infosched> -DCONFIG=${PAPER}/trajectory.yaml -DPOLICY=scheduled
+          -DOUT=${RUN_OUT}/round_trip_b -P ${CMAKE_CURRENT_SOURCE_DIR}/track_round_trip.cmake)
+cli_test(track_bad_log 2 "bad_log\\.csv:2:[0-9]+: no platform named 'nowhere' in the config" ARGS track ${PAPER}/type_orientation.yaml --measurements ${CMAKE_CURRENT_SOURCE_DIR}/../configs/csv/bad_log.csv --out ${RUN_OUT}/bad_log)

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "infosched/io/tracks_csv.hpp"
 #include "infosched/sim/engine.hpp"
 #include "infosched/sim/truth.hpp"
 
@@ -16,6 +17,7 @@ struct SimulatedRealisation {
   std::size_t realisation = 0;
   Truth truth;
   RunRecord record;
+  std::vector<TrackSnapshot> tracks;  // with --tracks: estimates at the metric times
 };
 
 std::string truth_csv(const Scenario& scenario, const std::vector<SimulatedRealisation>& runs);
