@@ -4,13 +4,19 @@
 // to DIR/tracks.csv. On the output of `simulate --tracks` it reproduces that
 // run's tracks.csv exactly.
 
+#include <cmath>
+#include <cstdio>
 #include <iostream>
+#include <nlohmann/json.hpp>
 
 #include "commands.hpp"
 #include "infosched/config/experiment_config.hpp"
 #include "infosched/io/atomic_file.hpp"
 #include "infosched/io/measurement_log.hpp"
 #include "infosched/io/tracks_csv.hpp"
+#include "infosched/metrics/aggregate.hpp"
+#include "infosched/metrics/position_bound.hpp"
+#include "infosched/metrics/score.hpp"
 #include "infosched/tracking/mht_tracker.hpp"
 
 namespace infosched::cli {
@@ -21,6 +27,7 @@ struct TrackOptions {
   std::string config;
   std::string measurements;
   std::string out;
+  bool score = false;
 };
 
 int track(const TrackOptions& o) {
@@ -31,9 +38,12 @@ int track(const TrackOptions& o) {
   const auto log = read_measurement_log(o.measurements, scenario);
   const std::vector<double> times = config.metrics.times(scenario.duration_s);
   std::vector<TrackSnapshot> snapshots;
+  std::vector<PolicyEvaluation> scored;
   std::size_t count = 0;
   for (const auto& [realisation, measurements] : log) {
     MhtTracker tracker(config.tracker);
+    const Truth truth(scenario, config.experiment.seed, realisation);
+    PolicyEvaluation evaluation;
     std::size_t next = 0;
     for (const double t : times) {
       // As in the closed loop: an estimate at t has every measurement up to t.
@@ -44,11 +54,51 @@ int track(const TrackOptions& o) {
         tracker.update(m, *sensor.model, sensor.false_alarm_rate_hz);
       }
       snapshots.push_back({realisation, t, tracker.estimates(t), tracker.best_probability()});
+      if (o.score) evaluation.bins.push_back(score_estimates(truth, t, snapshots.back().estimates, config.metrics));
     }
     count += measurements.size();
+    if (o.score) {
+      // The bound along the logged measurements of each target (missed pulses
+      // are not in a log, so with P_D < 1 it is slightly optimistic).
+      std::vector<PulseRecord> pulses;
+      for (const auto& m : measurements) {
+        if (m.origin >= 0) pulses.push_back({m.time_s, m.platform, m.origin, m.sensor, m.setting, m.pose, true});
+      }
+      const auto bound = position_bound_mse(scenario, truth, pulses, times, config.tracker.birth);
+      for (std::size_t k = 0; k < bound.size(); ++k) {
+        for (double v : bound[k]) {
+          if (std::isnan(v)) continue;
+          evaluation.bins[k].bound_m2 += v;
+          ++evaluation.bins[k].bound_count;
+        }
+      }
+      evaluation.final_cardinality = static_cast<int>(evaluation.bins.back().cardinality);
+      evaluation.final_true_cardinality = static_cast<int>(evaluation.bins.back().true_cardinality);
+      scored.push_back(std::move(evaluation));
+    }
   }
   const std::filesystem::path out = o.out;
   write_file_atomically(out / "tracks.csv", tracks_csv(snapshots));
+  if (o.score) {
+    std::vector<const PolicyEvaluation*> column;
+    for (const auto& e : scored) column.push_back(&e);
+    const PolicySummary s = summarise("replay", times, column, config.metrics.average_from_s);
+    const auto number = [](double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); };
+    const nlohmann::json summary{{"config", o.config},
+                                 {"measurements", o.measurements},
+                                 {"realisations", scored.size()},
+                                 {"averages_from_s", config.metrics.average_from_s},
+                                 {"rms_position_m", number(s.rms_position_m)},
+                                 {"rms_position_final_m", number(s.rms_position_final_m)},
+                                 {"pcrlb_position_m", number(s.pcrlb_position_m)},
+                                 {"ospa_m", number(s.ospa_m)},
+                                 {"cardinality_error", number(s.cardinality_error)},
+                                 {"final_cardinality_correct", number(s.final_cardinality_correct)},
+                                 {"nees_mean", number(s.nees_mean)}};
+    write_file_atomically(out / "summary.json", summary.dump(2) + "\n");
+    std::printf("RMS %.2f m (final %.2f m), PCRLB %.2f m, OSPA %.2f m, NEES %.2f\n", s.rms_position_m,
+                s.rms_position_final_m, s.pcrlb_position_m, s.ospa_m, s.nees_mean);
+  }
   std::cout << "tracked " << count << " measurements of " << log.size() << " realisation(s); wrote "
             << (out / "tracks.csv").string() << "\n";
   return 0;
@@ -62,6 +112,9 @@ void add_track_command(CLI::App& app, Command& selected) {
   cmd->add_option("CONFIG", o->config, "experiment config (YAML): receivers, sensors, tracker")->required();
   cmd->add_option("--measurements", o->measurements, "measurements.csv (the format of infosched simulate)")->required();
   cmd->add_option("--out", o->out, "output directory")->required();
+  cmd->add_flag("--score", o->score,
+                "score the tracks against the config's truth (same seed and realisations; as after simulate): "
+                "summary.json with RMS, bound, OSPA, NEES");
   cmd->callback([&selected, o] { selected = [o] { return track(*o); }; });
 }
 

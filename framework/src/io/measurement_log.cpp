@@ -84,6 +84,12 @@ std::map<std::size_t, std::vector<Measurement>> read_measurement_log(const std::
     m.value[0] = number("value_0");
     if (d > 1) m.value[1] = number("value_1");
     m.pose.position = {number("receiver_x_m"), number("receiver_y_m")};
+    m.origin = -1;
+    if (col.count("origin")) {
+      const std::string& origin = cells[col.at("origin")];
+      for (std::size_t i = 0; i < scenario.targets.size(); ++i)
+        if (scenario.targets[i].name == origin) m.origin = static_cast<int>(i);
+    }
     m.pose.time_s = m.time_s;
     auto& list = out[static_cast<std::size_t>(r)];
     if (!list.empty() && m.time_s < list.back().time_s) {

@@ -13,6 +13,7 @@
 namespace infosched {
 
 // Measurements per realisation, in file order (which must be time order).
+// `origin` is read when present (a target's name; anything else: -1).
 // Throws ConfigError naming the file, line and column: missing columns,
 // non-numbers, unknown receivers or sensors, time going backwards.
 std::map<std::size_t, std::vector<Measurement>> read_measurement_log(const std::filesystem::path& file,
