@@ -15,7 +15,7 @@ target_include_directories(infosched_core
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(infosched_core
   PUBLIC Eigen3::Eigen Boost::headers
-  PRIVATE Boost::filesystem yaml-cpp spdlog::spdlog nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS}
+  PRIVATE Boost::filesystem yaml-cpp nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS}
           infosched_warnings)
 # GoogleTest suites are header-only (conformance/gtest/); the checks themselves
 # are plain functions in the core library.

@@ -10,7 +10,6 @@ packages=(
   libboost-dev libboost-filesystem-dev  # Boost.DLL plugin loading
   libyaml-cpp-dev                # config files
   libcli11-dev                   # command line
-  libspdlog-dev                  # logging
   libnlopt-cxx-dev               # continuous velocity search (nlopt plugin)
   nlohmann-json3-dev             # JSON output (plugins list --json, summary.json)
   googletest libgtest-dev libgmock-dev  # tests and the conformance suites
