@@ -5,10 +5,19 @@
 
 #include <CLI/CLI.hpp>
 #include <functional>
+#include <string>
+#include <vector>
+
+#include "infosched/policy/policy.hpp"
 
 namespace infosched::cli {
 
 using Command = std::function<int()>;
+
+// The policy named `name` among a config's policies; throws ConfigError
+// naming the config file and listing the policies it has.
+const Policy& find_policy(const std::vector<Policy>& policies, const std::string& name,
+                          const std::string& config_file);
 
 void add_plugin_commands(CLI::App& app, Command& selected);
 void add_validate_command(CLI::App& app, Command& selected);

@@ -225,16 +225,7 @@ int run(const RunOptions& o) {
   std::vector<Policy> policies = build_policies(config);
   if (!o.policies.empty()) {
     std::vector<Policy> chosen;
-    std::vector<std::string> names;
-    for (const auto& p : policies) names.push_back(p.name);
-    for (const auto& wanted : o.policies) {
-      const auto it = std::find_if(policies.begin(), policies.end(), [&](const Policy& p) { return p.name == wanted; });
-      if (it == policies.end()) {
-        throw ConfigError(SourceLocation{o.config, 0, 0, "policies"},
-                          "no policy named '" + wanted + "'; the config has: " + join(names));
-      }
-      chosen.push_back(*it);
-    }
+    for (const auto& wanted : o.policies) chosen.push_back(find_policy(policies, wanted, o.config));
     policies = std::move(chosen);
   }
   const auto runs = static_cast<std::size_t>(o.runs > 0 ? o.runs : config.experiment.realisations);

@@ -33,19 +33,7 @@ int simulate(const SimulateOptions& o) {
   const ExperimentConfig config = load_experiment_config(o.config, registry);
   const Scenario scenario = build_scenario(config);
   const std::vector<Policy> policies = build_policies(config);
-  const Policy* policy = &policies.front();
-  if (!o.policy.empty()) {
-    policy = nullptr;
-    std::vector<std::string> names;
-    for (const auto& p : policies) {
-      if (p.name == o.policy) policy = &p;
-      names.push_back(p.name);
-    }
-    if (policy == nullptr) {
-      throw ConfigError(SourceLocation{o.config, 0, 0, "policies"},
-                        "no policy named '" + o.policy + "'; the config has: " + join(names));
-    }
-  }
+  const Policy* policy = o.policy.empty() ? &policies.front() : &find_policy(policies, o.policy, o.config);
   const int threads = o.threads > 0 ? o.threads : static_cast<int>(config.experiment.threads);
   const auto runs = run_realisations<SimulatedRealisation>(
       static_cast<std::size_t>(o.runs), threads, [&](std::size_t r) {

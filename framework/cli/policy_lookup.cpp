@@ -1,0 +1,20 @@
+#include "commands.hpp"
+#include "infosched/errors.hpp"
+#include "infosched/util/suggest.hpp"
+
+namespace infosched::cli {
+
+const Policy& find_policy(const std::vector<Policy>& policies, const std::string& name,
+                          const std::string& config_file) {
+  std::vector<std::string> names;
+  for (const auto& p : policies) {
+    if (p.name == name) return p;
+    names.push_back(p.name);
+  }
+  const std::string hint = closest_match(name, names);
+  throw ConfigError(SourceLocation{config_file, 0, 0, "policies"},
+                    "no policy named '" + name + "'" + (hint.empty() ? "" : " (did you mean '" + hint + "'?)") +
+                        "; the config has: " + join(names));
+}
+
+}  // namespace infosched::cli
