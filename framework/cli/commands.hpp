@@ -8,11 +8,16 @@
 #include <string>
 #include <vector>
 
+#include "infosched/plugin/plugin_registry.hpp"
 #include "infosched/policy/policy.hpp"
 
 namespace infosched::cli {
 
 using Command = std::function<int()>;
+
+// The registry of the built-in directory and INFOSCHED_PLUGIN_PATH, with a
+// warning on stderr for each library there that failed to load.
+PluginRegistry default_registry();
 
 // The policy named `name` among a config's policies; throws ConfigError
 // naming the config file and listing the policies it has.

@@ -37,15 +37,8 @@ nlohmann::json plugin_json(const PluginInfo& p) {
           {"library", p.library->path().string()}, {"parameters", params}};
 }
 
-void warn_load_problems(const PluginRegistry& registry) {
-  for (const auto& problem : registry.load_problems()) {
-    std::cerr << "infosched: warning: " << problem << "\n";
-  }
-}
-
 int list(bool json) {
-  PluginRegistry registry = PluginRegistry::with_default_paths();
-  warn_load_problems(registry);
+  PluginRegistry registry = default_registry();
   const auto plugins = registry.plugins();
   if (json) {
     nlohmann::json out = nlohmann::json::array();
@@ -82,8 +75,7 @@ void print_schema(const PluginDescriptor& d, const std::string& library) {
 }
 
 int describe(const std::string& name, const std::string& kind_name, bool json) {
-  PluginRegistry registry = PluginRegistry::with_default_paths();
-  warn_load_problems(registry);
+  PluginRegistry registry = default_registry();
   std::vector<PluginInfo> matches;
   std::vector<std::string> names;
   for (const auto& p : registry.plugins()) {

@@ -94,7 +94,7 @@ int evaluate_case(const std::string& file) {
   }
   const Node root{doc, "", file};
   if (!doc.is_object()) root.fail("the top level must be an object");
-  PluginRegistry registry = PluginRegistry::with_default_paths();
+  PluginRegistry registry = default_registry();
 
   const Node reward_node = root.at("reward");
   PluginInfo reward_plugin;

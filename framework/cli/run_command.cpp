@@ -218,8 +218,7 @@ std::string timeseries_csv(const std::vector<PolicySummary>& policies) {
 
 int run(const RunOptions& o) {
   const auto wall_start = std::chrono::steady_clock::now();
-  PluginRegistry registry = PluginRegistry::with_default_paths();
-  for (const auto& problem : registry.load_problems()) std::cerr << "infosched: warning: " << problem << "\n";
+  PluginRegistry registry = default_registry();
   const ExperimentConfig config = load_experiment_config(o.config, registry);
   const Scenario scenario = build_scenario(config);
   std::vector<Policy> policies = build_policies(config);

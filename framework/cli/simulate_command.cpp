@@ -28,8 +28,7 @@ struct SimulateOptions {
 };
 
 int simulate(const SimulateOptions& o) {
-  PluginRegistry registry = PluginRegistry::with_default_paths();
-  for (const auto& problem : registry.load_problems()) std::cerr << "infosched: warning: " << problem << "\n";
+  PluginRegistry registry = default_registry();
   const ExperimentConfig config = load_experiment_config(o.config, registry);
   const Scenario scenario = build_scenario(config);
   const std::vector<Policy> policies = build_policies(config);

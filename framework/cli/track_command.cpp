@@ -31,8 +31,7 @@ struct TrackOptions {
 };
 
 int track(const TrackOptions& o) {
-  PluginRegistry registry = PluginRegistry::with_default_paths();
-  for (const auto& problem : registry.load_problems()) std::cerr << "infosched: warning: " << problem << "\n";
+  PluginRegistry registry = default_registry();
   const ExperimentConfig config = load_experiment_config(o.config, registry);
   const Scenario scenario = build_scenario(config);
   const auto log = read_measurement_log(o.measurements, scenario);

@@ -13,10 +13,7 @@ void add_validate_command(CLI::App& app, Command& selected) {
   cmd->add_option("CONFIG", *file, "experiment config (YAML)")->required();
   cmd->callback([&selected, file] {
     selected = [file] {
-      PluginRegistry registry = PluginRegistry::with_default_paths();
-      for (const auto& problem : registry.load_problems()) {
-        std::cerr << "infosched: warning: " << problem << "\n";
-      }
+      PluginRegistry registry = default_registry();
       const ExperimentConfig config = load_experiment_config(*file, registry);
       instantiate_plugins(config);
       std::cout << *file << ": OK (" << config.platforms.size() << " platform(s), "

@@ -1,8 +1,16 @@
+#include <iostream>
+
 #include "commands.hpp"
 #include "infosched/errors.hpp"
 #include "infosched/util/suggest.hpp"
 
 namespace infosched::cli {
+
+PluginRegistry default_registry() {
+  PluginRegistry registry = PluginRegistry::with_default_paths();
+  for (const auto& problem : registry.load_problems()) std::cerr << "infosched: warning: " << problem << "\n";
+  return registry;
+}
 
 const Policy& find_policy(const std::vector<Policy>& policies, const std::string& name,
                           const std::string& config_file) {
