@@ -156,6 +156,21 @@ TEST(ExperimentConfig, FactoryRefusalIsReportedAtThePluginLocation) {
   }
 }
 
+TEST(ExperimentConfig, ScenarioAndTrackerSectionsAreChecked) {
+  const auto motion = error_of(good_with("type: static", "type: statik"));
+  EXPECT_NE(motion.problem().find("unknown motion type 'statik' (did you mean 'static'?)"), std::string::npos)
+      << motion.problem();
+  const auto arrival = error_of(good_with("      - plugin: aoa\n    motion: {type: controlled",
+                                          "      - plugin: aoa\n        arrival: {type: fixed_rate, period_s: 1, jitter_s: 0.6}\n"
+                                          "    motion: {type: controlled"));
+  EXPECT_NE(arrival.problem().find("must be less than half of period_s"), std::string::npos) << arrival.problem();
+  const auto track = error_of(std::string(kGood) +
+                              "tracker:\n  initial_tracks:\n    - mean: [0, 0, 0, 0]\n"
+                              "      covariance: [[1, 0, 0, 0], [0, -1, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]]\n");
+  EXPECT_EQ(track.where().key_path, "tracker.initial_tracks[0].covariance");
+  EXPECT_NE(track.problem().find("must be symmetric positive definite"), std::string::npos);
+}
+
 TEST(ExperimentConfig, ComplexKeyIsAConfigError) {
   const auto e = error_of("experiment:\n  ? {a: 1}\n  : 2\n");
   EXPECT_GT(e.where().line, 0);
