@@ -91,7 +91,12 @@ nlohmann::json paired_json(const std::vector<PairedComparison>& comparisons) {
                      {"reference_rms_position_m", number(c.reference_rms_position_m)},
                      {"mse_difference_m2", number(c.mse_difference_m2)},
                      {"mse_difference_ci95_m2", number(c.mse_difference_ci95_m2)},
-                     {"realisations", c.realisations}};
+                     {"realisations", c.realisations},
+                     {"gospa_m", number(c.gospa_m)},
+                     {"reference_gospa_m", number(c.reference_gospa_m)},
+                     {"gospa_difference_m", number(c.gospa_difference_m)},
+                     {"gospa_difference_ci95_m", number(c.gospa_difference_ci95_m)},
+                     {"gospa_realisations", c.gospa_realisations}};
   }
   return out;
 }
@@ -102,7 +107,7 @@ std::string runs_csv(const std::vector<std::string>& names, const std::vector<do
   std::ostringstream s;
   s.precision(10);
   s << "realisation,policy,mean_squared_position_error_m2,final_squared_position_error_m2,ospa_m,"
-       "final_cardinality_correct\n";
+       "final_cardinality_correct,gospa_m,track_breaks,label_switches\n";
   for (std::size_t r = 0; r < results.size(); ++r) {
     for (std::size_t p = 0; p < names.size(); ++p) {
       const PolicyEvaluation& e = results[r][p];
@@ -117,7 +122,9 @@ std::string runs_csv(const std::vector<std::string>& names, const std::vector<do
       const double mse = realisation_mse(e, times, from_s, times.back());
       s << r << ',' << names[p] << ',' << (std::isfinite(mse) ? std::to_string(mse) : "") << ','
         << (last.assigned ? std::to_string(last.squared_error_m2 / last.assigned) : "") << ',' << (n ? ospa / n : 0.0)
-        << ',' << (e.final_cardinality == e.final_true_cardinality ? 1 : 0) << '\n';
+        << ',' << (e.final_cardinality == e.final_true_cardinality ? 1 : 0) << ','
+        << realisation_gospa(e, times, from_s, times.back()) << ',' << e.track_breaks << ',' << e.label_switches
+        << '\n';
     }
   }
   return s.str();
@@ -199,7 +206,8 @@ std::string paths_csv(const Scenario& scenario, const std::vector<std::string>& 
 std::string timeseries_csv(const std::vector<PolicySummary>& policies) {
   std::ostringstream s;
   s.precision(10);
-  s << "time_s,policy,rms_position_m,pcrlb_position_m,ospa_m,cardinality_mean,nees_mean\n";
+  s << "time_s,policy,rms_position_m,pcrlb_position_m,ospa_m,cardinality_mean,nees_mean,gospa_m,"
+       "gospa_localisation_m,gospa_missed,gospa_false,uncovered_share,true_cardinality_mean\n";
   const auto cell = [](double v) {
     std::ostringstream c;
     c.precision(10);
@@ -210,7 +218,10 @@ std::string timeseries_csv(const std::vector<PolicySummary>& policies) {
     const TimeSeries& t = p.series;
     for (std::size_t k = 0; k < t.time_s.size(); ++k) {
       s << t.time_s[k] << ',' << p.name << ',' << cell(t.rms_position_m[k]) << ',' << cell(t.pcrlb_position_m[k])
-        << ',' << cell(t.ospa_m[k]) << ',' << cell(t.cardinality_mean[k]) << ',' << cell(t.nees_mean[k]) << '\n';
+        << ',' << cell(t.ospa_m[k]) << ',' << cell(t.cardinality_mean[k]) << ',' << cell(t.nees_mean[k]) << ','
+        << cell(t.gospa_m[k]) << ',' << cell(t.gospa_localisation_m[k]) << ',' << cell(t.gospa_missed[k]) << ','
+        << cell(t.gospa_false[k]) << ',' << cell(t.uncovered_share[k]) << ','
+        << cell(t.true_cardinality_mean[k]) << '\n';
     }
   }
   return s.str();
@@ -239,6 +250,7 @@ int run(const RunOptions& o) {
   config_text << config_in.rdbuf();
   std::string key = config_text.str() + "\nseed=" + std::to_string(seed);
   for (const auto& p : policies) key += "\npolicy=" + p.name;
+  key += "\nrecord_format=2";
   const std::string print = fingerprint(key);
 
   Progress progress(runs);
@@ -269,7 +281,8 @@ int run(const RunOptions& o) {
   std::vector<std::vector<const PolicyEvaluation*>> columns(policies.size());
   for (std::size_t p = 0; p < policies.size(); ++p) {
     for (const auto& r : results) columns[p].push_back(&r[p]);
-    summaries.push_back(summarise(policies[p].name, times, columns[p], config.metrics.average_from_s));
+    summaries.push_back(summarise(policies[p].name, times, columns[p], config.metrics.average_from_s,
+                                  config.metrics.ospa_order));
   }
   std::vector<ComparisonWindow> windows{{"all", config.metrics.average_from_s, scenario.duration_s}};
   windows.insert(windows.end(), config.metrics.windows.begin(), config.metrics.windows.end());
@@ -294,6 +307,14 @@ int run(const RunOptions& o) {
                     {"cardinality_error", number(s.cardinality_error)},
                     {"final_cardinality_correct", number(s.final_cardinality_correct)},
                     {"nees_mean", number(s.nees_mean)},
+                    {"gospa_m", number(s.gospa_m)},
+                    {"gospa_parts", {{"localisation_m", number(s.gospa_localisation_m)},
+                                     {"missed", number(s.gospa_missed)},
+                                     {"false", number(s.gospa_false)}}},
+                    {"uncovered_share", number(s.uncovered_share)},
+                    {"track_breaks_per_run", number(s.track_breaks)},
+                    {"label_switches_per_run", number(s.label_switches)},
+                    {"rejected_updates", s.rejected_updates},
                     {"decision_time_us", {{"median", number(s.decision_time_median_us)},
                                           {"p99", number(s.decision_time_p99_us)}}},
                     {"cpu_s", number(s.cpu_s)},

@@ -71,6 +71,8 @@ int track(const TrackOptions& o) {
           ++evaluation.bins[k].bound_count;
         }
       }
+      count_track_continuity(truth, times, evaluation);
+      evaluation.rejected_updates = tracker.rejected_updates();
       evaluation.final_cardinality = static_cast<int>(evaluation.bins.back().cardinality);
       evaluation.final_true_cardinality = static_cast<int>(evaluation.bins.back().true_cardinality);
       scored.push_back(std::move(evaluation));
@@ -81,7 +83,7 @@ int track(const TrackOptions& o) {
   if (o.score) {
     std::vector<const PolicyEvaluation*> column;
     for (const auto& e : scored) column.push_back(&e);
-    const PolicySummary s = summarise("replay", times, column, config.metrics.average_from_s);
+    const PolicySummary s = summarise("replay", times, column, config.metrics.average_from_s, config.metrics.ospa_order);
     const auto number = [](double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); };
     const nlohmann::json summary{{"config", o.config},
                                  {"measurements", o.measurements},
@@ -93,7 +95,10 @@ int track(const TrackOptions& o) {
                                  {"ospa_m", number(s.ospa_m)},
                                  {"cardinality_error", number(s.cardinality_error)},
                                  {"final_cardinality_correct", number(s.final_cardinality_correct)},
-                                 {"nees_mean", number(s.nees_mean)}};
+                                 {"nees_mean", number(s.nees_mean)},
+                                 {"gospa_m", number(s.gospa_m)},
+                                 {"track_breaks_per_run", number(s.track_breaks)},
+                                 {"label_switches_per_run", number(s.label_switches)}};
     write_file_atomically(out / "summary.json", summary.dump(2) + "\n");
     std::printf("RMS %.2f m (final %.2f m), PCRLB %.2f m, OSPA %.2f m, NEES %.2f\n", s.rms_position_m,
                 s.rms_position_final_m, s.pcrlb_position_m, s.ospa_m, s.nees_mean);

@@ -16,6 +16,7 @@
 #include "infosched/model/constant_velocity.hpp"
 #include "infosched/sensing/range_parameterisation.hpp"
 #include "infosched/tracking/mht_tracker.hpp"
+#include "infosched/tracking/silent_interval.hpp"
 #include "infosched/tracking/ukf_update.hpp"
 
 namespace infosched {
@@ -80,7 +81,7 @@ TEST(RangeParameterisation, FollowsTheSpecFormulas) {
   EXPECT_NEAR(r[1].range_std_m, (400.0 - 200.0) / std::sqrt(12.0), 1e-9);
 }
 
-TEST(MhtTracker, HypothesisProbabilitiesMatchAHandComputation) {
+TEST(MhtTracker, HypothesisProbabilitiesAndExistenceMatchAHandComputation) {
   // Two measurements at t = 0 from a linear position sensor with false alarms.
   const double sigma = 10.0, beta = 0.01, lambda = 0.2, pulse_rate = 0.5;
   const LinearPositionSensor sensor(sigma);
@@ -91,31 +92,66 @@ TEST(MhtTracker, HypothesisProbabilitiesMatchAHandComputation) {
   o.hypothesis_ratio = 0.0;
   o.component_prune_weight = 0.0;
   MhtTracker tracker(o);
-  const double volume = sensor.measurement_space(PlatformPose{}, SensorSetting{}).volume();
   Measurement m1;
   m1.value = MeasurementVector::Zero(2);
   tracker.update(m1, sensor, lambda);
-  ASSERT_EQ(tracker.hypotheses().size(), 2u);
-  EXPECT_NEAR(tracker.best_probability(), lambda / (lambda + beta), 1e-12);  // clutter first
+  // One child: a new target or a false alarm, as a track of existence
+  // beta / (beta + lambda).
+  const double r1 = beta / (beta + lambda);
+  ASSERT_EQ(tracker.hypotheses().size(), 1u);
+  ASSERT_EQ(tracker.hypotheses()[0].tracks.size(), 1u);
+  EXPECT_NEAR(tracker.hypotheses()[0].tracks[0]->existence, r1, 1e-15);
+  EXPECT_TRUE(tracker.estimates(0.0).empty());  // below the report threshold
 
   Measurement m2 = m1;
   m2.value << 15.0, 0.0;
   tracker.update(m2, sensor, lambda);
-  // Parent "m1 was a target" (prob beta / (beta + lambda)): children clutter,
-  // birth, or from that target: pulse rate x N(m2; m1, 2 sigma^2 I).
-  // Parent "m1 was clutter": children clutter, birth.
-  const double pa = beta / (beta + lambda), pb = lambda / (beta + lambda);
+  // Children: m2 from the first track, r1 x pulse rate x N(m2; m1, 2 sigma^2 I),
+  // after which it exists; or m2 unexplained, (beta + lambda) / V, with a
+  // second track of existence r1.
+  const double volume = sensor.measurement_space(PlatformPose{}, SensorSetting{}).volume();
   const Matrix2 s = Matrix2::Identity() * 2.0 * sigma * sigma;
-  const double from_target = pulse_rate * std::exp(log_normal_density(Vector2(15.0, 0.0), s));
-  std::vector<double> expected{pa * lambda / volume, pa * beta / volume, pa * from_target,
-                               pb * lambda / volume, pb * beta / volume};
-  double total = 0;
-  for (double e : expected) total += e;
-  std::vector<double> got;
-  for (const auto& h : tracker.hypotheses()) got.push_back(std::exp(h.log_weight));
-  std::sort(expected.begin(), expected.end(), std::greater<>());
-  ASSERT_EQ(got.size(), expected.size());
-  for (std::size_t i = 0; i < got.size(); ++i) EXPECT_NEAR(got[i], expected[i] / total, 1e-12) << i;
+  const double from_track = r1 * pulse_rate * std::exp(log_normal_density(Vector2(15.0, 0.0), s));
+  const double unexplained = (beta + lambda) / volume;
+  ASSERT_EQ(tracker.hypotheses().size(), 2u);
+  const double p_track = from_track / (from_track + unexplained);
+  const auto& hyps = tracker.hypotheses();
+  const Hypothesis& assoc = hyps[0].tracks.size() == 1 ? hyps[0] : hyps[1];
+  const Hypothesis& other = hyps[0].tracks.size() == 1 ? hyps[1] : hyps[0];
+  EXPECT_NEAR(std::exp(assoc.log_weight), p_track, 1e-12);
+  EXPECT_NEAR(std::exp(other.log_weight), 1.0 - p_track, 1e-12);
+  EXPECT_DOUBLE_EQ(assoc.tracks[0]->existence, 1.0);
+  ASSERT_EQ(other.tracks.size(), 2u);
+  EXPECT_NEAR(other.tracks[0]->existence, r1, 1e-15);
+  EXPECT_NEAR(other.tracks[1]->existence, r1, 1e-15);
+}
+
+TEST(MhtTracker, ASilentIntervalLowersExistenceAndWeighsHypotheses) {
+  // A track detected at t = 0 by one receiver (P_D = 1, pulse rate 0.5) and
+  // silent until t = 4: its existence follows silent_interval.
+  const LinearPositionSensor sensor(10.0);
+  TrackerOptions o;
+  o.birth_rate_hz = 1.0;
+  o.pulse_rate_hz = 0.5;
+  o.target_lifetime_s = 20.0;
+  o.hypothesis_ratio = 1e-6;  // drops the far measurement's association to the track
+  o.death_after_s = 100.0;
+  MhtTracker tracker(o);
+  Measurement m;
+  m.value = MeasurementVector::Zero(2);
+  tracker.update(m, sensor, 0.0);  // no clutter: the track exists
+  ASSERT_EQ(tracker.estimates(0.0).size(), 1u);
+  EXPECT_DOUBLE_EQ(tracker.estimates(0.0)[0].existence, 1.0);
+  const double r = std::exp(-(0.05 + 0.5) * 4.0) /
+                   (std::exp(-(0.05 + 0.5) * 4.0) + 0.05 / 0.55 * (1.0 - std::exp(-0.55 * 4.0)));
+  const auto later = tracker.estimates(4.0);
+  ASSERT_EQ(later.size(), r >= 0.5 ? 1u : 0u);
+  m.time_s = 4.0;
+  m.value << 3000.0, 3000.0;  // far away: a new target
+  tracker.update(m, sensor, 0.0);
+  ASSERT_EQ(tracker.hypotheses().size(), 1u);
+  ASSERT_EQ(tracker.hypotheses()[0].tracks.size(), 2u);
+  EXPECT_NEAR(tracker.hypotheses()[0].tracks[0]->existence, r, 1e-12);
 }
 
 TEST(MhtTracker, KeepsTheBestKAndDropsUnlikelyHypotheses) {
@@ -212,6 +248,55 @@ TEST(PositionBound, EqualsTheKalmanCovarianceForALinearSensor) {
   }
   const StateMatrix last = predict(9.9);
   EXPECT_NEAR(bound[2][0], last(kX, kX) + last(kY, kY), 1e-6 * bound[2][0]);
+}
+
+TEST(SilentInterval, MatchesAFineStepDiscreteBernoulliFilter) {
+  // The closed form against a discrete-time Bernoulli filter with tiny steps:
+  // survive with exp(-mu dt), detected with probability Lambda_a dt, not detected.
+  const double r0 = 0.7, mu = 0.1, tau = 3.0;
+  const std::vector<double> w0{0.4, 0.6}, rates{0.3, 2.0};
+  std::vector<double> posterior(2);
+  const SilentIntervalResult closed = silent_interval(r0, mu, w0, rates, tau, posterior);
+  const int steps = 300000;
+  const double dt = tau / steps;
+  double r = r0, log_l = 0.0;
+  std::vector<double> w = w0;
+  for (int k = 0; k < steps; ++k) {
+    const double predicted = r * std::exp(-mu * dt);
+    double pd = 0.0;
+    for (int a = 0; a < 2; ++a) pd += w[a] * rates[a] * dt;
+    const double no_detection = 1.0 - predicted * pd;
+    log_l += std::log(no_detection);
+    r = predicted * (1.0 - pd) / no_detection;
+    double total = 0.0;
+    for (int a = 0; a < 2; ++a) total += (w[a] *= 1.0 - rates[a] * dt);
+    for (auto& x : w) x /= total;
+  }
+  // First-order discretisation: errors of order dt = 1e-5.
+  EXPECT_NEAR(closed.existence, r, 1e-4);
+  EXPECT_NEAR(closed.log_likelihood, log_l, 1e-4);
+  EXPECT_NEAR(posterior[0], w[0], 1e-4);
+  EXPECT_NEAR(posterior[1], w[1], 1e-4);
+  // A certain, immortal target stays certain; the interval costs exp(-Lambda tau).
+  const SilentIntervalResult sure = silent_interval(1.0, 0.0, std::vector<double>{1.0},
+                                                    std::vector<double>{0.5}, 2.0, posterior);
+  EXPECT_DOUBLE_EQ(sure.existence, 1.0);
+  EXPECT_NEAR(sure.log_likelihood, -1.0, 1e-15);
+}
+
+TEST(Gospa, MatchesHandComputedValues) {
+  const std::vector<Vector2> truth{{0, 0}, {100, 0}, {1000, 1000}};
+  const std::vector<Vector2> est{{3, 4}, {100, 10}, {5000, 0}, {-3000, 0}};
+  // Pairs (0,0)-(3,4): 5; (100,0)-(100,10): 10; truth 3 missed; 2 false.
+  const Gospa g = gospa(truth, est, 50.0, 2.0);
+  EXPECT_EQ(g.missed, 1);
+  EXPECT_EQ(g.false_tracks, 2);
+  EXPECT_NEAR(g.localisation, 25.0 + 100.0, 1e-9);
+  EXPECT_NEAR(g.distance_m, std::sqrt(125.0 + 0.5 * 2500.0 * 3), 1e-9);
+  const Gospa none = gospa({}, {}, 50.0, 2.0);
+  EXPECT_DOUBLE_EQ(none.distance_m, 0.0);
+  const Gospa only_false = gospa({}, est, 50.0, 1.0);
+  EXPECT_NEAR(only_false.distance_m, 0.5 * 50.0 * 4, 1e-9);
 }
 
 TEST(Ospa, MatchesHandComputedValues) {

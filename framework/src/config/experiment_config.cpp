@@ -190,7 +190,8 @@ TrackerOptions read_tracker(const std::optional<ConfigNode>& node, double scan_p
   node->expect_map();
   node->allow_keys({"process_noise_q", "birth", "max_hypotheses", "hypothesis_ratio",
                     "component_prune_weight", "component_merge_distance", "max_components",
-                    "death_after_s", "unscented", "initial_tracks"});
+                    "death_after_s", "unscented", "initial_tracks", "target_lifetime_s",
+                    "existence_report_threshold", "existence_prune_threshold", "update", "belief"});
   t.process_noise_q = node->real("process_noise_q", t.process_noise_q, 0.0);
   if (auto b = node->get("birth")) {
     b->expect_map();
@@ -208,6 +209,32 @@ TrackerOptions read_tracker(const std::optional<ConfigNode>& node, double scan_p
   t.component_merge_distance = node->real("component_merge_distance", t.component_merge_distance, 0.0);
   t.max_components = static_cast<int>(node->integer("max_components", t.max_components, 1, 100000));
   t.death_after_s = node->real("death_after_s", t.death_after_s, 1e-6);
+  t.target_lifetime_s = node->real("target_lifetime_s", t.target_lifetime_s, 1e-6);
+  t.existence_prune_threshold =
+      node->real("existence_prune_threshold", t.existence_prune_threshold, 1e-12, 0.5);
+  t.existence_report_threshold =
+      node->real("existence_report_threshold", t.existence_report_threshold, t.existence_prune_threshold, 1.0);
+  if (auto u = node->get("update")) {
+    u->expect_map();
+    u->allow_keys({"method", "iterations"});
+    if (auto method = u->get("method")) {
+      const std::string name = method->as_string();
+      if (name == "ukf") {
+        t.update_method = UpdateMethod::kUkf;
+      } else if (name == "iplf") {
+        t.update_method = UpdateMethod::kIplf;
+      } else {
+        method->fail("unknown update method '" + name + "'; allowed: ukf, iplf");
+      }
+    }
+    t.iplf_iterations = static_cast<int>(u->integer("iterations", t.iplf_iterations, 1, 100));
+  }
+  if (auto b = node->get("belief")) {
+    b->expect_map();
+    b->allow_keys({"max_components", "min_existence"});
+    t.belief_max_components = static_cast<int>(b->integer("max_components", t.belief_max_components, 1, 1000000));
+    t.belief_min_existence = b->real("min_existence", t.belief_min_existence, 0.0, 0.999999);
+  }
   if (auto tracks = node->get("initial_tracks")) {
     for (const auto& track : tracks->items()) t.initial_tracks.push_back(read_mixture(track));
   }
@@ -478,6 +505,12 @@ ExperimentConfig read(const ConfigNode& root, const std::filesystem::path& file,
       platform.sensors.push_back(std::move(sc));
     }
     cfg.platforms.push_back(std::move(platform));
+  }
+  // A fixed-rate receiver sees each target once per period.
+  for (const auto& platform : cfg.platforms) {
+    std::vector<double> rates;
+    for (const auto& sensor : platform.sensors) rates.push_back(sensor.arrival.fixed_rate ? 1.0 / sensor.arrival.period_s : 0.0);
+    cfg.tracker.receiver_pulse_rate_hz.push_back(std::move(rates));
   }
 
   const ConfigNode policies = root.require("policies");

@@ -17,7 +17,8 @@ json to_json(const PolicyEvaluation& e) {
   json bins = json::array();
   for (const auto& b : e.bins) {
     bins.push_back({b.squared_error_m2, b.assigned, b.ospa_m, b.cardinality, b.true_cardinality, b.nees,
-                    b.nees_count, b.bound_m2, b.bound_count});
+                    b.nees_count, b.bound_m2, b.bound_count, b.gospa_m, b.gospa_localisation, b.gospa_missed,
+                    b.gospa_false, b.assigned_track});
   }
   json platforms = json::array();
   for (const auto& bin : e.platforms) {
@@ -34,6 +35,9 @@ json to_json(const PolicyEvaluation& e) {
           {"cpu_s", e.cpu_s},
           {"final_cardinality", e.final_cardinality},
           {"final_true_cardinality", e.final_true_cardinality},
+          {"track_breaks", e.track_breaks},
+          {"label_switches", e.label_switches},
+          {"rejected_updates", e.rejected_updates},
           {"platforms", platforms}};
 }
 
@@ -42,12 +46,16 @@ PolicyEvaluation from_json(const json& j) {
   for (const auto& b : j.at("bins")) {
     e.bins.push_back({b.at(0).get<double>(), b.at(1).get<int>(), b.at(2).get<double>(), b.at(3).get<double>(),
                       b.at(4).get<double>(), b.at(5).get<double>(), b.at(6).get<int>(), b.at(7).get<double>(),
-                      b.at(8).get<int>()});
+                      b.at(8).get<int>(), b.at(9).get<double>(), b.at(10).get<double>(), b.at(11).get<int>(),
+                      b.at(12).get<int>(), b.at(13).get<std::vector<int>>()});
   }
   e.decision_us = j.at("decision_us").get<std::vector<double>>();
   e.cpu_s = j.at("cpu_s").get<double>();
   e.final_cardinality = j.at("final_cardinality").get<int>();
   e.final_true_cardinality = j.at("final_true_cardinality").get<int>();
+  e.track_breaks = j.at("track_breaks").get<int>();
+  e.label_switches = j.at("label_switches").get<int>();
+  e.rejected_updates = j.at("rejected_updates").get<std::int64_t>();
   for (const auto& row : j.at("platforms")) {
     std::vector<PlatformSnapshot> bin;
     for (const auto& p : row) {

@@ -48,7 +48,7 @@ std::vector<int> best_injection(const std::vector<std::vector<double>>& cost, st
 }  // namespace
 
 std::vector<int> assign_estimates(std::span<const Vector2> truth, std::span<const Vector2> estimates,
-                                  double cutoff_m) {
+                                  double cutoff_m, double order) {
   std::vector<int> out(truth.size(), -1);
   if (truth.empty() || estimates.empty()) return out;
   const bool truth_rows = truth.size() <= estimates.size();
@@ -56,7 +56,7 @@ std::vector<int> assign_estimates(std::span<const Vector2> truth, std::span<cons
   const auto cols = truth_rows ? estimates : truth;
   std::vector<std::vector<double>> cost(rows.size(), std::vector<double>(cols.size()));
   for (std::size_t i = 0; i < rows.size(); ++i)
-    for (std::size_t j = 0; j < cols.size(); ++j) cost[i][j] = std::pow(std::min((rows[i] - cols[j]).norm(), cutoff_m), 2);
+    for (std::size_t j = 0; j < cols.size(); ++j) cost[i][j] = std::pow(std::min((rows[i] - cols[j]).norm(), cutoff_m), order);
   const auto pick = best_injection(cost, cols.size());
   for (std::size_t i = 0; i < rows.size(); ++i) {
     const auto j = static_cast<std::size_t>(pick[i]);
@@ -85,6 +85,23 @@ double ospa_distance(std::span<const Vector2> a, std::span<const Vector2> b, dou
   for (std::size_t i = 0; i < small.size(); ++i) total += cost[i][static_cast<std::size_t>(pick[i])];
   total += std::pow(cutoff_m, order) * static_cast<double>(large.size() - small.size());
   return std::pow(total / static_cast<double>(large.size()), 1.0 / order);
+}
+
+Gospa gospa(std::span<const Vector2> truth, std::span<const Vector2> estimates, double cutoff_m, double order) {
+  if (!(cutoff_m > 0.0) || !(order >= 1.0)) throw ParameterError("GOSPA needs cutoff > 0 and order >= 1");
+  Gospa g;
+  const auto assigned = assign_estimates(truth, estimates, cutoff_m, order);
+  int pairs = 0;
+  for (std::size_t i = 0; i < assigned.size(); ++i) {
+    if (assigned[i] < 0) continue;
+    g.localisation += std::pow((truth[i] - estimates[static_cast<std::size_t>(assigned[i])]).norm(), order);
+    ++pairs;
+  }
+  g.missed = static_cast<int>(truth.size()) - pairs;
+  g.false_tracks = static_cast<int>(estimates.size()) - pairs;
+  const double total = g.localisation + 0.5 * std::pow(cutoff_m, order) * (g.missed + g.false_tracks);
+  g.distance_m = std::pow(total, 1.0 / order);
+  return g;
 }
 
 }  // namespace infosched

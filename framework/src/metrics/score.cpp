@@ -12,20 +12,30 @@ BinMetrics score_estimates(const Truth& truth, double t, const std::vector<Track
   BinMetrics b;
   std::vector<Vector2> truth_positions;
   std::vector<StateVector> truth_states;
-  for (const auto& target : truth.targets()) {
+  std::vector<std::size_t> target_index;
+  for (std::size_t i = 0; i < truth.targets().size(); ++i) {
+    const auto& target = truth.targets()[i];
     if (!target.present(t)) continue;
     truth_states.push_back(target.state(t));
     truth_positions.push_back(position_of(truth_states.back()));
+    target_index.push_back(i);
   }
+  b.assigned_track.assign(truth.targets().size(), -1);
   std::vector<Vector2> estimate_positions;
   for (const auto& e : estimates) estimate_positions.push_back(position_of(e.mean));
   b.cardinality = static_cast<double>(estimates.size());
   b.true_cardinality = static_cast<double>(truth_positions.size());
   b.ospa_m = ospa_distance(truth_positions, estimate_positions, metrics.ospa_cutoff_m, metrics.ospa_order);
+  const Gospa g = gospa(truth_positions, estimate_positions, metrics.ospa_cutoff_m, metrics.ospa_order);
+  b.gospa_m = g.distance_m;
+  b.gospa_localisation = g.localisation;
+  b.gospa_missed = g.missed;
+  b.gospa_false = g.false_tracks;
   const auto assigned = assign_estimates(truth_positions, estimate_positions, metrics.ospa_cutoff_m);
   for (std::size_t i = 0; i < assigned.size(); ++i) {
     if (assigned[i] < 0) continue;
     const TrackEstimate& e = estimates[static_cast<std::size_t>(assigned[i])];
+    b.assigned_track[target_index[i]] = e.id;
     const StateVector error = e.mean - truth_states[i];
     b.squared_error_m2 += error[kX] * error[kX] + error[kY] * error[kY];
     ++b.assigned;
@@ -36,6 +46,22 @@ BinMetrics score_estimates(const Truth& truth, double t, const std::vector<Track
     }
   }
   return b;
+}
+
+void count_track_continuity(const Truth& truth, const std::vector<double>& times, PolicyEvaluation& run) {
+  run.track_breaks = run.label_switches = 0;
+  if (run.bins.empty()) return;
+  std::vector<int> last(truth.targets().size(), -1);
+  for (std::size_t k = 0; k < run.bins.size(); ++k) {
+    for (std::size_t i = 0; i < last.size(); ++i) {
+      const int now = truth.targets()[i].present(times[k]) ? run.bins[k].assigned_track[i] : -1;
+      if (truth.targets()[i].present(times[k]) && last[i] >= 0) {
+        if (now < 0) ++run.track_breaks;
+        if (now >= 0 && now != last[i]) ++run.label_switches;
+      }
+      last[i] = now;
+    }
+  }
 }
 
 }  // namespace infosched

@@ -3,8 +3,10 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <unordered_map>
 
 #include "infosched/errors.hpp"
+#include "infosched/tracking/silent_interval.hpp"
 #include "infosched/tracking/ukf_update.hpp"
 
 namespace infosched {
@@ -39,91 +41,183 @@ MhtTracker::MhtTracker(TrackerOptions options)
   hypotheses_.push_back(std::move(start));
 }
 
-TrackPtr MhtTracker::predicted(const TrackPtr& track, double t) const {
-  if (t <= track->time_s) return track;
+MhtTracker::Advanced MhtTracker::advance(const TrackPtr& track, double t) const {
+  if (t <= track->time_s) return {track, 0.0};
+  const double tau = t - track->time_s;
   auto out = std::make_shared<Track>(*track);
-  for (auto& c : out->density.components()) {
-    c = predict_component(c, options_.process_noise_q, t - track->time_s);
-  }
+  auto& components = out->density.components();
+  for (auto& c : components) c = predict_component(c, options_.process_noise_q, tau);
   out->time_s = t;
-  return out;
+  // Detection rate of each component at the known receivers, at mid-interval.
+  const double mid = track->time_s + 0.5 * tau;
+  std::vector<double> weights, rates, posterior(components.size());
+  weights.reserve(components.size());
+  rates.reserve(components.size());
+  for (std::size_t a = 0; a < components.size(); ++a) {
+    weights.push_back(track->density.components()[a].weight);
+    const StateVector x = predict_component(track->density.components()[a], 0.0, 0.5 * tau).mean;
+    double rate = 0.0;
+    for (const Receiver& r : receivers_) {
+      if (r.model == nullptr) continue;
+      PlatformPose pose = r.pose;
+      pose.position += pose.velocity * (mid - pose.time_s);
+      pose.time_s = mid;
+      try {
+        rate += r.pulse_rate_hz * r.model->detection_probability(x, pose, r.setting);
+      } catch (const NumericalError&) {
+        // A component at the receiver: it cannot be detected there.
+      }
+    }
+    rates.push_back(rate);
+  }
+  const SilentIntervalResult silent =
+      silent_interval(track->existence, 1.0 / options_.target_lifetime_s, weights, rates, tau, posterior);
+  for (std::size_t a = 0; a < components.size(); ++a) components[a].weight = posterior[a];
+  out->existence = silent.existence;
+  return {out, silent.log_likelihood};
+}
+
+void MhtTracker::remember_receiver(const Measurement& m, const SensorModel& sensor) {
+  if (m.platform < 0) return;
+  const auto p = static_cast<std::size_t>(m.platform);
+  if (receivers_.size() <= p) receivers_.resize(p + 1);
+  Receiver& r = receivers_[p];
+  r.platform = m.platform;
+  r.sensor = m.sensor;
+  r.model = &sensor;
+  r.setting = m.setting;
+  r.pose = m.pose;
+  r.pose.time_s = m.time_s;
+  r.pulse_rate_hz = options_.pulse_rate_at(m.platform, m.sensor);
 }
 
 void MhtTracker::update(const Measurement& m, const SensorModel& sensor, double false_alarm_rate_hz) {
   if (m.time_s < time_s_) throw ParameterError("tracker: measurements must come in time order");
   if (!m.value.allFinite()) throw NumericalError("tracker: measurement value is not finite");
-  remove_dead_tracks(m.time_s);
   time_s_ = m.time_s;
   const MeasurementSpace space = sensor.measurement_space(m.pose, m.setting);
   const double log_uniform = -std::log(space.volume());
+  const double pulse_rate = options_.pulse_rate_at(m.platform, m.sensor);
 
-  // The birth density depends only on the measurement: one for all children.
+  // A measurement not from a tracked target starts a track whose existence is
+  // the odds of a new target against a false alarm.
   TrackPtr birth;
+  const double unexplained_rate = options_.birth_rate_hz + false_alarm_rate_hz;
   if (options_.birth_rate_hz > 0.0) {
-    try {
-      auto t = std::make_shared<Track>();
-      t->id = next_id_++;
-      t->density = sensor.birth_density(m.value, m.pose, m.setting, options_.birth);
-      t->time_s = t->last_update_s = m.time_s;
-      birth = t;
-    } catch (const DegenerateGeometryError&) {
-      // The measurement cannot start a target (e.g. beyond a TDOA limit).
+    const double existence = options_.birth_rate_hz / unexplained_rate;
+    if (existence >= options_.existence_prune_threshold) {
+      try {
+        auto t = std::make_shared<Track>();
+        t->id = next_id_++;
+        t->existence = existence;
+        t->density = sensor.birth_density(m.value, m.pose, m.setting, options_.birth);
+        t->time_s = t->last_update_s = m.time_s;
+        birth = t;
+      } catch (const DegenerateGeometryError&) {
+        // The measurement cannot start a target (e.g. beyond a TDOA limit).
+      }
     }
   }
+  const bool unexplained_possible = birth != nullptr || false_alarm_rate_hz > 0.0;
+  const double log_unexplained =
+      std::log(birth != nullptr ? unexplained_rate : false_alarm_rate_hz) + log_uniform;
 
-  std::vector<Hypothesis> children;
-  for (const Hypothesis& parent : hypotheses_) {
-    std::vector<TrackPtr> tracks;
-    tracks.reserve(parent.tracks.size());
-    for (const auto& t : parent.tracks) tracks.push_back(predicted(t, m.time_s));
-
-    if (false_alarm_rate_hz > 0.0) {
-      children.push_back({parent.log_weight + std::log(false_alarm_rate_hz) + log_uniform, tracks});
-    }
-    if (birth) {
-      Hypothesis h{parent.log_weight + std::log(options_.birth_rate_hz) + log_uniform, tracks};
-      h.tracks.push_back(birth);
-      children.push_back(std::move(h));
-    }
-    for (std::size_t i = 0; i < tracks.size(); ++i) {
-      auto updated = std::make_shared<Track>(*tracks[i]);
-      std::vector<double> log_terms;
-      std::vector<GaussianComponent> posterior;
-      double log_detect = kMinusInfinity;
-      for (const auto& c : tracks[i]->density.components()) {
-        try {
-          const UkfUpdate u = ukf_update(c, m.value, sensor, m.pose, m.setting, ut_);
-          const double pd = sensor.detection_probability(c.mean, m.pose, m.setting);
-          if (pd <= 0.0) continue;
-          const double term = std::log(c.weight) + std::log(pd) + u.log_likelihood;
-          log_terms.push_back(term);
-          posterior.push_back(u.posterior);
-          posterior.back().weight = term;  // log, normalised below
-        } catch (const NumericalError&) {
-          // A component the sensor cannot see (sigma point at the sensor,
-          // degenerate covariance) cannot have produced the measurement.
-        }
+  // Hypotheses share tracks: each distinct track is advanced and updated once.
+  std::unordered_map<const Track*, Advanced> advanced;
+  struct Detected {
+    TrackPtr track;  // null: this measurement cannot come from the track
+    double log_likelihood = kMinusInfinity;
+  };
+  std::unordered_map<const Track*, Detected> detected;
+  const auto advance_once = [&](const TrackPtr& t) -> const Advanced& {
+    auto it = advanced.find(t.get());
+    if (it == advanced.end()) it = advanced.emplace(t.get(), advance(t, m.time_s)).first;
+    return it->second;
+  };
+  const auto detect_once = [&](const TrackPtr& t) -> const Detected& {
+    auto it = detected.find(t.get());
+    if (it != detected.end()) return it->second;
+    Detected d;
+    std::vector<double> log_terms;
+    std::vector<GaussianComponent> posterior;
+    for (const auto& c : t->density.components()) {
+      try {
+        const double pd = sensor.detection_probability(c.mean, m.pose, m.setting);
+        if (pd <= 0.0) continue;
+        const UkfUpdate u = options_.update_method == UpdateMethod::kIplf
+                                ? iplf_update(c, m.value, sensor, m.pose, m.setting, ut_, options_.iplf_iterations)
+                                : ukf_update(c, m.value, sensor, m.pose, m.setting, ut_);
+        const double term = std::log(c.weight) + std::log(pd) + u.log_likelihood;
+        log_terms.push_back(term);
+        posterior.push_back(u.posterior);
+        posterior.back().weight = term;  // log, normalised below
+      } catch (const NumericalError&) {
+        // A component the sensor cannot see (sigma point at the sensor,
+        // degenerate covariance) cannot have produced the measurement; the
+        // track's other components still can.
+        ++rejected_updates_;
       }
-      if (posterior.empty()) continue;
-      log_detect = log_sum_exp(log_terms);
-      if (!std::isfinite(log_detect)) continue;
+    }
+    const double log_detect = posterior.empty() ? kMinusInfinity : log_sum_exp(log_terms);
+    if (std::isfinite(log_detect)) {
       for (auto& c : posterior) c.weight = std::exp(c.weight - log_detect);
+      auto updated = std::make_shared<Track>(*t);
       updated->density = GaussianMixture(std::move(posterior));
       updated->density.normalise();
       updated->density.prune(options_.component_prune_weight);
       if (options_.component_merge_distance > 0.0) updated->density.merge(options_.component_merge_distance);
       updated->density.cap(static_cast<std::size_t>(options_.max_components));
+      updated->existence = 1.0;
       updated->last_update_s = m.time_s;
-      Hypothesis h{parent.log_weight + std::log(options_.pulse_rate_hz) + log_detect, tracks};
-      h.tracks[i] = std::move(updated);
+      d.track = std::move(updated);
+      d.log_likelihood = log_detect;
+    }
+    return detected.emplace(t.get(), std::move(d)).first->second;
+  };
+
+  const double log_gate = options_.hypothesis_ratio > 0.0 ? std::log(options_.hypothesis_ratio) : kMinusInfinity;
+  std::vector<Hypothesis> children;
+  for (const Hypothesis& parent : hypotheses_) {
+    // The silent interval since the last measurement, and the tracks that end.
+    double log_parent = parent.log_weight;
+    std::vector<TrackPtr> tracks;
+    tracks.reserve(parent.tracks.size() + 1);
+    for (const auto& t : parent.tracks) {
+      const Advanced& a = advance_once(t);
+      log_parent += a.log_likelihood;
+      if (a.track->existence < options_.existence_prune_threshold) continue;
+      if (m.time_s - a.track->last_update_s > options_.death_after_s) continue;
+      tracks.push_back(a.track);
+    }
+    const double log_unexplained_child = log_parent + log_unexplained;
+    for (std::size_t i = 0; i < tracks.size(); ++i) {
+      const Detected& d = detect_once(tracks[i]);
+      if (!d.track) continue;
+      const double log_child = log_parent + std::log(tracks[i]->existence) + std::log(pulse_rate) + d.log_likelihood;
+      // A child below the ratio of its unexplained sibling would be dropped anyway.
+      if (unexplained_possible && log_child < log_unexplained_child + log_gate) continue;
+      Hypothesis h{log_child, tracks};
+      h.tracks[i] = d.track;
+      children.push_back(std::move(h));
+    }
+    if (unexplained_possible) {
+      Hypothesis h{log_unexplained_child, std::move(tracks)};
+      if (birth) h.tracks.push_back(birth);
       children.push_back(std::move(h));
     }
   }
+  remember_receiver(m, sensor);
   if (children.empty()) {
     // Nothing can explain it (no birth, no clutter, no reachable track): keep
     // the prediction and ignore the measurement.
-    for (auto& h : hypotheses_)
-      for (auto& t : h.tracks) t = predicted(t, m.time_s);
+    for (auto& h : hypotheses_) {
+      for (auto& t : h.tracks) {
+        const Advanced& a = advance_once(t);
+        h.log_weight += a.log_likelihood;
+        t = a.track;
+      }
+    }
+    prune_hypotheses();
     return;
   }
   hypotheses_ = std::move(children);
@@ -136,8 +230,8 @@ void MhtTracker::prune_hypotheses() {
   const double total = log_sum_exp(logs);
   if (!std::isfinite(total)) throw NumericalError("tracker: every hypothesis has zero probability");
   for (auto& h : hypotheses_) h.log_weight -= total;
-  std::sort(hypotheses_.begin(), hypotheses_.end(),
-            [](const Hypothesis& a, const Hypothesis& b) { return a.log_weight > b.log_weight; });
+  std::stable_sort(hypotheses_.begin(), hypotheses_.end(),
+                   [](const Hypothesis& a, const Hypothesis& b) { return a.log_weight > b.log_weight; });
   if (hypotheses_.size() > static_cast<std::size_t>(options_.max_hypotheses)) {
     hypotheses_.resize(static_cast<std::size_t>(options_.max_hypotheses));
   }
@@ -151,48 +245,59 @@ void MhtTracker::prune_hypotheses() {
   for (auto& h : hypotheses_) h.log_weight -= kept;
 }
 
-void MhtTracker::remove_dead_tracks(double t) {
-  for (auto& h : hypotheses_) {
-    std::erase_if(h.tracks, [&](const TrackPtr& track) {
-      return t - track->last_update_s > options_.death_after_s;
-    });
-  }
-}
-
 BeliefView MhtTracker::belief(double t) const {
   BeliefView view;
   view.time_s = t;
   // Hypotheses share unchanged tracks; a shared track's components appear once
   // with the summed share (rewards are linear in the component weights), under
-  // the hypothesis and target index of its first occurrence.
+  // the hypothesis and target index of its first occurrence. A track's share
+  // of its hypothesis is its existence over the hypothesis' expected number
+  // of targets; tracks below the existence floor are left out.
   struct Entry {
+    const Track* track;
     std::size_t first_component;
     double share;
   };
-  std::vector<std::pair<const Track*, Entry>> seen;
-  std::vector<double> shares;
+  std::vector<Entry> seen;
   for (std::size_t h = 0; h < hypotheses_.size(); ++h) {
     const Hypothesis& hyp = hypotheses_[h];
     const double p = std::exp(hyp.log_weight);
     view.hypothesis_probabilities.push_back(p);
-    const double per_target = hyp.tracks.empty() ? 0.0 : p / static_cast<double>(hyp.tracks.size());
-    for (std::size_t i = 0; i < hyp.tracks.size(); ++i) {
-      const Track* track = hyp.tracks[i].get();
-      auto it = std::find_if(seen.begin(), seen.end(), [&](const auto& e) { return e.first == track; });
+    double expected_targets = 0.0;
+    for (const auto& track : hyp.tracks) {
+      if (track->existence >= options_.belief_min_existence) expected_targets += track->existence;
+    }
+    int target = 0;
+    for (const auto& track_ptr : hyp.tracks) {
+      const Track* track = track_ptr.get();
+      if (track->existence < options_.belief_min_existence) continue;
+      const double share = p * track->existence / expected_targets;
+      const int index = target++;
+      auto it = std::find_if(seen.begin(), seen.end(), [&](const Entry& e) { return e.track == track; });
       if (it != seen.end()) {
-        it->second.share += per_target;
+        it->share += share;
         continue;
       }
-      seen.push_back({track, Entry{view.components.size(), per_target}});
+      seen.push_back(Entry{track, view.components.size(), share});
       for (const auto& c : track->density.components()) {
         const GaussianComponent pc = predict_component(c, options_.process_noise_q, t - track->time_s);
-        view.components.push_back(BeliefComponent{c.weight, pc.mean, pc.covariance, static_cast<int>(h),
-                                                  static_cast<int>(i)});
+        view.components.push_back(BeliefComponent{c.weight, pc.mean, pc.covariance, static_cast<int>(h), index,
+                                                  track->existence});
       }
     }
   }
-  for (const auto& [track, entry] : seen) {
-    for (std::size_t k = 0; k < track->density.size(); ++k) view.components[entry.first_component + k].weight *= entry.share;
+  for (const Entry& entry : seen) {
+    for (std::size_t k = 0; k < entry.track->density.size(); ++k) {
+      view.components[entry.first_component + k].weight *= entry.share;
+    }
+  }
+  // A bounded belief: the heaviest components, so a decision costs about the
+  // same whatever the clutter (the rewards are sums over components).
+  const auto cap = static_cast<std::size_t>(options_.belief_max_components);
+  if (view.components.size() > cap) {
+    std::stable_sort(view.components.begin(), view.components.end(),
+                     [](const BeliefComponent& a, const BeliefComponent& b) { return a.weight > b.weight; });
+    view.components.resize(cap);
   }
   return view;
 }
@@ -200,9 +305,27 @@ BeliefView MhtTracker::belief(double t) const {
 std::vector<TrackEstimate> MhtTracker::estimates(double t) const {
   std::vector<TrackEstimate> out;
   if (hypotheses_.empty()) return out;
-  for (const auto& track : hypotheses_.front().tracks) {
-    const TrackPtr p = predicted(track, t);
-    out.push_back(TrackEstimate{p->id, p->density.mean(), p->density.covariance()});
+  // The silent interval to t may reorder the hypotheses.
+  std::size_t best = 0;
+  double best_log = kMinusInfinity;
+  std::vector<std::vector<TrackPtr>> advanced(hypotheses_.size());
+  std::unordered_map<const Track*, Advanced> cache;
+  for (std::size_t h = 0; h < hypotheses_.size(); ++h) {
+    double log_w = hypotheses_[h].log_weight;
+    for (const auto& track : hypotheses_[h].tracks) {
+      auto it = cache.find(track.get());
+      if (it == cache.end()) it = cache.emplace(track.get(), advance(track, t)).first;
+      log_w += it->second.log_likelihood;
+      advanced[h].push_back(it->second.track);
+    }
+    if (log_w > best_log) {
+      best_log = log_w;
+      best = h;
+    }
+  }
+  for (const auto& p : advanced[best]) {
+    if (p->existence < options_.existence_report_threshold) continue;
+    out.push_back(TrackEstimate{p->id, p->density.mean(), p->density.covariance(), p->existence});
   }
   return out;
 }

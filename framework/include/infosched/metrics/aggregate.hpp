@@ -2,6 +2,7 @@
 // Averages of per-realisation metrics over realisations, per policy and time
 // bin, and the time-averaged figures of summary.json.
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -15,8 +16,16 @@ struct TimeSeries {
   std::vector<double> pcrlb_position_m;  // sqrt(mean bound)
   std::vector<double> ospa_m;
   std::vector<double> cardinality_mean;
+  std::vector<double> true_cardinality_mean;
   std::vector<double> cardinality_error;  // mean |estimated - true|
   std::vector<double> nees_mean;
+  std::vector<double> gospa_m;                // mean over realisations
+  std::vector<double> gospa_localisation_m;   // (mean localisation part)^(1/p)
+  std::vector<double> gospa_missed;           // mean number of missed targets
+  std::vector<double> gospa_false;            // mean number of false tracks
+  // Share of the present targets without an assigned estimate (the RMS does
+  // not see them).
+  std::vector<double> uncovered_share;
 };
 
 // A policy against the reference policy over one window, realisation by
@@ -29,12 +38,20 @@ struct PairedComparison {
   double reference_rms_position_m = 0.0;
   double mse_difference_m2 = 0.0;
   double mse_difference_ci95_m2 = 0.0;    // half-width
-  int realisations = 0;
+  int realisations = 0;                   // with an MSE for both (bins without an assigned estimate are skipped)
+  // Time-averaged GOSPA, every realisation and bin (a lost track counts).
+  double gospa_m = 0.0;
+  double reference_gospa_m = 0.0;
+  double gospa_difference_m = 0.0;
+  double gospa_difference_ci95_m = 0.0;   // half-width
+  int gospa_realisations = 0;
 };
 
 // Per realisation: the time average over [from_s, to_s] of the squared
 // position error per assigned target (NaN if none was assigned).
 double realisation_mse(const PolicyEvaluation& run, const std::vector<double>& times, double from_s, double to_s);
+// Per realisation: the time average of GOSPA over [from_s, to_s].
+double realisation_gospa(const PolicyEvaluation& run, const std::vector<double>& times, double from_s, double to_s);
 
 PairedComparison compare(const std::string& window, double from_s, double to_s, const std::vector<double>& times,
                          const std::vector<const PolicyEvaluation*>& policy,
@@ -49,6 +66,14 @@ struct PolicySummary {
   double ospa_m = 0.0;
   double cardinality_error = 0.0;
   double nees_mean = 0.0;
+  double gospa_m = 0.0;
+  double gospa_localisation_m = 0.0;
+  double gospa_missed = 0.0;
+  double gospa_false = 0.0;
+  double uncovered_share = 0.0;
+  double track_breaks = 0.0;    // mean per realisation
+  double label_switches = 0.0;  // mean per realisation
+  std::int64_t rejected_updates = 0;  // over all realisations
   double final_cardinality_correct = 0.0;  // share of realisations
   double decision_time_median_us = 0.0;
   double decision_time_p99_us = 0.0;
@@ -58,7 +83,8 @@ struct PolicySummary {
 
 // `runs[r]` is the evaluation of this policy in realisation r.
 PolicySummary summarise(const std::string& name, const std::vector<double>& times,
-                        const std::vector<const PolicyEvaluation*>& runs, double average_from_s = 0.0);
+                        const std::vector<const PolicyEvaluation*>& runs, double average_from_s = 0.0,
+                        double gospa_order = 2.0);
 
 // Time average of the defined (non-NaN) entries of `v` with time >= from_s.
 double time_average(const std::vector<double>& time_s, const std::vector<double>& v, double from_s = 0.0);

@@ -10,10 +10,21 @@
 namespace infosched {
 
 // For each true position the index of its estimate (-1: none), minimising the
-// sum of min(d, cutoff)^2 over pairs; pairs farther than `cutoff` are left
-// unassigned. Exhaustive for up to 8 on the smaller side, greedy beyond.
+// sum of min(d, cutoff)^order over pairs; pairs farther than `cutoff` are left
+// unassigned. Exhaustive for up to 8 on the larger side, greedy beyond.
 std::vector<int> assign_estimates(std::span<const Vector2> truth, std::span<const Vector2> estimates,
-                                  double cutoff_m);
+                                  double cutoff_m, double order = 2.0);
+
+// The generalised OSPA distance (GOSPA; Rahmathullah, Garcia-Fernandez and
+// Svensson 2017) with alpha = 2, and its parts: with the optimal assignment,
+// GOSPA^p = sum over assigned pairs of d^p + c^p / 2 (missed + false).
+struct Gospa {
+  double distance_m = 0.0;
+  double localisation = 0.0;  // sum of d^p over assigned pairs (m^p)
+  int missed = 0;             // true targets without an estimate
+  int false_tracks = 0;       // estimates without a true target
+};
+Gospa gospa(std::span<const Vector2> truth, std::span<const Vector2> estimates, double cutoff_m, double order);
 
 // OSPA distance of order p with cut-off c between two finite sets of points.
 // 0 for two empty sets; c if exactly one is empty.

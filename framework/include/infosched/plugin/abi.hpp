@@ -6,7 +6,7 @@
 #include <cstdint>
 
 // Bump on any change to an interface header, the manifest or ParameterSet.
-#define INFOSCHED_PLUGIN_ABI_VERSION 1
+#define INFOSCHED_PLUGIN_ABI_VERSION 2
 
 #define INFOSCHED_DETAIL_STR2(x) #x
 #define INFOSCHED_DETAIL_STR(x) INFOSCHED_DETAIL_STR2(x)

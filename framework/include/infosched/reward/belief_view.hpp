@@ -11,13 +11,16 @@
 namespace infosched {
 
 struct BeliefComponent {
-  // P(theta) * w_i^a(theta) / r(theta): hypothesis probability times the
-  // component's weight within its target, shared among the r(theta) targets.
+  // P(theta) * w_i^a(theta) * e_i / n(theta): hypothesis probability times the
+  // component's weight within its target and the target's existence
+  // probability e_i, shared among the n(theta) = sum_i e_i targets expected
+  // under the hypothesis (with e_i = 1, the paper's P(theta) w / r(theta)).
   double weight = 0.0;
   StateVector mean = StateVector::Zero();           // predicted to time_s
   StateMatrix covariance = StateMatrix::Identity();  // predicted to time_s
   int hypothesis = 0;  // index into BeliefView::hypothesis_probabilities
   int target = 0;      // index of the target within its hypothesis
+  double existence = 1.0;  // e_i: probability that the target exists
 };
 
 struct BeliefView {

@@ -3,6 +3,7 @@
 // bin: squared position error of assigned targets, OSPA, cardinality, NEES and
 // the Cramer-Rao bound along the true trajectories.
 
+#include <cstdint>
 #include <vector>
 
 #include "infosched/metrics/metric_options.hpp"
@@ -21,6 +22,13 @@ struct BinMetrics {
   int nees_count = 0;
   double bound_m2 = 0.0;          // sum over present targets with a bound
   int bound_count = 0;
+  double gospa_m = 0.0;           // GOSPA (alpha = 2, the OSPA cut-off and order)
+  double gospa_localisation = 0.0;  // its localisation part, sum of d^p (m^p)
+  int gospa_missed = 0;
+  int gospa_false = 0;
+  // Per target of the scenario: the id of the track assigned to it, -1 if it
+  // is absent or has none (for track breaks and label switches).
+  std::vector<int> assigned_track;
 };
 
 // A platform at a metric time: where it is and the action in force.
@@ -36,6 +44,11 @@ struct PolicyEvaluation {
   double cpu_s = 0.0;
   int final_cardinality = 0;
   int final_true_cardinality = 0;
+  // Over the run: a present target that had a track and then has none
+  // (break), or whose track changes to another id (label switch).
+  int track_breaks = 0;
+  int label_switches = 0;
+  std::int64_t rejected_updates = 0;  // component updates the tracker refused
   std::vector<Decision> decisions;   // for action statistics
   std::vector<std::vector<PlatformSnapshot>> platforms;  // [bin][platform]
 };

@@ -1,15 +1,28 @@
 #pragma once
-// The belief state: a multiple-hypothesis tracker over association hypotheses,
-// each holding range-parameterised Gaussian-mixture tracks updated by the UKF
-// (SPEC section 2). Measurements are processed one at a time, in time order.
+// The belief state: a multi-Bernoulli mixture (MBM) tracker. A hypothesis is
+// one association history; under it every potential target is a Bernoulli
+// track (existence probability r, range-parameterised Gaussian-mixture
+// density updated by the UKF or IPLF). Measurements are processed one at a
+// time, in time order; docs/architecture.md ("The tracker") gives the model.
 //
-// For each measurement and parent hypothesis the children are: it came from
-// tracked target i (prior rate P_D / T_scan times the track's predictive
-// density), from a new target (birth rate times the uniform density over the
-// measurement space), or it is a false alarm (the receiver's false-alarm rate
-// times the same uniform density). Probabilities are normalised in log space;
-// the best K are kept and those below a ratio of the best dropped.
+// Between measurements every track meets a silent interval (no detection from
+// it at any known receiver): survival and missed detections lower its
+// existence and weight its hypothesis (silent_interval.hpp). For a
+// measurement of receiver j and each parent hypothesis the children are:
+//  - it came from track i: weight r_i * pulse_rate_j * sum_a w_a P_D,a N(z; ...),
+//    the track then exists (r = 1) with the updated density;
+//  - it did not come from a tracked target: weight (birth_rate + fa_j) / V_j,
+//    and it starts a new track with existence birth_rate / (birth_rate + fa_j)
+//    (a false alarm or a new target, in one child).
+// The best K hypotheses are kept and those below a ratio of the best dropped;
+// tracks whose existence falls below a threshold are removed.
+//
+// The tracker knows a receiver from its first measurement: a platform's last
+// reported pose (extrapolated at its velocity), sensor and setting stand for
+// it until its next measurement. So a replay of a measurement log gives the
+// same belief as the closed loop that recorded it.
 
+#include <cstdint>
 #include <vector>
 
 #include "infosched/sim/estimator.hpp"
@@ -22,6 +35,7 @@ struct TrackEstimate {
   int id = 0;
   StateVector mean;
   StateMatrix covariance;
+  double existence = 1.0;
 };
 
 class MhtTracker final : public Estimator {
@@ -34,24 +48,45 @@ class MhtTracker final : public Estimator {
 
   BeliefView belief(double t) const override;
 
-  // The most probable hypothesis' tracks predicted to t (mixture moments).
+  // The tracks of the most probable hypothesis at t (after the silent
+  // interval to t) whose existence reaches the report threshold, as mixture
+  // moments predicted to t.
   std::vector<TrackEstimate> estimates(double t) const;
   // Probability of the most probable hypothesis.
   double best_probability() const;
 
   const std::vector<Hypothesis>& hypotheses() const { return hypotheses_; }
   double time_s() const { return time_s_; }
+  // Component updates refused for numerical trouble (a sigma point at the
+  // receiver, a covariance that is not positive definite) since construction.
+  std::int64_t rejected_updates() const { return rejected_updates_; }
 
  private:
-  TrackPtr predicted(const TrackPtr& track, double t) const;
+  struct Receiver {
+    int platform = -1;
+    int sensor = 0;
+    const SensorModel* model = nullptr;  // owned by the scenario, outlives the run
+    SensorSetting setting;
+    PlatformPose pose;
+    double pulse_rate_hz = 0.0;
+  };
+  struct Advanced {
+    TrackPtr track;
+    double log_likelihood = 0.0;  // of the silent interval
+  };
+
+  // The track predicted to t through a silent interval of the known receivers.
+  Advanced advance(const TrackPtr& track, double t) const;
   void prune_hypotheses();
-  void remove_dead_tracks(double t);
+  void remember_receiver(const Measurement& m, const SensorModel& sensor);
 
   TrackerOptions options_;
   UnscentedTransform ut_;
   std::vector<Hypothesis> hypotheses_;
+  std::vector<Receiver> receivers_;
   double time_s_ = 0.0;
   int next_id_ = 0;
+  std::int64_t rejected_updates_ = 0;
 };
 
 }  // namespace infosched

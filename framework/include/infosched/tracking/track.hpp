@@ -1,5 +1,6 @@
 #pragma once
-// One target's density under one hypothesis: a Gaussian mixture at time_s.
+// One potential target under one hypothesis: a Bernoulli track, which exists
+// with probability `existence` and then has the Gaussian-mixture density.
 
 #include <memory>
 #include <vector>
@@ -10,8 +11,9 @@ namespace infosched {
 
 struct Track {
   int id = 0;                  // stable across hypotheses and time
-  GaussianMixture density;     // weights normalised
-  double time_s = 0.0;         // the time the density refers to
+  double existence = 1.0;      // probability that the target exists
+  GaussianMixture density;     // weights normalised; given that it exists
+  double time_s = 0.0;         // the time existence and density refer to
   double last_update_s = 0.0;  // last measurement assigned to it
 };
 

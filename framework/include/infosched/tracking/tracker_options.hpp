@@ -1,5 +1,6 @@
 #pragma once
-// Settings of the multiple-hypothesis Gaussian-mixture tracker (SPEC 2).
+// Settings of the multi-Bernoulli mixture tracker (SPEC 2, extended with
+// track existence: docs/architecture.md, "The tracker").
 
 #include <string>
 #include <vector>
@@ -11,24 +12,54 @@
 
 namespace infosched {
 
+// How one component is updated with one measurement.
+enum class UpdateMethod {
+  kUkf,   // one unscented update at the prior (SPEC 2)
+  kIplf,  // iterated posterior linearisation: the unscented linearisation is
+          // redone at the current posterior until it settles (IPLF)
+};
+
 struct TrackerOptions {
   double process_noise_q = 1.0;  // q of the CV model (m^2/s^3)
   BirthOptions birth;            // range parameterisation of new targets
   // Prior rate (per second, per receiver) of measurements from targets not yet
-  // tracked; with the false-alarm rate it sets the odds of birth vs clutter.
+  // tracked; with the false-alarm rate it sets a new track's existence
+  // probability, birth_rate / (birth_rate + false_alarm_rate).
   double birth_rate_hz = 0.01;
-  // Expected pulse rate of a tracked target at a receiver (1 / T_scan).
+  // Expected pulse rate of a target at a receiver (1 / T_scan), unless the
+  // receiver has its own in receiver_pulse_rate_hz.
   double pulse_rate_hz = 0.5;
+  // [platform][sensor]: a receiver's own pulse rate (a fixed-rate receiver:
+  // 1 / period); missing or 0: pulse_rate_hz.
+  std::vector<std::vector<double>> receiver_pulse_rate_hz;
+  // Mean lifetime of a target (s): it survives an interval tau with
+  // probability exp(-tau / target_lifetime_s).
+  double target_lifetime_s = 300.0;
+  // Tracks with an existence probability at least this are reported.
+  double existence_report_threshold = 0.5;
+  // Tracks whose existence falls below this are removed.
+  double existence_prune_threshold = 1e-3;
   int max_hypotheses = 10;          // K
   double hypothesis_ratio = 1e-3;   // drop hypotheses below this ratio of the best
   double component_prune_weight = 1e-4;
   double component_merge_distance = 0.0;  // squared Mahalanobis; 0: no merging
   int max_components = 24;
-  double death_after_s = 10.0;  // a track unobserved this long dies
+  // A track unobserved this long is removed whatever its existence (a safety
+  // net for tracks no receiver can see).
+  double death_after_s = 10.0;
+  UpdateMethod update_method = UpdateMethod::kUkf;
+  int iplf_iterations = 5;  // at most, for kIplf
   UnscentedParameters unscented;
-  // Targets known at t = 0 (each a mixture), besides or instead of birth
-  // (birth_rate_hz = 0 switches birth off).
+  // The belief handed to the rewards: at most this many components (the
+  // heaviest), and none of a track whose existence is below the floor.
+  int belief_max_components = 96;
+  double belief_min_existence = 0.05;
+  // Targets known at t = 0 (each a mixture, existence 1), besides or instead
+  // of birth (birth_rate_hz = 0 switches birth off).
   std::vector<GaussianMixture> initial_tracks;
+
+  // The pulse rate the tracker assumes at receiver (platform, sensor).
+  double pulse_rate_at(int platform, int sensor) const;
 
   // Empty if valid, else a message naming the field and the constraint.
   std::string validate() const;
