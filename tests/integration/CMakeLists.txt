@@ -85,6 +85,24 @@ add_test(NAME run.cardinality_with_clutter
           random final_cardinality_correct ">=" 0.9  random rms_position_m "<" 100)
 set_tests_properties(run.cardinality_with_clutter PROPERTIES DEPENDS cli.run_trajectory_clutter)
 
+# The stress suite (configs/stress), short versions. Clutter only: the share
+# of realisations with any reported track; docs/results.md asks <= 1% and the
+# 1000 realisations here resolve that to about +-0.3% (binomial).
+set(STRESS ${PROJECT_SOURCE_DIR}/configs/stress)
+cli_test(run_stress_clutter_only 0 "fixed .*realisations in" ARGS run ${STRESS}/clutter_only.yaml --runs 1000 --out ${RUN_OUT}/stress_clutter_only --no-plot)
+add_test(NAME run.stress_clutter_only_reports_no_track
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_false_tracks.py ${RUN_OUT}/stress_clutter_only 0.015)
+set_tests_properties(run.stress_clutter_only_reports_no_track PROPERTIES DEPENDS cli.run_stress_clutter_only)
+# Mixed platforms, targets that come and go, P_D 0.9, 0.1 false alarms/s per
+# receiver: the number of targets right at the end, and the scheduled policy's
+# GOSPA below random's (paired over 30 realisations).
+cli_test(run_stress_mixed 0 "renyi .*realisations in" ARGS run ${STRESS}/mixed.yaml --runs 30 --policy random --policy renyi --out ${RUN_OUT}/stress_mixed --no-plot)
+add_test(NAME run.stress_mixed_holds_the_targets
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_summary.py ${RUN_OUT}/stress_mixed
+          random final_cardinality_correct ">=" 0.9  renyi final_cardinality_correct ">=" 0.9
+          random uncovered_share "<" 0.05  renyi paired_vs_random.all.gospa_difference_m "<" -5)
+set_tests_properties(run.stress_mixed_holds_the_targets PROPERTIES DEPENDS cli.run_stress_mixed)
+
 # `infosched reward CASE.json`.
 set(CASES ${CMAKE_CURRENT_SOURCE_DIR}/../configs/reward)
 cli_test(reward_case 0 "\"rewards\": \\[[^]]*0\\.0145005" ARGS reward ${CASES}/bearing_case.json)

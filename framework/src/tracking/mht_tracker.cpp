@@ -307,7 +307,7 @@ std::vector<TrackEstimate> MhtTracker::estimates(double t) const {
   if (hypotheses_.empty()) return out;
   // The silent interval to t may reorder the hypotheses.
   std::size_t best = 0;
-  double best_log = kMinusInfinity;
+  std::vector<double> log_weights(hypotheses_.size());
   std::vector<std::vector<TrackPtr>> advanced(hypotheses_.size());
   std::unordered_map<const Track*, Advanced> cache;
   for (std::size_t h = 0; h < hypotheses_.size(); ++h) {
@@ -318,14 +318,22 @@ std::vector<TrackEstimate> MhtTracker::estimates(double t) const {
       log_w += it->second.log_likelihood;
       advanced[h].push_back(it->second.track);
     }
-    if (log_w > best_log) {
-      best_log = log_w;
-      best = h;
-    }
+    log_weights[h] = log_w;
+    if (log_w > log_weights[best]) best = h;
+  }
+  // A track's existence marginalised over the hypotheses (a track keeps its id
+  // through updates): a track that only the best hypothesis holds, narrowly,
+  // is not reported as certain.
+  const double log_total = log_sum_exp(log_weights);
+  std::unordered_map<int, double> marginal;
+  for (std::size_t h = 0; h < hypotheses_.size(); ++h) {
+    const double p = std::exp(log_weights[h] - log_total);
+    for (const auto& track : advanced[h]) marginal[track->id] += p * track->existence;
   }
   for (const auto& p : advanced[best]) {
-    if (p->existence < options_.existence_report_threshold) continue;
-    out.push_back(TrackEstimate{p->id, p->density.mean(), p->density.covariance(), p->existence});
+    const double existence = marginal[p->id];
+    if (existence < options_.existence_report_threshold) continue;
+    out.push_back(TrackEstimate{p->id, p->density.mean(), p->density.covariance(), existence});
   }
   return out;
 }

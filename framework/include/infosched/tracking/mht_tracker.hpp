@@ -35,7 +35,7 @@ struct TrackEstimate {
   int id = 0;
   StateVector mean;
   StateMatrix covariance;
-  double existence = 1.0;
+  double existence = 1.0;  // marginalised over the hypotheses
 };
 
 class MhtTracker final : public Estimator {
@@ -49,8 +49,8 @@ class MhtTracker final : public Estimator {
   BeliefView belief(double t) const override;
 
   // The tracks of the most probable hypothesis at t (after the silent
-  // interval to t) whose existence reaches the report threshold, as mixture
-  // moments predicted to t.
+  // interval to t) whose existence, marginalised over the hypotheses, reaches
+  // the report threshold, as mixture moments predicted to t.
   std::vector<TrackEstimate> estimates(double t) const;
   // Probability of the most probable hypothesis.
   double best_probability() const;
