@@ -191,7 +191,7 @@ TrackerOptions read_tracker(const std::optional<ConfigNode>& node, double scan_p
   node->allow_keys({"process_noise_q", "birth", "max_hypotheses", "hypothesis_ratio",
                     "component_prune_weight", "component_merge_distance", "max_components",
                     "death_after_s", "unscented", "initial_tracks", "target_lifetime_s",
-                    "existence_report_threshold", "existence_prune_threshold", "update", "belief"});
+                    "existence_report_threshold", "existence_prune_threshold", "belief"});
   t.process_noise_q = node->real("process_noise_q", t.process_noise_q, 0.0);
   if (auto b = node->get("birth")) {
     b->expect_map();
@@ -214,21 +214,6 @@ TrackerOptions read_tracker(const std::optional<ConfigNode>& node, double scan_p
       node->real("existence_prune_threshold", t.existence_prune_threshold, 1e-12, 0.5);
   t.existence_report_threshold =
       node->real("existence_report_threshold", t.existence_report_threshold, t.existence_prune_threshold, 1.0);
-  if (auto u = node->get("update")) {
-    u->expect_map();
-    u->allow_keys({"method", "iterations"});
-    if (auto method = u->get("method")) {
-      const std::string name = method->as_string();
-      if (name == "ukf") {
-        t.update_method = UpdateMethod::kUkf;
-      } else if (name == "iplf") {
-        t.update_method = UpdateMethod::kIplf;
-      } else {
-        method->fail("unknown update method '" + name + "'; allowed: ukf, iplf");
-      }
-    }
-    t.iplf_iterations = static_cast<int>(u->integer("iterations", t.iplf_iterations, 1, 100));
-  }
   if (auto b = node->get("belief")) {
     b->expect_map();
     b->allow_keys({"max_components", "min_existence"});

@@ -144,9 +144,7 @@ void MhtTracker::update(const Measurement& m, const SensorModel& sensor, double 
       try {
         const double pd = sensor.detection_probability(c.mean, m.pose, m.setting);
         if (pd <= 0.0) continue;
-        const UkfUpdate u = options_.update_method == UpdateMethod::kIplf
-                                ? iplf_update(c, m.value, sensor, m.pose, m.setting, ut_, options_.iplf_iterations)
-                                : ukf_update(c, m.value, sensor, m.pose, m.setting, ut_);
+        const UkfUpdate u = ukf_update(c, m.value, sensor, m.pose, m.setting, ut_);
         const double term = std::log(c.weight) + std::log(pd) + u.log_likelihood;
         log_terms.push_back(term);
         posterior.push_back(u.posterior);

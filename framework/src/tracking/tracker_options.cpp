@@ -36,7 +36,6 @@ std::string TrackerOptions::validate() const {
   if (!(component_merge_distance >= 0.0)) return "component_merge_distance must be >= 0";
   if (max_components < 1) return "max_components must be >= 1";
   if (!(death_after_s > 0.0)) return "death_after_s must be > 0";
-  if (iplf_iterations < 1 || iplf_iterations > 100) return "iplf_iterations must be in [1, 100]";
   if (belief_max_components < 1) return "belief_max_components must be >= 1";
   if (!(belief_min_existence >= 0.0 && belief_min_existence < 1.0)) return "belief_min_existence must be in [0, 1)";
   return unscented.validate();

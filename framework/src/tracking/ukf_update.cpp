@@ -48,48 +48,4 @@ UkfUpdate ukf_update(const GaussianComponent& prior, const MeasurementVector& z,
   return out;
 }
 
-UkfUpdate iplf_update(const GaussianComponent& prior, const MeasurementVector& z,
-                      const SensorModel& sensor, const PlatformPose& pose,
-                      const SensorSetting& setting, const UnscentedTransform& ut, int iterations) {
-  UkfUpdate out = ukf_update(prior, z, sensor, pose, setting, ut);
-  const auto measure = [&](const StateVector& x) { return sensor.measure(x, pose, setting); };
-  const auto residual = [&](const MeasurementVector& a, const MeasurementVector& b) {
-    return sensor.residual(a, b);
-  };
-  const auto prior_llt = checked_cholesky(prior.covariance, "prior covariance");
-  for (int i = 1; i < iterations; ++i) {
-    const StateVector& m_i = out.posterior.mean;
-    const StateMatrix& p_i = out.posterior.covariance;
-    // Statistical linear regression of h over N(m_i, P_i).
-    const UnscentedPrediction pred = ut.predict(m_i, p_i, measure, residual);
-    const auto llt_i = checked_cholesky(p_i, "posterior covariance");
-    const MeasurementJacobian a = llt_i.solve(pred.cross_covariance).transpose();
-    const MeasurementMatrix omega = symmetrised(MeasurementMatrix(pred.covariance - a * p_i * a.transpose()));
-    // The prior updated with the linear model.
-    const MeasurementVector predicted = pred.mean + a * (prior.mean - m_i);
-    const MeasurementMatrix s = symmetrised(MeasurementMatrix(
-        a * prior.covariance * a.transpose() + omega + sensor.noise_covariance(m_i, pose, setting)));
-    const auto s_llt = checked_cholesky(s, "innovation covariance");
-    const MeasurementVector innovation = sensor.residual(z, predicted);
-    const Eigen::Matrix<double, kStateDim, Eigen::Dynamic, 0, kStateDim, kMaxMeasurementDim> gain =
-        s_llt.solve(a * prior.covariance).transpose();
-    UkfUpdate next;
-    next.posterior.weight = prior.weight;
-    next.posterior.mean = prior.mean + gain * innovation;
-    StateMatrix p = symmetrised(StateMatrix(prior.covariance - gain * s * gain.transpose()));
-    if (!is_symmetric_positive_definite(p)) {
-      p = repaired_covariance(p, 1e-9 * std::max(1.0, p.diagonal().maxCoeff()), "posterior covariance");
-    }
-    next.posterior.covariance = p;
-    next.log_likelihood = log_normal_density(innovation, s);
-    if (!next.posterior.mean.allFinite()) throw NumericalError("IPLF update produced a non-finite mean");
-    // Converged when the mean moved less than 1e-6 standard deviations.
-    const StateVector step = next.posterior.mean - m_i;
-    const double moved = prior_llt.matrixL().solve(step).norm();
-    out = next;
-    if (moved < 1e-6) break;
-  }
-  return out;
-}
-
 }  // namespace infosched

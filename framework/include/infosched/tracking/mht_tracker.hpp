@@ -2,7 +2,7 @@
 // The belief state: a multi-Bernoulli mixture (MBM) tracker. A hypothesis is
 // one association history; under it every potential target is a Bernoulli
 // track (existence probability r, range-parameterised Gaussian-mixture
-// density updated by the UKF or IPLF). Measurements are processed one at a
+// density updated by the UKF). Measurements are processed one at a
 // time, in time order; docs/architecture.md ("The tracker") gives the model.
 //
 // Between measurements every track meets a silent interval (no detection from

@@ -12,13 +12,6 @@
 
 namespace infosched {
 
-// How one component is updated with one measurement.
-enum class UpdateMethod {
-  kUkf,   // one unscented update at the prior (SPEC 2)
-  kIplf,  // iterated posterior linearisation: the unscented linearisation is
-          // redone at the current posterior until it settles (IPLF)
-};
-
 struct TrackerOptions {
   double process_noise_q = 1.0;  // q of the CV model (m^2/s^3)
   BirthOptions birth;            // range parameterisation of new targets
@@ -47,8 +40,6 @@ struct TrackerOptions {
   // A track unobserved this long is removed whatever its existence (a safety
   // net for tracks no receiver can see).
   double death_after_s = 10.0;
-  UpdateMethod update_method = UpdateMethod::kUkf;
-  int iplf_iterations = 5;  // at most, for kIplf
   UnscentedParameters unscented;
   // The belief handed to the rewards: at most this many components (the
   // heaviest), and none of a track whose existence is below the floor.

@@ -26,17 +26,4 @@ UkfUpdate ukf_update(const GaussianComponent& prior, const MeasurementVector& z,
                      const SensorModel& sensor, const PlatformPose& pose,
                      const SensorSetting& setting, const UnscentedTransform& ut);
 
-// Iterated posterior linearisation (IPLF; Garcia-Fernandez, Svensson,
-// Morelande and Sarkka 2015): the measurement function is replaced by its
-// statistical linear regression, y = A x + b + e, e ~ N(0, Omega), over the
-// current posterior (sigma points of N(m_i, P_i)), and the prior is updated
-// with that linear model; repeated up to `iterations` times or until the mean
-// moves less than 1e-6 of its standard deviation. The first iteration is the
-// UKF update. The likelihood is that of the last linearisation. Accurate
-// where one linearisation at the prior is not: a wide component at short
-// range, across which a bearing curves. Throws as ukf_update.
-UkfUpdate iplf_update(const GaussianComponent& prior, const MeasurementVector& z,
-                      const SensorModel& sensor, const PlatformPose& pose,
-                      const SensorSetting& setting, const UnscentedTransform& ut, int iterations);
-
 }  // namespace infosched
