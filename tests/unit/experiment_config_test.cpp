@@ -171,6 +171,21 @@ TEST(ExperimentConfig, ScenarioAndTrackerSectionsAreChecked) {
   EXPECT_NE(track.problem().find("must be symmetric positive definite"), std::string::npos);
 }
 
+TEST(ExperimentConfig, TrackExistenceSettingsAreChecked) {
+  const auto report = error_of(std::string(kGood) +
+                               "tracker:\n  existence_prune_threshold: 0.01\n  existence_report_threshold: 0.005\n");
+  EXPECT_EQ(report.where().key_path, "tracker.existence_report_threshold");
+  EXPECT_NE(report.problem().find("0.01"), std::string::npos) << report.problem();
+  const auto prune = error_of(std::string(kGood) + "tracker:\n  existence_prune_threshold: 0.7\n");
+  EXPECT_EQ(prune.where().key_path, "tracker.existence_prune_threshold");
+  const auto lifetime = error_of(std::string(kGood) + "tracker:\n  target_lifetime_s: 0\n");
+  EXPECT_EQ(lifetime.where().key_path, "tracker.target_lifetime_s");
+  const auto belief = error_of(std::string(kGood) + "tracker:\n  belief: {max_component: 5}\n");
+  EXPECT_NE(belief.problem().find("did you mean 'max_components'?"), std::string::npos) << belief.problem();
+  const auto cap = error_of(std::string(kGood) + "tracker:\n  belief: {max_components: 0}\n");
+  EXPECT_EQ(cap.where().key_path, "tracker.belief.max_components");
+}
+
 TEST(ExperimentConfig, ComplexKeyIsAConfigError) {
   const auto e = error_of("experiment:\n  ? {a: 1}\n  : 2\n");
   EXPECT_GT(e.where().line, 0);

@@ -191,6 +191,71 @@ TEST(MhtTracker, TracksDieWhenUnobserved) {
   EXPECT_NEAR(tracker.estimates(10.0)[0].mean[kX], 5000.0, 1e-6);
 }
 
+TEST(TrackerOptions, ExistenceAndBeliefSettingsAreValidated) {
+  const auto problem = [](auto change) {
+    TrackerOptions o;
+    change(o);
+    return o.validate();
+  };
+  EXPECT_EQ(problem([](TrackerOptions&) {}), "");
+  EXPECT_NE(problem([](TrackerOptions& o) { o.target_lifetime_s = 0.0; }).find("target_lifetime_s"), std::string::npos);
+  EXPECT_NE(problem([](TrackerOptions& o) { o.existence_prune_threshold = 0.0; }).find("existence_prune_threshold"),
+            std::string::npos);
+  EXPECT_NE(problem([](TrackerOptions& o) { o.existence_report_threshold = 1e-4; }).find("existence_report_threshold"),
+            std::string::npos);
+  EXPECT_NE(problem([](TrackerOptions& o) { o.belief_max_components = 0; }).find("belief_max_components"),
+            std::string::npos);
+  EXPECT_NE(problem([](TrackerOptions& o) { o.receiver_pulse_rate_hz = {{0.5, -1.0}}; }).find("receiver_pulse_rate_hz"),
+            std::string::npos);
+  EXPECT_THROW(MhtTracker([] {
+                 TrackerOptions o;
+                 o.belief_min_existence = 1.0;
+                 return o;
+               }()),
+               ParameterError);
+}
+
+TEST(MhtTracker, TheBeliefIsBoundedAndWeighsTracksByExistence) {
+  // One confirmed track and one tentative one (a false alarm or a new target):
+  // the belief's weights are existence-weighted, and capped in number.
+  const LinearPositionSensor sensor(10.0);
+  TrackerOptions o;
+  o.birth_rate_hz = 0.05;
+  o.hypothesis_ratio = 1e-6;
+  o.belief_min_existence = 0.0;
+  MhtTracker tracker(o);
+  Measurement m;
+  m.value = MeasurementVector::Zero(2);
+  tracker.update(m, sensor, 0.0);  // exists
+  m.value << 3000.0, 3000.0;
+  tracker.update(m, sensor, 0.2);  // existence 0.05 / 0.25
+  const BeliefView view = tracker.belief(0.0);
+  ASSERT_EQ(view.components.size(), 2u);
+  const double r = 0.05 / 0.25;
+  EXPECT_NEAR(view.components[0].weight, 1.0 / (1.0 + r), 1e-12);
+  EXPECT_NEAR(view.components[1].weight, r / (1.0 + r), 1e-12);
+  EXPECT_NEAR(view.components[1].existence, r, 1e-15);
+  o.belief_max_components = 1;
+  MhtTracker capped(o);
+  m.value = MeasurementVector::Zero(2);
+  capped.update(m, sensor, 0.0);
+  m.value << 3000.0, 3000.0;
+  capped.update(m, sensor, 0.2);
+  const BeliefView one = capped.belief(0.0);
+  ASSERT_EQ(one.components.size(), 1u);
+  EXPECT_NEAR(one.components[0].weight, 1.0 / (1.0 + r), 1e-12);  // the heaviest
+  o.belief_max_components = 96;
+  o.belief_min_existence = 0.5;
+  MhtTracker floored(o);
+  m.value = MeasurementVector::Zero(2);
+  floored.update(m, sensor, 0.0);
+  m.value << 3000.0, 3000.0;
+  floored.update(m, sensor, 0.2);
+  const BeliefView confirmed = floored.belief(0.0);
+  ASSERT_EQ(confirmed.components.size(), 1u);
+  EXPECT_NEAR(confirmed.components[0].weight, 1.0, 1e-12);
+}
+
 TEST(MhtTracker, RejectsOutOfOrderAndNonFiniteMeasurements) {
   const LinearPositionSensor sensor(10.0);
   MhtTracker tracker(TrackerOptions{});

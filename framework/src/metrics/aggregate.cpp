@@ -74,37 +74,31 @@ PairedComparison compare(const std::string& window, double from_s, double to_s, 
                          const std::vector<const PolicyEvaluation*>& policy,
                          const std::vector<const PolicyEvaluation*>& reference) {
   PairedComparison c{window, from_s, to_s};
-  double sum = 0.0, sum_sq = 0.0, mse_p = 0.0, mse_r = 0.0;
+  // Per realisation, paired: MSE (realisations where both have an assigned
+  // estimate) and GOSPA (every realisation).
+  std::vector<double> mse_differences, gospa_differences;
+  double mse_p = 0.0, mse_r = 0.0, gospa_p = 0.0, gospa_r = 0.0;
   for (std::size_t r = 0; r < policy.size(); ++r) {
     const double a = realisation_mse(*policy[r], times, from_s, to_s);
     const double b = realisation_mse(*reference[r], times, from_s, to_s);
-    if (std::isnan(a) || std::isnan(b)) continue;
-    sum += a - b;
-    sum_sq += (a - b) * (a - b);
-    mse_p += a;
-    mse_r += b;
-    ++c.realisations;
+    if (!std::isnan(a) && !std::isnan(b)) {
+      mse_differences.push_back(a - b);
+      mse_p += a;
+      mse_r += b;
+    }
+    const double ga = realisation_gospa(*policy[r], times, from_s, to_s);
+    const double gb = realisation_gospa(*reference[r], times, from_s, to_s);
+    if (!std::isnan(ga) && !std::isnan(gb)) {
+      gospa_differences.push_back(ga - gb);
+      gospa_p += ga;
+      gospa_r += gb;
+    }
   }
-  const double n = c.realisations;
-  if (n < 2) {
-    c.mse_difference_m2 = c.mse_difference_ci95_m2 = c.rms_position_m = c.reference_rms_position_m = kNaN;
-  } else {
-    c.mse_difference_m2 = sum / n;
-    const double variance = std::max(0.0, (sum_sq / n - c.mse_difference_m2 * c.mse_difference_m2) * n / (n - 1.0));
-    c.mse_difference_ci95_m2 = 1.96 * std::sqrt(variance / n);
-    c.rms_position_m = std::sqrt(mse_p / n);
-    c.reference_rms_position_m = std::sqrt(mse_r / n);
-  }
-  std::vector<double> gospa_differences;
-  double gospa_p = 0.0, gospa_r = 0.0;
-  for (std::size_t r = 0; r < policy.size(); ++r) {
-    const double a = realisation_gospa(*policy[r], times, from_s, to_s);
-    const double b = realisation_gospa(*reference[r], times, from_s, to_s);
-    if (std::isnan(a) || std::isnan(b)) continue;
-    gospa_differences.push_back(a - b);
-    gospa_p += a;
-    gospa_r += b;
-  }
+  c.realisations = static_cast<int>(mse_differences.size());
+  std::tie(c.mse_difference_m2, c.mse_difference_ci95_m2) = mean_ci95(mse_differences);
+  const bool enough = c.realisations >= 2;
+  c.rms_position_m = enough ? std::sqrt(mse_p / c.realisations) : kNaN;
+  c.reference_rms_position_m = enough ? std::sqrt(mse_r / c.realisations) : kNaN;
   c.gospa_realisations = static_cast<int>(gospa_differences.size());
   std::tie(c.gospa_difference_m, c.gospa_difference_ci95_m) = mean_ci95(gospa_differences);
   c.gospa_m = c.gospa_realisations ? gospa_p / c.gospa_realisations : kNaN;

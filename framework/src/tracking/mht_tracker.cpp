@@ -6,6 +6,7 @@
 #include <unordered_map>
 
 #include "infosched/errors.hpp"
+#include "infosched/model/constant_velocity.hpp"
 #include "infosched/tracking/silent_interval.hpp"
 #include "infosched/tracking/ukf_update.hpp"
 
@@ -50,12 +51,13 @@ MhtTracker::Advanced MhtTracker::advance(const TrackPtr& track, double t) const 
   out->time_s = t;
   // Detection rate of each component at the known receivers, at mid-interval.
   const double mid = track->time_s + 0.5 * tau;
+  const StateMatrix to_mid = cv_transition(0.5 * tau);
   std::vector<double> weights, rates, posterior(components.size());
   weights.reserve(components.size());
   rates.reserve(components.size());
   for (std::size_t a = 0; a < components.size(); ++a) {
     weights.push_back(track->density.components()[a].weight);
-    const StateVector x = predict_component(track->density.components()[a], 0.0, 0.5 * tau).mean;
+    const StateVector x = to_mid * track->density.components()[a].mean;
     double rate = 0.0;
     for (const Receiver& r : receivers_) {
       if (r.model == nullptr) continue;
