@@ -184,6 +184,10 @@ TEST(ExperimentConfig, TrackExistenceSettingsAreChecked) {
   EXPECT_NE(belief.problem().find("did you mean 'max_components'?"), std::string::npos) << belief.problem();
   const auto cap = error_of(std::string(kGood) + "tracker:\n  belief: {max_components: 0}\n");
   EXPECT_EQ(cap.where().key_path, "tracker.belief.max_components");
+  const auto pieces = error_of(std::string(kGood) + "tracker:\n  split: {max_pieces: 0}\n");
+  EXPECT_EQ(pieces.where().key_path, "tracker.split.max_pieces");
+  const auto threshold = error_of(std::string(kGood) + "tracker:\n  split: {nonlinearity_threshold: -1}\n");
+  EXPECT_EQ(threshold.where().key_path, "tracker.split.nonlinearity_threshold");
 }
 
 TEST(ExperimentConfig, ComplexKeyIsAConfigError) {

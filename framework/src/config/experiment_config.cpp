@@ -191,7 +191,7 @@ TrackerOptions read_tracker(const std::optional<ConfigNode>& node, double scan_p
   node->allow_keys({"process_noise_q", "birth", "max_hypotheses", "hypothesis_ratio",
                     "component_prune_weight", "component_merge_distance", "max_components",
                     "death_after_s", "unscented", "initial_tracks", "target_lifetime_s",
-                    "existence_report_threshold", "existence_prune_threshold", "belief"});
+                    "existence_report_threshold", "existence_prune_threshold", "belief", "split"});
   t.process_noise_q = node->real("process_noise_q", t.process_noise_q, 0.0);
   if (auto b = node->get("birth")) {
     b->expect_map();
@@ -214,11 +214,18 @@ TrackerOptions read_tracker(const std::optional<ConfigNode>& node, double scan_p
       node->real("existence_prune_threshold", t.existence_prune_threshold, 1e-12, 0.5);
   t.existence_report_threshold =
       node->real("existence_report_threshold", t.existence_report_threshold, t.existence_prune_threshold, 1.0);
+  if (auto sp = node->get("split")) {
+    sp->expect_map();
+    sp->allow_keys({"nonlinearity_threshold", "max_pieces"});
+    t.split.nonlinearity_threshold = sp->real("nonlinearity_threshold", t.split.nonlinearity_threshold, 0.0, 1e6);
+    t.split.max_pieces = static_cast<int>(sp->integer("max_pieces", t.split.max_pieces, 1, 1000));
+  }
   if (auto b = node->get("belief")) {
     b->expect_map();
-    b->allow_keys({"max_components", "min_existence"});
+    b->allow_keys({"max_components", "min_weight", "min_existence"});
     t.belief_max_components = static_cast<int>(b->integer("max_components", t.belief_max_components, 1, 1000000));
     t.belief_min_existence = b->real("min_existence", t.belief_min_existence, 0.0, 0.999999);
+    t.belief_min_weight = b->real("min_weight", t.belief_min_weight, 0.0, 0.999999);
   }
   if (auto tracks = node->get("initial_tracks")) {
     for (const auto& track : tracks->items()) t.initial_tracks.push_back(read_mixture(track));

@@ -7,6 +7,7 @@
 
 #include "infosched/errors.hpp"
 #include "infosched/model/constant_velocity.hpp"
+#include "infosched/tracking/component_split.hpp"
 #include "infosched/tracking/silent_interval.hpp"
 #include "infosched/tracking/ukf_update.hpp"
 
@@ -144,13 +145,15 @@ void MhtTracker::update(const Measurement& m, const SensorModel& sensor, double 
     std::vector<GaussianComponent> posterior;
     for (const auto& c : t->density.components()) {
       try {
-        const double pd = sensor.detection_probability(c.mean, m.pose, m.setting);
-        if (pd <= 0.0) continue;
-        const UkfUpdate u = ukf_update(c, m.value, sensor, m.pose, m.setting, ut_);
-        const double term = std::log(c.weight) + std::log(pd) + u.log_likelihood;
-        log_terms.push_back(term);
-        posterior.push_back(u.posterior);
-        posterior.back().weight = term;  // log, normalised below
+        for (const auto& piece : split_for_update(c, sensor, m.pose, m.setting, options_.split)) {
+          const double pd = sensor.detection_probability(piece.mean, m.pose, m.setting);
+          if (pd <= 0.0) continue;
+          const UkfUpdate u = ukf_update(piece, m.value, sensor, m.pose, m.setting, ut_);
+          const double term = std::log(piece.weight) + std::log(pd) + u.log_likelihood;
+          log_terms.push_back(term);
+          posterior.push_back(u.posterior);
+          posterior.back().weight = term;  // log, normalised below
+        }
       } catch (const NumericalError&) {
         // A component the sensor cannot see (sigma point at the sensor,
         // degenerate covariance) cannot have produced the measurement; the
@@ -293,6 +296,8 @@ BeliefView MhtTracker::belief(double t) const {
   }
   // A bounded belief: the heaviest components, so a decision costs about the
   // same whatever the clutter (the rewards are sums over components).
+  std::erase_if(view.components,
+                [&](const BeliefComponent& c) { return c.weight < options_.belief_min_weight; });
   const auto cap = static_cast<std::size_t>(options_.belief_max_components);
   if (view.components.size() > cap) {
     std::stable_sort(view.components.begin(), view.components.end(),

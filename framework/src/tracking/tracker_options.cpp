@@ -37,7 +37,9 @@ std::string TrackerOptions::validate() const {
   if (max_components < 1) return "max_components must be >= 1";
   if (!(death_after_s > 0.0)) return "death_after_s must be > 0";
   if (belief_max_components < 1) return "belief_max_components must be >= 1";
+  if (!(belief_min_weight >= 0.0 && belief_min_weight < 1.0)) return "belief_min_weight must be in [0, 1)";
   if (!(belief_min_existence >= 0.0 && belief_min_existence < 1.0)) return "belief_min_existence must be in [0, 1)";
+  if (auto problem = split.validate(); !problem.empty()) return problem;
   return unscented.validate();
 }
 

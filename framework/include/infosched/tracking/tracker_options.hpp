@@ -9,6 +9,7 @@
 
 #include "infosched/math/unscented_transform.hpp"
 #include "infosched/sensing/birth_options.hpp"
+#include "infosched/tracking/component_split.hpp"
 
 namespace infosched {
 
@@ -41,9 +42,14 @@ struct TrackerOptions {
   // net for tracks no receiver can see).
   double death_after_s = 10.0;
   UnscentedParameters unscented;
+  // Components split before an update where the measurement is strongly
+  // nonlinear across them (component_split.hpp).
+  SplitOptions split;
   // The belief handed to the rewards: at most this many components (the
-  // heaviest), and none of a track whose existence is below the floor.
+  // heaviest), none lighter than belief_min_weight (of a total of 1), and none
+  // of a track whose existence is below the floor.
   int belief_max_components = 96;
+  double belief_min_weight = 1e-3;
   double belief_min_existence = 0.05;
   // Targets known at t = 0 (each a mixture, existence 1), besides or instead
   // of birth (birth_rate_hz = 0 switches birth off).

@@ -1,0 +1,160 @@
+// Splitting before the update where one linearisation is poor: a wide
+// component at short range, across which a bearing curves. The split-then-UKF
+// posterior and the plain UKF posterior against a Monte Carlo posterior
+// (importance sampling from the prior); the split's own moments exactly.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "infosched/errors.hpp"
+#include "infosched/math/angles.hpp"
+#include "infosched/math/gaussian.hpp"
+#include "infosched/math/random.hpp"
+#include "infosched/tracking/component_split.hpp"
+#include "infosched/tracking/ukf_update.hpp"
+
+namespace infosched {
+namespace {
+
+// A bearings sensor at the platform's position (an independent copy of the
+// AOA model: atan2 of the relative position, wrapped residuals).
+class BearingSensor final : public SensorModel {
+ public:
+  explicit BearingSensor(double sigma_rad) : sigma_(sigma_rad) {}
+  int measurement_dimension() const override { return 1; }
+  std::span<const SettingSpec> settings() const override { return {}; }
+  MeasurementSpace measurement_space(const PlatformPose&, const SensorSetting&) const override {
+    MeasurementSpace s;
+    s.components[0] = {true, -M_PI, M_PI};
+    return s;
+  }
+  MeasurementVector measure(const StateVector& x, const PlatformPose& pose, const SensorSetting&) const override {
+    const double dx = x[kX] - pose.position.x(), dy = x[kY] - pose.position.y();
+    if (std::hypot(dx, dy) < 1e-9) throw DegenerateGeometryError("at the sensor");
+    MeasurementVector z(1);
+    z[0] = std::atan2(dy, dx);
+    return z;
+  }
+  MeasurementJacobian jacobian(const StateVector& x, const PlatformPose& pose, const SensorSetting&) const override {
+    const double dx = x[kX] - pose.position.x(), dy = x[kY] - pose.position.y(), r2 = dx * dx + dy * dy;
+    MeasurementJacobian j = MeasurementJacobian::Zero(1, kStateDim);
+    j(0, kX) = -dy / r2;
+    j(0, kY) = dx / r2;
+    return j;
+  }
+  MeasurementMatrix noise_covariance(const StateVector&, const PlatformPose&, const SensorSetting&) const override {
+    return MeasurementMatrix::Constant(1, 1, sigma_ * sigma_);
+  }
+  MeasurementVector residual(const MeasurementVector& a, const MeasurementVector& b) const override {
+    MeasurementVector d(1);
+    d[0] = wrap_angle(a[0] - b[0]);
+    return d;
+  }
+  double detection_probability(const StateVector&, const PlatformPose&, const SensorSetting&) const override {
+    return 1.0;
+  }
+  MeasurementVector sample(const StateVector& x, const PlatformPose& pose, const SensorSetting& s,
+                           RandomGenerator& rng) const override {
+    MeasurementVector z = measure(x, pose, s);
+    z[0] = wrap_angle(z[0] + sigma_ * standard_normal(rng));
+    return z;
+  }
+  GaussianMixture birth_density(const MeasurementVector&, const PlatformPose&, const SensorSetting&,
+                                const BirthOptions&) const override {
+    throw DegenerateGeometryError("not used here");
+  }
+
+ private:
+  double sigma_;
+};
+
+GaussianComponent wide_close_component() {
+  // 300 m from the receiver with 150 m position std: the bearing spans about
+  // 60 degrees across it.
+  GaussianComponent c;
+  c.mean << 300.0, 0.0, 0.0, 0.0;
+  c.covariance = StateMatrix::Zero();
+  c.covariance(kX, kX) = c.covariance(kY, kY) = 150.0 * 150.0;
+  c.covariance(kVx, kVx) = c.covariance(kVy, kVy) = 10.0 * 10.0;
+  return c;
+}
+
+// Posterior position mean and covariance by self-normalised importance sampling.
+std::pair<Vector2, Matrix2> monte_carlo_posterior(const GaussianComponent& prior, double z, double sigma,
+                                                  std::size_t n) {
+  auto rng = make_keyed_generator(42, 1, 2, 3, 4);
+  const Eigen::LLT<StateMatrix> llt(prior.covariance);
+  std::vector<Vector2> xs(n);
+  std::vector<double> w(n);
+  double total = 0.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    StateVector u;
+    for (int k = 0; k < kStateDim; ++k) u[k] = standard_normal(rng);
+    const StateVector x = prior.mean + llt.matrixL() * u;
+    xs[i] = position_of(x);
+    const double e = wrap_angle(z - std::atan2(x[kY], x[kX]));
+    w[i] = std::exp(-0.5 * e * e / (sigma * sigma));
+    total += w[i];
+  }
+  Vector2 mean = Vector2::Zero();
+  for (std::size_t i = 0; i < n; ++i) mean += w[i] / total * xs[i];
+  Matrix2 cov = Matrix2::Zero();
+  for (std::size_t i = 0; i < n; ++i) cov += w[i] / total * (xs[i] - mean) * (xs[i] - mean).transpose();
+  return {mean, cov};
+}
+
+// The posterior mixture of the pieces, each updated by the UKF.
+GaussianMixture update_pieces(const std::vector<GaussianComponent>& pieces, double z, const SensorModel& sensor) {
+  const UnscentedTransform ut(UnscentedParameters{});
+  MeasurementVector zv(1);
+  zv[0] = z;
+  std::vector<GaussianComponent> out;
+  std::vector<double> logs;
+  for (const auto& p : pieces) {
+    const UkfUpdate u = ukf_update(p, zv, sensor, PlatformPose{}, SensorSetting{}, ut);
+    out.push_back(u.posterior);
+    logs.push_back(std::log(p.weight) + u.log_likelihood);
+  }
+  const double top = *std::max_element(logs.begin(), logs.end());
+  for (std::size_t i = 0; i < out.size(); ++i) out[i].weight = std::exp(logs[i] - top);
+  GaussianMixture m(out);
+  m.normalise();
+  return m;
+}
+
+TEST(ComponentSplit, PreservesMeanAndCovariance) {
+  const BearingSensor sensor(M_PI / 180.0);
+  const GaussianComponent c = wide_close_component();
+  const auto pieces = split_for_update(c, sensor, PlatformPose{}, SensorSetting{}, SplitOptions{1.0, 27});
+  ASSERT_GT(pieces.size(), 1u);
+  ASSERT_LE(pieces.size(), 27u);
+  GaussianMixture m(pieces);
+  EXPECT_NEAR(m.total_weight(), 1.0, 1e-12);
+  EXPECT_LT((m.mean() - c.mean).norm(), 1e-9);
+  EXPECT_LT((m.covariance() - c.covariance).norm(), 1e-6 * c.covariance.norm());
+  // Far away the same component is nearly linear: not split.
+  GaussianComponent far = c;
+  far.mean[kX] = 30000.0;
+  EXPECT_EQ(split_for_update(far, sensor, PlatformPose{}, SensorSetting{}, SplitOptions{1.0, 27}).size(), 1u);
+}
+
+TEST(ComponentSplit, MatchesAMonteCarloPosteriorWhereOneUkfUpdateDoesNot) {
+  const double sigma = M_PI / 180.0, z = 0.45;  // a 1-degree bearing cutting the component off-centre
+  const BearingSensor sensor(sigma);
+  const GaussianComponent prior = wide_close_component();
+  // 400 000 samples: the effective sample size is about 400 000 * 2 sigma /
+  // (60 degrees) > 10^4, so the MC mean is good to about 1% of its std.
+  const auto [mc_mean, mc_cov] = monte_carlo_posterior(prior, z, sigma, 400000);
+  const double mc_std = std::sqrt(mc_cov.trace());
+  const auto error = [&](const GaussianMixture& m) { return (position_of(m.mean()) - mc_mean).norm() / mc_std; };
+  const double plain = error(update_pieces({prior}, z, sensor));
+  const double split = error(update_pieces(
+      split_for_update(prior, sensor, PlatformPose{}, SensorSetting{}, SplitOptions{1.0, 81}), z, sensor));
+  std::printf("posterior mean error in posterior std: one UKF %.3f, split %.3f\n", plain, split);
+  EXPECT_GT(plain, 0.5);  // the single UKF update is visibly wrong
+  EXPECT_LT(split, 0.2);
+}
+
+}  // namespace
+}  // namespace infosched
