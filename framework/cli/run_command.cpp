@@ -250,7 +250,7 @@ int run(const RunOptions& o) {
   config_text << config_in.rdbuf();
   std::string key = config_text.str() + "\nseed=" + std::to_string(seed);
   for (const auto& p : policies) key += "\npolicy=" + p.name;
-  key += "\nrecord_format=2";
+  key += "\nrecord_format=3";
   const std::string print = fingerprint(key);
 
   Progress progress(runs);
@@ -315,6 +315,7 @@ int run(const RunOptions& o) {
                     {"track_breaks_per_run", number(s.track_breaks)},
                     {"label_switches_per_run", number(s.label_switches)},
                     {"rejected_updates", s.rejected_updates},
+                    {"degenerate_pulses", s.degenerate_pulses},
                     {"decision_time_us", {{"median", number(s.decision_time_median_us)},
                                           {"p99", number(s.decision_time_p99_us)}}},
                     {"cpu_s", number(s.cpu_s)},
@@ -337,6 +338,17 @@ int run(const RunOptions& o) {
                 s.cardinality_error, s.decision_time_median_us);
   }
   std::printf("%zu realisations in %.1f s; results in %s\n", runs, wall_s, out.string().c_str());
+  // Measurements that did not reach the tracker whole are reported, once per run.
+  for (const auto& s : summaries) {
+    if (s.rejected_updates > 0 || s.degenerate_pulses > 0) {
+      std::fprintf(stderr,
+                   "infosched: warning: policy '%s': %lld component updates refused for numerical trouble (a sigma "
+                   "point at the receiver, a covariance not positive definite) and %lld pulses not measured for "
+                   "degenerate geometry, over all realisations (summary.json: rejected_updates, degenerate_pulses)\n",
+                   s.name.c_str(), static_cast<long long>(s.rejected_updates),
+                   static_cast<long long>(s.degenerate_pulses));
+    }
+  }
   if (o.plot) {
     const int status = run_plot_script({"run", out.string()});
     if (status != 0) {

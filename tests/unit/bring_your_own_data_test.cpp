@@ -88,6 +88,35 @@ TEST(FixedRateArrival, SamplesEveryPeriodWithBoundedJitter) {
   }
 }
 
+TEST(FixedRateArrival, SimultaneousSamplesAreEachMeasuredInAFixedOrder) {
+  // Two receivers sampling at the same instants, and one receiver seeing two
+  // targets at once: every sample is a measurement (none is dropped for
+  // sharing a time stamp), ordered by platform, then target.
+  Scenario s;
+  s.duration_s = 10;
+  TargetSpec a, b;
+  a.initial_state << 1000, 5, 1000, 0;
+  b.initial_state << -1000, 0, 2000, 3;
+  s.targets.push_back({"A", a});
+  s.targets.push_back({"B", b});
+  auto aoa = conformance::load_sensor_plugin(kBuiltins / "infosched_sensor_aoa.so", "aoa");
+  const ArrivalModel every_second{true, 1.0, 0.5, 0.0};
+  s.platforms.push_back({"P", PlatformMotion::fixed_at({0, 0}), {{"aoa", aoa, 0.0, every_second}}});
+  s.platforms.push_back({"Q", PlatformMotion::fixed_at({500, -300}), {{"aoa", aoa, 0.0, every_second}}});
+  Policy p;
+  p.search = conformance::load_search_plugin(kBuiltins / "infosched_search_fixed.so", "fixed");
+  p.platforms.assign(2, PlatformChoices{{SensorChoice{0, {SensorSetting{}}}}});
+  const Truth truth(s, 1, 0);
+  const RunRecord r = run_policy(s, truth, p, nullptr);
+  ASSERT_EQ(r.measurements.size(), 10u * 2u * 2u);
+  for (std::size_t k = 0; k < r.measurements.size(); ++k) {
+    const Measurement& m = r.measurements[k];
+    EXPECT_DOUBLE_EQ(m.time_s, 0.5 + static_cast<double>(k / 4)) << k;
+    EXPECT_EQ(m.platform, static_cast<int>(k % 4 / 2)) << k;
+    EXPECT_EQ(m.origin, static_cast<int>(k % 2)) << k;
+  }
+}
+
 TEST(InitialTracks, StartTheTrackerWithoutBirth) {
   TrackerOptions o;
   o.birth_rate_hz = 0.0;

@@ -12,6 +12,7 @@
 #include "infosched/math/gaussian.hpp"
 #include "infosched/math/random.hpp"
 #include "infosched/tracking/component_split.hpp"
+#include "infosched/tracking/mht_tracker.hpp"
 #include "infosched/tracking/ukf_update.hpp"
 
 namespace infosched {
@@ -154,6 +155,29 @@ TEST(ComponentSplit, MatchesAMonteCarloPosteriorWhereOneUkfUpdateDoesNot) {
   std::printf("posterior mean error in posterior std: one UKF %.3f, split %.3f\n", plain, split);
   EXPECT_GT(plain, 0.5);  // the single UKF update is visibly wrong
   EXPECT_LT(split, 0.2);
+}
+
+TEST(MhtTracker, ARefusedComponentUpdateIsCountedAndTheOthersStillUpdate) {
+  // A known track with one component at the receiver (no bearing there) and
+  // one 1000 m away: the measurement updates the second and counts the first.
+  const BearingSensor sensor(M_PI / 180.0);
+  GaussianComponent at_receiver, away;
+  at_receiver.weight = away.weight = 0.5;
+  at_receiver.mean << 0.0, 0.0, 0.0, 0.0;
+  away.mean << 1000.0, 0.0, 0.0, 0.0;
+  at_receiver.covariance = away.covariance = StateMatrix::Identity() * 100.0;
+  TrackerOptions o;
+  o.birth_rate_hz = 0.0;
+  o.initial_tracks = {GaussianMixture({at_receiver, away})};
+  MhtTracker tracker(o);
+  Measurement m;
+  m.value = MeasurementVector::Constant(1, 0.001);
+  tracker.update(m, sensor, 0.0);
+  EXPECT_EQ(tracker.rejected_updates(), 1);
+  ASSERT_EQ(tracker.hypotheses().size(), 1u);
+  const auto& density = tracker.hypotheses()[0].tracks[0]->density;
+  ASSERT_EQ(density.size(), 1u);
+  EXPECT_NEAR(density.components()[0].mean[kX], 1000.0, 1.0);
 }
 
 }  // namespace

@@ -38,6 +38,7 @@ json to_json(const PolicyEvaluation& e) {
           {"track_breaks", e.track_breaks},
           {"label_switches", e.label_switches},
           {"rejected_updates", e.rejected_updates},
+          {"degenerate_pulses", e.degenerate_pulses},
           {"platforms", platforms}};
 }
 
@@ -56,6 +57,7 @@ PolicyEvaluation from_json(const json& j) {
   e.track_breaks = j.at("track_breaks").get<int>();
   e.label_switches = j.at("label_switches").get<int>();
   e.rejected_updates = j.at("rejected_updates").get<std::int64_t>();
+  e.degenerate_pulses = j.at("degenerate_pulses").get<int>();
   for (const auto& row : j.at("platforms")) {
     std::vector<PlatformSnapshot> bin;
     for (const auto& p : row) {

@@ -155,6 +155,7 @@ PolicySummary summarise(const std::string& name, const std::vector<double>& time
     s.track_breaks += run->track_breaks / r;
     s.label_switches += run->label_switches / r;
     s.rejected_updates += run->rejected_updates;
+    s.degenerate_pulses += run->degenerate_pulses;
   }
   s.rms_position_m = time_average(times, s.series.rms_position_m, from_s);
   s.rms_position_final_m = s.series.rms_position_m.empty() ? kNaN : s.series.rms_position_m.back();

@@ -51,6 +51,8 @@ class Run {
         const auto p = static_cast<std::size_t>(e.platform), i = static_cast<std::size_t>(e.target);
         last_pulse_s_[p][i] = e.time_s;
         pulse_count_[p][i] = e.index + 1;
+      } else {
+        ++next_clutter_[static_cast<std::size_t>(e.platform)];
       }
       if (handle(e)) decide(now);
     }
@@ -66,13 +68,17 @@ class Run {
     std::int64_t index = 0;  // pulse count of the (platform, target) pair, or clutter index
   };
 
-  Event next_event(double after) {
+  // The next event at or after `now` that has not been handled: several
+  // events may share a time stamp (two receivers sampling at once, one
+  // receiver seeing two targets), and each is handled, in a fixed order:
+  // pulses before false alarms, then the lower platform, then the lower target.
+  Event next_event(double now) {
     Event best;
     for (std::size_t p = 0; p < motions_.size(); ++p) {
       for (std::size_t i = 0; i < truth_.targets().size(); ++i) {
         const TargetTrajectory& target = truth_.targets()[i];
-        if (after > target.spec().disappear_s) continue;
-        const double from = std::max(after, target.spec().appear_s);
+        if (now > target.spec().disappear_s) continue;
+        const double from = std::max(now, target.spec().appear_s);
         const PlatformMotion& motion = motions_[p];
         const auto bearing = [&](double t) {
           const Vector2 d = motion.pose(t).position - position_of(target.state(t));
@@ -89,12 +95,13 @@ class Run {
           for (;; ++index) {
             auto rng = truth_.generator(Stream::kArrivalJitter, i, p, static_cast<std::uint64_t>(index));
             t = a.phase_s + static_cast<double>(index) * a.period_s + a.jitter_s * (2.0 * uniform01(rng) - 1.0);
-            if (t > from && t > last_pulse_s_[p][i]) break;
+            if (t >= from && t > last_pulse_s_[p][i]) break;
           }
         } else {
           // A quarter scan after this pair's last pulse: rounding cannot find it again.
           const double not_before = last_pulse_s_[p][i] + 0.25 * truth_.emitters()[i].scan_period_s();
-          t = truth_.emitters()[i].next_pulse(std::max(from, not_before), bearing);
+          // next_pulse is strictly after its argument: a pulse at `from` counts.
+          t = truth_.emitters()[i].next_pulse(std::max(std::nextafter(from, -kNever), not_before), bearing);
         }
         if (!target.present(t)) continue;
         // Ties (simultaneous pulses) go to the lower platform, then target index.
@@ -102,7 +109,7 @@ class Run {
       }
       const auto& clutter = truth_.clutter_times()[p];
       auto& k = next_clutter_[p];
-      while (k < clutter.size() && clutter[k] <= after) ++k;
+      while (k < clutter.size() && clutter[k] < now) ++k;
       if (k < clutter.size() && clutter[k] < best.time_s) {
         best = Event{clutter[k], static_cast<int>(p), -1, static_cast<std::int64_t>(k)};
       }

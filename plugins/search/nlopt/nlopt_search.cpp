@@ -10,6 +10,7 @@
 #include <cmath>
 #include <map>
 
+#include "infosched/errors.hpp"
 #include "infosched/math/angles.hpp"
 #include "infosched/plugin/manifest.hpp"
 #include "infosched/search/action_search.hpp"
@@ -91,8 +92,14 @@ class NloptSearch final : public ActionSearch {
           best = value;
           r.action = trial;
         }
-      } catch (const std::exception&) {
-        // Roundoff or a failed optimiser: keep the grid's action for this platform.
+      } catch (const Error&) {
+        throw;  // the objective's own error (a reward or sensor plugin): never swallowed
+      } catch (const nlopt::roundoff_limited&) {
+        // Converged as far as roundoff allows: keep the better of grid and last point.
+      } catch (const std::bad_alloc&) {
+        throw;
+      } catch (const std::runtime_error&) {
+        // NLopt's generic failure for this platform: keep the grid's action.
       }
       r.evaluations += problem.evaluations;
     }

@@ -74,6 +74,7 @@ struct PolicySummary {
   double track_breaks = 0.0;    // mean per realisation
   double label_switches = 0.0;  // mean per realisation
   std::int64_t rejected_updates = 0;  // over all realisations
+  std::int64_t degenerate_pulses = 0;  // over all realisations
   double final_cardinality_correct = 0.0;  // share of realisations
   double decision_time_median_us = 0.0;
   double decision_time_p99_us = 0.0;

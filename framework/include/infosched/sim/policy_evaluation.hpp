@@ -49,6 +49,7 @@ struct PolicyEvaluation {
   int track_breaks = 0;
   int label_switches = 0;
   std::int64_t rejected_updates = 0;  // component updates the tracker refused
+  int degenerate_pulses = 0;          // pulses not measured: degenerate geometry (target at the receiver)
   std::vector<Decision> decisions;   // for action statistics
   std::vector<std::vector<PlatformSnapshot>> platforms;  // [bin][platform]
 };
