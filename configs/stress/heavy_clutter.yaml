@@ -32,7 +32,7 @@ tracker:
     max_range_m: 6000
     velocity_std_mps: 40
     rate_hz: 0.005
-  max_hypotheses: 20
+  max_hypotheses: 60                # heavy clutter needs a larger hypothesis budget (20: 92.5% right)
   hypothesis_ratio: 0.001
 metrics:
   time_step_s: 1

@@ -136,3 +136,34 @@ TEST(GaussianMixture, NormaliseRejectsBadWeights) {
 
 }  // namespace
 }  // namespace infosched
+
+namespace infosched {
+namespace {
+
+TEST(GaussianMixtureReduce, KeepsWeightMeanAndCovarianceAndMergesNeighbours) {
+  std::vector<GaussianComponent> cs;
+  for (int k = 0; k < 12; ++k) {
+    GaussianComponent c;
+    c.weight = 0.05 + 0.01 * k;
+    c.mean << 100.0 * k, 1.0, -50.0 * k, 0.5 * k;
+    c.covariance = StateMatrix::Identity() * (25.0 + k);
+    c.covariance(0, 2) = c.covariance(2, 0) = 3.0;
+    cs.push_back(c);
+  }
+  GaussianMixture m(cs);
+  const StateVector mean = m.mean();
+  const StateMatrix cov = m.covariance();
+  const double total = m.total_weight();
+  m.reduce(4);
+  EXPECT_EQ(m.size(), 4u);
+  EXPECT_NEAR(m.total_weight(), total, 1e-12);
+  EXPECT_LT((m.mean() - mean).norm(), 1e-9 * mean.norm());
+  EXPECT_LT((m.covariance() - cov).norm(), 1e-9 * cov.norm());
+  // Truncation (cap) loses the spread that reduce keeps.
+  GaussianMixture capped(cs);
+  capped.cap(4);
+  EXPECT_LT(capped.covariance().trace(), 0.5 * cov.trace());
+}
+
+}  // namespace
+}  // namespace infosched

@@ -107,6 +107,37 @@ void GaussianMixture::cap(std::size_t max_components) {
   normalise();
 }
 
+void GaussianMixture::reduce(std::size_t max_components) {
+  max_components = std::max<std::size_t>(1, max_components);
+  while (components_.size() > max_components) {
+    const auto lightest = static_cast<std::size_t>(
+        std::min_element(components_.begin(), components_.end(),
+                         [](const auto& a, const auto& b) { return a.weight < b.weight; }) -
+        components_.begin());
+    const GaussianComponent& l = components_[lightest];
+    const auto llt = checked_cholesky(l.covariance, "mixture component covariance");
+    std::size_t nearest = lightest == 0 ? 1 : 0;
+    double best = std::numeric_limits<double>::infinity();
+    for (std::size_t j = 0; j < components_.size(); ++j) {
+      if (j == lightest) continue;
+      const double d = llt.matrixL().solve(StateVector(components_[j].mean - l.mean)).squaredNorm();
+      if (d < best) {
+        best = d;
+        nearest = j;
+      }
+    }
+    GaussianComponent& n = components_[nearest];
+    const double w = n.weight + l.weight;
+    const StateVector mean = (n.weight * n.mean + l.weight * l.mean) / w;
+    const StateVector dn = n.mean - mean, dl = l.mean - mean;
+    n.covariance = symmetrised(StateMatrix((n.weight * (n.covariance + dn * dn.transpose()) +
+                                            l.weight * (l.covariance + dl * dl.transpose())) / w));
+    n.mean = mean;
+    n.weight = w;
+    components_.erase(components_.begin() + static_cast<std::ptrdiff_t>(lightest));
+  }
+}
+
 double GaussianMixture::log_density(const StateVector& x) const {
   if (components_.empty()) return -std::numeric_limits<double>::infinity();
   std::vector<double> terms;

@@ -75,6 +75,14 @@ Nonlinearity measurement_nonlinearity(const GaussianComponent& c, const SensorMo
   return best;
 }
 
+double linear_spread_sq(const GaussianComponent& c, const SensorModel& sensor, const PlatformPose& pose,
+                        const SensorSetting& setting) {
+  const MeasurementJacobian h = sensor.jacobian(c.mean, pose, setting);
+  const MeasurementMatrix s = h * c.covariance * h.transpose();
+  const auto noise = checked_cholesky(sensor.noise_covariance(c.mean, pose, setting), "measurement noise");
+  return noise.solve(s).trace();
+}
+
 std::vector<GaussianComponent> split_for_update(const GaussianComponent& c, const SensorModel& sensor,
                                                 const PlatformPose& pose, const SensorSetting& setting,
                                                 const SplitOptions& options) {
@@ -86,6 +94,10 @@ std::vector<GaussianComponent> split_for_update(const GaussianComponent& c, cons
     pending.pop_front();
     // Each split adds two pieces.
     if (done.size() + pending.size() + 3 > static_cast<std::size_t>(options.max_pieces)) {
+      done.push_back(std::move(piece));
+      continue;
+    }
+    if (linear_spread_sq(piece, sensor, pose, setting) <= options.nonlinearity_threshold) {
       done.push_back(std::move(piece));
       continue;
     }

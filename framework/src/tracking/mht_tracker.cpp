@@ -169,7 +169,7 @@ void MhtTracker::update(const Measurement& m, const SensorModel& sensor, double 
       updated->density.normalise();
       updated->density.prune(options_.component_prune_weight);
       if (options_.component_merge_distance > 0.0) updated->density.merge(options_.component_merge_distance);
-      updated->density.cap(static_cast<std::size_t>(options_.max_components));
+      updated->density.reduce(static_cast<std::size_t>(options_.max_components));
       updated->existence = 1.0;
       updated->last_update_s = m.time_s;
       d.track = std::move(updated);

@@ -49,6 +49,12 @@ class GaussianMixture {
   // Keeps the `max_components` heaviest components and renormalises.
   void cap(std::size_t max_components);
 
+  // Reduces to at most `max_components` without losing spread (West's
+  // reduction): repeatedly merges the lightest component, moment-matched,
+  // into the component whose mean is nearest to it in its own Mahalanobis
+  // distance. Total weight, mean and covariance of the mixture are kept.
+  void reduce(std::size_t max_components);
+
   // log of the mixture density at x (log-sum-exp over components).
   double log_density(const StateVector& x) const;
 

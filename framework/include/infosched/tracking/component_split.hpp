@@ -44,6 +44,14 @@ struct Nonlinearity {
 Nonlinearity measurement_nonlinearity(const GaussianComponent& c, const SensorModel& sensor,
                                       const PlatformPose& pose, const SensorSetting& setting);
 
+// The component's measurement spread to first order, in noise variances:
+// s^2 = tr(R^-1 H P H'). A cheap gate before measurement_nonlinearity: where
+// the noise is small against the scale over which h curves (bearings: 1 rad;
+// TDOA: the range), eta is about s^2 times that ratio, so s^2 <= threshold
+// means eta < threshold and the component is left whole.
+double linear_spread_sq(const GaussianComponent& c, const SensorModel& sensor, const PlatformPose& pose,
+                        const SensorSetting& setting);
+
 // The pieces of `c` (weights summing to c.weight; mean and covariance of the
 // pieces' mixture equal c's). Just {c} when splitting is off or not needed.
 std::vector<GaussianComponent> split_for_update(const GaussianComponent& c, const SensorModel& sensor,
