@@ -60,6 +60,10 @@ std::map<std::size_t, std::vector<Measurement>> read_measurement_log(const std::
     };
     Measurement m;
     const double r = number("realisation");
+    if (!(r >= 0.0) || r != std::floor(r) || r > 1e9) {
+      throw fail(line_no, start[col.at("realisation")],
+                 "realisation: expected a whole number >= 0, got '" + cells[col.at("realisation")] + "'");
+    }
     m.time_s = number("time_s");
     const std::string& receiver = cells[col.at("receiver")];
     m.platform = -1;
@@ -86,9 +90,18 @@ std::map<std::size_t, std::vector<Measurement>> read_measurement_log(const std::
     m.pose.position = {number("receiver_x_m"), number("receiver_y_m")};
     m.origin = -1;
     if (col.count("origin")) {
+      // A target's name, or `clutter` (or empty) for a false alarm.
       const std::string& origin = cells[col.at("origin")];
-      for (std::size_t i = 0; i < scenario.targets.size(); ++i)
+      std::vector<std::string> allowed;
+      for (std::size_t i = 0; i < scenario.targets.size(); ++i) {
         if (scenario.targets[i].name == origin) m.origin = static_cast<int>(i);
+        allowed.push_back(scenario.targets[i].name);
+      }
+      if (m.origin < 0 && !origin.empty() && origin != "clutter") {
+        std::string list = "clutter";
+        for (const auto& a : allowed) list += ", " + a;
+        throw fail(line_no, start[col.at("origin")], "origin: unknown '" + origin + "'; allowed: " + list);
+      }
     }
     m.pose.time_s = m.time_s;
     auto& list = out[static_cast<std::size_t>(r)];

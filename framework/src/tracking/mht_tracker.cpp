@@ -50,8 +50,7 @@ MhtTracker::Advanced MhtTracker::advance(const TrackPtr& track, double t) const 
   auto& components = out->density.components();
   for (auto& c : components) c = predict_component(c, options_.process_noise_q, tau);
   out->time_s = t;
-  // Detection rate of each component at the known receivers, at mid-interval.
-  const double mid = track->time_s + 0.5 * tau;
+  // Detection rate of each component (at mid-interval) at the known receivers.
   const StateMatrix to_mid = cv_transition(0.5 * tau);
   std::vector<double> weights, rates, posterior(components.size());
   weights.reserve(components.size());
@@ -62,11 +61,8 @@ MhtTracker::Advanced MhtTracker::advance(const TrackPtr& track, double t) const 
     double rate = 0.0;
     for (const Receiver& r : receivers_) {
       if (r.model == nullptr) continue;
-      PlatformPose pose = r.pose;
-      pose.position += pose.velocity * (mid - pose.time_s);
-      pose.time_s = mid;
       try {
-        rate += r.pulse_rate_hz * r.model->detection_probability(x, pose, r.setting);
+        rate += r.pulse_rate_hz * r.model->detection_probability(x, r.pose, r.setting);
       } catch (const NumericalError&) {
         // A component at the receiver: it cannot be detected there.
       }

@@ -18,9 +18,9 @@
 // tracks whose existence falls below a threshold are removed.
 //
 // The tracker knows a receiver from its first measurement: a platform's last
-// reported pose (extrapolated at its velocity), sensor and setting stand for
-// it until its next measurement. So a replay of a measurement log gives the
-// same belief as the closed loop that recorded it.
+// reported position, sensor and setting stand for it until its next
+// measurement. A log holds exactly that, so a replay of a measurement log
+// gives the same belief as the closed loop that recorded it.
 
 #include <cstdint>
 #include <vector>
