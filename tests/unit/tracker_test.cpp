@@ -215,43 +215,37 @@ TEST(TrackerOptions, ExistenceAndBeliefSettingsAreValidated) {
                ParameterError);
 }
 
-TEST(MhtTracker, TheBeliefIsBoundedAndWeighsTracksByExistence) {
-  // One confirmed track and one tentative one (a false alarm or a new target):
-  // the belief's weights are existence-weighted, and capped in number.
+// One confirmed track (a measurement without false alarms) and one tentative
+// one (a far measurement with 0.2 false alarms/s and birth 0.05/s: existence 0.2).
+BeliefView confirmed_and_tentative(TrackerOptions o) {
   const LinearPositionSensor sensor(10.0);
-  TrackerOptions o;
   o.birth_rate_hz = 0.05;
   o.hypothesis_ratio = 1e-6;
-  o.belief_min_existence = 0.0;
   MhtTracker tracker(o);
   Measurement m;
   m.value = MeasurementVector::Zero(2);
-  tracker.update(m, sensor, 0.0);  // exists
+  tracker.update(m, sensor, 0.0);
   m.value << 3000.0, 3000.0;
-  tracker.update(m, sensor, 0.2);  // existence 0.05 / 0.25
-  const BeliefView view = tracker.belief(0.0);
-  ASSERT_EQ(view.components.size(), 2u);
+  tracker.update(m, sensor, 0.2);
+  return tracker.belief(0.0);
+}
+
+TEST(MhtTracker, TheBeliefIsBoundedAndWeighsTracksByExistence) {
   const double r = 0.05 / 0.25;
+  TrackerOptions o;
+  o.belief_min_existence = 0.0;
+  const BeliefView view = confirmed_and_tentative(o);
+  ASSERT_EQ(view.components.size(), 2u);
   EXPECT_NEAR(view.components[0].weight, 1.0 / (1.0 + r), 1e-12);
   EXPECT_NEAR(view.components[1].weight, r / (1.0 + r), 1e-12);
   EXPECT_NEAR(view.components[1].existence, r, 1e-15);
   o.belief_max_components = 1;
-  MhtTracker capped(o);
-  m.value = MeasurementVector::Zero(2);
-  capped.update(m, sensor, 0.0);
-  m.value << 3000.0, 3000.0;
-  capped.update(m, sensor, 0.2);
-  const BeliefView one = capped.belief(0.0);
+  const BeliefView one = confirmed_and_tentative(o);
   ASSERT_EQ(one.components.size(), 1u);
   EXPECT_NEAR(one.components[0].weight, 1.0 / (1.0 + r), 1e-12);  // the heaviest
   o.belief_max_components = 96;
   o.belief_min_existence = 0.5;
-  MhtTracker floored(o);
-  m.value = MeasurementVector::Zero(2);
-  floored.update(m, sensor, 0.0);
-  m.value << 3000.0, 3000.0;
-  floored.update(m, sensor, 0.2);
-  const BeliefView confirmed = floored.belief(0.0);
+  const BeliefView confirmed = confirmed_and_tentative(o);
   ASSERT_EQ(confirmed.components.size(), 1u);
   EXPECT_NEAR(confirmed.components[0].weight, 1.0, 1e-12);
 }

@@ -18,6 +18,7 @@
 // -1.0575, 0, 1.0575, variance 1 - 2 * 0.2252 * 1.0575^2; the pieces are
 // tested again, up to max_pieces in all.
 
+#include <string>
 #include <vector>
 
 #include "infosched/math/gaussian_mixture.hpp"
