@@ -250,7 +250,7 @@ int run(const RunOptions& o) {
   config_text << config_in.rdbuf();
   std::string key = config_text.str() + "\nseed=" + std::to_string(seed);
   for (const auto& p : policies) key += "\npolicy=" + p.name;
-  key += "\nrecord_format=3";
+  key += "\nrecord_format=4";
   const std::string print = fingerprint(key);
 
   Progress progress(runs);
@@ -303,6 +303,7 @@ int run(const RunOptions& o) {
                     {"rms_position_final_m", number(s.rms_position_final_m)},
                     {"pcrlb_position_m", number(s.pcrlb_position_m)},
                     {"rms_over_pcrlb", number(s.rms_position_m / s.pcrlb_position_m)},
+                    {"rms_over_pcrlb_paired", number(s.rms_over_pcrlb_paired)},
                     {"ospa_m", number(s.ospa_m)},
                     {"cardinality_error", number(s.cardinality_error)},
                     {"final_cardinality_correct", number(s.final_cardinality_correct)},

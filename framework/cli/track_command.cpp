@@ -63,14 +63,7 @@ int track(const TrackOptions& o) {
       for (const auto& m : measurements) {
         if (m.origin >= 0) pulses.push_back({m.time_s, m.platform, m.origin, m.sensor, m.setting, m.pose, true});
       }
-      const auto bound = position_bound_mse(scenario, truth, pulses, times, config.tracker.birth);
-      for (std::size_t k = 0; k < bound.size(); ++k) {
-        for (double v : bound[k]) {
-          if (std::isnan(v)) continue;
-          evaluation.bins[k].bound_m2 += v;
-          ++evaluation.bins[k].bound_count;
-        }
-      }
+      add_position_bound(position_bound_mse(scenario, truth, pulses, times, config.tracker), evaluation.bins);
       count_track_continuity(truth, times, evaluation);
       evaluation.rejected_updates = tracker.rejected_updates();
       evaluation.final_cardinality = static_cast<int>(evaluation.bins.back().cardinality);
@@ -92,6 +85,7 @@ int track(const TrackOptions& o) {
                                  {"rms_position_m", number(s.rms_position_m)},
                                  {"rms_position_final_m", number(s.rms_position_final_m)},
                                  {"pcrlb_position_m", number(s.pcrlb_position_m)},
+                                 {"rms_over_pcrlb_paired", number(s.rms_over_pcrlb_paired)},
                                  {"ospa_m", number(s.ospa_m)},
                                  {"cardinality_error", number(s.cardinality_error)},
                                  {"final_cardinality_correct", number(s.final_cardinality_correct)},

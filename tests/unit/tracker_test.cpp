@@ -1,7 +1,6 @@
 // The tracker's building blocks against independent computations: the UKF
 // against the exact Kalman filter, the birth formulas, hypothesis
-// probabilities by hand, and the Cramer-Rao bound against the Kalman
-// covariance in the linear-Gaussian case.
+// probabilities by hand (the Cramer-Rao bound: position_bound_test).
 
 #include <gtest/gtest.h>
 
@@ -12,7 +11,6 @@
 #include "infosched/math/angles.hpp"
 #include "infosched/math/gaussian.hpp"
 #include "infosched/metrics/assignment.hpp"
-#include "infosched/metrics/position_bound.hpp"
 #include "infosched/model/constant_velocity.hpp"
 #include "infosched/sensing/range_parameterisation.hpp"
 #include "infosched/tracking/mht_tracker.hpp"
@@ -262,51 +260,6 @@ TEST(MhtTracker, RejectsOutOfOrderAndNonFiniteMeasurements) {
   m.time_s = 6.0;
   m.value[0] = std::nan("");
   EXPECT_THROW(tracker.update(m, sensor, 0.0), NumericalError);
-}
-
-TEST(PositionBound, EqualsTheKalmanCovarianceForALinearSensor) {
-  // With a linear sensor and Gaussian prior the PCRLB is the Kalman covariance.
-  Scenario s;
-  s.duration_s = 10;
-  TargetSpec t;
-  t.initial_state << 0, 10, 0, -5;
-  t.process_noise_q = 0.5;
-  s.targets.push_back({"T", t});
-  auto sensor = std::make_shared<LinearPositionSensor>(20.0);
-  s.platforms.push_back({"P", PlatformMotion::fixed_at({0, 0}), {{"lin", sensor, 0.0, {}}}});
-  const Truth truth(s, 1, 0);
-  std::vector<PulseRecord> pulses;
-  for (double time = 0.5; time < 10; time += 1.5) pulses.push_back({time, 0, 0, 0, {}, {}, true});
-  BirthOptions birth;
-  birth.velocity_std_mps = 30;
-  const std::vector<double> times{0.0, 3.0, 9.9};
-  const auto bound = position_bound_mse(s, truth, pulses, times, birth);
-  // Kalman covariance from the same prior (the sensor's birth density).
-  MeasurementVector z0(2);
-  z0 << truth.targets()[0].state(0.5)[kX], truth.targets()[0].state(0.5)[kY];
-  StateMatrix p = sensor->birth_density(z0, {}, {}, birth).covariance();
-  double tp = 0.5;
-  Eigen::Matrix<double, 2, 4> h = Eigen::Matrix<double, 2, 4>::Zero();
-  h(0, kX) = h(1, kY) = 1;
-  const auto predict = [&](double to) {
-    const StateMatrix f = cv_transition(to - tp);
-    return StateMatrix(f * p * f.transpose() + cv_process_noise(0.5, to - tp));
-  };
-  EXPECT_TRUE(std::isnan(bound[0][0]));  // before the first pulse
-  std::size_t k = 1;
-  for (std::size_t i = 1; i < pulses.size(); ++i) {
-    while (k < times.size() && times[k] < pulses[i].time_s) {
-      const StateMatrix pk = predict(times[k]);
-      EXPECT_NEAR(bound[k][0], pk(kX, kX) + pk(kY, kY), 1e-6 * bound[k][0]) << k;
-      ++k;
-    }
-    const StateMatrix pred = predict(pulses[i].time_s);
-    const Eigen::Matrix2d sm = h * pred * h.transpose() + Eigen::Matrix2d::Identity() * 400.0;
-    p = pred - pred * h.transpose() * sm.inverse() * h * pred;
-    tp = pulses[i].time_s;
-  }
-  const StateMatrix last = predict(9.9);
-  EXPECT_NEAR(bound[2][0], last(kX, kX) + last(kY, kY), 1e-6 * bound[2][0]);
 }
 
 TEST(SilentInterval, MatchesAFineStepDiscreteBernoulliFilter) {

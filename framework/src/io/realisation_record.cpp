@@ -18,7 +18,7 @@ json to_json(const PolicyEvaluation& e) {
   for (const auto& b : e.bins) {
     bins.push_back({b.squared_error_m2, b.assigned, b.ospa_m, b.cardinality, b.true_cardinality, b.nees,
                     b.nees_count, b.bound_m2, b.bound_count, b.gospa_m, b.gospa_localisation, b.gospa_missed,
-                    b.gospa_false, b.assigned_track});
+                    b.gospa_false, b.assigned_track, b.paired_squared_error_m2, b.paired_bound_m2, b.paired_count});
   }
   json platforms = json::array();
   for (const auto& bin : e.platforms) {
@@ -44,11 +44,26 @@ json to_json(const PolicyEvaluation& e) {
 
 PolicyEvaluation from_json(const json& j) {
   PolicyEvaluation e;
-  for (const auto& b : j.at("bins")) {
-    e.bins.push_back({b.at(0).get<double>(), b.at(1).get<int>(), b.at(2).get<double>(), b.at(3).get<double>(),
-                      b.at(4).get<double>(), b.at(5).get<double>(), b.at(6).get<int>(), b.at(7).get<double>(),
-                      b.at(8).get<int>(), b.at(9).get<double>(), b.at(10).get<double>(), b.at(11).get<int>(),
-                      b.at(12).get<int>(), b.at(13).get<std::vector<int>>()});
+  for (const auto& j_bin : j.at("bins")) {
+    BinMetrics b;
+    b.squared_error_m2 = j_bin.at(0).get<double>();
+    b.assigned = j_bin.at(1).get<int>();
+    b.ospa_m = j_bin.at(2).get<double>();
+    b.cardinality = j_bin.at(3).get<double>();
+    b.true_cardinality = j_bin.at(4).get<double>();
+    b.nees = j_bin.at(5).get<double>();
+    b.nees_count = j_bin.at(6).get<int>();
+    b.bound_m2 = j_bin.at(7).get<double>();
+    b.bound_count = j_bin.at(8).get<int>();
+    b.gospa_m = j_bin.at(9).get<double>();
+    b.gospa_localisation = j_bin.at(10).get<double>();
+    b.gospa_missed = j_bin.at(11).get<int>();
+    b.gospa_false = j_bin.at(12).get<int>();
+    b.assigned_track = j_bin.at(13).get<std::vector<int>>();
+    b.paired_squared_error_m2 = j_bin.at(14).get<double>();
+    b.paired_bound_m2 = j_bin.at(15).get<double>();
+    b.paired_count = j_bin.at(16).get<int>();
+    e.bins.push_back(std::move(b));
   }
   e.decision_us = j.at("decision_us").get<std::vector<double>>();
   e.cpu_s = j.at("cpu_s").get<double>();

@@ -114,6 +114,7 @@ PolicySummary summarise(const std::string& name, const std::vector<double>& time
   const double r = static_cast<double>(runs.size());
   std::vector<double> latencies;
   int final_correct = 0;
+  double paired_sq = 0.0, paired_bound = 0.0;
   for (std::size_t k = 0; k < times.size(); ++k) {
     double sq = 0, bound = 0, ospa = 0, card = 0, card_err = 0, nees = 0;
     double gospa = 0, localisation = 0, missed = 0, false_tracks = 0, present = 0;
@@ -134,6 +135,10 @@ PolicySummary summarise(const std::string& name, const std::vector<double>& time
       missed += b.gospa_missed;
       false_tracks += b.gospa_false;
       present += b.true_cardinality;
+      if (times[k] >= from_s) {
+        paired_sq += b.paired_squared_error_m2;
+        paired_bound += b.paired_bound_m2;
+      }
     }
     s.series.rms_position_m.push_back(assigned ? std::sqrt(sq / assigned) : kNaN);
     s.series.pcrlb_position_m.push_back(bound_n ? std::sqrt(bound / bound_n) : kNaN);
@@ -160,6 +165,7 @@ PolicySummary summarise(const std::string& name, const std::vector<double>& time
   s.rms_position_m = time_average(times, s.series.rms_position_m, from_s);
   s.rms_position_final_m = s.series.rms_position_m.empty() ? kNaN : s.series.rms_position_m.back();
   s.pcrlb_position_m = time_average(times, s.series.pcrlb_position_m, from_s);
+  s.rms_over_pcrlb_paired = paired_bound > 0.0 ? std::sqrt(paired_sq / paired_bound) : kNaN;
   s.ospa_m = time_average(times, s.series.ospa_m, from_s);
   s.cardinality_error = time_average(times, s.series.cardinality_error, from_s);
   s.nees_mean = time_average(times, s.series.nees_mean, from_s);

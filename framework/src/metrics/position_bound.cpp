@@ -1,6 +1,8 @@
 #include "infosched/metrics/position_bound.hpp"
 
+#include <Eigen/Cholesky>
 #include <Eigen/LU>
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -21,19 +23,60 @@ StateMatrix predict_covariance(const StateMatrix& p, double q, double tau) {
 
 }  // namespace
 
+std::vector<int> match_initial_tracks(const Truth& truth, const TrackerOptions& tracker) {
+  const auto& tracks = tracker.initial_tracks;
+  const auto& targets = truth.targets();
+  std::vector<int> target_of(tracks.size(), -1);
+  // Greedy on the squared Mahalanobis distance of each present target's true
+  // state under each track's moment-matched Gaussian: exact for the usual
+  // case of tracks that each sit near one target.
+  struct Pair {
+    double d2;
+    std::size_t track, target;
+  };
+  std::vector<Pair> pairs;
+  for (std::size_t a = 0; a < tracks.size(); ++a) {
+    const StateVector mean = tracks[a].mean();
+    const Eigen::LDLT<StateMatrix> ldlt(tracks[a].covariance());
+    for (std::size_t i = 0; i < targets.size(); ++i) {
+      if (!targets[i].present(0.0)) continue;
+      const StateVector e = targets[i].state(0.0) - mean;
+      pairs.push_back({e.dot(ldlt.solve(e)), a, i});
+    }
+  }
+  std::sort(pairs.begin(), pairs.end(), [](const Pair& x, const Pair& y) {
+    return x.d2 < y.d2 || (x.d2 == y.d2 && (x.track < y.track || (x.track == y.track && x.target < y.target)));
+  });
+  std::vector<bool> target_taken(targets.size(), false);
+  for (const Pair& pr : pairs) {
+    if (target_of[pr.track] >= 0 || target_taken[pr.target]) continue;
+    target_of[pr.track] = static_cast<int>(pr.target);
+    target_taken[pr.target] = true;
+  }
+  return target_of;
+}
+
 std::vector<std::vector<double>> position_bound_mse(const Scenario& scenario, const Truth& truth,
                                                     const std::vector<PulseRecord>& pulses,
                                                     const std::vector<double>& times,
-                                                    const BirthOptions& birth) {
+                                                    const TrackerOptions& tracker) {
   const double nan = std::numeric_limits<double>::quiet_NaN();
   const std::size_t n = scenario.targets.size();
   std::vector<std::vector<double>> out(times.size(), std::vector<double>(n, nan));
+  const std::vector<int> initial_target = match_initial_tracks(truth, tracker);
+  const bool birth_on = tracker.birth_rate_hz > 0.0;
   for (std::size_t i = 0; i < n; ++i) {
     const TargetTrajectory& target = truth.targets()[i];
     const double q = target.spec().process_noise_q;
     bool started = false;
     StateMatrix p = StateMatrix::Identity();
     double t_p = 0.0;
+    for (std::size_t a = 0; a < initial_target.size(); ++a) {
+      if (initial_target[a] != static_cast<int>(i)) continue;
+      p = tracker.initial_tracks[a].covariance();
+      started = true;
+    }
+    if (!started && !birth_on) continue;  // the tracker can never start it
     std::size_t k = 0;
     const auto emit_until = [&](double t) {
       for (; k < times.size() && times[k] < t; ++k) {
@@ -53,7 +96,7 @@ std::vector<std::vector<double>> position_bound_mse(const Scenario& scenario, co
         if (!started) {
           if (!pulse.detected) continue;
           const MeasurementVector z = sensor.measure(x, pulse.pose, pulse.setting);
-          p = sensor.birth_density(z, pulse.pose, pulse.setting, birth).covariance();
+          p = sensor.birth_density(z, pulse.pose, pulse.setting, tracker.birth).covariance();
           started = true;
         } else {
           const StateMatrix pred = predict_covariance(p, q, pulse.time_s - t_p);

@@ -2,6 +2,7 @@
 
 #include <Eigen/LU>
 #include <cmath>
+#include <limits>
 
 #include "infosched/metrics/assignment.hpp"
 
@@ -21,6 +22,7 @@ BinMetrics score_estimates(const Truth& truth, double t, const std::vector<Track
     target_index.push_back(i);
   }
   b.assigned_track.assign(truth.targets().size(), -1);
+  b.target_squared_error_m2.assign(truth.targets().size(), std::numeric_limits<double>::quiet_NaN());
   std::vector<Vector2> estimate_positions;
   for (const auto& e : estimates) estimate_positions.push_back(position_of(e.mean));
   b.cardinality = static_cast<double>(estimates.size());
@@ -37,7 +39,8 @@ BinMetrics score_estimates(const Truth& truth, double t, const std::vector<Track
     const TrackEstimate& e = estimates[static_cast<std::size_t>(assigned[i])];
     b.assigned_track[target_index[i]] = e.id;
     const StateVector error = e.mean - truth_states[i];
-    b.squared_error_m2 += error[kX] * error[kX] + error[kY] * error[kY];
+    b.target_squared_error_m2[target_index[i]] = error[kX] * error[kX] + error[kY] * error[kY];
+    b.squared_error_m2 += b.target_squared_error_m2[target_index[i]];
     ++b.assigned;
     const double nees = error.dot(e.covariance.inverse() * error);
     if (std::isfinite(nees)) {
@@ -46,6 +49,23 @@ BinMetrics score_estimates(const Truth& truth, double t, const std::vector<Track
     }
   }
   return b;
+}
+
+void add_position_bound(const std::vector<std::vector<double>>& bound, std::vector<BinMetrics>& bins) {
+  for (std::size_t k = 0; k < bound.size(); ++k) {
+    BinMetrics& b = bins[k];
+    for (std::size_t i = 0; i < bound[k].size(); ++i) {
+      const double v = bound[k][i];
+      if (std::isnan(v)) continue;
+      b.bound_m2 += v;
+      ++b.bound_count;
+      if (i < b.target_squared_error_m2.size() && !std::isnan(b.target_squared_error_m2[i])) {
+        b.paired_squared_error_m2 += b.target_squared_error_m2[i];
+        b.paired_bound_m2 += v;
+        ++b.paired_count;
+      }
+    }
+  }
 }
 
 void count_track_continuity(const Truth& truth, const std::vector<double>& times, PolicyEvaluation& run) {

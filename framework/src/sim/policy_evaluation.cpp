@@ -29,14 +29,7 @@ PolicyEvaluation evaluate_policy(const Scenario& scenario, const Truth& truth, c
   std::size_t bin = 0;
   probe.at = [&](double t) { out.bins[bin++] = score_estimates(truth, t, tracker.estimates(t), metrics); };
   RunRecord record = run_policy(scenario, truth, policy, &tracker, probe);
-  const auto bound = position_bound_mse(scenario, truth, record.pulses, probe.times, tracker_options.birth);
-  for (std::size_t k = 0; k < bound.size(); ++k) {
-    for (double v : bound[k]) {
-      if (std::isnan(v)) continue;
-      out.bins[k].bound_m2 += v;
-      ++out.bins[k].bound_count;
-    }
-  }
+  add_position_bound(position_bound_mse(scenario, truth, record.pulses, probe.times, tracker_options), out.bins);
   for (const auto& d : record.decisions) out.decision_us.push_back(d.wall_us);
   std::size_t in_force = 0;
   for (const double t : probe.times) {

@@ -63,6 +63,11 @@ struct PolicySummary {
   double rms_position_m = 0.0;        // time average over bins from average_from_s where defined
   double rms_position_final_m = 0.0;
   double pcrlb_position_m = 0.0;
+  // sqrt(sum of squared errors / sum of bounds) over the same (realisation,
+  // bin, target) triples from average_from_s: targets with both an assigned
+  // estimate and a bound. Below 1 means the tracker beats the bound (which a
+  // valid lower bound forbids, up to sampling error).
+  double rms_over_pcrlb_paired = 0.0;
   double ospa_m = 0.0;
   double cardinality_error = 0.0;
   double nees_mean = 0.0;

@@ -4,19 +4,30 @@
 // sensors, settings). Information recursion (SPEC; Tichavsky et al. 1998):
 //   J_k^- = (Q + F J_{k-1}^-1 F')^-1,   J_k = J_k^- + P_D H' R^-1 H,
 // with H the sensor's Jacobian at the true state. P_D < 1 enters through the
-// information reduction factor P_D (false alarms are not accounted for, which
-// makes the bound optimistic, i.e. still a lower bound). The recursion starts
-// at the target's first detected pulse, with the information of the sensor's
-// birth density from the noise-free measurement. Q is the truth's own process
-// noise (TargetSpec::process_noise_q): the bound holds for targets that move
-// as the truth does.
+// information reduction factor P_D (Niu et al.; false alarms are not
+// accounted for, which makes the bound optimistic, i.e. still a lower bound).
+// Q is the truth's own process noise (TargetSpec::process_noise_q): the bound
+// holds for targets that move as the truth does.
+//
+// Where the recursion starts is where the tracker's information starts:
+// - a target matched to one of the tracker's initial tracks (TrackerOptions::
+//   initial_tracks, at t = 0; matched to the targets present then by smallest
+//   Mahalanobis distance, one to one) starts at t = 0 from that track's
+//   covariance (of the whole mixture);
+// - any other target starts at its first detected pulse, from the covariance
+//   of the sensor's birth density for the noise-free measurement, if the
+//   tracker has birth on (birth_rate_hz > 0); with birth off it has no bound.
+//
+// This is the bound conditional on each realisation's own trajectory and
+// measurement schedule; summaries average it over realisations
+// (docs/outputs.md says why that, and not the information-averaged bound).
 
 #include <vector>
 
-#include "infosched/sensing/birth_options.hpp"
 #include "infosched/sim/engine.hpp"
 #include "infosched/sim/scenario.hpp"
 #include "infosched/sim/truth.hpp"
+#include "infosched/tracking/tracker_options.hpp"
 
 namespace infosched {
 
@@ -26,6 +37,10 @@ namespace infosched {
 std::vector<std::vector<double>> position_bound_mse(const Scenario& scenario, const Truth& truth,
                                                     const std::vector<PulseRecord>& pulses,
                                                     const std::vector<double>& times,
-                                                    const BirthOptions& birth);
+                                                    const TrackerOptions& tracker);
+
+// The target each initial track starts the bound of (-1: none), by the rule
+// above. Indexed like tracker.initial_tracks.
+std::vector<int> match_initial_tracks(const Truth& truth, const TrackerOptions& tracker);
 
 }  // namespace infosched

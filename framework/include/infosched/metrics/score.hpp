@@ -14,6 +14,10 @@ namespace infosched {
 BinMetrics score_estimates(const Truth& truth, double t, const std::vector<TrackEstimate>& estimates,
                            const MetricOptions& metrics);
 
+// Adds the position bound ([bin][target], NaN where none: position_bound.hpp)
+// to the bins: over present targets, and paired with the assigned estimates.
+void add_position_bound(const std::vector<std::vector<double>>& bound, std::vector<BinMetrics>& bins);
+
 // Counts the run's track breaks (a present target had a track at its previous
 // bin and has none) and label switches (its track changed to another id)
 // from the bins' assigned tracks.

@@ -26,6 +26,14 @@ struct BinMetrics {
   double gospa_localisation = 0.0;  // its localisation part, sum of d^p (m^p)
   int gospa_missed = 0;
   int gospa_false = 0;
+  // The same (target, bin) pairs on both sides: targets with an assigned
+  // estimate and a bound (RMS over bound without selection effects: a newly
+  // born target's large bound counts only once it has an estimate).
+  double paired_squared_error_m2 = 0.0;
+  double paired_bound_m2 = 0.0;
+  int paired_count = 0;
+  // Per target: squared position error of its assigned estimate, NaN if none.
+  std::vector<double> target_squared_error_m2;
   // Per target of the scenario: the id of the track assigned to it, -1 if it
   // is absent or has none (for track breaks and label switches).
   std::vector<int> assigned_track;
