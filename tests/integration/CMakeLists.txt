@@ -107,8 +107,14 @@ set_tests_properties(run.stress_mixed_holds_the_targets PROPERTIES DEPENDS cli.r
 set(CASES ${CMAKE_CURRENT_SOURCE_DIR}/../configs/reward)
 cli_test(reward_case 0 "\"rewards\": \\[[^]]*0\\.0145005" ARGS reward ${CASES}/bearing_case.json)
 cli_test(reward_bad_covariance 2 "belief\\.hypotheses\\[0\\]\\.targets\\[0\\]\\.components\\[0\\]\\.covariance: must be symmetric positive definite" ARGS reward ${CASES}/bad_covariance.json)
-cli_test(reward_bad_sensor_index 2 "actions\\[0\\]\\[0\\]\\.sensor: must be an index below 2" ARGS reward ${CASES}/bad_sensor_index.json)
-cli_test(reward_missing_file 2 "nowhere\\.json: cannot be read" ARGS reward ${CASES}/nowhere.json)
+cli_test(reward_bad_sensor_index 2 "bad_sensor_index\\.json:[0-9]+:[0-9]+: actions\\[0\\]\\[0\\]\\.sensor: must be an integer in \\[0, 1\\], got 5" ARGS reward ${CASES}/bad_sensor_index.json)
+cli_test(reward_misspelt_key 2 "lookahead_typo\\.json:[0-9]+:[0-9]+: lookahead_sec: unknown key 'lookahead_sec' \\(did you mean 'lookahead_s'\\?\\)" ARGS reward ${CASES}/lookahead_typo.json)
+# Every mutation of a valid case (unknown keys at every level, wrong types,
+# non-finite and negative numbers, removed and repeated keys) exits 2 naming the key.
+add_test(NAME cli.reward_case_mutations
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/reward_case_mutations.py $<TARGET_FILE:infosched>
+          ${CASES}/bearing_case.json ${CMAKE_CURRENT_BINARY_DIR}/reward_mutations)
+cli_test(reward_missing_file 2 "nowhere\\.json: no such file" ARGS reward ${CASES}/nowhere.json)
 
 # Interrupting a run and resuming it gives the uninterrupted run's figures.
 add_test(NAME run.resume_after_kill

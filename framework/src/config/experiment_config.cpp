@@ -5,6 +5,7 @@
 #include <set>
 
 #include "config/config_node.hpp"
+#include "config/shared_readers.hpp"
 #include "infosched/reward/reward.hpp"
 #include "infosched/search/action_search.hpp"
 #include "infosched/sensing/sensor_model.hpp"
@@ -14,32 +15,10 @@
 namespace infosched {
 
 using config::ConfigNode;
+using config::read_mixture;
+using config::read_plugin_reference;
 
 namespace {
-
-// `extra_keys`: keys the caller reads from the same mapping (and checks).
-PluginReference read_plugin_reference(const ConfigNode& node, PluginKind kind,
-                                      PluginRegistry& registry,
-                                      const std::filesystem::path& base_directory,
-                                      std::initializer_list<std::string_view> extra_keys = {}) {
-  node.expect_map();
-  if (extra_keys.size() == 0) node.allow_keys({"plugin", "params"});
-  const ConfigNode plugin_node = node.require("plugin");
-  PluginReference ref;
-  ref.reference = plugin_node.as_string();
-  ref.where = node.where();
-  try {
-    ref.plugin = registry.resolve(kind, ref.reference, base_directory);
-  } catch (const PluginError& e) {
-    plugin_node.fail(e.what());
-  }
-  const std::string label =
-      std::string(to_string(kind)) + " plugin '" + ref.plugin.descriptor->name + "'";
-  ref.parameters =
-      config::parameters_from_yaml(ref.plugin.descriptor->parameters, node.get("params"), node,
-                                   label);
-  return ref;
-}
 
 std::string unique_name(const ConfigNode& owner, std::set<std::string>& seen,
                         const std::string& what) {
@@ -148,40 +127,6 @@ ArrivalModel read_arrival(const ConfigNode& node) {
   return a;
 }
 
-GaussianMixture read_mixture(const ConfigNode& node) {
-  node.expect_map();
-  GaussianMixture m;
-  const auto component = [&](const ConfigNode& c, double weight) {
-    GaussianComponent g;
-    g.weight = weight;
-    const auto mean = c.require("mean").as_real_list();
-    if (mean.size() != 4) c.require("mean").fail("expected [x, vx, y, vy]");
-    g.mean << mean[0], mean[1], mean[2], mean[3];
-    const ConfigNode cov = c.require("covariance");
-    const auto rows = cov.items();
-    if (rows.size() != 4) cov.fail("expected a 4x4 matrix (a list of 4 rows)");
-    for (int i = 0; i < 4; ++i) {
-      const auto row = rows[static_cast<std::size_t>(i)].as_real_list();
-      if (row.size() != 4) rows[static_cast<std::size_t>(i)].fail("expected 4 numbers");
-      for (int j = 0; j < 4; ++j) g.covariance(i, j) = row[static_cast<std::size_t>(j)];
-    }
-    if (!is_symmetric_positive_definite(g.covariance)) cov.fail("must be symmetric positive definite");
-    m.add(g);
-  };
-  if (auto components = node.get("components")) {
-    node.allow_keys({"components"});
-    for (const auto& c : components->items()) {
-      c.expect_map();
-      c.allow_keys({"weight", "mean", "covariance"});
-      component(c, c.real("weight", 1.0, 0.0));
-    }
-    if (m.empty()) components->fail("give at least one component");
-  } else {
-    node.allow_keys({"mean", "covariance"});
-    component(node, 1.0);
-  }
-  return m;
-}
 
 TrackerOptions read_tracker(const std::optional<ConfigNode>& node, double scan_period_s) {
   TrackerOptions t;
@@ -328,19 +273,7 @@ PlatformChoices read_choices(const std::optional<ConfigNode>& node, const Platfo
     // Cartesian product of each declared setting's allowed values.
     std::vector<SensorSetting> combos{SensorSetting{}};
     const std::optional<ConfigNode> own = settings ? settings->get(sensor.name) : std::nullopt;
-    if (own) {
-      own->expect_map();
-      for (const auto& [key, value] : own->entries()) {
-        bool known = false;
-        for (const auto& spec : specs) known = known || spec.name == key;
-        if (!known) {
-          std::vector<std::string> names;
-          for (const auto& spec : specs) names.push_back(spec.name);
-          value.fail("sensor '" + sensor.name + "' has no setting '" + key + "'; its settings: " +
-                     (names.empty() ? std::string("none") : join(names)));
-        }
-      }
-    }
+    if (own) config::check_setting_names(*own, specs, "sensor '" + sensor.name + "'");
     for (const auto& spec : specs) {
       std::vector<double> values{spec.default_value};
       if (own) {

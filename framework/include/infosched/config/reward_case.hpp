@@ -1,0 +1,41 @@
+#pragma once
+// A reward case (`infosched reward CASE`): a belief at a decision time, the
+// platforms and their sensors, a reward and candidate joint actions, read
+// from JSON (or YAML) as strictly as the experiment config: an unknown key
+// (with "did you mean"), a wrong type, a non-finite number or a value out of
+// range is a ConfigError naming the file, line, column and key path.
+// Format: docs/config.md, "infosched reward CASE.json".
+
+#include <cstdint>
+#include <filesystem>
+#include <memory>
+#include <vector>
+
+#include "infosched/plugin/plugin_registry.hpp"
+#include "infosched/reward/belief_view.hpp"
+#include "infosched/reward/planned_measurement.hpp"
+#include "infosched/reward/reward.hpp"
+#include "infosched/sensing/sensor_model.hpp"
+
+namespace infosched {
+
+struct RewardCase {
+  struct Platform {
+    Vector2 position = Vector2::Zero();
+    std::vector<std::shared_ptr<const SensorModel>> sensors;
+  };
+  std::shared_ptr<Reward> reward;
+  double lookahead_s = 0.0;
+  double process_noise = 0.0;
+  // Predicted to lookahead_s; weights P(theta) w e / sum(e) (belief_view.hpp).
+  BeliefView belief;
+  std::vector<Platform> platforms;
+  // One plan per joint action; the models point into `platforms`.
+  std::vector<std::vector<PlannedMeasurement>> actions;
+  std::uint64_t seed = 1;
+};
+
+// Plugins are resolved in `registry` (library paths relative to the file).
+RewardCase load_reward_case(const std::filesystem::path& file, PluginRegistry& registry);
+
+}  // namespace infosched

@@ -1,0 +1,85 @@
+#include "config/shared_readers.hpp"
+
+#include <algorithm>
+
+#include "infosched/math/spd.hpp"
+#include "infosched/util/suggest.hpp"
+
+namespace infosched::config {
+
+PluginReference read_plugin_reference(const ConfigNode& node, PluginKind kind,
+                                      PluginRegistry& registry,
+                                      const std::filesystem::path& base_directory,
+                                      std::initializer_list<std::string_view> extra_keys) {
+  node.expect_map();
+  if (extra_keys.size() == 0) node.allow_keys({"plugin", "params"});
+  const ConfigNode plugin_node = node.require("plugin");
+  PluginReference ref;
+  ref.reference = plugin_node.as_string();
+  ref.where = node.where();
+  try {
+    ref.plugin = registry.resolve(kind, ref.reference, base_directory);
+  } catch (const PluginError& e) {
+    plugin_node.fail(e.what());
+  }
+  const std::string label =
+      std::string(to_string(kind)) + " plugin '" + ref.plugin.descriptor->name + "'";
+  ref.parameters =
+      config::parameters_from_yaml(ref.plugin.descriptor->parameters, node.get("params"), node,
+                                   label);
+  return ref;
+}
+
+void check_setting_names(const ConfigNode& settings, std::span<const SettingSpec> specs,
+                         const std::string& sensor_label) {
+  settings.expect_map();
+  std::vector<std::string> names;
+  for (const auto& spec : specs) names.push_back(spec.name);
+  for (const auto& [key, value] : settings.entries()) {
+    if (std::find(names.begin(), names.end(), key) != names.end()) continue;
+    const std::string hint = closest_match(key, names);
+    value.fail(sensor_label + " has no setting '" + key + "'" + (hint.empty() ? "" : " (did you mean '" + hint + "'?)") +
+               "; its settings: " + (names.empty() ? std::string("none") : join(names)));
+  }
+}
+
+GaussianComponent read_gaussian(const ConfigNode& c, double weight) {
+  GaussianComponent g;
+  g.weight = weight;
+  const auto mean = c.require("mean").as_real_list();
+  if (mean.size() != 4) c.require("mean").fail("expected [x, vx, y, vy]");
+  g.mean << mean[0], mean[1], mean[2], mean[3];
+  const ConfigNode cov = c.require("covariance");
+  const auto rows = cov.items();
+  if (rows.size() != 4) cov.fail("expected a 4x4 matrix (a list of 4 rows)");
+  for (int i = 0; i < 4; ++i) {
+    const auto row = rows[static_cast<std::size_t>(i)].as_real_list();
+    if (row.size() != 4) rows[static_cast<std::size_t>(i)].fail("expected 4 numbers");
+    for (int j = 0; j < 4; ++j) g.covariance(i, j) = row[static_cast<std::size_t>(j)];
+  }
+  if (!is_symmetric_positive_definite(g.covariance)) cov.fail("must be symmetric positive definite");
+  return g;
+}
+
+std::vector<GaussianComponent> read_components(const ConfigNode& components) {
+  std::vector<GaussianComponent> out;
+  for (const auto& c : components.items()) {
+    c.expect_map();
+    c.allow_keys({"weight", "mean", "covariance"});
+    out.push_back(read_gaussian(c, c.real("weight", 1.0, 0.0)));
+  }
+  if (out.empty()) components.fail("give at least one component");
+  return out;
+}
+
+GaussianMixture read_mixture(const ConfigNode& node) {
+  node.expect_map();
+  if (auto components = node.get("components")) {
+    node.allow_keys({"components"});
+    return GaussianMixture(read_components(*components));
+  }
+  node.allow_keys({"mean", "covariance"});
+  return GaussianMixture({read_gaussian(node, 1.0)});
+}
+
+}  // namespace infosched::config
