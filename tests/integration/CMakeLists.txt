@@ -124,9 +124,9 @@ add_test(NAME run.resume_after_kill
 # Bring your own data: malformed trajectory files, and the tutorial config.
 set(CSV ${CMAKE_CURRENT_SOURCE_DIR}/../configs/csv)
 cli_test(csv_missing_column 2 "missing_column\\.csv:1:1: missing column 'y_m'" ARGS validate ${CSV}/missing_column.yaml)
-cli_test(csv_non_number 2 "non_number\\.csv:3:3: x_m: expected a number, got 'abc'" ARGS validate ${CSV}/non_number.yaml)
-cli_test(csv_backwards 2 "backwards\\.csv:4:1: time goes backwards" ARGS validate ${CSV}/backwards.yaml)
-cli_test(csv_empty 2 "empty\\.csv: the file is empty" ARGS validate ${CSV}/empty.yaml)
+cli_test(csv_non_number 2 "non_number\\.csv:3:3: x_m: expected a finite number, got 'abc'" ARGS validate ${CSV}/non_number.yaml)
+cli_test(csv_backwards 2 "backwards\\.csv:4:1: time_s: time goes backwards" ARGS validate ${CSV}/backwards.yaml)
+cli_test(csv_empty 2 "empty\\.csv: the trajectory file is empty" ARGS validate ${CSV}/empty.yaml)
 cli_test(tutorial_turning_target 0 "both_aoa .*realisations in" ARGS run ${PROJECT_SOURCE_DIR}/configs/tutorial/turning_target.yaml --runs 10 --out ${RUN_OUT}/turning --no-plot)
 
 # Replay: `track` on `simulate`'s measurements reproduces the closed-loop estimates.
@@ -140,6 +140,10 @@ cli_test(track_bad_log 2 "bad_log\\.csv:2:[0-9]+: no platform named 'nowhere' in
 cli_test(track_bad_origin 2 "bad_origin\\.csv:2:[0-9]+: origin: unknown 'T9'; allowed: clutter, T1" ARGS track ${PAPER}/type_orientation.yaml --measurements ${CMAKE_CURRENT_SOURCE_DIR}/../configs/csv/bad_origin.csv --out ${RUN_OUT}/bad_origin)
 cli_test(track_fractional_realisation 2 "bad_realisation\\.csv:2:1: realisation: expected a whole number >= 0, got '0\\.5'" ARGS track ${PAPER}/type_orientation.yaml --measurements ${CMAKE_CURRENT_SOURCE_DIR}/../configs/csv/bad_realisation.csv --out ${RUN_OUT}/bad_realisation)
 cli_test(track_negative_realisation 2 "negative_realisation\\.csv:2:1: realisation: expected a whole number >= 0, got '-1'" ARGS track ${PAPER}/type_orientation.yaml --measurements ${CMAKE_CURRENT_SOURCE_DIR}/../configs/csv/negative_realisation.csv --out ${RUN_OUT}/negative_realisation)
+# CRLF and a byte-order mark read as LF; malformed rows exit 2 with line, column and what is allowed.
+add_test(NAME cli.track_measurement_log_strict
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/measurement_log_test.py $<TARGET_FILE:infosched>
+          ${PAPER}/type_orientation.yaml ${CMAKE_CURRENT_BINARY_DIR}/measurement_log)
 add_test(NAME track.score_matches_run
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/replay_score_test.py $<TARGET_FILE:infosched>
           ${PROJECT_SOURCE_DIR}/configs/tutorial/turning_target.yaml ${RUN_OUT}/replay_score)

@@ -57,15 +57,30 @@ TEST(TabulatedTrajectory, InterpolatesGivenVelocities) {
 }
 
 TEST(TabulatedTrajectory, MalformedFilesNameTheLineAndColumn) {
-  EXPECT_NE(csv_error("").find("t.csv: the file is empty"), std::string::npos);
+  EXPECT_NE(csv_error("").find("t.csv: the trajectory file is empty; expected a header row time_s,x_m,y_m"), std::string::npos);
   EXPECT_NE(csv_error("time_s,x_m\n0,1\n1,2\n").find("t.csv:1:1: missing column 'y_m'"), std::string::npos)
       << csv_error("time_s,x_m\n0,1\n1,2\n");
   const std::string bad_number = csv_error("time_s,x_m,y_m\n0,1,2\n1,abc,2\n");
-  EXPECT_NE(bad_number.find("t.csv:3:3: x_m: expected a number, got 'abc'"), std::string::npos) << bad_number;
+  EXPECT_NE(bad_number.find("t.csv:3:3: x_m: expected a finite number, got 'abc'"), std::string::npos) << bad_number;
   const std::string backwards = csv_error("time_s,x_m,y_m\n0,1,2\n2,1,2\n1,1,2\n");
-  EXPECT_NE(backwards.find("t.csv:4:1: time goes backwards"), std::string::npos) << backwards;
+  EXPECT_NE(backwards.find("t.csv:4:1: time_s: time goes backwards"), std::string::npos) << backwards;
   EXPECT_NE(csv_error("time_s,x_m,y_m,z_m\n").find("unknown column 'z_m'"), std::string::npos);
   EXPECT_NE(csv_error("time_s,x_m,y_m\n0,1,2\n").find("at least two rows"), std::string::npos);
+}
+
+TEST(TabulatedTrajectory, WindowsLineEndsAndAByteOrderMarkReadAsPlainText) {
+  const std::string text = "# a comment\ntime_s, x_m ,y_m\n0,0,0\n\n2,10,4\n";
+  std::string crlf;
+  for (char c : text) crlf += c == '\n' ? std::string("\r\n") : std::string(1, c);
+  const auto plain = TabulatedTrajectory::read_csv(write("lf.csv", text));
+  for (const auto& variant : {crlf, "\xEF\xBB\xBF" + text, "\xEF\xBB\xBF" + crlf}) {
+    const auto other = TabulatedTrajectory::read_csv(write("variant.csv", variant));
+    EXPECT_EQ(other.state(1.0), plain.state(1.0));
+  }
+  EXPECT_EQ(plain.state(1.0), (StateVector() << 5, 5, 2, 2).finished());
+  EXPECT_NE(csv_error("time_s,x_m,x_m\n").find("t.csv:1:12: column 'x_m' given twice"), std::string::npos)
+      << csv_error("time_s,x_m,x_m\n");
+  EXPECT_NE(csv_error("time_s,x_m,y_m\n0,1,2,\n").find("t.csv:2:1: expected 3 columns"), std::string::npos);
 }
 
 TEST(FixedRateArrival, SamplesEveryPeriodWithBoundedJitter) {

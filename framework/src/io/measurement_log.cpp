@@ -1,112 +1,150 @@
 #include "infosched/io/measurement_log.hpp"
 
-#include <charconv>
 #include <cmath>
-#include <fstream>
 #include <sstream>
 
 #include "infosched/errors.hpp"
+#include "infosched/math/angles.hpp"
+#include "infosched/util/suggest.hpp"
+#include "io/csv_table.hpp"
 
 namespace infosched {
 
+namespace {
+
+// A receiver whose position the config fixes (static or scripted) must be
+// logged there, up to rounding of the printed digits.
+double position_tolerance_m(const Vector2& p) { return std::max(1e-3, 1e-9 * p.norm()); }
+
+template <typename Named>
+int index_by_name(const std::vector<Named>& items, const std::string& name) {
+  for (std::size_t i = 0; i < items.size(); ++i)
+    if (items[i].name == name) return static_cast<int>(i);
+  return -1;
+}
+
+template <typename Named>
+std::string names_of(const std::vector<Named>& items) {
+  std::vector<std::string> names;
+  for (const auto& item : items) names.push_back(item.name);
+  return join(names);
+}
+
+}  // namespace
+
 std::map<std::size_t, std::vector<Measurement>> read_measurement_log(const std::filesystem::path& file,
                                                                      const Scenario& scenario) {
-  const std::string name = file.string();
-  const auto fail = [&](int line, int column, const std::string& problem) {
-    return ConfigError(SourceLocation{name, line, column, ""}, problem);
-  };
-  std::ifstream in(file);
-  if (!in) throw fail(0, 0, "cannot be read");
-  std::string text;
-  int line_no = 0;
-  const auto split = [](const std::string& s) {
-    std::vector<std::string> out;
-    std::string cell;
-    std::istringstream ss(s);
-    while (std::getline(ss, cell, ',')) out.push_back(cell);
-    if (!s.empty() && s.back() == ',') out.emplace_back();
-    return out;
-  };
-  if (!std::getline(in, text)) throw fail(0, 0, "the file is empty");
-  ++line_no;
-  const auto header = split(text);
-  std::map<std::string, std::size_t> col;
-  for (std::size_t i = 0; i < header.size(); ++i) col[header[i]] = i;
-  for (const char* required : {"realisation", "time_s", "receiver", "sensor", "setting", "value_0", "value_1",
-                               "receiver_x_m", "receiver_y_m"}) {
-    if (!col.count(required)) throw fail(1, 1, std::string("missing column '") + required + "'");
-  }
+  const io::CsvTable table = io::CsvTable::read(file, "measurement log");
+  const std::size_t realisation = table.require("realisation"), time = table.require("time_s"),
+                    receiver = table.require("receiver"), sensor_col = table.require("sensor"),
+                    setting_col = table.require("setting"), value_0 = table.require("value_0"),
+                    value_1 = table.require("value_1"), receiver_x = table.require("receiver_x_m"),
+                    receiver_y = table.require("receiver_y_m");
+  const auto origin_col = table.column("origin");
   std::map<std::size_t, std::vector<Measurement>> out;
-  while (std::getline(in, text)) {
-    ++line_no;
-    if (text.empty()) continue;
-    const auto cells = split(text);
-    if (cells.size() != header.size()) throw fail(line_no, 1, "expected " + std::to_string(header.size()) + " columns");
-    std::vector<int> start;
-    int c = 1;
-    for (const auto& cell : cells) {
-      start.push_back(c);
-      c += static_cast<int>(cell.size()) + 1;
-    }
-    const auto number = [&](const std::string& key) {
-      const std::size_t i = col.at(key);
-      double v = 0.0;
-      const std::string& s = cells[i];
-      const auto [end, err] = std::from_chars(s.data(), s.data() + s.size(), v);
-      if (err != std::errc() || end != s.data() + s.size() || !std::isfinite(v)) {
-        throw fail(line_no, start[i], key + ": expected a number, got '" + s + "'");
-      }
-      return v;
-    };
+  for (const auto& row : table.rows()) {
     Measurement m;
-    const double r = number("realisation");
+    const double r = table.number(row, realisation);
     if (!(r >= 0.0) || r != std::floor(r) || r > 1e9) {
-      throw fail(line_no, start[col.at("realisation")],
-                 "realisation: expected a whole number >= 0, got '" + cells[col.at("realisation")] + "'");
+      table.fail(row, realisation, "expected a whole number >= 0, got '" + row.cells[realisation] + "'");
     }
-    m.time_s = number("time_s");
-    const std::string& receiver = cells[col.at("receiver")];
-    m.platform = -1;
-    for (std::size_t p = 0; p < scenario.platforms.size(); ++p)
-      if (scenario.platforms[p].name == receiver) m.platform = static_cast<int>(p);
-    if (m.platform < 0) throw fail(line_no, start[col.at("receiver")], "no platform named '" + receiver + "' in the config");
-    const auto& platform = scenario.platforms[static_cast<std::size_t>(m.platform)];
-    const std::string& sensor = cells[col.at("sensor")];
-    m.sensor = -1;
-    for (std::size_t s = 0; s < platform.sensors.size(); ++s)
-      if (platform.sensors[s].name == sensor) m.sensor = static_cast<int>(s);
-    if (m.sensor < 0) throw fail(line_no, start[col.at("sensor")], "platform '" + receiver + "' has no sensor '" + sensor + "'");
-    std::istringstream settings(cells[col.at("setting")]);
-    for (std::string v; std::getline(settings, v, ';');) {
-      double x = 0.0;
-      const auto [end, err] = std::from_chars(v.data(), v.data() + v.size(), x);
-      if (err != std::errc() || end != v.data() + v.size()) throw fail(line_no, start[col.at("setting")], "setting: expected numbers separated by ';'");
-      m.setting.push_back(x);
+    m.time_s = table.number(row, time);
+    if (m.time_s < 0.0 || m.time_s > scenario.duration_s) {
+      table.fail(row, time, "must be in [0, " + std::to_string(scenario.duration_s) +
+                                "] s (the run starts at 0 and lasts the config's duration_s), got " + row.cells[time]);
     }
-    const int d = platform.sensors[static_cast<std::size_t>(m.sensor)].model->measurement_dimension();
-    m.value.resize(d);
-    m.value[0] = number("value_0");
-    if (d > 1) m.value[1] = number("value_1");
-    m.pose.position = {number("receiver_x_m"), number("receiver_y_m")};
-    m.origin = -1;
-    if (col.count("origin")) {
-      // A target's name, or `clutter` (or empty) for a false alarm.
-      const std::string& origin = cells[col.at("origin")];
-      std::vector<std::string> allowed;
-      for (std::size_t i = 0; i < scenario.targets.size(); ++i) {
-        if (scenario.targets[i].name == origin) m.origin = static_cast<int>(i);
-        allowed.push_back(scenario.targets[i].name);
+    m.platform = index_by_name(scenario.platforms, row.cells[receiver]);
+    if (m.platform < 0) {
+      table.fail(row.line, row.columns[receiver], "no platform named '" + row.cells[receiver] +
+                                                      "' in the config; platforms: " + names_of(scenario.platforms));
+    }
+    const PlatformSpec& platform = scenario.platforms[static_cast<std::size_t>(m.platform)];
+    m.sensor = index_by_name(platform.sensors, row.cells[sensor_col]);
+    if (m.sensor < 0) {
+      table.fail(row.line, row.columns[sensor_col], "platform '" + platform.name + "' has no sensor '" +
+                                                        row.cells[sensor_col] + "'; its sensors: " +
+                                                        names_of(platform.sensors));
+    }
+    const SensorModel& model = *platform.sensors[static_cast<std::size_t>(m.sensor)].model;
+
+    // The setting: one value per declared setting, ';'-separated, each in range.
+    const auto specs = model.settings();
+    std::vector<std::string> given;
+    if (!row.cells[setting_col].empty()) {
+      std::istringstream values(row.cells[setting_col]);
+      for (std::string v; std::getline(values, v, ';');) given.push_back(v);
+    }
+    if (given.size() != specs.size()) {
+      std::vector<std::string> names;
+      for (const auto& spec : specs) names.push_back(spec.name);
+      table.fail(row, setting_col, "sensor '" + row.cells[sensor_col] + "' takes " + std::to_string(specs.size()) +
+                                       " value(s)" + (names.empty() ? "" : " (" + join(names, ";") + ")") +
+                                       ", got " + std::to_string(given.size()));
+    }
+    for (std::size_t i = 0; i < specs.size(); ++i) {
+      const std::optional<double> v = io::parse_number(given[i]);
+      if (!v || *v < specs[i].min || *v > specs[i].max) {
+        std::ostringstream allowed;
+        allowed << specs[i].name << " in [" << specs[i].min << ", " << specs[i].max << "]";
+        table.fail(row, setting_col, "expected " + allowed.str() + ", got '" + given[i] + "'");
       }
-      if (m.origin < 0 && !origin.empty() && origin != "clutter") {
-        std::string list = "clutter";
-        for (const auto& a : allowed) list += ", " + a;
-        throw fail(line_no, start[col.at("origin")], "origin: unknown '" + origin + "'; allowed: " + list);
-      }
+      m.setting.push_back(*v);
     }
+
+    m.pose.position = {table.number(row, receiver_x), table.number(row, receiver_y)};
     m.pose.time_s = m.time_s;
+    if (!platform.motion.controllable()) {
+      const Vector2 configured = platform.motion.pose(m.time_s).position;
+      if ((m.pose.position - configured).norm() > position_tolerance_m(configured)) {
+        std::ostringstream where;
+        where.precision(10);
+        where << "(" << configured.x() << ", " << configured.y() << ")";
+        table.fail(row, receiver_x, "platform '" + platform.name + "' is " +
+                                        (platform.motion.kind() == PlatformMotion::Kind::kStatic ? "static" : "scripted") +
+                                        " at " + where.str() + " m at this time in the config; the log puts it at (" +
+                                        row.cells[receiver_x] + ", " + row.cells[receiver_y] + ")");
+      }
+    }
+
+    // The value, inside what the sensor can measure from here (its declared
+    // measurement space; a non-angle may exceed the noise-free support by
+    // noise, by at most one more support width).
+    const MeasurementSpace space = model.measurement_space(m.pose, m.setting);
+    const int d = model.measurement_dimension();
+    m.value.resize(d);
+    for (int c = 0; c < d; ++c) {
+      const std::size_t col = c == 0 ? value_0 : value_1;
+      const double v = table.number(row, col);
+      const auto& support = space.components[static_cast<std::size_t>(c)];
+      const double slack = support.is_angle ? 1e-9 : support.max - support.min;
+      if (v < support.min - slack || v > support.max + slack) {
+        std::ostringstream range;
+        range.precision(6);
+        range << "[" << support.min - (support.is_angle ? 0.0 : slack) << ", "
+              << support.max + (support.is_angle ? 0.0 : slack) << "]";
+        table.fail(row, col, "outside what sensor '" + row.cells[sensor_col] + "' can measure from here " +
+                                 range.str() + (support.is_angle ? " (an angle in radians)" : "") + ", got " +
+                                 row.cells[col]);
+      }
+      m.value[c] = v;
+    }
+    if (d < 2 && !row.cells[value_1].empty()) {
+      table.fail(row, value_1, "sensor '" + row.cells[sensor_col] + "' measures one value; leave value_1 empty");
+    }
+
+    m.origin = -1;
+    if (origin_col) {
+      // A target's name, or `clutter` (or empty) for a false alarm.
+      const std::string& origin = row.cells[*origin_col];
+      m.origin = index_by_name(scenario.targets, origin);
+      if (m.origin < 0 && !origin.empty() && origin != "clutter") {
+        table.fail(row, *origin_col, "unknown '" + origin + "'; allowed: clutter" +
+                                         (scenario.targets.empty() ? "" : ", " + names_of(scenario.targets)));
+      }
+    }
     auto& list = out[static_cast<std::size_t>(r)];
     if (!list.empty() && m.time_s < list.back().time_s) {
-      throw fail(line_no, start[col.at("time_s")], "time goes backwards within realisation " + std::to_string(static_cast<std::size_t>(r)));
+      table.fail(row, time, "time goes backwards within realisation " + std::to_string(static_cast<std::size_t>(r)));
     }
     list.push_back(std::move(m));
   }
