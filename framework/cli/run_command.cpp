@@ -2,6 +2,7 @@
 // policy of the config over N realisations on common random numbers, with the
 // tracker in the loop; summary.json, timeseries.csv and plots.
 
+#include <sys/resource.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -9,6 +10,7 @@
 #include <map>
 #include <cmath>
 #include <atomic>
+#include <mutex>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
@@ -25,6 +27,7 @@
 #include "infosched/util/suggest.hpp"
 #include "infosched/version.hpp"
 #include "plot_script.hpp"
+#include "run_outputs.hpp"
 
 namespace infosched::cli {
 
@@ -80,6 +83,13 @@ class Progress {
   std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
 };
 
+// The process's peak resident memory so far (getrusage: kilobytes on Linux).
+double peak_memory_mb() {
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  return static_cast<double>(usage.ru_maxrss) / 1024.0;
+}
+
 nlohmann::json number(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
 
 nlohmann::json paired_json(const std::vector<PairedComparison>& comparisons) {
@@ -99,132 +109,6 @@ nlohmann::json paired_json(const std::vector<PairedComparison>& comparisons) {
                      {"gospa_realisations", c.gospa_realisations}};
   }
   return out;
-}
-
-// One row per realisation and policy, for users' own statistics.
-std::string runs_csv(const std::vector<std::string>& names, const std::vector<double>& times, double from_s,
-                     const std::vector<std::vector<PolicyEvaluation>>& results) {
-  std::ostringstream s;
-  s.precision(10);
-  s << "realisation,policy,mean_squared_position_error_m2,final_squared_position_error_m2,ospa_m,"
-       "final_cardinality_correct,gospa_m,track_breaks,label_switches\n";
-  for (std::size_t r = 0; r < results.size(); ++r) {
-    for (std::size_t p = 0; p < names.size(); ++p) {
-      const PolicyEvaluation& e = results[r][p];
-      const BinMetrics& last = e.bins.back();
-      double ospa = 0.0;
-      int n = 0;
-      for (std::size_t k = 0; k < times.size(); ++k) {
-        if (times[k] < from_s) continue;
-        ospa += e.bins[k].ospa_m;
-        ++n;
-      }
-      const double mse = realisation_mse(e, times, from_s, times.back());
-      s << r << ',' << names[p] << ',' << (std::isfinite(mse) ? std::to_string(mse) : "") << ','
-        << (last.assigned ? std::to_string(last.squared_error_m2 / last.assigned) : "") << ',' << (n ? ospa / n : 0.0)
-        << ',' << (e.final_cardinality == e.final_true_cardinality ? 1 : 0) << ','
-        << realisation_gospa(e, times, from_s, times.back()) << ',' << e.track_breaks << ',' << e.label_switches
-        << '\n';
-    }
-  }
-  return s.str();
-}
-
-// Per policy, time bin and platform: the most selected sensor (and its share
-// of realisations), the most selected setting of that sensor, and the mean
-// position. The paper's Fig. 4 and 5.
-std::string actions_csv(const Scenario& scenario, const std::vector<std::string>& names,
-                        const std::vector<double>& times, const std::vector<std::vector<PolicyEvaluation>>& results) {
-  std::ostringstream s;
-  s.precision(10);
-  s << "time_s,policy,platform,sensor,sensor_share,setting,setting_share,mean_x_m,mean_y_m\n";
-  const double n = static_cast<double>(results.size());
-  for (std::size_t p = 0; p < names.size(); ++p) {
-    for (std::size_t k = 0; k < times.size(); ++k) {
-      for (std::size_t j = 0; j < scenario.platforms.size(); ++j) {
-        std::map<int, int> sensors;
-        Vector2 mean = Vector2::Zero();
-        for (const auto& r : results) {
-          const PlatformSnapshot& snap = r[p].platforms[k][j];
-          ++sensors[snap.sensor];
-          mean += snap.position / n;
-        }
-        const auto top = std::max_element(sensors.begin(), sensors.end(),
-                                          [](const auto& a, const auto& b) { return a.second < b.second; });
-        std::map<double, int> settings;
-        for (const auto& r : results) {
-          const PlatformSnapshot& snap = r[p].platforms[k][j];
-          if (snap.sensor == top->first && snap.setting.size() > 0) ++settings[snap.setting[0]];
-        }
-        std::string setting, setting_share;
-        if (!settings.empty()) {
-          const auto best = std::max_element(settings.begin(), settings.end(),
-                                             [](const auto& a, const auto& b) { return a.second < b.second; });
-          std::ostringstream v;
-          v.precision(10);
-          v << best->first;
-          setting = v.str();
-          setting_share = std::to_string(best->second / static_cast<double>(top->second));
-        }
-        s << times[k] << ',' << names[p] << ',' << scenario.platforms[j].name << ','
-          << scenario.platforms[j].sensors[static_cast<std::size_t>(top->first)].name << ',' << top->second / n << ','
-          << setting << ',' << setting_share << ',' << mean.x() << ',' << mean.y() << '\n';
-      }
-    }
-  }
-  return s.str();
-}
-
-// Every realisation's platform positions and the targets' true positions at
-// the metric times (the paper's Fig. 8 and the density of paths).
-std::string paths_csv(const Scenario& scenario, const std::vector<std::string>& names,
-                      const std::vector<double>& times, std::uint64_t seed,
-                      const std::vector<std::vector<PolicyEvaluation>>& results) {
-  std::ostringstream s;
-  s.precision(8);
-  s << "realisation,policy,kind,name,time_s,x_m,y_m\n";
-  for (std::size_t r = 0; r < results.size(); ++r) {
-    const Truth truth(scenario, seed, r);
-    for (std::size_t k = 0; k < times.size(); ++k) {
-      for (std::size_t i = 0; i < scenario.targets.size(); ++i) {
-        if (!truth.targets()[i].present(times[k])) continue;
-        const StateVector x = truth.targets()[i].state(times[k]);
-        s << r << ",," << "target," << scenario.targets[i].name << ',' << times[k] << ',' << x[kX] << ',' << x[kY] << '\n';
-      }
-      for (std::size_t p = 0; p < names.size(); ++p) {
-        for (std::size_t j = 0; j < scenario.platforms.size(); ++j) {
-          const Vector2& pos = results[r][p].platforms[k][j].position;
-          s << r << ',' << names[p] << ",platform," << scenario.platforms[j].name << ',' << times[k] << ',' << pos.x()
-            << ',' << pos.y() << '\n';
-        }
-      }
-    }
-  }
-  return s.str();
-}
-
-std::string timeseries_csv(const std::vector<PolicySummary>& policies) {
-  std::ostringstream s;
-  s.precision(10);
-  s << "time_s,policy,rms_position_m,pcrlb_position_m,ospa_m,cardinality_mean,nees_mean,gospa_m,"
-       "gospa_localisation_m,gospa_missed,gospa_false,uncovered_share,true_cardinality_mean\n";
-  const auto cell = [](double v) {
-    std::ostringstream c;
-    c.precision(10);
-    if (std::isfinite(v)) c << v;
-    return c.str();
-  };
-  for (const auto& p : policies) {
-    const TimeSeries& t = p.series;
-    for (std::size_t k = 0; k < t.time_s.size(); ++k) {
-      s << t.time_s[k] << ',' << p.name << ',' << cell(t.rms_position_m[k]) << ',' << cell(t.pcrlb_position_m[k])
-        << ',' << cell(t.ospa_m[k]) << ',' << cell(t.cardinality_mean[k]) << ',' << cell(t.nees_mean[k]) << ','
-        << cell(t.gospa_m[k]) << ',' << cell(t.gospa_localisation_m[k]) << ',' << cell(t.gospa_missed[k]) << ','
-        << cell(t.gospa_false[k]) << ',' << cell(t.uncovered_share[k]) << ','
-        << cell(t.true_cardinality_mean[k]) << '\n';
-    }
-  }
-  return s.str();
 }
 
 int run(const RunOptions& o) {
@@ -253,14 +137,32 @@ int run(const RunOptions& o) {
   key += "\nrecord_format=4";
   const std::string print = fingerprint(key);
 
+  std::vector<std::string> names;
+  for (const auto& p : policies) names.push_back(p.name);
+  std::vector<ComparisonWindow> windows{{"all", config.metrics.average_from_s, scenario.duration_s}};
+  windows.insert(windows.end(), config.metrics.windows.begin(), config.metrics.windows.end());
+  // Everything is aggregated or streamed as realisations finish, in
+  // realisation order: memory does not grow with the number of realisations.
+  std::vector<PolicyAccumulator> accumulators;
+  std::vector<std::vector<PairedAccumulator>> paired(policies.size());
+  for (std::size_t p = 0; p < policies.size(); ++p) {
+    accumulators.emplace_back(names[p], times, runs, config.metrics.average_from_s, config.metrics.ospa_order);
+    for (const auto& w : windows) paired[p].emplace_back(w.name, w.from_s, w.to_s, times);
+  }
+  ActionTable actions(scenario, names, times, runs);
+  RunsCsv runs_csv(out / "runs.csv", names, times, config.metrics.average_from_s);
+  PathsCsv paths_csv(out / "paths.csv", scenario, names, times, seed);
+
   Progress progress(runs);
-  std::atomic<std::size_t> resumed{0};
-  const auto results = run_realisations<std::vector<PolicyEvaluation>>(
+  std::size_t resumed = 0;
+  std::mutex resumed_mutex;
+  run_realisations_in_order<std::vector<PolicyEvaluation>>(
       runs, threads,
       [&](std::size_t r) {
         if (o.resume) {
           if (auto record = read_record(out, r, print)) {
             if (record->policies.size() == policies.size()) {
+              std::lock_guard<std::mutex> lock(resumed_mutex);
               ++resumed;
               return std::move(record->policies);
             }
@@ -274,28 +176,29 @@ int run(const RunOptions& o) {
         write_record(out, r, RealisationRecord{print, per_policy});
         return per_policy;
       },
-      [&](std::size_t) { progress.step(); });
-  if (o.resume) std::printf("resumed %zu of %zu realisations from %s\n", resumed.load(), runs, (out / "records").string().c_str());
+      [&](std::size_t r, std::vector<PolicyEvaluation>&& realisation) {
+        for (std::size_t p = 0; p < policies.size(); ++p) {
+          accumulators[p].add(realisation[p]);
+          for (auto& c : paired[p]) c.add(realisation[p], realisation[0]);
+        }
+        actions.add(realisation);
+        runs_csv.add(r, realisation);
+        paths_csv.add(r, realisation);
+        progress.step();
+      });
+  if (o.resume) std::printf("resumed %zu of %zu realisations from %s\n", resumed, runs, (out / "records").string().c_str());
 
   std::vector<PolicySummary> summaries;
-  std::vector<std::vector<const PolicyEvaluation*>> columns(policies.size());
   for (std::size_t p = 0; p < policies.size(); ++p) {
-    for (const auto& r : results) columns[p].push_back(&r[p]);
-    summaries.push_back(summarise(policies[p].name, times, columns[p], config.metrics.average_from_s,
-                                  config.metrics.ospa_order));
-  }
-  std::vector<ComparisonWindow> windows{{"all", config.metrics.average_from_s, scenario.duration_s}};
-  windows.insert(windows.end(), config.metrics.windows.begin(), config.metrics.windows.end());
-  for (std::size_t p = 0; p < policies.size(); ++p) {
-    for (const auto& w : windows) {
-      summaries[p].comparisons.push_back(compare(w.name, w.from_s, w.to_s, times, columns[p], columns[0]));
-    }
+    summaries.push_back(accumulators[p].summary());
+    for (const auto& c : paired[p]) summaries[p].comparisons.push_back(c.result());
   }
   const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
 
   nlohmann::json summary{{"config", o.config}, {"runs", runs}, {"seed", seed}, {"threads", threads},
                          {"wall_s", wall_s}, {"version", std::string(library_version())},
-                         {"averages_from_s", config.metrics.average_from_s}};
+                         {"averages_from_s", config.metrics.average_from_s},
+                         {"peak_memory_mb", peak_memory_mb()}};
   nlohmann::json list = nlohmann::json::array();
   for (const auto& s : summaries) {
     list.push_back({{"name", s.name},
@@ -325,11 +228,9 @@ int run(const RunOptions& o) {
   summary["policies"] = list;
   write_file_atomically(out / "summary.json", summary.dump(2) + "\n");
   write_file_atomically(out / "timeseries.csv", timeseries_csv(summaries));
-  std::vector<std::string> names;
-  for (const auto& p : policies) names.push_back(p.name);
-  write_file_atomically(out / "runs.csv", runs_csv(names, times, config.metrics.average_from_s, results));
-  write_file_atomically(out / "actions.csv", actions_csv(scenario, names, times, results));
-  write_file_atomically(out / "paths.csv", paths_csv(scenario, names, times, seed, results));
+  runs_csv.commit();
+  write_file_atomically(out / "actions.csv", actions.csv());
+  paths_csv.commit();
 
   std::printf("%-16s %10s %10s %10s %8s %9s %12s\n", "policy", "RMS (m)", "final (m)", "PCRLB (m)", "RMS/CRB",
               "card.err", "decision us");

@@ -103,6 +103,12 @@ add_test(NAME run.stress_mixed_holds_the_targets
           random uncovered_share "<" 0.05  renyi paired_vs_random.all.gospa_difference_m "<" -5)
 set_tests_properties(run.stress_mixed_holds_the_targets PROPERTIES DEPENDS cli.run_stress_mixed)
 
+# Peak memory of a run is flat in the number of realisations (before
+# streaming, 5000 realisations of paper A took 757 MB).
+add_test(NAME run.peak_memory_flat_in_realisations
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_peak_memory.py $<TARGET_FILE:infosched>
+          ${PAPER}/type_orientation.yaml baseline 500 ${RUN_OUT}/peak_memory 64)
+
 # `infosched reward CASE.json`.
 set(CASES ${CMAKE_CURRENT_SOURCE_DIR}/../configs/reward)
 cli_test(reward_case 0 "\"rewards\": \\[[^]]*0\\.0145005" ARGS reward ${CASES}/bearing_case.json)

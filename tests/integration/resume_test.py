@@ -12,7 +12,7 @@ import subprocess
 import sys
 import time
 
-TIMING = {"wall_s", "cpu_s", "decision_time_us"}
+TIMING = {"wall_s", "cpu_s", "decision_time_us", "peak_memory_mb"}
 
 
 def strip(summary):
@@ -32,21 +32,30 @@ def main(argv):
     records = os.path.join(broken, "records")
     proc = subprocess.Popen(base + ["--out", broken], stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
     deadline = time.time() + 120
+    killed = False
     while time.time() < deadline and proc.poll() is None:
         if os.path.isdir(records) and len([f for f in os.listdir(records) if f.endswith(".json")]) >= 3:
             proc.send_signal(signal.SIGKILL)
+            killed = True
             break
         time.sleep(0.01)
     proc.wait()
     done = sorted(f for f in os.listdir(records) if f.endswith(".json"))
-    if len(done) == int(runs):  # it finished before the kill: interrupt it by hand
-        for f in done[len(done) // 2:]:
-            os.remove(os.path.join(records, f))
-    print(f"interrupted with {len([f for f in os.listdir(records) if f.endswith('.json')])} of {runs} records")
+    # The test means something only if the kill really interrupted the run.
+    if not killed or proc.returncode != -signal.SIGKILL or len(done) >= int(runs):
+        print(f"FAIL: the run was not interrupted (exit {proc.returncode}, {len(done)} of {runs} records); "
+              "give it more realisations")
+        return 1
     if os.path.exists(os.path.join(broken, "summary.json")):
-        os.remove(os.path.join(broken, "summary.json"))
+        print("FAIL: a killed run left a summary.json")
+        return 1
+    print(f"killed with {len(done)} of {runs} records")
     result = subprocess.run(base + ["--out", broken, "--resume"], check=True, capture_output=True, text=True)
-    print(result.stdout.strip().splitlines()[-1])
+    resumed = [line for line in result.stdout.splitlines() if line.startswith("resumed ")]
+    print(resumed[0] if resumed else "no 'resumed' line")
+    if not resumed or int(resumed[0].split()[1]) != len(done):
+        print(f"FAIL: the resumed run should reuse the {len(done)} records the killed run left")
+        return 1
     with open(os.path.join(whole, "summary.json")) as f:
         a = strip(json.load(f))
     with open(os.path.join(broken, "summary.json")) as f:

@@ -11,14 +11,6 @@ namespace infosched {
 namespace {
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-double quantile(std::vector<double> v, double q) {
-  if (v.empty()) return kNaN;
-  std::sort(v.begin(), v.end());
-  const double pos = q * static_cast<double>(v.size() - 1);
-  const auto lo = static_cast<std::size_t>(std::floor(pos));
-  const auto hi = std::min(lo + 1, v.size() - 1);
-  return v[lo] + (v[hi] - v[lo]) * (pos - static_cast<double>(lo));
-}
 }  // namespace
 
 double time_average(const std::vector<double>& time_s, const std::vector<double>& v, double from_s) {
@@ -54,130 +46,154 @@ double realisation_gospa(const PolicyEvaluation& run, const std::vector<double>&
   return n ? sum / n : kNaN;
 }
 
-namespace {
-// Mean and 95% half-width of a sample.
-std::pair<double, double> mean_ci95(const std::vector<double>& d) {
-  const double n = static_cast<double>(d.size());
-  if (d.size() < 2) return {kNaN, kNaN};
-  double sum = 0.0, sum_sq = 0.0;
-  for (double x : d) {
-    sum += x;
-    sum_sq += x * x;
-  }
-  const double mean = sum / n;
-  const double variance = std::max(0.0, (sum_sq / n - mean * mean) * n / (n - 1.0));
+
+PairedAccumulator::PairedAccumulator(std::string window, double from_s, double to_s, std::vector<double> times)
+    : window_(std::move(window)), from_s_(from_s), to_s_(to_s), times_(std::move(times)) {}
+
+void PairedAccumulator::add(const PolicyEvaluation& policy, const PolicyEvaluation& reference) {
+  // Paired per realisation: MSE (where both have an assigned estimate) and
+  // GOSPA (every realisation).
+  const double a = realisation_mse(policy, times_, from_s_, to_s_);
+  const double b = realisation_mse(reference, times_, from_s_, to_s_);
+  if (!std::isnan(a) && !std::isnan(b)) mse_.add(a, b);
+  const double ga = realisation_gospa(policy, times_, from_s_, to_s_);
+  const double gb = realisation_gospa(reference, times_, from_s_, to_s_);
+  if (!std::isnan(ga) && !std::isnan(gb)) gospa_.add(ga, gb);
+}
+
+void PairedAccumulator::Sums::add(double policy, double reference) {
+  const double d = policy - reference;
+  difference += d;
+  difference_sq += d * d;
+  policy_sum += policy;
+  reference_sum += reference;
+  ++count;
+}
+
+std::pair<double, double> PairedAccumulator::Sums::mean_ci95() const {
+  // Mean and 95% half-width of the differences.
+  const double n = static_cast<double>(count);
+  if (count < 2) return {kNaN, kNaN};
+  const double mean = difference / n;
+  const double variance = std::max(0.0, (difference_sq / n - mean * mean) * n / (n - 1.0));
   return {mean, 1.96 * std::sqrt(variance / n)};
 }
-}  // namespace
+
+PairedComparison PairedAccumulator::result() const {
+  PairedComparison c{window_, from_s_, to_s_};
+  c.realisations = mse_.count;
+  std::tie(c.mse_difference_m2, c.mse_difference_ci95_m2) = mse_.mean_ci95();
+  const bool enough = c.realisations >= 2;
+  c.rms_position_m = enough ? std::sqrt(mse_.policy_sum / c.realisations) : kNaN;
+  c.reference_rms_position_m = enough ? std::sqrt(mse_.reference_sum / c.realisations) : kNaN;
+  c.gospa_realisations = gospa_.count;
+  std::tie(c.gospa_difference_m, c.gospa_difference_ci95_m) = gospa_.mean_ci95();
+  c.gospa_m = c.gospa_realisations ? gospa_.policy_sum / c.gospa_realisations : kNaN;
+  c.reference_gospa_m = c.gospa_realisations ? gospa_.reference_sum / c.gospa_realisations : kNaN;
+  return c;
+}
 
 PairedComparison compare(const std::string& window, double from_s, double to_s, const std::vector<double>& times,
                          const std::vector<const PolicyEvaluation*>& policy,
                          const std::vector<const PolicyEvaluation*>& reference) {
-  PairedComparison c{window, from_s, to_s};
-  // Per realisation, paired: MSE (realisations where both have an assigned
-  // estimate) and GOSPA (every realisation).
-  std::vector<double> mse_differences, gospa_differences;
-  double mse_p = 0.0, mse_r = 0.0, gospa_p = 0.0, gospa_r = 0.0;
-  for (std::size_t r = 0; r < policy.size(); ++r) {
-    const double a = realisation_mse(*policy[r], times, from_s, to_s);
-    const double b = realisation_mse(*reference[r], times, from_s, to_s);
-    if (!std::isnan(a) && !std::isnan(b)) {
-      mse_differences.push_back(a - b);
-      mse_p += a;
-      mse_r += b;
-    }
-    const double ga = realisation_gospa(*policy[r], times, from_s, to_s);
-    const double gb = realisation_gospa(*reference[r], times, from_s, to_s);
-    if (!std::isnan(ga) && !std::isnan(gb)) {
-      gospa_differences.push_back(ga - gb);
-      gospa_p += ga;
-      gospa_r += gb;
+  PairedAccumulator acc(window, from_s, to_s, times);
+  for (std::size_t r = 0; r < policy.size(); ++r) acc.add(*policy[r], *reference[r]);
+  return acc.result();
+}
+
+PolicyAccumulator::PolicyAccumulator(std::string name, std::vector<double> times, std::size_t runs, double from_s,
+                                     double gospa_order)
+    : name_(std::move(name)),
+      times_(std::move(times)),
+      runs_(static_cast<double>(runs)),
+      from_s_(from_s),
+      order_(gospa_order),
+      bins_(times_.size()) {}
+
+void PolicyAccumulator::add(const PolicyEvaluation& run) {
+  for (std::size_t k = 0; k < times_.size(); ++k) {
+    const BinMetrics& b = run.bins[k];
+    BinTotals& t = bins_[k];
+    t.sq += b.squared_error_m2;
+    t.assigned += b.assigned;
+    t.bound += b.bound_m2;
+    t.bound_n += b.bound_count;
+    t.ospa += b.ospa_m;
+    t.card += b.cardinality;
+    t.card_err += std::abs(b.cardinality - b.true_cardinality);
+    t.nees += b.nees;
+    t.nees_n += b.nees_count;
+    t.gospa += b.gospa_m;
+    t.localisation += b.gospa_localisation;
+    t.missed += b.gospa_missed;
+    t.false_tracks += b.gospa_false;
+    t.present += b.true_cardinality;
+    t.paired_sq += b.paired_squared_error_m2;
+    t.paired_bound += b.paired_bound_m2;
+  }
+  for (const double us : run.decision_us) latencies_.add(us);
+  cpu_s_ += run.cpu_s;
+  final_correct_ += run.final_cardinality == run.final_true_cardinality;
+  track_breaks_ += run.track_breaks / runs_;
+  label_switches_ += run.label_switches / runs_;
+  rejected_updates_ += run.rejected_updates;
+  degenerate_pulses_ += run.degenerate_pulses;
+  ++added_;
+}
+
+PolicySummary PolicyAccumulator::summary() const {
+  PolicySummary s;
+  s.name = name_;
+  s.series.time_s = times_;
+  const double r = runs_;
+  double paired_sq = 0.0, paired_bound = 0.0;
+  for (std::size_t k = 0; k < times_.size(); ++k) {
+    const BinTotals& t = bins_[k];
+    s.series.rms_position_m.push_back(t.assigned ? std::sqrt(t.sq / t.assigned) : kNaN);
+    s.series.pcrlb_position_m.push_back(t.bound_n ? std::sqrt(t.bound / t.bound_n) : kNaN);
+    s.series.ospa_m.push_back(t.ospa / r);
+    s.series.cardinality_mean.push_back(t.card / r);
+    s.series.true_cardinality_mean.push_back(t.present / r);
+    s.series.cardinality_error.push_back(t.card_err / r);
+    s.series.nees_mean.push_back(t.nees_n ? t.nees / t.nees_n : kNaN);
+    s.series.gospa_m.push_back(t.gospa / r);
+    s.series.gospa_localisation_m.push_back(std::pow(t.localisation / r, 1.0 / order_));
+    s.series.gospa_missed.push_back(t.missed / r);
+    s.series.gospa_false.push_back(t.false_tracks / r);
+    s.series.uncovered_share.push_back(t.present > 0 ? 1.0 - t.assigned / t.present : kNaN);
+    if (times_[k] >= from_s_) {
+      paired_sq += t.paired_sq;
+      paired_bound += t.paired_bound;
     }
   }
-  c.realisations = static_cast<int>(mse_differences.size());
-  std::tie(c.mse_difference_m2, c.mse_difference_ci95_m2) = mean_ci95(mse_differences);
-  const bool enough = c.realisations >= 2;
-  c.rms_position_m = enough ? std::sqrt(mse_p / c.realisations) : kNaN;
-  c.reference_rms_position_m = enough ? std::sqrt(mse_r / c.realisations) : kNaN;
-  c.gospa_realisations = static_cast<int>(gospa_differences.size());
-  std::tie(c.gospa_difference_m, c.gospa_difference_ci95_m) = mean_ci95(gospa_differences);
-  c.gospa_m = c.gospa_realisations ? gospa_p / c.gospa_realisations : kNaN;
-  c.reference_gospa_m = c.gospa_realisations ? gospa_r / c.gospa_realisations : kNaN;
-  return c;
+  s.cpu_s = cpu_s_;
+  s.track_breaks = track_breaks_;
+  s.label_switches = label_switches_;
+  s.rejected_updates = rejected_updates_;
+  s.degenerate_pulses = degenerate_pulses_;
+  s.rms_position_m = time_average(times_, s.series.rms_position_m, from_s_);
+  s.rms_position_final_m = s.series.rms_position_m.empty() ? kNaN : s.series.rms_position_m.back();
+  s.pcrlb_position_m = time_average(times_, s.series.pcrlb_position_m, from_s_);
+  s.rms_over_pcrlb_paired = paired_bound > 0.0 ? std::sqrt(paired_sq / paired_bound) : kNaN;
+  s.ospa_m = time_average(times_, s.series.ospa_m, from_s_);
+  s.cardinality_error = time_average(times_, s.series.cardinality_error, from_s_);
+  s.nees_mean = time_average(times_, s.series.nees_mean, from_s_);
+  s.gospa_m = time_average(times_, s.series.gospa_m, from_s_);
+  s.gospa_localisation_m = time_average(times_, s.series.gospa_localisation_m, from_s_);
+  s.gospa_missed = time_average(times_, s.series.gospa_missed, from_s_);
+  s.gospa_false = time_average(times_, s.series.gospa_false, from_s_);
+  s.uncovered_share = time_average(times_, s.series.uncovered_share, from_s_);
+  s.final_cardinality_correct = added_ == 0 ? kNaN : final_correct_ / r;
+  s.decision_time_median_us = latencies_.quantile(0.5);
+  s.decision_time_p99_us = latencies_.quantile(0.99);
+  return s;
 }
 
 PolicySummary summarise(const std::string& name, const std::vector<double>& times,
                         const std::vector<const PolicyEvaluation*>& runs, double from_s, double order) {
-  PolicySummary s;
-  s.name = name;
-  s.series.time_s = times;
-  const double r = static_cast<double>(runs.size());
-  std::vector<double> latencies;
-  int final_correct = 0;
-  double paired_sq = 0.0, paired_bound = 0.0;
-  for (std::size_t k = 0; k < times.size(); ++k) {
-    double sq = 0, bound = 0, ospa = 0, card = 0, card_err = 0, nees = 0;
-    double gospa = 0, localisation = 0, missed = 0, false_tracks = 0, present = 0;
-    int assigned = 0, bound_n = 0, nees_n = 0;
-    for (const auto* run : runs) {
-      const BinMetrics& b = run->bins[k];
-      sq += b.squared_error_m2;
-      assigned += b.assigned;
-      bound += b.bound_m2;
-      bound_n += b.bound_count;
-      ospa += b.ospa_m;
-      card += b.cardinality;
-      card_err += std::abs(b.cardinality - b.true_cardinality);
-      nees += b.nees;
-      nees_n += b.nees_count;
-      gospa += b.gospa_m;
-      localisation += b.gospa_localisation;
-      missed += b.gospa_missed;
-      false_tracks += b.gospa_false;
-      present += b.true_cardinality;
-      if (times[k] >= from_s) {
-        paired_sq += b.paired_squared_error_m2;
-        paired_bound += b.paired_bound_m2;
-      }
-    }
-    s.series.rms_position_m.push_back(assigned ? std::sqrt(sq / assigned) : kNaN);
-    s.series.pcrlb_position_m.push_back(bound_n ? std::sqrt(bound / bound_n) : kNaN);
-    s.series.ospa_m.push_back(ospa / r);
-    s.series.cardinality_mean.push_back(card / r);
-    s.series.true_cardinality_mean.push_back(present / r);
-    s.series.cardinality_error.push_back(card_err / r);
-    s.series.nees_mean.push_back(nees_n ? nees / nees_n : kNaN);
-    s.series.gospa_m.push_back(gospa / r);
-    s.series.gospa_localisation_m.push_back(std::pow(localisation / r, 1.0 / order));
-    s.series.gospa_missed.push_back(missed / r);
-    s.series.gospa_false.push_back(false_tracks / r);
-    s.series.uncovered_share.push_back(present > 0 ? 1.0 - assigned / present : kNaN);
-  }
-  for (const auto* run : runs) {
-    latencies.insert(latencies.end(), run->decision_us.begin(), run->decision_us.end());
-    s.cpu_s += run->cpu_s;
-    final_correct += run->final_cardinality == run->final_true_cardinality;
-    s.track_breaks += run->track_breaks / r;
-    s.label_switches += run->label_switches / r;
-    s.rejected_updates += run->rejected_updates;
-    s.degenerate_pulses += run->degenerate_pulses;
-  }
-  s.rms_position_m = time_average(times, s.series.rms_position_m, from_s);
-  s.rms_position_final_m = s.series.rms_position_m.empty() ? kNaN : s.series.rms_position_m.back();
-  s.pcrlb_position_m = time_average(times, s.series.pcrlb_position_m, from_s);
-  s.rms_over_pcrlb_paired = paired_bound > 0.0 ? std::sqrt(paired_sq / paired_bound) : kNaN;
-  s.ospa_m = time_average(times, s.series.ospa_m, from_s);
-  s.cardinality_error = time_average(times, s.series.cardinality_error, from_s);
-  s.nees_mean = time_average(times, s.series.nees_mean, from_s);
-  s.gospa_m = time_average(times, s.series.gospa_m, from_s);
-  s.gospa_localisation_m = time_average(times, s.series.gospa_localisation_m, from_s);
-  s.gospa_missed = time_average(times, s.series.gospa_missed, from_s);
-  s.gospa_false = time_average(times, s.series.gospa_false, from_s);
-  s.uncovered_share = time_average(times, s.series.uncovered_share, from_s);
-  s.final_cardinality_correct = runs.empty() ? kNaN : final_correct / r;
-  s.decision_time_median_us = quantile(latencies, 0.5);
-  s.decision_time_p99_us = quantile(latencies, 0.99);
-  return s;
+  PolicyAccumulator acc(name, times, runs.size(), from_s, order);
+  for (const auto* run : runs) acc.add(*run);
+  return acc.summary();
 }
 
 }  // namespace infosched

@@ -1,10 +1,15 @@
 #pragma once
 // Averages of per-realisation metrics over realisations, per policy and time
-// bin, and the time-averaged figures of summary.json.
+// bin, and the time-averaged figures of summary.json. The accumulators take
+// realisations one at a time (in realisation order, so the sums are the same
+// bits however the work was spread) in memory independent of their number.
 
 #include <cstdint>
 #include <string>
+#include <utility>
 #include <vector>
+
+#include "infosched/metrics/latency_histogram.hpp"
 
 #include "infosched/sim/policy_evaluation.hpp"
 
@@ -85,6 +90,54 @@ struct PolicySummary {
   double decision_time_p99_us = 0.0;
   double cpu_s = 0.0;
   std::vector<PairedComparison> comparisons;  // against the first policy
+};
+
+// One window's paired comparison, realisation by realisation.
+class PairedAccumulator {
+ public:
+  PairedAccumulator(std::string window, double from_s, double to_s, std::vector<double> times);
+  void add(const PolicyEvaluation& policy, const PolicyEvaluation& reference);
+  PairedComparison result() const;
+
+ private:
+  struct Sums {
+    double difference = 0.0, difference_sq = 0.0, policy_sum = 0.0, reference_sum = 0.0;
+    int count = 0;
+    void add(double policy, double reference);
+    std::pair<double, double> mean_ci95() const;
+  };
+  std::string window_;
+  double from_s_, to_s_;
+  std::vector<double> times_;
+  Sums mse_, gospa_;
+};
+
+// One policy's summary, realisation by realisation; `runs` is how many will
+// be added (the means divide by it as they go).
+class PolicyAccumulator {
+ public:
+  PolicyAccumulator(std::string name, std::vector<double> times, std::size_t runs, double average_from_s,
+                    double gospa_order);
+  void add(const PolicyEvaluation& run);
+  PolicySummary summary() const;  // comparisons left empty
+
+ private:
+  struct BinTotals {
+    double sq = 0, bound = 0, ospa = 0, card = 0, card_err = 0, nees = 0;
+    double gospa = 0, localisation = 0, missed = 0, false_tracks = 0, present = 0;
+    double paired_sq = 0, paired_bound = 0;
+    int assigned = 0, bound_n = 0, nees_n = 0;
+  };
+  std::string name_;
+  std::vector<double> times_;
+  double runs_;
+  double from_s_, order_;
+  std::vector<BinTotals> bins_;
+  LatencyHistogram latencies_;
+  double cpu_s_ = 0.0, track_breaks_ = 0.0, label_switches_ = 0.0;
+  int final_correct_ = 0;
+  std::size_t added_ = 0;
+  std::int64_t rejected_updates_ = 0, degenerate_pulses_ = 0;
 };
 
 // `runs[r]` is the evaluation of this policy in realisation r.

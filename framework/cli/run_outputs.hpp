@@ -1,0 +1,86 @@
+#pragma once
+// The per-realisation outputs of `infosched run` (runs.csv, paths.csv) written
+// as realisations finish, and the per-bin action statistics (actions.csv)
+// accumulated the same way, so a run's memory does not grow with the number
+// of realisations. Realisations must be added in realisation order.
+
+#include <cstdint>
+#include <filesystem>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "infosched/io/atomic_file.hpp"
+#include "infosched/metrics/aggregate.hpp"
+#include "infosched/sim/policy_evaluation.hpp"
+#include "infosched/sim/scenario.hpp"
+
+namespace infosched::cli {
+
+// One row per realisation and policy, for users' own statistics.
+class RunsCsv {
+ public:
+  RunsCsv(const std::filesystem::path& path, std::vector<std::string> names, std::vector<double> times,
+          double from_s);
+  void add(std::size_t realisation, const std::vector<PolicyEvaluation>& policies);
+  void commit() { file_.commit(); }
+
+ private:
+  AtomicFileStream file_;
+  std::vector<std::string> names_;
+  std::vector<double> times_;
+  double from_s_;
+};
+
+// Every realisation's platform positions and the targets' true positions at
+// the metric times (the paper's Fig. 8 and the density of paths).
+class PathsCsv {
+ public:
+  PathsCsv(const std::filesystem::path& path, const Scenario& scenario, std::vector<std::string> names,
+           std::vector<double> times, std::uint64_t seed);
+  void add(std::size_t realisation, const std::vector<PolicyEvaluation>& policies);
+  void commit() { file_.commit(); }
+
+ private:
+  AtomicFileStream file_;
+  const Scenario& scenario_;
+  std::vector<std::string> names_;
+  std::vector<double> times_;
+  std::uint64_t seed_;
+};
+
+// Per policy, time bin and platform: the most selected sensor (and its share
+// of realisations), the most selected setting of that sensor, and the mean
+// position. The paper's Fig. 4 and 5.
+class ActionTable {
+ public:
+  ActionTable(const Scenario& scenario, std::vector<std::string> names, std::vector<double> times,
+              std::size_t runs);
+  void add(const std::vector<PolicyEvaluation>& policies);
+  std::string csv() const;
+
+  // Distinct values of a setting counted per cell: searches pick settings
+  // from a grid, so this is never reached in practice; a search with
+  // continuous settings gets the mode over the first values seen.
+  static constexpr std::size_t kMaxDistinctSettings = 1024;
+
+ private:
+  struct SensorCount {
+    int count = 0;
+    std::map<double, int> settings;  // first setting value -> count
+  };
+  struct Cell {
+    std::map<int, SensorCount> sensors;
+    Vector2 mean = Vector2::Zero();
+  };
+  const Scenario& scenario_;
+  std::vector<std::string> names_;
+  std::vector<double> times_;
+  double runs_;
+  std::vector<Cell> cells_;  // [policy][bin][platform]
+};
+
+// timeseries.csv from the summaries.
+std::string timeseries_csv(const std::vector<PolicySummary>& policies);
+
+}  // namespace infosched::cli
