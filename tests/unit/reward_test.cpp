@@ -12,8 +12,10 @@
 #include "infosched/conformance/load_plugin.hpp"
 #include "infosched/errors.hpp"
 #include "infosched/math/angles.hpp"
+#include "infosched/policy/reward_objective.hpp"
 #include "infosched/reward/reward.hpp"
 #include "infosched/sensing/sensor_model.hpp"
+#include "support/bearing_sensor.hpp"
 
 namespace infosched {
 namespace {
@@ -27,7 +29,8 @@ std::shared_ptr<const Reward> reward(const std::string& name, const std::map<std
 // z = H x + v, v ~ N(0, R): any H and R, for the linear-Gaussian checks.
 class MatrixSensor final : public SensorModel {
  public:
-  MatrixSensor(MeasurementJacobian h, MeasurementMatrix r) : h_(std::move(h)), r_(std::move(r)) {}
+  MatrixSensor(MeasurementJacobian h, MeasurementMatrix r, double detection_probability = 1.0)
+      : h_(std::move(h)), r_(std::move(r)), pd_(detection_probability) {}
   int measurement_dimension() const override { return static_cast<int>(h_.rows()); }
   std::span<const SettingSpec> settings() const override { return {}; }
   MeasurementSpace measurement_space(const PlatformPose&, const SensorSetting&) const override {
@@ -44,7 +47,7 @@ class MatrixSensor final : public SensorModel {
     return r_;
   }
   MeasurementVector residual(const MeasurementVector& a, const MeasurementVector& b) const override { return a - b; }
-  double detection_probability(const StateVector&, const PlatformPose&, const SensorSetting&) const override { return 1; }
+  double detection_probability(const StateVector&, const PlatformPose&, const SensorSetting&) const override { return pd_; }
   MeasurementVector sample(const StateVector& x, const PlatformPose& p, const SensorSetting& s,
                            RandomGenerator& rng) const override {
     MeasurementVector w(h_.rows());
@@ -59,6 +62,7 @@ class MatrixSensor final : public SensorModel {
  private:
   MeasurementJacobian h_;
   MeasurementMatrix r_;
+  double pd_;
 };
 
 StateMatrix random_covariance(RandomGenerator& rng) {
@@ -152,6 +156,94 @@ TEST(ClosedFormRewards, JointModeMatchesTheStackedStateSpaceComputation) {
     // separable sum without its 1/m).
     const double alone = 2.0 * separable->evaluate(single_component(p), plan, rng).value;
     EXPECT_LT(expected, alone);
+  }
+}
+
+TEST(ClosedFormRewards, DetectionProbabilityIsTheExpectationOverWhichSensorsDetect) {
+  // The reward contract (reward.hpp): a measurement arrives with its P_D and a
+  // miss teaches nothing. Against the state-space computation per detection
+  // pattern, for both modes, both linearisations, Renyi and KL.
+  auto rng = make_keyed_generator(31);
+  for (const std::string linearisation : {"jacobian", "unscented"}) {
+    for (const double alpha : {0.5, 1.0}) {
+      const std::string name = alpha == 1.0 ? "kl" : "renyi";
+      std::map<std::string, ParameterValue> params{{"linearisation", linearisation}};
+      if (alpha < 1.0) params["alpha"] = alpha;
+      const auto separable = reward(name, params);
+      params["mode"] = std::string("joint");
+      const auto joint = reward(name, params);
+      for (int trial = 0; trial < 5; ++trial) {
+        const StateMatrix p = random_covariance(rng);
+        const double pa = 0.7, pb = 0.4;
+        const MatrixSensor a(random_h(1, rng), random_r(1, rng), pa), b(random_h(2, rng), random_r(2, rng), pb);
+        const Eigen::MatrixXd ha = a.jacobian({}, {}, {}), hb = b.jacobian({}, {}, {});
+        const Eigen::MatrixXd ra = a.noise_covariance({}, {}, {}), rb = b.noise_covariance({}, {}, {});
+        Eigen::MatrixXd h(3, 4), r = Eigen::MatrixXd::Zero(3, 3);
+        h << ha, hb;
+        r.topLeftCorner(1, 1) = ra;
+        r.bottomRightCorner(2, 2) = rb;
+        const double only_a = state_space_expected_divergence(p, ha, ra, alpha);
+        const double only_b = state_space_expected_divergence(p, hb, rb, alpha);
+        const double both = state_space_expected_divergence(p, h, r, alpha);
+        const std::vector<PlannedMeasurement> plan{planned(a), planned(b)};
+        const double expected_joint = pa * pb * both + pa * (1 - pb) * only_a + (1 - pa) * pb * only_b;
+        EXPECT_NEAR(joint->evaluate(single_component(p), plan, rng).value, expected_joint, 1e-9 * expected_joint)
+            << name << " " << linearisation;
+        const double expected_separable = 0.5 * (pa * only_a + pb * only_b);
+        EXPECT_NEAR(separable->evaluate(single_component(p), plan, rng).value, expected_separable,
+                    1e-9 * expected_separable)
+            << name << " " << linearisation;
+      }
+    }
+  }
+}
+
+TEST(RewardObjective, OnePlatformAtATimeEqualsTheWholePlanOnRandomBeliefs) {
+  // The separable fast path (the other platforms' terms once, then one term
+  // per candidate) against evaluate() of each whole joint action; and the
+  // generic path for a joint reward.
+  auto rng = make_keyed_generator(37);
+  const test::BearingSensor sharp(0.01, 0.9), coarse(0.05);
+  std::vector<PlatformAtDecision> platforms(3);
+  for (std::size_t j = 0; j < platforms.size(); ++j) {
+    platforms[j].now.position = {1000.0 * j, -800.0 + 300.0 * j};
+    platforms[j].scripted_future = platforms[j].now;
+    platforms[j].controlled = j != 1;
+    platforms[j].sensors = {&sharp, &coarse};
+  }
+  for (const std::string mode : {"separable", "joint"}) {
+    const auto r = reward("renyi", {{"mode", mode}});
+    for (int trial = 0; trial < 20; ++trial) {
+      BeliefView belief;
+      belief.hypothesis_probabilities = {1.0};
+      const int components = 1 + trial % 4;
+      for (int a = 0; a < components; ++a) {
+        StateVector mean;
+        mean << 3000 * uniform01(rng), 10, 3000 * uniform01(rng) + 500, -5;
+        belief.components.push_back({1.0 / components, mean, random_covariance(rng) * 100.0, 0, a % 2});
+      }
+      const RewardObjective objective(*r, belief, platforms, 2.0, rng);
+      std::vector<PlatformAction> base(3);
+      for (auto& a : base) {
+        a.sensor = uniform01(rng) < 0.5 ? 0 : 1;
+        a.velocity = {40 * uniform01(rng) - 20, 40 * uniform01(rng) - 20};
+      }
+      for (int p = 0; p < 3; ++p) {
+        std::vector<PlatformAction> candidates(5);
+        for (auto& c : candidates) {
+          c.sensor = uniform01(rng) < 0.5 ? 0 : 1;
+          if (platforms[static_cast<std::size_t>(p)].controlled) c.velocity = {50 * uniform01(rng) - 25, 50 * uniform01(rng) - 25};
+        }
+        std::vector<double> fast(candidates.size());
+        objective.evaluate_platform(p, base, candidates, fast);
+        for (std::size_t i = 0; i < candidates.size(); ++i) {
+          std::vector<PlatformAction> joint = base;
+          joint[static_cast<std::size_t>(p)] = candidates[i];
+          const double whole = objective.evaluate(joint);
+          EXPECT_NEAR(fast[i], whole, 1e-12 * whole) << mode << " platform " << p << " candidate " << i;
+        }
+      }
+    }
   }
 }
 

@@ -1,6 +1,8 @@
 #include "infosched/conformance/reward_checks.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <span>
 #include <sstream>
 
 #include "conformance/geometry_sampler.hpp"
@@ -156,6 +158,15 @@ CheckResult check_reward_deterministic(const Reward& reward, const RewardCheckOp
   return CheckResult::pass(name);
 }
 
+namespace {
+// |a - b| within rounding and three combined standard errors.
+bool agree(const RewardEstimate& a, const RewardEstimate& b, double b_scale = 1.0) {
+  const double tolerance = 1e-9 * std::abs(b.value * b_scale) + 1e-12 +
+                           3.0 * std::sqrt(a.std_error * a.std_error + b_scale * b_scale * b.std_error * b.std_error);
+  return std::abs(a.value - b_scale * b.value) <= tolerance;
+}
+}  // namespace
+
 CheckResult check_reward_separable(const Reward& reward, const RewardCheckOptions& o) {
   const std::string name = "separable_when_declared";
   if (!reward.properties().separable) {
@@ -165,23 +176,59 @@ CheckResult check_reward_separable(const Reward& reward, const RewardCheckOption
   const LinearPositionSensor a(20.0), b(80.0);
   for (int k = 0; k < o.beliefs; ++k) {
     const BeliefView belief = random_belief(rng);
-    auto both = plan_for({&a, &b});
-    const RewardEstimate joint = reward.evaluate(belief, both, rng);
-    // Each single measurement evaluated as part of a two-sensor plan with an
-    // uninformative partner contributes its own share.
-    const LinearPositionSensor blind(1e12);
-    auto first = plan_for({&a, &blind});
-    auto second = plan_for({&blind, &b});
-    const RewardEstimate a_only = reward.evaluate(belief, first, rng);
-    const RewardEstimate b_only = reward.evaluate(belief, second, rng);
-    const double sum = a_only.value + b_only.value;
-    const double tolerance =
-        1e-9 * std::abs(joint.value) + 1e-12 +
-        3.0 * std::sqrt(joint.std_error * joint.std_error + a_only.std_error * a_only.std_error +
-                        b_only.std_error * b_only.std_error);
-    if (std::abs(joint.value - sum) > tolerance) {
-      return CheckResult::fail(name, "plan of two gives " + number(joint.value) +
-                                         ", sum of singles " + number(sum));
+    const auto both = plan_for({&a, &b});
+    const RewardEstimate pair = reward.evaluate(belief, both, rng);
+    const RewardEstimate a_only = reward.evaluate(belief, std::span(&both[0], 1), rng);
+    const RewardEstimate b_only = reward.evaluate(belief, std::span(&both[1], 1), rng);
+    const RewardEstimate mean{0.5 * (a_only.value + b_only.value),
+                              0.5 * std::sqrt(a_only.std_error * a_only.std_error + b_only.std_error * b_only.std_error)};
+    if (!agree(pair, mean)) {
+      return CheckResult::fail(name, "plan of two gives " + number(pair.value) + ", the singles " +
+                                         number(a_only.value) + " and " + number(b_only.value) +
+                                         "; a separable reward must give their mean");
+    }
+  }
+  return CheckResult::pass(name);
+}
+
+CheckResult check_reward_detection_probability(const Reward& reward, const RewardCheckOptions& o) {
+  const std::string name = "detection_probability_scales_a_measurement";
+  auto rng = make_keyed_generator(o.seed, 18);
+  const LinearPositionSensor sure(40.0), unsure(40.0, 0.35);
+  for (int k = 0; k < o.beliefs; ++k) {
+    const BeliefView belief = random_belief(rng);
+    const RewardEstimate full = reward.evaluate(belief, plan_for({&sure}), rng);
+    const RewardEstimate partial = reward.evaluate(belief, plan_for({&unsure}), rng);
+    if (!agree(partial, full, 0.35)) {
+      return CheckResult::fail(name, "P_D = 0.35 gives " + number(partial.value) + ", P_D = 1 gives " +
+                                         number(full.value) + "; expected 0.35 times that");
+    }
+  }
+  return CheckResult::pass(name);
+}
+
+CheckResult check_reward_per_target(const Reward& reward, const RewardCheckOptions& o) {
+  const std::string name = "value_is_per_target";
+  auto rng = make_keyed_generator(o.seed, 19);
+  const LinearPositionSensor sensor(30.0);
+  for (int k = 0; k < o.beliefs; ++k) {
+    const BeliefView belief = random_belief(rng);
+    BeliefView split = belief;
+    split.components.clear();
+    int targets = 0;
+    for (const auto& c : belief.components) targets = std::max(targets, c.target + 1);
+    for (const auto& c : belief.components) {
+      BeliefComponent half = c;
+      half.weight = 0.5 * c.weight;
+      split.components.push_back(half);
+      half.target = c.target + targets;  // its twin
+      split.components.push_back(half);
+    }
+    const RewardEstimate one = reward.evaluate(belief, plan_for({&sensor}), rng);
+    const RewardEstimate two = reward.evaluate(split, plan_for({&sensor}), rng);
+    if (!agree(two, one)) {
+      return CheckResult::fail(name, "every target split into two identical halves changes the value from " +
+                                         number(one.value) + " to " + number(two.value));
     }
   }
   return CheckResult::pass(name);
@@ -190,7 +237,8 @@ CheckResult check_reward_separable(const Reward& reward, const RewardCheckOption
 CheckReport check_reward(const Reward& reward, const RewardCheckOptions& o) {
   return {check_reward_finite_nonnegative(reward, o), check_reward_uninformative(reward, o),
           check_reward_monotone_in_noise(reward, o), check_reward_deterministic(reward, o),
-          check_reward_separable(reward, o)};
+          check_reward_separable(reward, o), check_reward_detection_probability(reward, o),
+          check_reward_per_target(reward, o)};
 }
 
 }  // namespace infosched::conformance

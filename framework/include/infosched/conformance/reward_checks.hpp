@@ -22,8 +22,16 @@ CheckResult check_reward_uninformative(const Reward& reward, const RewardCheckOp
 CheckResult check_reward_monotone_in_noise(const Reward& reward, const RewardCheckOptions& o = {});
 // Same inputs and generator state give the same value if it says it is deterministic.
 CheckResult check_reward_deterministic(const Reward& reward, const RewardCheckOptions& o = {});
-// If separable: the value of a two-platform plan is the sum of the singles.
+// If separable: the value of a two-platform plan is the mean of the values of
+// its two measurements, each evaluated as a plan of one (reward.hpp).
 CheckResult check_reward_separable(const Reward& reward, const RewardCheckOptions& o = {});
+// One measurement received with probability P_D is worth P_D times the same
+// measurement received surely (a miss teaches nothing).
+CheckResult check_reward_detection_probability(const Reward& reward, const RewardCheckOptions& o = {});
+// The value is per target: every target split into two identical targets of
+// half the weight leaves it unchanged (it does not grow with the number of
+// targets).
+CheckResult check_reward_per_target(const Reward& reward, const RewardCheckOptions& o = {});
 
 CheckReport check_reward(const Reward& reward, const RewardCheckOptions& o = {});
 

@@ -1,12 +1,13 @@
 #pragma once
 // The closed-form expected-divergence reward shared by the `renyi` and `kl`
-// plugins: sums over (hypothesis, target, component) with the belief's weights
-// P(theta) w / r(theta) and the detection probability.
-//   separable: the paper's sum over the m planned sensors, each with P(j) = 1/m
-//              and its own scalar or 2-D Psi;
-//   joint:     all planned sensors' measurements of a component stacked into one
-//              (block-diagonal R, stacked H), P_D as an information reduction
-//              factor on each sensor's block; not separable.
+// plugins, following the contract of reward.hpp: a sum over the belief's
+// components with their weights, of
+//   separable: the paper's mean over the m planned sensors (P(j) = 1/m) of
+//              P_D f(Psi_j), each with its own scalar or 2-D Psi;
+//   joint:     the expectation over which planned sensors detect (each
+//              independently with its P_D) of f of the detected sensors'
+//              measurements stacked into one (block-diagonal R, stacked H);
+//              not separable. With every P_D = 1: f of the whole stack.
 // Psi comes from the sensor's Jacobian at the component mean (the paper's
 // linearisation), or, with Linearisation::kUnscented, from the unscented
 // transform's predicted measurement covariance of the component (statistical
@@ -14,6 +15,7 @@
 // e.g. a bearing at short range).
 // A component a sensor cannot measure (degenerate geometry) contributes 0.
 
+#include <array>
 #include <functional>
 
 #include "infosched/math/unscented_transform.hpp"
@@ -23,6 +25,19 @@
 namespace infosched {
 
 enum class RewardMode { kSeparable, kJoint };
+
+// The stacked Psi of a plan for one component and where each sensor's rows
+// sit in it, with its detection probability.
+struct StackedPsi {
+  struct Block {
+    int row = 0;
+    int rows = 0;
+    double pd = 1.0;
+  };
+  StackedMatrix psi;
+  std::array<Block, kMaxStackedDim> block{};
+  int blocks = 0;
+};
 enum class Linearisation { kJacobian, kUnscented };
 
 class ClosedFormReward : public Reward {
@@ -38,9 +53,9 @@ class ClosedFormReward : public Reward {
  private:
   double separable(const BeliefView& belief, std::span<const PlannedMeasurement> plan) const;
   double joint(const BeliefView& belief, std::span<const PlannedMeasurement> plan) const;
-  // Psi of `plan` (stacked) for one component by the unscented transform;
-  // rows == 0 if no planned sensor can measure it.
-  StackedMatrix unscented_psi(const BeliefComponent& c, std::span<const PlannedMeasurement> plan) const;
+  // Psi of `plan` (stacked, P_D not applied) for one component by the
+  // unscented transform; no blocks if no planned sensor can measure it.
+  StackedPsi unscented_psi(const BeliefComponent& c, std::span<const PlannedMeasurement> plan) const;
 
   RewardMode mode_;
   Linearisation linearisation_;

@@ -7,6 +7,23 @@
 // Implementations are immutable after construction and safe to call from
 // several threads at once; randomness (Monte Carlo rewards) comes only from the
 // generator passed in.
+//
+// The contract every reward follows (the conformance suite checks it):
+// - Per target: the value is a sum over the belief's components of their
+//   weights (BeliefComponent::weight, P(theta) w e / sum(e): in total 1) times
+//   the component's term, so it is the expected gain of measuring one target
+//   drawn from the belief, not a total over targets; it does not grow with
+//   the number of targets.
+// - Detection: a planned measurement is received with its sensor's P_D at the
+//   component; a miss teaches nothing. For one measurement the term is
+//   P_D x (its term at P_D = 1); for several measured jointly, the expectation
+//   over which of them are received.
+// - Separable rewards: the value of a plan of m measurements is the mean
+//   (the paper's P(j) = 1/m), not the sum, of the values of its single
+//   measurements, so a search may score platforms one at a time.
+// - A component a planned sensor cannot measure (DegenerateGeometryError from
+//   the sensor: the platform at the target) gets nothing from that sensor; it
+//   is not an error.
 
 #include <span>
 
@@ -22,8 +39,9 @@ struct RewardEstimate {
 };
 
 struct RewardProperties {
-  // The value of a plan is the sum of the values of its single measurements,
-  // so a search may score platforms independently.
+  // The value of a plan is the mean of the values of its single measurements
+  // (each evaluated as a plan of one), so a search may score platforms
+  // independently.
   bool separable = false;
   // evaluate() ignores the generator: the same inputs give the same value.
   bool deterministic = true;
@@ -37,8 +55,7 @@ class Reward {
 
   // Expected reward of taking all of `plan` at belief.time_s. `plan` holds one
   // entry per platform that measures (its size is the m of SPEC section 3).
-  // Returns a finite value; throws NumericalError on non-finite input and
-  // DegenerateGeometryError if a sensor cannot measure a component.
+  // Returns a finite value >= 0; throws NumericalError on non-finite input.
   virtual RewardEstimate evaluate(const BeliefView& belief,
                                   std::span<const PlannedMeasurement> plan,
                                   RandomGenerator& rng) const = 0;

@@ -94,9 +94,16 @@ TYPED_TEST_P(RewardConformance, Deterministic) {
 TYPED_TEST_P(RewardConformance, SeparableWhenDeclared) {
   INFOSCHED_EXPECT_CHECK(check_reward_separable(*this->reward_, this->options_));
 }
+TYPED_TEST_P(RewardConformance, DetectionProbabilityScalesAMeasurement) {
+  INFOSCHED_EXPECT_CHECK(check_reward_detection_probability(*this->reward_, this->options_));
+}
+TYPED_TEST_P(RewardConformance, ValueIsPerTarget) {
+  INFOSCHED_EXPECT_CHECK(check_reward_per_target(*this->reward_, this->options_));
+}
 REGISTER_TYPED_TEST_SUITE_P(RewardConformance, FiniteAndNonnegative,
                             UninformativeMeasurementGivesZero, MonotoneInNoise, Deterministic,
-                            SeparableWhenDeclared);
+                            SeparableWhenDeclared, DetectionProbabilityScalesAMeasurement,
+                            ValueIsPerTarget);
 
 template <typename Factory>
 class SearchConformance : public ::testing::Test {
