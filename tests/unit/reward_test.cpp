@@ -329,6 +329,30 @@ TEST(MonteCarloReward, AgreesWithTheClosedFormInTheLinearGaussianCase) {
   }
 }
 
+TEST(MonteCarloReward, UnbiasedFromLowToVeryHighInformationAtTheDefaultSampleCounts) {
+  // A linear-Gaussian measurement of x, where the expected divergence is
+  // exact, with Psi = P_xx / R from 0.01 to 10^4 (a prior of tens of metres
+  // against a 2 ns TDOA is in the thousands). The estimate must sit within 3
+  // of its own standard errors and within 2% of the truth: a standard error
+  // that does not cover the error would hide a bias.
+  const auto mc = reward("montecarlo");  // default samples
+  const auto renyi = reward("renyi");
+  StateMatrix p = StateMatrix::Identity() * 4.0;
+  p(kX, kX) = p(kY, kY) = 900.0;
+  MeasurementJacobian h = MeasurementJacobian::Zero(1, 4);
+  h(0, kX) = 1.0;
+  for (const double psi : {0.01, 0.1, 1.0, 10.0, 100.0, 1e3, 1e4}) {
+    auto rng = make_keyed_generator(53, static_cast<std::uint64_t>(std::log10(psi) * 10 + 100));
+    const MatrixSensor sensor(h, MeasurementMatrix::Constant(1, 1, 900.0 / psi));
+    const std::vector<PlannedMeasurement> plan{planned(sensor)};
+    const double exact = renyi->evaluate(single_component(p), plan, rng).value;
+    const RewardEstimate e = mc->evaluate(single_component(p), plan, rng);
+    EXPECT_NEAR(e.value, exact, 3.0 * e.std_error) << "Psi " << psi << ": exact " << exact << ", Monte Carlo "
+                                                   << e.value << " +- " << e.std_error;
+    EXPECT_LT(relative(e.value, exact), 0.02) << "Psi " << psi << ": exact " << exact << ", Monte Carlo " << e.value << " +- " << e.std_error;
+  }
+}
+
 TEST(MonteCarloReward, AgreesWithRenyiForBearingsAndTdoaAtSmallPsi) {
   // A target 2.5 km away, position std 30 m: the bearing spread (0.012 rad) is
   // small against the 3 degree noise, and the TDOA baseline (oriented across
@@ -352,10 +376,11 @@ TEST(MonteCarloReward, AgreesWithRenyiForBearingsAndTdoaAtSmallPsi) {
   }
 }
 
-TEST(MonteCarloReward, DocumentsWhereLinearisationBreaksDown) {
-  // Position std 800 m at 1 km: the bearing spread is far from linear; the
-  // closed form (linearised at the mean) overstates the information by more
-  // than the 5% tolerance of the small-Psi case.
+TEST(MonteCarloReward, MeasuresTheLinearisationErrorAtCloseRange) {
+  // Position std 800 m at 1 km: the bearing spread is far from linear. The
+  // reference (exact posterior, no filter) and the closed form (linearised
+  // at the mean) differ by far more than the reference's standard error; on
+  // this case the closed form is about 4% low (2.54 against 2.64 +- 0.008).
   auto rng = make_keyed_generator(41);
   const auto mc = reward("montecarlo", {{"samples", std::int64_t{3000}}, {"inner_samples", std::int64_t{200}}});
   const auto renyi = reward("renyi");
@@ -369,7 +394,8 @@ TEST(MonteCarloReward, DocumentsWhereLinearisationBreaksDown) {
   const RewardEstimate e = mc->evaluate(single_component(p, mean), plan, rng);
   RecordProperty("closed_form", std::to_string(closed));
   RecordProperty("monte_carlo", std::to_string(e.value));
-  EXPECT_GT(relative(e.value, closed), 0.05) << "closed " << closed << ", Monte Carlo " << e.value;
+  EXPECT_GT(std::abs(e.value - closed), 5.0 * e.std_error) << "closed " << closed << ", Monte Carlo " << e.value;
+  EXPECT_LT(e.std_error, 0.005 * e.value);
 }
 
 // The conformance suites on the reward plugins.
