@@ -5,10 +5,13 @@
 # NEES, RMS against the bound, GOSPA and its paired difference to the first
 # policy, uncovered share, breaks, switches, decision latency).
 #   RUNS=N   realisations per scenario (default: each config's own)
+#   BIN=path/to/infosched   (default: build it and use the build tree's)
 set -euo pipefail
 cd "$(dirname "$0")/.."
-cmake --preset default > /dev/null && cmake --build --preset default -j2 > /dev/null
-bin=build/default/bin/infosched
+if [ -z "${BIN:-}" ]; then
+  cmake --preset default > /dev/null && cmake --build --preset default -j2 > /dev/null
+fi
+bin=${BIN:-build/default/bin/infosched}
 out=${OUT:-results/stress}
 runs=()
 [ -n "${RUNS:-}" ] && runs=(--runs "$RUNS")

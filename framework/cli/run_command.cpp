@@ -134,7 +134,18 @@ int run(const RunOptions& o) {
   config_text << config_in.rdbuf();
   std::string key = config_text.str() + "\nseed=" + std::to_string(seed);
   for (const auto& p : policies) key += "\npolicy=" + p.name;
-  key += "\nrecord_format=4";
+  // A new version of a plugin may compute other numbers: its records are stale.
+  const auto plugin_line = [](const PluginReference& r) {
+    return "\nplugin=" + std::string(to_string(r.plugin.descriptor->kind)) + ":" + r.plugin.descriptor->name + "@" +
+           r.plugin.descriptor->version;
+  };
+  for (const auto& platform : config.platforms)
+    for (const auto& sensor : platform.sensors) key += plugin_line(sensor.model);
+  for (const auto& policy : config.policies) {
+    if (policy.reward) key += plugin_line(*policy.reward);
+    key += plugin_line(policy.search);
+  }
+  key += "\nframework=" + std::string(library_version()) + "\nrecord_format=4";
   const std::string print = fingerprint(key);
 
   std::vector<std::string> names;

@@ -13,7 +13,7 @@ RunsCsv::RunsCsv(const std::filesystem::path& path, std::vector<std::string> nam
     : file_(path), names_(std::move(names)), times_(std::move(times)), from_s_(from_s) {
   file_.write(
       "realisation,policy,mean_squared_position_error_m2,final_squared_position_error_m2,ospa_m,"
-      "final_cardinality_correct,gospa_m,track_breaks,label_switches\n");
+      "final_cardinality_correct,gospa_m,track_breaks,label_switches,nees_mean\n");
 }
 
 void RunsCsv::add(std::size_t r, const std::vector<PolicyEvaluation>& policies) {
@@ -34,7 +34,10 @@ void RunsCsv::add(std::size_t r, const std::vector<PolicyEvaluation>& policies) 
       << (last.assigned ? std::to_string(last.squared_error_m2 / last.assigned) : "") << ',' << (n ? ospa / n : 0.0)
       << ',' << (e.final_cardinality == e.final_true_cardinality ? 1 : 0) << ','
       << realisation_gospa(e, times_, from_s_, times_.back()) << ',' << e.track_breaks << ',' << e.label_switches
-      << '\n';
+      << ',';
+    const double nees = realisation_nees(e, times_, from_s_, times_.back());
+    if (std::isfinite(nees)) s << nees;
+    s << '\n';
   }
   file_.write(s.str());
 }

@@ -25,10 +25,11 @@ cli_test(describe_unknown 2 "no plugin named 'aoo' \\(did you mean 'aoa'\\?\\)" 
 cli_test(check_builtin_sensor 0 "all checks passed" ARGS plugins check ${BUILTIN}/infosched_sensor_aoa.so)
 cli_test(check_builtin_search 0 "all checks passed" ARGS plugins check ${BUILTIN}/infosched_search_fixed.so)
 cli_test(check_wrong_plugins 1 "FAIL  jacobian_matches_finite_differences.*FAIL  result_inside_action_space" ARGS plugins check ${TESTLIB})
+cli_test(check_lazy_optimiser 1 "lazy_optimiser.*FAIL  finds_optimum" ARGS plugins check ${TESTLIB})
 cli_test(check_missing_file 2 "nowhere\\.so': file does not exist" ARGS plugins check ${TEST_PLUGIN_DIR}/nowhere.so)
 cli_test(check_not_a_library 2 "not_a_library\\.so': not a shared library" ARGS plugins check ${TEST_PLUGIN_DIR}/not_a_library.so)
 cli_test(check_no_manifest 2 "does not export the 'infosched_plugins' alias" ARGS plugins check ${TEST_PLUGIN_DIR}/infosched_test_no_manifest.so)
-cli_test(check_wrong_abi 2 "ABI version 999, but this framework uses ABI version 2" ARGS plugins check ${TEST_PLUGIN_DIR}/infosched_test_wrong_abi.so)
+cli_test(check_wrong_abi 2 "ABI version 999, but this framework uses ABI version 3" ARGS plugins check ${TEST_PLUGIN_DIR}/infosched_test_wrong_abi.so)
 cli_test(check_duplicate 2 "two plugins share the name 'twin'" ARGS plugins check ${TEST_PLUGIN_DIR}/infosched_test_duplicate_names.so)
 cli_test(broken_library_on_path_warns 0 "search +fixed.*warning: .*no_manifest" ARGS plugins list ENV ${TEST_PLUGIN_DIR}/infosched_test_no_manifest.so)
 
@@ -68,17 +69,28 @@ cli_test(simulate_unknown_policy 2 "no policy named 'nope'; the config has: base
 # P_D = 0.9 and 0.2 false alarms per second per sensor).
 set(RUN_OUT ${PROJECT_BINARY_DIR}/test_output)
 cli_test(run_type_orientation 0 "baseline .*realisations in" ARGS run ${PAPER}/type_orientation.yaml --runs 60 --out ${RUN_OUT}/run_a --no-plot)
-# Mean NEES over 60 runs x 51 bins of a 4-D state: 4 +- 1.96 sqrt(8 / 60) per bin.
 add_test(NAME run.tracker_quality_type_orientation
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_summary.py ${RUN_OUT}/run_a
-          baseline rms_over_pcrlb "<" 1.5  baseline nees_mean ">" 3.29  baseline nees_mean "<" 4.71
+          baseline rms_over_pcrlb_paired "<" 1.2  baseline rms_over_pcrlb_paired ">" 0.8
           baseline final_cardinality_correct ">=" 0.95)
 set_tests_properties(run.tracker_quality_type_orientation PROPERTIES DEPENDS cli.run_type_orientation)
+# NEES of a 4-D state: the mean of the realisations' time-averaged NEES within
+# 3 standard errors (from their own spread) of 4, for every policy of A and B.
+foreach(policy baseline S1 S2 random)
+  add_test(NAME run.nees_consistent_type_orientation_${policy}
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_nees.py ${RUN_OUT}/run_a ${policy} 4)
+  set_tests_properties(run.nees_consistent_type_orientation_${policy} PROPERTIES DEPENDS cli.run_type_orientation)
+endforeach()
 cli_test(run_trajectory 0 "random .*realisations in" ARGS run ${PAPER}/trajectory.yaml --runs 60 --policy random --policy scheduled --out ${RUN_OUT}/run_b --no-plot)
 add_test(NAME run.cardinality_trajectory
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_summary.py ${RUN_OUT}/run_b
           random final_cardinality_correct ">=" 0.93)
 set_tests_properties(run.cardinality_trajectory PROPERTIES DEPENDS cli.run_trajectory)
+foreach(policy random scheduled)
+  add_test(NAME run.nees_consistent_trajectory_${policy}
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_nees.py ${RUN_OUT}/run_b ${policy} 4)
+  set_tests_properties(run.nees_consistent_trajectory_${policy} PROPERTIES DEPENDS cli.run_trajectory)
+endforeach()
 cli_test(run_trajectory_clutter 0 "random .*realisations in" ARGS run ${CMAKE_CURRENT_SOURCE_DIR}/../configs/trajectory_clutter.yaml --runs 60 --out ${RUN_OUT}/run_c --no-plot)
 add_test(NAME run.cardinality_with_clutter
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_summary.py ${RUN_OUT}/run_c
@@ -102,6 +114,12 @@ add_test(NAME run.stress_mixed_holds_the_targets
           random final_cardinality_correct ">=" 0.9  renyi final_cardinality_correct ">=" 0.9
           random uncovered_share "<" 0.05  renyi paired_vs_random.all.gospa_difference_m "<" -5)
 set_tests_properties(run.stress_mixed_holds_the_targets PROPERTIES DEPENDS cli.run_stress_mixed)
+
+# Thread-count invariance with the tracker in the loop (clutter, missed
+# detections, births and deaths: the mixed stress scenario).
+add_test(NAME run.thread_count_invariant_with_tracker
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/thread_invariance_test.py $<TARGET_FILE:infosched>
+          ${STRESS}/mixed.yaml ${RUN_OUT}/thread_invariance 6 random kl)
 
 # Peak memory of a run is flat in the number of realisations (before
 # streaming, 5000 realisations of paper A took 757 MB).
@@ -153,3 +171,8 @@ add_test(NAME cli.track_measurement_log_strict
 add_test(NAME track.score_matches_run
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/replay_score_test.py $<TARGET_FILE:infosched>
           ${PROJECT_SOURCE_DIR}/configs/tutorial/turning_target.yaml ${RUN_OUT}/replay_score)
+
+# A change to what crosses the plugin boundary fails unless the ABI number changes with it.
+add_test(NAME abi.fingerprint_matches_version
+  COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/abi/abi_fingerprint.py ${PROJECT_SOURCE_DIR}/framework/include
+          ${PROJECT_SOURCE_DIR}/tests/abi/fingerprint.txt)

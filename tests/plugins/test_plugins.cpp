@@ -1,7 +1,7 @@
 // Well-formed plugins for the loader and config tests: one whose factory
 // throws, one with a parameter of every type, one search that escapes its
-// action space and one sensor with a wrong Jacobian (both must fail their
-// conformance suites).
+// action space, one that claims to optimise and returns its start, and one
+// sensor with a wrong Jacobian (all three must fail their conformance suites).
 #include <cmath>
 #include <stdexcept>
 
@@ -29,6 +29,15 @@ class EscapingSearch : public test_plugins::FirstActionSearch {
     SearchResult r = FirstActionSearch::search(f, space, previous, rng);
     for (auto& a : r.action) a.velocity = {1e4, 0.0};  // far outside any test space
     return r;
+  }
+};
+
+// Claims to optimise but returns its start (the first action of each platform).
+class LazyOptimiser : public test_plugins::FirstActionSearch {
+ public:
+  using FirstActionSearch::FirstActionSearch;
+  SearchCapabilities capabilities() const override {
+    return {.optimises = true, .exhaustive = false, .continuous_velocity = false};
   }
 };
 
@@ -101,6 +110,7 @@ std::vector<PluginDescriptor> plugins() {
                .defaults_to(std::vector<double>{1.0})
                .at_least(0.0)}),
       search_plugin<EscapingSearch>("escapes", "1.0.0", "returns actions outside the space", {}),
+      search_plugin<LazyOptimiser>("lazy_optimiser", "1.0.0", "claims to optimise, returns its start", {}),
       sensor_plugin<WrongJacobianSensor>("wrong_jacobian", "1.0.0", "Jacobian sign bug", {}),
   };
 }

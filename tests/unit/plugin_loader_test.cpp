@@ -133,6 +133,7 @@ TEST(PluginRegistry, BrokenLibrariesOnTheSearchPathAreReportedNotFatal) {
   EXPECT_GE(registry.load_problems().size(), 5u);
   try {
     registry.resolve(PluginKind::kSearch, "nothing_like_it");
+    FAIL() << "expected UnknownPluginError";
   } catch (const UnknownPluginError& e) {
     expect_contains(e.what(), "failed to load");
   }

@@ -39,7 +39,7 @@ TEST(UnscentedTransform, BearingNearPiAveragesAcrossTheCut) {
   StateVector m;
   m << -1000, 0, 0, 0;
   StateMatrix p = StateMatrix::Identity();
-  p(2, 2) = 100.0 * 100.0;
+  p(2, 2) = 300.0 * 300.0;
   const auto bearing = [](const StateVector& x) -> MeasurementVector {
     MeasurementVector z(1);
     z[0] = std::atan2(x[2], x[0]);
@@ -52,22 +52,24 @@ TEST(UnscentedTransform, BearingNearPiAveragesAcrossTheCut) {
   };
   const auto pred = ut.predict(m, p, bearing, wrapped);
   EXPECT_NEAR(std::abs(wrap_angle(pred.mean[0])), kPi, 1e-9);
-  // Independent value: the variance of atan(y / 1000), y ~ N(0, 100^2), by
-  // numeric integration (the x spread is negligible). The UT matches it far
-  // better than the linearised value 0.01.
+  // Independent value: the variance of atan(y / 1000), y ~ N(0, 300^2), by
+  // numeric integration (the x spread is negligible): 0.0776. The linearised
+  // value 0.09 is 16% off; the UT (0.0698) must beat it clearly.
   double variance = 0.0;
-  const double sigma = 100.0, step = 0.01;
+  const double sigma = 300.0, step = 0.01;
   for (double y = -8 * sigma; y <= 8 * sigma; y += step) {
     const double density = std::exp(-0.5 * y * y / (sigma * sigma)) / (sigma * std::sqrt(2 * kPi));
     variance += std::pow(std::atan(y / 1000.0), 2) * density * step;
   }
-  EXPECT_NEAR(pred.covariance(0, 0), variance, 0.02 * variance);
+  const double linearised = std::pow(sigma / 1000.0, 2);
+  EXPECT_LT(std::abs(pred.covariance(0, 0) - variance), 0.75 * std::abs(linearised - variance))
+      << "UT " << pred.covariance(0, 0) << ", exact " << variance << ", linearised " << linearised;
 }
 
 TEST(UnscentedTransform, MatchesMonteCarloForAModerateNonlinearity) {
   const UnscentedTransform ut(UnscentedParameters{1.0, 2.0, 0.0 + 1.0});
   StateVector m;
-  m << 800, 0, 600, 0;
+  m << 80, 0, 60, 0;  // 100 m away with 20-30 m position std: a curved range
   const StateMatrix p = test_covariance();
   const auto range = [](const StateVector& x) -> MeasurementVector {
     MeasurementVector z(1);
@@ -90,8 +92,14 @@ TEST(UnscentedTransform, MatchesMonteCarloForAModerateNonlinearity) {
     sq += r * r;
   }
   const double mc_mean = sum / n, mc_var = sq / n - mc_mean * mc_mean;
-  EXPECT_NEAR(pred.mean[0], mc_mean, 0.5);
-  EXPECT_NEAR(pred.covariance(0, 0) / mc_var, 1.0, 0.02);
+  // The linearised mean is h(m) = 100; its variance H P H'. The UT must be
+  // well inside their errors (Monte Carlo error: about 0.06 m on the mean).
+  const Eigen::RowVector4d h(0.8, 0.0, 0.6, 0.0);
+  const double linear_mean = 100.0, linear_var = h * p * h.transpose();
+  EXPECT_LT(std::abs(pred.mean[0] - mc_mean), 0.2 * std::abs(linear_mean - mc_mean))
+      << "UT " << pred.mean[0] << ", Monte Carlo " << mc_mean << ", linearised " << linear_mean;
+  EXPECT_LT(std::abs(pred.covariance(0, 0) - mc_var), 0.5 * std::abs(linear_var - mc_var))
+      << "UT " << pred.covariance(0, 0) << ", Monte Carlo " << mc_var << ", linearised " << linear_var;
 }
 
 TEST(UnscentedTransform, RejectsNonPositiveDefiniteCovariance) {

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <sstream>
 
@@ -214,9 +215,27 @@ CheckResult check_search_finds_optimum(const ActionSearch& search, const SearchC
           values.push_back(f.evaluate(a));
         }
         std::nth_element(values.begin(), values.begin() + 50, values.end());
-        if (f.evaluate(result.action) < values[50]) {
-          return CheckResult::fail(name, "space " + std::to_string(s) +
-                                             ": the result scores below the median action");
+        // The objective is separable, so the best grid action is each
+        // platform's best. A search that optimises must get within a quarter of
+        // the way from the median action to it (a continuous search may do
+        // better than the grid); weighted-best blending gets about 86% of the
+        // way, returning the start (zero velocity) about a third.
+        double grid_best = 0.0;
+        for (int p = 0; p < spaces[s].platform_count(); ++p) {
+          double best_p = -std::numeric_limits<double>::infinity();
+          for (std::size_t i = 0; i < spaces[s].platform(p).size(); ++i) {
+            JointAction one(1, spaces[s].platform(p).action(i));
+            best_p = std::max(best_p, SmoothObjective(1, peak).evaluate(one));
+          }
+          grid_best += best_p;
+        }
+        const double got = f.evaluate(result.action);
+        const double needed = grid_best - 0.25 * (grid_best - values[50]);
+        if (got < needed) {
+          return CheckResult::fail(name, "space " + std::to_string(s) + ": the result scores " + std::to_string(got) +
+                                             "; the best grid action " + std::to_string(grid_best) +
+                                             ", the median action " + std::to_string(values[50]) +
+                                             " (at least " + std::to_string(needed) + " is required)");
         }
       }
     }

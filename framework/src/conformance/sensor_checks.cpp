@@ -239,6 +239,12 @@ CheckResult check_sensor_birth(const SensorModel& sensor, const SensorCheckOptio
   if (!invalid.empty()) return CheckResult::fail(name, "bad check options: " + invalid);
   int covered = 0, tested = 0;
   std::string first_miss;
+  // A birth must also say where the target is: the mean 1-sigma area of its
+  // components, against the annulus [min_range, max_range] a measurement
+  // that said nothing would leave. (Coverage alone passes any birth that is
+  // diffuse enough.)
+  const double annulus = kPi * (o.birth.max_range_m * o.birth.max_range_m - o.birth.min_range_m * o.birth.min_range_m);
+  double worst_area_share = 0.0;
   for (int k = 0; k < o.geometries; ++k) {
     const Geometry g =
         random_geometry(sensor, rng, 2.0 * o.birth.min_range_m, 0.5 * o.birth.max_range_m);
@@ -255,6 +261,7 @@ CheckResult check_sensor_birth(const SensorModel& sensor, const SensorCheckOptio
       return CheckResult::fail(name, "birth weights sum to " + std::to_string(birth.total_weight()));
     }
     double best = std::numeric_limits<double>::infinity();
+    double area = 0.0;
     for (const auto& c : birth.components()) {
       if (!is_symmetric_positive_definite(c.covariance)) {
         return CheckResult::fail(name, "a birth component covariance is not SPD at " + describe(g));
@@ -264,6 +271,14 @@ CheckResult check_sensor_birth(const SensorModel& sensor, const SensorCheckOptio
       p << c.covariance(kX, kX), c.covariance(kX, kY), c.covariance(kY, kX),
           c.covariance(kY, kY);
       best = std::min(best, dp.dot(p.llt().solve(dp)));
+      area += c.weight / birth.total_weight() * kPi * std::sqrt(std::max(0.0, p.determinant()));
+    }
+    worst_area_share = std::max(worst_area_share, area / annulus);
+    if (area > o.birth_max_area_share * annulus) {
+      return CheckResult::fail(name, "the birth density is too diffuse to say where the target is: its components' "
+                                     "mean 1-sigma area is " + std::to_string(100.0 * area / annulus) +
+                                     "% of the annulus between min_range_m and max_range_m (at most " +
+                                     std::to_string(100.0 * o.birth_max_area_share) + "% allowed) at " + describe(g));
     }
     if (best <= 13.816) {  // chi-square(2) 0.999 quantile
       ++covered;
@@ -277,7 +292,8 @@ CheckResult check_sensor_birth(const SensorModel& sensor, const SensorCheckOptio
   }
   const double share = static_cast<double>(covered) / tested;
   std::ostringstream s;
-  s << covered << " of " << tested << " geometries covered (" << 100.0 * share << "%)";
+  s << covered << " of " << tested << " geometries covered (" << 100.0 * share << "%); components' mean 1-sigma area "
+    << "at most " << 100.0 * worst_area_share << "% of the annulus";
   if (share < o.birth_coverage) {
     return CheckResult::fail(name, s.str() + ", required " + std::to_string(100 * o.birth_coverage) +
                                        "%; first miss: " + first_miss);
@@ -297,6 +313,22 @@ CheckResult check_sensor_degenerate_geometry(const SensorModel& sensor,
       const MeasurementJacobian j = sensor.jacobian(x, g.pose, g.setting);
       if (!z.allFinite() || !j.allFinite()) {
         return what + ": returned non-finite values instead of throwing DegenerateGeometryError";
+      }
+      // Finite values must be the measurement's limit there, not a stand-in
+      // (atan2(0, 0) = 0): every nearby point must measure about the same.
+      const double eps = 1e-3;  // m
+      const double slope = std::max(j.norm(), 1e-12);
+      for (int k = 0; k < 8; ++k) {
+        StateVector near = x;
+        near[kX] += eps * std::cos(kPi * k / 4.0);
+        near[kY] += eps * std::sin(kPi * k / 4.0);
+        const MeasurementVector d = sensor.residual(sensor.measure(near, g.pose, g.setting), z);
+        if (d.norm() > 10.0 * slope * eps + 1e-12) {
+          std::ostringstream m;
+          m << what << ": measure() returned " << z.transpose() << " but 1 mm away it is "
+            << (z + d).transpose() << "; where the measurement has no value, throw DegenerateGeometryError";
+          return m.str();
+        }
       }
     } catch (const DegenerateGeometryError&) {
     } catch (const std::exception& e) {

@@ -35,6 +35,17 @@ double realisation_mse(const PolicyEvaluation& run, const std::vector<double>& t
   return n ? sum / n : kNaN;
 }
 
+double realisation_nees(const PolicyEvaluation& run, const std::vector<double>& times, double from_s, double to_s) {
+  double sum = 0.0;
+  int n = 0;
+  for (std::size_t k = 0; k < times.size(); ++k) {
+    if (times[k] < from_s || times[k] > to_s) continue;
+    sum += run.bins[k].nees;
+    n += run.bins[k].nees_count;
+  }
+  return n ? sum / n : kNaN;
+}
+
 double realisation_gospa(const PolicyEvaluation& run, const std::vector<double>& times, double from_s, double to_s) {
   double sum = 0.0;
   int n = 0;

@@ -21,6 +21,9 @@ struct SensorCheckOptions {
   BirthOptions birth{8, 100.0, 20000.0, 30.0};
   // The birth density must cover the truth in at least this share of cases.
   double birth_coverage = 0.95;
+  // ... and say where it is: its components' mean 1-sigma position area at
+  // most this share of the annulus [min_range_m, max_range_m].
+  double birth_max_area_share = 0.02;
 };
 
 // Analytic Jacobian vs central finite differences of measure(): no geometry
@@ -39,11 +42,13 @@ CheckResult check_sensor_noise_and_detection(const SensorModel& sensor,
 CheckResult check_sensor_sampling(const SensorModel& sensor, const SensorCheckOptions& o = {});
 // The birth density from a noisy measurement of a target at a range inside
 // [2 r_min, r_max / 2] has a component whose 99.9% position ellipse holds the
-// truth, in at least birth_coverage of the geometries; weights are normalised
-// and covariances SPD.
+// truth, in at least birth_coverage of the geometries; weights are normalised,
+// covariances SPD, and the components' mean 1-sigma area at most
+// birth_max_area_share of the annulus (a birth diffuse enough covers anything).
 CheckResult check_sensor_birth(const SensorModel& sensor, const SensorCheckOptions& o = {});
 // Degenerate geometry (target at the sensor, NaN state) is reported as
-// DegenerateGeometryError, not returned as NaN.
+// DegenerateGeometryError, not returned as NaN; a finite value there must be
+// the measurement's limit (within 1 mm it changes as the Jacobian says).
 CheckResult check_sensor_degenerate_geometry(const SensorModel& sensor,
                                              const SensorCheckOptions& o = {});
 

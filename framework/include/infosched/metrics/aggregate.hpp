@@ -57,6 +57,9 @@ struct PairedComparison {
 double realisation_mse(const PolicyEvaluation& run, const std::vector<double>& times, double from_s, double to_s);
 // Per realisation: the time average of GOSPA over [from_s, to_s].
 double realisation_gospa(const PolicyEvaluation& run, const std::vector<double>& times, double from_s, double to_s);
+// Per realisation: the mean NEES over [from_s, to_s] of assigned targets
+// (sum over bins of NEES / number of NEES values; NaN if none).
+double realisation_nees(const PolicyEvaluation& run, const std::vector<double>& times, double from_s, double to_s);
 
 PairedComparison compare(const std::string& window, double from_s, double to_s, const std::vector<double>& times,
                          const std::vector<const PolicyEvaluation*>& policy,
