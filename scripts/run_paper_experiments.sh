@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The main job: set up, build, and run both paper experiments
 # (configs/paper/*.yaml, 200 realisations each) with results and plots under
-# results/. Each run prints its table at the end.
+# results/. Each run prints its table at the end; the tables docs/results.md
+# quotes are written to docs/data/paper_results.md.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 ./scripts/setup.sh
@@ -24,5 +25,8 @@ for name in ("type_orientation", "trajectory"):
     print(f"  {'policy':<14} {'RMS (m)':>8} {'final (m)':>9} {'RMS/CRB':>8} {'decision us':>12}")
     for p in s["policies"]:
         print(f"  {p['name']:<14} {p['rms_position_m']:8.1f} {p['rms_position_final_m']:9.1f} "
-              f"{p['rms_over_pcrlb']:8.2f} {p['decision_time_us']['median']:12.1f}")
+              f"{p['rms_over_pcrlb_paired']:8.2f} {p['decision_time_us']['median']:12.1f}")
 PY
+mkdir -p docs/data
+/usr/bin/python3 scripts/stress_table.py results/type_orientation results/trajectory > docs/data/paper_results.md
+echo "tables in docs/data/paper_results.md"
