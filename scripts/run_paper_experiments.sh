@@ -28,5 +28,5 @@ for name in ("type_orientation", "trajectory"):
               f"{p['rms_over_pcrlb_paired']:8.2f} {p['decision_time_us']['median']:12.1f}")
 PY
 mkdir -p docs/data
-/usr/bin/python3 scripts/stress_table.py results/type_orientation results/trajectory > docs/data/paper_results.md
+/usr/bin/python3 scripts/paper_tables.py results/type_orientation results/trajectory > docs/data/paper_results.md
 echo "tables in docs/data/paper_results.md"

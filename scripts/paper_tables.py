@@ -1,0 +1,48 @@
+#!/usr/bin/python3
+"""The tables docs/results.md quotes for the paper experiments, from the main
+job's summaries (scripts/run_paper_experiments.sh): per policy the time
+averages, the paired ratio to the bound, NEES, cardinality and decision
+latency, and the paired MSE differences per comparison window.
+
+    paper_tables.py RESULTS_DIR [RESULTS_DIR ...]   (markdown on stdout)
+"""
+import json
+import sys
+
+
+def fmt(v, digits=1):
+    return "–" if v is None else f"{v:.{digits}f}"
+
+
+def tables(out_dir):
+    with open(f"{out_dir}/summary.json") as f:
+        s = json.load(f)
+    ref = s["policies"][0]["name"]
+    out = [f"**{s['config']}** — {s['runs']} realisations, seed {s['seed']}, {s['threads']} threads, "
+           f"{s['wall_s']:.0f} s wall; time averages from t = {s['averages_from_s']:g} s", "",
+           "| policy | RMS (m) | final RMS (m) | PCRLB (m) | RMS / PCRLB (paired) | mean NEES | "
+           "cardinality right at end | decision µs (median / p99) |",
+           "|---|---|---|---|---|---|---|---|"]
+    for p in s["policies"]:
+        d = p["decision_time_us"]
+        out.append(f"| {p['name']} | {fmt(p['rms_position_m'])} | {fmt(p['rms_position_final_m'])} | "
+                   f"{fmt(p['pcrlb_position_m'])} | {fmt(p['rms_over_pcrlb_paired'], 2)} | {fmt(p['nees_mean'], 2)} | "
+                   f"{100 * p['final_cardinality_correct']:.1f}% | {fmt(d['median'], 0)} / {fmt(d['p99'], 0)} |")
+    windows = list(s["policies"][0][f"paired_vs_{ref}"].keys())
+    out += ["", f"Paired against {ref} (MSE difference, m², 95% interval; RMS over the window, m):", "",
+            "| policy | " + " | ".join(f"{w} [{s['policies'][0][f'paired_vs_{ref}'][w]['from_s']:g}, "
+                                       f"{s['policies'][0][f'paired_vs_{ref}'][w]['to_s']:g}] s: RMS | MSE difference"
+                                       for w in windows) + " |",
+            "|---|" + "---|---|" * len(windows)]
+    for p in s["policies"]:
+        cells = []
+        for w in windows:
+            c = p[f"paired_vs_{ref}"][w]
+            diff = "—" if p["name"] == ref else f"{c['mse_difference_m2']:.0f} ± {c['mse_difference_ci95_m2']:.0f}"
+            cells += [fmt(c["rms_position_m"]), diff]
+        out.append(f"| {p['name']} | " + " | ".join(cells) + " |")
+    return "\n".join(out) + "\n"
+
+
+if __name__ == "__main__":
+    print("\n".join(tables(d) for d in sys.argv[1:]))
