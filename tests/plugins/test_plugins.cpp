@@ -42,7 +42,7 @@ class LazyOptimiser : public test_plugins::FirstActionSearch {
 };
 
 // A bearings sensor whose Jacobian has one sign wrong.
-class WrongJacobianSensor final : public SensorModel {
+class WrongJacobianSensor : public SensorModel {
  public:
   explicit WrongJacobianSensor(const ParameterSet&) {}
   int measurement_dimension() const override { return 1; }
@@ -97,6 +97,18 @@ class WrongJacobianSensor final : public SensorModel {
   }
 };
 
+// Declares a measurement space of zero volume: false alarms cannot be drawn
+// over it (the config must refuse a false-alarm rate for it).
+class PointSpaceSensor final : public WrongJacobianSensor {
+ public:
+  using WrongJacobianSensor::WrongJacobianSensor;
+  MeasurementSpace measurement_space(const PlatformPose&, const SensorSetting&) const override {
+    MeasurementSpace s;
+    s.components[0] = {false, 0.0, 0.0};
+    return s;
+  }
+};
+
 std::vector<PluginDescriptor> plugins() {
   return {
       search_plugin<ThrowingSearch>("throws_on_create", "1.0.0", "factory always throws", {}),
@@ -112,6 +124,7 @@ std::vector<PluginDescriptor> plugins() {
       search_plugin<EscapingSearch>("escapes", "1.0.0", "returns actions outside the space", {}),
       search_plugin<LazyOptimiser>("lazy_optimiser", "1.0.0", "claims to optimise, returns its start", {}),
       sensor_plugin<WrongJacobianSensor>("wrong_jacobian", "1.0.0", "Jacobian sign bug", {}),
+      sensor_plugin<PointSpaceSensor>("point_space", "1.0.0", "measurement space of zero volume", {}),
   };
 }
 }  // namespace

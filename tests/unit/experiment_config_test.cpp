@@ -67,6 +67,17 @@ std::string good_with(const std::string& from, const std::string& to) {
   return s.replace(at, from.size(), to);
 }
 
+TEST(ExperimentConfig, AFalseAlarmRateNeedsAMeasurementSpaceToDrawThemOver) {
+  const ConfigError e = error_of(good_with("      - plugin: aoa\n        params: {sigma_deg: 2.5}",
+                                           "      - plugin: point_space\n        false_alarm_rate_hz: 0.1"));
+  EXPECT_EQ(e.where().key_path, "platforms[0].sensors[0].false_alarm_rate_hz") << e.what();
+  EXPECT_NE(e.problem().find("declares a measurement space of volume 0"), std::string::npos) << e.what();
+  // Without false alarms the same sensor is fine.
+  auto r = registry();
+  EXPECT_NO_THROW(load_experiment_config_from_string(
+      good_with("      - plugin: aoa\n        params: {sigma_deg: 2.5}", "      - plugin: point_space"), "ok.yaml", r));
+}
+
 TEST(ExperimentConfig, ReadsAGoodConfig) {
   auto r = registry();
   const auto cfg = load_experiment_config_from_string(kGood, "good.yaml", r);

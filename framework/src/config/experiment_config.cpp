@@ -1,6 +1,7 @@
 #include "infosched/config/experiment_config.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 #include <set>
 
@@ -426,6 +427,20 @@ ExperimentConfig read(const ConfigNode& root, const std::filesystem::path& file,
         sc.object = PluginRegistry::create_sensor(sc.model.plugin, sc.model.parameters);
       } catch (const PluginError& e) {
         throw ConfigError(sc.model.where, e.what());
+      }
+      if (sc.false_alarm_rate_hz > 0.0) {
+        // False alarms are uniform over the sensor's measurement space: the
+        // tracker's clutter density is 1 / its volume, which must exist.
+        SensorSetting defaults;
+        for (const auto& spec : sc.object->settings()) defaults.push_back(spec.default_value);
+        const double volume = sc.object->measurement_space(platform.motion.pose(0.0), defaults).volume();
+        if (!(std::isfinite(volume) && volume > 0.0)) {
+          s.require("false_alarm_rate_hz")
+              .fail("sensor plugin '" + sc.model.plugin.descriptor->name + "' declares a measurement space of volume " +
+                    std::to_string(volume) +
+                    "; false alarms are drawn uniformly over it, so they need a finite, positive volume (use 0 "
+                    "false alarms for this sensor, or fix its measurement_space())");
+        }
       }
       platform.sensors.push_back(std::move(sc));
     }
