@@ -24,39 +24,38 @@ double time_average(const std::vector<double>& time_s, const std::vector<double>
   return n ? sum / n : kNaN;
 }
 
-double realisation_mse(const PolicyEvaluation& run, const std::vector<double>& times, double from_s, double to_s) {
+namespace {
+// sum / count over the bins of [from_s, to_s], each bin adding what `part`
+// gives (value, count); NaN when the count stays zero.
+template <typename Part>
+double window_mean(const PolicyEvaluation& run, const std::vector<double>& times, double from_s, double to_s,
+                   Part part) {
   double sum = 0.0;
   int n = 0;
   for (std::size_t k = 0; k < times.size(); ++k) {
-    if (times[k] < from_s || times[k] > to_s || run.bins[k].assigned == 0) continue;
-    sum += run.bins[k].squared_error_m2 / run.bins[k].assigned;
-    ++n;
+    if (times[k] < from_s || times[k] > to_s) continue;
+    const auto [value, count] = part(run.bins[k]);
+    if (count == 0) continue;
+    sum += value;
+    n += count;
   }
   return n ? sum / n : kNaN;
+}
+}  // namespace
+
+double realisation_mse(const PolicyEvaluation& run, const std::vector<double>& times, double from_s, double to_s) {
+  return window_mean(run, times, from_s, to_s, [](const BinMetrics& b) {
+    return std::pair{b.assigned ? b.squared_error_m2 / b.assigned : 0.0, b.assigned ? 1 : 0};
+  });
 }
 
 double realisation_nees(const PolicyEvaluation& run, const std::vector<double>& times, double from_s, double to_s) {
-  double sum = 0.0;
-  int n = 0;
-  for (std::size_t k = 0; k < times.size(); ++k) {
-    if (times[k] < from_s || times[k] > to_s) continue;
-    sum += run.bins[k].nees;
-    n += run.bins[k].nees_count;
-  }
-  return n ? sum / n : kNaN;
+  return window_mean(run, times, from_s, to_s, [](const BinMetrics& b) { return std::pair{b.nees, b.nees_count}; });
 }
 
 double realisation_gospa(const PolicyEvaluation& run, const std::vector<double>& times, double from_s, double to_s) {
-  double sum = 0.0;
-  int n = 0;
-  for (std::size_t k = 0; k < times.size(); ++k) {
-    if (times[k] < from_s || times[k] > to_s) continue;
-    sum += run.bins[k].gospa_m;
-    ++n;
-  }
-  return n ? sum / n : kNaN;
+  return window_mean(run, times, from_s, to_s, [](const BinMetrics& b) { return std::pair{b.gospa_m, 1}; });
 }
-
 
 PairedAccumulator::PairedAccumulator(std::string window, double from_s, double to_s, std::vector<double> times)
     : window_(std::move(window)), from_s_(from_s), to_s_(to_s), times_(std::move(times)) {}
