@@ -113,7 +113,7 @@ std::optional<RealisationRecord> read_record(const std::filesystem::path& output
     RealisationRecord r;
     r.fingerprint = j.at("fingerprint").get<std::string>();
     if (r.fingerprint != fingerprint) {
-      throw Error(path.string() + " belongs to another config or seed; remove the output directory or choose another --out");
+      throw Error(path.string() + " belongs to another run (config text, seed, policies, plugin or framework versions differ); remove the output directory or choose another --out");
     }
     for (const auto& p : j.at("policies")) r.policies.push_back(from_json(p));
     return r;
