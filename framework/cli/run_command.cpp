@@ -145,7 +145,7 @@ int run(const RunOptions& o) {
     if (policy.reward) key += plugin_line(*policy.reward);
     key += plugin_line(policy.search);
   }
-  key += "\nframework=" + std::string(library_version()) + "\nrecord_format=4";
+  key += "\nframework=" + std::string(library_version()) + "\nrecord_format=5";
   const std::string print = fingerprint(key);
 
   std::vector<std::string> names;
@@ -231,6 +231,7 @@ int run(const RunOptions& o) {
                     {"label_switches_per_run", number(s.label_switches)},
                     {"rejected_updates", s.rejected_updates},
                     {"degenerate_pulses", s.degenerate_pulses},
+                    {"stand_off_corrections", s.stand_off_corrections},
                     {"decision_time_us", {{"median", number(s.decision_time_median_us)},
                                           {"p99", number(s.decision_time_p99_us)}}},
                     {"cpu_s", number(s.cpu_s)},

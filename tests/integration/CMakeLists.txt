@@ -97,6 +97,18 @@ add_test(NAME run.cardinality_with_clutter
           random final_cardinality_correct ">=" 0.9  random rms_position_m "<" 100)
 set_tests_properties(run.cardinality_with_clutter PROPERTIES DEPENDS cli.run_trajectory_clutter)
 
+# Stand-off: paper B with 300 m for the scheduled policies. Without it the
+# coordinate policy's platforms come within metres of a target (run_b above).
+cli_test(run_stand_off 0 "nlopt .*realisations in" ARGS run ${PAPER}/trajectory_stand_off.yaml --runs 20 --out ${RUN_OUT}/stand_off --no-plot)
+foreach(policy scheduled weighted_best nlopt)
+  add_test(NAME run.stand_off_kept_${policy}
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_stand_off.py ${RUN_OUT}/stand_off ${policy} 240 C1 C2)
+  set_tests_properties(run.stand_off_kept_${policy} PROPERTIES DEPENDS cli.run_stand_off)
+endforeach()
+add_test(NAME run.without_stand_off_platforms_close_in
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_stand_off.py ${RUN_OUT}/run_b scheduled --closer-than 240 C1 C2)
+set_tests_properties(run.without_stand_off_platforms_close_in PROPERTIES DEPENDS cli.run_trajectory)
+
 # The stress suite (configs/stress), short versions. Clutter only: the share
 # of realisations with any reported track; docs/results.md asks <= 1% and the
 # 1000 realisations here resolve that to about +-0.3% (binomial).

@@ -3,6 +3,7 @@
 // and independent of the thread count.
 
 #include "infosched/sim/engine.hpp"
+#include "infosched/sim/stand_off.hpp"
 
 #include <gtest/gtest.h>
 
@@ -197,6 +198,28 @@ TEST(Engine, ControlledPlatformsFlyTheChosenVelocities) {
   double travelled = (platform_poses(s, r.decisions, 60.0)[0].position - Vector2(1000, 1000)).norm();
   EXPECT_GT(travelled, 0.0);
   EXPECT_LE(travelled, 6000.0 + 1e-6);
+}
+
+TEST(StandOff, KeepsOnlyVelocitiesOutsideTheRadiusAndFallsBackToTheFarthest) {
+  BeliefView belief;
+  belief.hypothesis_probabilities = {0.6, 0.4};
+  // Hypothesis 0: one target of two components; hypothesis 1: it elsewhere.
+  belief.components.push_back({0.3, StateVector(100, 0, 0, 0), StateMatrix::Identity(), 0, 0});
+  belief.components.push_back({0.3, StateVector(120, 0, 0, 0), StateMatrix::Identity(), 0, 0});
+  belief.components.push_back({0.4, StateVector(0, 0, 300, 0), StateMatrix::Identity(), 1, 0});
+  const auto targets = stand_off_targets(belief);
+  ASSERT_EQ(targets.size(), 2u);
+  EXPECT_TRUE(targets[0].isApprox(Vector2(110, 0)));  // the weighted mean of its components
+  EXPECT_TRUE(targets[1].isApprox(Vector2(0, 300)));
+  // From the origin with T = 2 s, nearest target: east (50 m/s) 10 m, north
+  // 149 m, standing still 110 m, west 210 m.
+  const std::vector<Vector2> grid{{50, 0}, {0, 50}, {-50, 0}, {0, 0}};
+  EXPECT_EQ(velocities_keeping_stand_off(grid, Vector2::Zero(), 2.0, targets, 160.0), (std::vector<Vector2>{{-50, 0}}));
+  EXPECT_EQ(velocities_keeping_stand_off(grid, Vector2::Zero(), 2.0, targets, 105.0),
+            (std::vector<Vector2>{{0, 50}, {-50, 0}, {0, 0}}));
+  // Nothing keeps 1 km: the velocity that gets farthest from the nearest target.
+  const auto fallback = velocities_keeping_stand_off(grid, Vector2::Zero(), 2.0, targets, 1000.0);
+  EXPECT_EQ(fallback, (std::vector<Vector2>{{-50, 0}}));
 }
 
 }  // namespace

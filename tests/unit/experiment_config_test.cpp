@@ -78,6 +78,21 @@ TEST(ExperimentConfig, AFalseAlarmRateNeedsAMeasurementSpaceToDrawThemOver) {
       good_with("      - plugin: aoa\n        params: {sigma_deg: 2.5}", "      - plugin: point_space"), "ok.yaml", r));
 }
 
+TEST(ExperimentConfig, AStandOffNeedsASteeredPlatformAndRoomToKeepIt) {
+  // The baseline steers nothing.
+  ConfigError e = error_of(good_with("    search: {plugin: fixed}", "    search: {plugin: fixed}\n    stand_off_m: 50"));
+  EXPECT_EQ(e.where().key_path, "policies[0].stand_off_m") << e.what();
+  EXPECT_NE(e.problem().find("steers no platform"), std::string::npos) << e.what();
+  const std::string steered = "    search: {plugin: fixed}\n    actions:\n      - {platform: west, velocities: {directions: 4}}";
+  e = error_of(good_with("    search: {plugin: fixed}", steered + "\n    stand_off_m: 1e6"));
+  EXPECT_NE(e.problem().find("less than the scenario's extent"), std::string::npos) << e.what();
+  e = error_of(good_with("    search: {plugin: fixed}", steered + "\n    stand_off_m: -5"));
+  EXPECT_EQ(e.where().key_path, "policies[0].stand_off_m") << e.what();
+  auto r = registry();
+  EXPECT_NO_THROW(load_experiment_config_from_string(good_with("    search: {plugin: fixed}", steered + "\n    stand_off_m: 50"),
+                                                     "ok.yaml", r));
+}
+
 TEST(ExperimentConfig, ReadsAGoodConfig) {
   auto r = registry();
   const auto cfg = load_experiment_config_from_string(kGood, "good.yaml", r);

@@ -1,5 +1,6 @@
 #include "infosched/config/experiment_config.hpp"
 
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -311,7 +312,7 @@ PolicyConfig read_policy(const ConfigNode& p, std::set<std::string>& names,
                          const std::vector<PlatformConfig>& platforms, PluginRegistry& registry,
                          const std::filesystem::path& base) {
   p.expect_map();
-  p.allow_keys({"name", "reward", "search", "lookahead_s", "actions"});
+  p.allow_keys({"name", "reward", "search", "lookahead_s", "stand_off_m", "actions"});
   PolicyConfig policy;
   policy.name = unique_name(p, names, "policy");
   if (auto reward = p.get("reward")) {
@@ -319,6 +320,7 @@ PolicyConfig read_policy(const ConfigNode& p, std::set<std::string>& names,
   }
   policy.search = read_plugin_reference(p.require("search"), PluginKind::kSearch, registry, base);
   policy.lookahead_s = p.real("lookahead_s", 2.0, 0.0, 1e6);
+  policy.stand_off_m = p.real("stand_off_m", 0.0, 0.0, 1e7);
   std::vector<std::optional<ConfigNode>> per_platform(platforms.size());
   if (auto actions = p.get("actions")) {
     for (const auto& a : actions->items()) {
@@ -457,8 +459,31 @@ ExperimentConfig read(const ConfigNode& root, const std::filesystem::path& file,
   std::set<std::string> policy_names;
   const auto policy_items = policies.items();
   if (policy_items.empty()) policies.fail("at least one policy is required");
+  // The span of the scenario (platforms' and targets' starting points), for
+  // a stand-off no platform could keep.
+  Eigen::AlignedBox2d span;
+  for (const auto& platform : cfg.platforms) span.extend(platform.motion.pose(0.0).position);
+  for (const auto& target : cfg.scenario.targets) {
+    span.extend(Vector2(target.spec.initial_state[kX], target.spec.initial_state[kY]));
+  }
   for (const auto& p : policy_items) {
     cfg.policies.push_back(read_policy(p, policy_names, cfg.platforms, registry, base));
+    const PolicyConfig& policy = cfg.policies.back();
+    if (policy.stand_off_m <= 0.0) continue;
+    bool steers = false;
+    for (std::size_t i = 0; i < cfg.platforms.size(); ++i) {
+      steers = steers || (cfg.platforms[i].motion.controllable() && policy.platforms[i].directions > 0);
+    }
+    if (!steers) {
+      p.require("stand_off_m").fail("this policy steers no platform (give a controlled platform `velocities` "
+                                    "under `actions`); a stand-off applies to velocity-controlled platforms");
+    }
+    const double diagonal = span.isEmpty() ? 0.0 : span.diagonal().norm();
+    if (policy.stand_off_m >= diagonal) {
+      p.require("stand_off_m").fail("must be less than the scenario's extent (" + std::to_string(diagonal) +
+                                    " m across the platforms' and targets' starting points), or no platform "
+                                    "could keep it");
+    }
   }
   return cfg;
 }
@@ -522,6 +547,7 @@ std::vector<Policy> build_policies(const ExperimentConfig& config) {
     Policy p;
     p.name = pc.name;
     p.lookahead_s = pc.lookahead_s;
+    p.stand_off_m = pc.stand_off_m;
     p.platforms = pc.platforms;
     if (pc.reward) p.reward = try_create(*pc.reward, &PluginRegistry::create_reward);
     p.search = try_create(pc.search, &PluginRegistry::create_search);

@@ -39,6 +39,7 @@ json to_json(const PolicyEvaluation& e) {
           {"label_switches", e.label_switches},
           {"rejected_updates", e.rejected_updates},
           {"degenerate_pulses", e.degenerate_pulses},
+          {"stand_off_corrections", e.stand_off_corrections},
           {"platforms", platforms}};
 }
 
@@ -73,6 +74,7 @@ PolicyEvaluation from_json(const json& j) {
   e.label_switches = j.at("label_switches").get<int>();
   e.rejected_updates = j.at("rejected_updates").get<std::int64_t>();
   e.degenerate_pulses = j.at("degenerate_pulses").get<int>();
+  e.stand_off_corrections = j.at("stand_off_corrections").get<int>();
   for (const auto& row : j.at("platforms")) {
     std::vector<PlatformSnapshot> bin;
     for (const auto& p : row) {

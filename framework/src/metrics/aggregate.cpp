@@ -148,6 +148,7 @@ void PolicyAccumulator::add(const PolicyEvaluation& run) {
   label_switches_ += run.label_switches / runs_;
   rejected_updates_ += run.rejected_updates;
   degenerate_pulses_ += run.degenerate_pulses;
+  stand_off_corrections_ += run.stand_off_corrections;
   ++added_;
 }
 
@@ -181,6 +182,7 @@ PolicySummary PolicyAccumulator::summary() const {
   s.label_switches = label_switches_;
   s.rejected_updates = rejected_updates_;
   s.degenerate_pulses = degenerate_pulses_;
+  s.stand_off_corrections = stand_off_corrections_;
   s.rms_position_m = time_average(times_, s.series.rms_position_m, from_s_);
   s.rms_position_final_m = s.series.rms_position_m.empty() ? kNaN : s.series.rms_position_m.back();
   s.pcrlb_position_m = time_average(times_, s.series.pcrlb_position_m, from_s_);

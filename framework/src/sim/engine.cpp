@@ -1,5 +1,9 @@
 #include "infosched/sim/engine.hpp"
 
+#include <algorithm>
+
+#include "infosched/sim/stand_off.hpp"
+
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -175,6 +179,13 @@ class Run {
     const std::size_t n = motions_.size();
     std::vector<PlatformActionSpace> spaces;
     std::vector<PlatformAtDecision> at;
+    // The belief at t + T: what the rewards score and the stand-off avoids.
+    const bool uses_belief = policy_.reward && estimator_ != nullptr;
+    const bool stand_off = policy_.stand_off_m > 0.0 && estimator_ != nullptr;
+    BeliefView belief;
+    if (uses_belief || stand_off) belief = estimator_->belief(t + policy_.lookahead_s);
+    const std::vector<Vector2> targets = stand_off ? stand_off_targets(belief) : std::vector<Vector2>{};
+    std::vector<std::vector<Vector2>> allowed(n);  // per platform, with the stand-off
     for (std::size_t p = 0; p < n; ++p) {
       const PlatformChoices& choices = policy_.platforms[p];
       const PlatformMotion& motion = motions_[p];
@@ -187,6 +198,11 @@ class Run {
       double continuous = 0.0;
       if (motion.controllable() && choices.directions > 0) {
         velocities = velocity_grid(choices.directions, choices.speeds, motion.max_speed_mps());
+        if (!targets.empty()) {
+          velocities = velocities_keeping_stand_off(velocities, a.now.position, policy_.lookahead_s, targets,
+                                                    policy_.stand_off_m);
+        }
+        allowed[p] = velocities;
         if (choices.continuous_velocity) continuous = motion.max_speed_mps();
       } else {
         velocities = {motion.controllable() ? Vector2::Zero() : a.now.velocity};
@@ -200,8 +216,7 @@ class Run {
     }
     auto rng = truth_.generator(Stream::kSearch, record_.decisions.size());
     SearchResult result;
-    if (policy_.reward && estimator_ != nullptr) {
-      const BeliefView belief = estimator_->belief(t + policy_.lookahead_s);
+    if (uses_belief) {
       const RewardObjective objective(*policy_.reward, belief, at, policy_.lookahead_s, rng);
       result = policy_.search->search(objective, space, current_, rng);
     } else {
@@ -212,6 +227,21 @@ class Run {
     if (!space.contains(result.action, 1e-6, &why)) {
       throw Error("policy '" + policy_.name + "': the search returned an action outside the action space at t = " +
                   std::to_string(t) + " s: " + why);
+    }
+    // The stand-off holds whatever the search: a velocity off the allowed
+    // grid that would break it becomes the allowed velocity nearest to it.
+    for (std::size_t p = 0; p < n && !targets.empty(); ++p) {
+      Vector2& v = result.action[p].velocity;
+      if (allowed[p].empty() || nearest_target_distance(at[p].now.position, v, policy_.lookahead_s, targets) >=
+                                    policy_.stand_off_m) {
+        continue;
+      }
+      const auto nearest = std::min_element(allowed[p].begin(), allowed[p].end(), [&](const Vector2& a, const Vector2& b) {
+        return (a - v).squaredNorm() < (b - v).squaredNorm();
+      });
+      v = *nearest;
+      result.reward.reset();
+      ++record_.stand_off_corrections;
     }
     for (std::size_t p = 0; p < n; ++p) {
       if (motions_[p].controllable()) motions_[p].command_velocity(t, result.action[p].velocity);

@@ -45,6 +45,7 @@ PolicyEvaluation evaluate_policy(const Scenario& scenario, const Truth& truth, c
   count_track_continuity(truth, probe.times, out);
   out.rejected_updates = tracker.rejected_updates();
   out.degenerate_pulses = record.degenerate_pulses;
+  out.stand_off_corrections = record.stand_off_corrections;
   out.final_cardinality = out.bins.empty() ? 0 : static_cast<int>(out.bins.back().cardinality);
   out.final_true_cardinality = out.bins.empty() ? 0 : static_cast<int>(out.bins.back().true_cardinality);
   out.decisions = std::move(record.decisions);

@@ -68,6 +68,7 @@ struct PolicyConfig {
   std::optional<PluginReference> reward;  // baselines need none
   PluginReference search;
   double lookahead_s = 2.0;
+  double stand_off_m = 0.0;  // 0: off
   std::vector<PlatformChoices> platforms;  // one per platform, resolved from `actions`
 };
 

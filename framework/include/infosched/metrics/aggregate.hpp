@@ -88,6 +88,7 @@ struct PolicySummary {
   double label_switches = 0.0;  // mean per realisation
   std::int64_t rejected_updates = 0;  // over all realisations
   std::int64_t degenerate_pulses = 0;  // over all realisations
+  std::int64_t stand_off_corrections = 0;  // over all realisations
   double final_cardinality_correct = 0.0;  // share of realisations
   double decision_time_median_us = 0.0;
   double decision_time_p99_us = 0.0;
@@ -140,7 +141,7 @@ class PolicyAccumulator {
   double cpu_s_ = 0.0, track_breaks_ = 0.0, label_switches_ = 0.0;
   int final_correct_ = 0;
   std::size_t added_ = 0;
-  std::int64_t rejected_updates_ = 0, degenerate_pulses_ = 0;
+  std::int64_t rejected_updates_ = 0, degenerate_pulses_ = 0, stand_off_corrections_ = 0;
 };
 
 // `runs[r]` is the evaluation of this policy in realisation r.

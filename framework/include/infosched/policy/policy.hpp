@@ -28,6 +28,10 @@ struct Policy {
   std::shared_ptr<const Reward> reward;  // null: baselines that ignore the belief
   std::shared_ptr<const ActionSearch> search;
   double lookahead_s = 2.0;  // T: rewards are evaluated at t_k + T
+  // Each controlled platform keeps at least this distance (m) at t_k + T from
+  // every target position the belief holds (each retained hypothesis' track
+  // means); 0: off. See stand_off.hpp.
+  double stand_off_m = 0.0;
   std::vector<PlatformChoices> platforms;  // one per scenario platform
 };
 

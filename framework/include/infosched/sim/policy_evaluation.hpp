@@ -58,6 +58,7 @@ struct PolicyEvaluation {
   int label_switches = 0;
   std::int64_t rejected_updates = 0;  // component updates the tracker refused
   int degenerate_pulses = 0;          // pulses not measured: degenerate geometry (target at the receiver)
+  int stand_off_corrections = 0;      // search results moved to keep the policy's stand-off
   std::vector<Decision> decisions;   // for action statistics
   std::vector<std::vector<PlatformSnapshot>> platforms;  // [bin][platform]
 };
