@@ -9,9 +9,11 @@ latency, and the paired MSE differences per comparison window.
 import json
 import sys
 
+import stress_table  # its cell formatting, shared
+
 
 def fmt(v, digits=1):
-    return "–" if v is None else f"{v:.{digits}f}"
+    return stress_table.fmt(v, digits)
 
 
 def tables(out_dir):

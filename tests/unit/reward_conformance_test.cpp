@@ -10,6 +10,7 @@
 
 #include "infosched/conformance/reward_checks.hpp"
 #include "infosched/sensing/sensor_model.hpp"
+#include "support/check_report_expectations.hpp"
 
 namespace infosched {
 namespace {
@@ -61,9 +62,7 @@ class ToyReward final : public Reward {
 TEST(RewardConformanceChecks, ACorrectRewardPassesEveryCheck) {
   conformance::RewardCheckOptions o;
   o.beliefs = 10;
-  for (const auto& result : conformance::check_reward(ToyReward(Defect::kNone), o)) {
-    EXPECT_TRUE(result.passed) << result.name << ": " << result.detail;
-  }
+  test::expect_all_pass(conformance::check_reward(ToyReward(Defect::kNone), o), "reward");
 }
 
 TEST(RewardConformanceChecks, EachBrokenRewardFailsItsCheck) {
@@ -78,13 +77,7 @@ TEST(RewardConformanceChecks, EachBrokenRewardFailsItsCheck) {
       {Defect::kIgnoresDetection, "detection_probability_scales_a_measurement"},
       {Defect::kTotalOverTargets, "value_is_per_target"}};
   for (const auto& [defect, check] : cases) {
-    bool found = false;
-    for (const auto& result : conformance::check_reward(ToyReward(defect), o)) {
-      if (result.name != check) continue;
-      found = true;
-      EXPECT_FALSE(result.passed) << check << " passed a reward built to fail it";
-    }
-    EXPECT_TRUE(found) << "no check named " << check;
+    test::expect_check_fails(conformance::check_reward(ToyReward(defect), o), check, "reward");
   }
 }
 

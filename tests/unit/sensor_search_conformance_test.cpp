@@ -11,11 +11,11 @@
 #include "infosched/conformance/search_checks.hpp"
 #include "infosched/conformance/sensor_checks.hpp"
 #include "infosched/errors.hpp"
+#include "support/check_report_expectations.hpp"
 
 namespace infosched {
 namespace {
 
-using conformance::CheckReport;
 using conformance::LinearPositionSensor;
 
 enum class SensorDefect { kNone, kJacobian, kResidual, kNoise, kDetection, kSampling, kBirth, kNan };
@@ -70,21 +70,10 @@ class BrokenSensor final : public SensorModel {
   LinearPositionSensor ok_;
 };
 
-bool passed(const CheckReport& report, const std::string& check, bool& found) {
-  for (const auto& r : report) {
-    if (r.name != check) continue;
-    found = true;
-    return r.passed;
-  }
-  return true;
-}
-
 TEST(SensorConformanceChecks, EachBrokenSensorFailsItsCheck) {
   conformance::SensorCheckOptions o;
   o.geometries = 60;
-  for (const auto& r : conformance::check_sensor(BrokenSensor(SensorDefect::kNone), o)) {
-    EXPECT_TRUE(r.passed) << "the correct sensor failed " << r.name << ": " << r.detail;
-  }
+  test::expect_all_pass(conformance::check_sensor(BrokenSensor(SensorDefect::kNone), o), "sensor");
   const std::vector<std::pair<SensorDefect, std::string>> cases{
       {SensorDefect::kJacobian, "jacobian_matches_finite_differences"},
       {SensorDefect::kResidual, "residual_wraps_angles"},
@@ -94,10 +83,7 @@ TEST(SensorConformanceChecks, EachBrokenSensorFailsItsCheck) {
       {SensorDefect::kBirth, "birth_density_covers_truth"},
       {SensorDefect::kNan, "degenerate_geometry_is_reported"}};
   for (const auto& [defect, check] : cases) {
-    bool found = false;
-    EXPECT_FALSE(passed(conformance::check_sensor(BrokenSensor(defect), o), check, found))
-        << check << " passed a sensor built to fail it";
-    EXPECT_TRUE(found) << "no check named " << check;
+    test::expect_check_fails(conformance::check_sensor(BrokenSensor(defect), o), check, "sensor");
   }
 }
 
@@ -149,17 +135,12 @@ class BrokenSearch final : public ActionSearch {
 
 TEST(SearchConformanceChecks, EachBrokenSearchFailsItsCheck) {
   conformance::SearchCheckOptions o;
-  for (const auto& r : conformance::check_search(BrokenSearch(SearchDefect::kNone), o)) {
-    EXPECT_TRUE(r.passed) << "the correct search failed " << r.name << ": " << r.detail;
-  }
+  test::expect_all_pass(conformance::check_search(BrokenSearch(SearchDefect::kNone), o), "search");
   const std::vector<std::pair<SearchDefect, std::string>> cases{
       {SearchDefect::kNondeterministic, "deterministic_for_a_seed"},
       {SearchDefect::kWrongReward, "reported_reward_matches_objective"}};
   for (const auto& [defect, check] : cases) {
-    bool found = false;
-    EXPECT_FALSE(passed(conformance::check_search(BrokenSearch(defect), o), check, found))
-        << check << " passed a search built to fail it";
-    EXPECT_TRUE(found) << "no check named " << check;
+    test::expect_check_fails(conformance::check_search(BrokenSearch(defect), o), check, "search");
   }
 }
 
