@@ -10,6 +10,7 @@
 #include "infosched/config/experiment_config.hpp"
 #include "infosched/conformance/load_plugin.hpp"
 #include "infosched/policy/reward_objective.hpp"
+#include "infosched/sim/stand_off.hpp"
 #include "infosched/search/action_search.hpp"
 #include "infosched/sim/engine.hpp"
 #include "infosched/tracking/mht_tracker.hpp"
@@ -72,7 +73,7 @@ struct Decision {
 std::unique_ptr<Decision> decision_at(const char* config_name, const char* policy, double until_s) {
   auto d = std::make_unique<Decision>();
   PluginRegistry registry = PluginRegistry::with_default_paths();
-  d->config = load_experiment_config(std::string(INFOSCHED_SOURCE_DIR) + "/configs/paper/" + config_name, registry);
+  d->config = load_experiment_config(std::string(INFOSCHED_SOURCE_DIR) + "/configs/" + config_name, registry);
   d->scenario = build_scenario(d->config);
   d->policies = build_policies(d->config);
   const Policy* p = nullptr;
@@ -95,6 +96,11 @@ std::unique_ptr<Decision> decision_at(const char* config_name, const char* polic
     a.now = poses[j];
     a.scripted_future = d->scenario.platforms[j].motion.pose(d->time_s + p->lookahead_s);
     a.controlled = d->scenario.platforms[j].motion.controllable();
+    if (!a.controlled) {
+      for (int step = 1; step <= kMaxPlanSteps; ++step) {
+        a.scripted_path.push_back(d->scenario.platforms[j].motion.pose(d->time_s + step * p->lookahead_s));
+      }
+    }
     for (const auto& s : d->scenario.platforms[j].sensors) a.sensors.push_back(s.model.get());
     d->platforms.push_back(a);
   }
@@ -114,8 +120,11 @@ ActionSpace space_for(const Decision& d, const Policy& p) {
   return ActionSpace(std::move(spaces));
 }
 
-void BM_Decision(benchmark::State& state, const char* config_name, const char* policy_name, double until_s) {
-  const auto d = decision_at(config_name, policy_name, until_s);
+// One decision of `policy_name` on the belief `belief_policy`'s run has at
+// `until_s` (the same belief for every search compared on it).
+void BM_DecisionOn(benchmark::State& state, const char* config_name, const char* belief_policy,
+                   const char* policy_name, double until_s) {
+  const auto d = decision_at(config_name, belief_policy, until_s);
   const Policy* p = nullptr;
   for (const auto& candidate : d->policies)
     if (candidate.name == policy_name) p = &candidate;
@@ -123,23 +132,49 @@ void BM_Decision(benchmark::State& state, const char* config_name, const char* p
   JointAction previous;
   for (int j = 0; j < space.platform_count(); ++j) previous.push_back(space.platform(j).action(0));
   auto rng = make_keyed_generator(2);
+  double evaluations = 0.0, decisions = 0.0;
   for (auto _ : state) {
     const BeliefView belief = d->tracker->belief(d->time_s + p->lookahead_s);
-    const RewardObjective objective(*p->reward, belief, d->platforms, p->lookahead_s, rng);
-    benchmark::DoNotOptimize(p->search->search(objective, space, previous, rng).reward);
+    DecisionContext context;
+    context.belief = &belief;
+    context.reward = p->reward.get();
+    context.platforms = d->platforms;
+    context.step_s = p->lookahead_s;
+    context.stand_off_m = p->stand_off_m;
+    if (p->stand_off_m > 0.0) context.stand_off_targets = stand_off_tracks(belief);
+    const RewardObjective objective(*p->reward, belief, d->platforms, p->lookahead_s, rng, &context);
+    const SearchResult r = p->search->search(objective, space, previous, rng);
+    evaluations += r.evaluations;
+    ++decisions;
+    benchmark::DoNotOptimize(r.reward);
   }
+  state.counters["evaluations"] = decisions > 0 ? evaluations / decisions : 0.0;
   state.counters["belief_components"] =
       static_cast<double>(d->tracker->belief(d->time_s + p->lookahead_s).components.size());
 }
-BENCHMARK_CAPTURE(BM_Decision, scenario_a_S2, "type_orientation.yaml", "S2", 30.0)->Unit(benchmark::kMicrosecond);
-BENCHMARK_CAPTURE(BM_Decision, scenario_b_coordinate, "trajectory.yaml", "scheduled", 30.0)->Unit(benchmark::kMicrosecond);
-BENCHMARK_CAPTURE(BM_Decision, scenario_b_weighted_best, "trajectory.yaml", "weighted_best", 30.0)->Unit(benchmark::kMicrosecond);
-BENCHMARK_CAPTURE(BM_Decision, scenario_b_nlopt, "trajectory.yaml", "nlopt", 30.0)->Unit(benchmark::kMicrosecond);
+void BM_Decision(benchmark::State& state, const char* config_name, const char* policy_name, double until_s) {
+  BM_DecisionOn(state, config_name, policy_name, policy_name, until_s);
+}
+BENCHMARK_CAPTURE(BM_Decision, scenario_a_S2, "paper/type_orientation.yaml", "S2", 30.0)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_Decision, scenario_b_coordinate, "paper/trajectory.yaml", "scheduled", 30.0)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_Decision, scenario_b_weighted_best, "paper/trajectory.yaml", "weighted_best", 30.0)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_Decision, scenario_b_nlopt, "paper/trajectory.yaml", "nlopt", 30.0)->Unit(benchmark::kMicrosecond);
+// The planner on the coordinate policy's belief at 30 s (two controlled
+// platforms, the scripted one measuring too), and the grid on the same.
+BENCHMARK_CAPTURE(BM_DecisionOn, scenario_b_planner_belief_coordinate, "horizon/paper_b_planner.yaml", "scheduled",
+                  "scheduled", 30.0)
+    ->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_DecisionOn, scenario_b_planner_belief_horizon_h3, "horizon/paper_b_planner.yaml", "scheduled",
+                  "horizon3", 30.0)
+    ->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_DecisionOn, scenario_b_planner_belief_horizon_h5, "horizon/paper_b_planner.yaml", "scheduled",
+                  "horizon5", 30.0)
+    ->Unit(benchmark::kMicrosecond);
 
 // The Monte Carlo reward against renyi on one scenario A plan (S1 with TDOA at
 // 127 deg, S2 AOA), with enough samples for about 1% standard error.
 void BM_RewardOnADecision(benchmark::State& state, const char* reward_name, std::int64_t samples) {
-  const auto d = decision_at("type_orientation.yaml", "S2", 30.0);
+  const auto d = decision_at("paper/type_orientation.yaml", "S2", 30.0);
   std::map<std::string, ParameterValue> params;
   if (samples > 0) params = {{"samples", samples}, {"inner_samples", std::int64_t{200}}};
   const auto reward =

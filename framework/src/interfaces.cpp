@@ -16,6 +16,13 @@ Reward::~Reward() = default;
 Objective::~Objective() = default;
 ActionSearch::~ActionSearch() = default;
 
+std::optional<DivergenceForm> Reward::divergence_form() const { return std::nullopt; }
+const DecisionContext* Objective::context() const { return nullptr; }
+bool SensorModel::position_derivatives(const StateVector&, const PlatformPose&, const SensorSetting&,
+                                       LinearisationAtPose&) const {
+  return false;
+}
+
 void Objective::evaluate_platform(int platform, std::span<const PlatformAction> base,
                                   std::span<const PlatformAction> candidates,
                                   std::span<double> rewards) const {

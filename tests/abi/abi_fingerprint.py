@@ -19,7 +19,8 @@ import sys
 ENTRY = ["infosched/plugin/manifest.hpp", "infosched/sensing/sensor_model.hpp", "infosched/reward/reward.hpp",
          "infosched/reward/closed_form_reward.hpp", "infosched/reward/reward_mode_parameter.hpp",
          "infosched/search/action_search.hpp", "infosched/conformance/gtest/conformance_suites.hpp",
-         "infosched/conformance/load_plugin.hpp"]
+         "infosched/conformance/load_plugin.hpp", "infosched/search/decision_context.hpp",
+         "infosched/planning/horizon_objective.hpp"]
 
 
 def normalised(text):

@@ -29,7 +29,7 @@ cli_test(check_lazy_optimiser 1 "lazy_optimiser.*FAIL  finds_optimum" ARGS plugi
 cli_test(check_missing_file 2 "nowhere\\.so': file does not exist" ARGS plugins check ${TEST_PLUGIN_DIR}/nowhere.so)
 cli_test(check_not_a_library 2 "not_a_library\\.so': not a shared library" ARGS plugins check ${TEST_PLUGIN_DIR}/not_a_library.so)
 cli_test(check_no_manifest 2 "does not export the 'infosched_plugins' alias" ARGS plugins check ${TEST_PLUGIN_DIR}/infosched_test_no_manifest.so)
-cli_test(check_wrong_abi 2 "ABI version 999, but this framework uses ABI version 3" ARGS plugins check ${TEST_PLUGIN_DIR}/infosched_test_wrong_abi.so)
+cli_test(check_wrong_abi 2 "ABI version 999, but this framework uses ABI version [0-9]+;" ARGS plugins check ${TEST_PLUGIN_DIR}/infosched_test_wrong_abi.so)
 cli_test(check_duplicate 2 "two plugins share the name 'twin'" ARGS plugins check ${TEST_PLUGIN_DIR}/infosched_test_duplicate_names.so)
 cli_test(broken_library_on_path_warns 0 "search +fixed.*warning: .*no_manifest" ARGS plugins list ENV ${TEST_PLUGIN_DIR}/infosched_test_no_manifest.so)
 
@@ -44,7 +44,7 @@ cli_test(validate_param_unknown 2 "param_unknown\\.yaml:10:[0-9]+: platforms\\[1
 cli_test(validate_param_range 2 "param_range\\.yaml:10:[0-9]+: platforms\\[1\\]\\.sensors\\[0\\]\\.params\\.sigma_deg: must be a real number in \\(0, 180\\) \\(deg\\), got 0" ARGS validate ${CONFIGS}/bad/param_range.yaml)
 cli_test(validate_param_type 2 "param_type\\.yaml:10:[0-9]+: platforms\\[1\\]\\.sensors\\[0\\]\\.params\\.sigma_deg: expected a real number" ARGS validate ${CONFIGS}/bad/param_type.yaml)
 cli_test(validate_param_missing 2 "param_missing\\.yaml:[0-9]+:[0-9]+: policies\\[0\\]\\.search\\.params\\.gain: missing required parameter 'gain'" ARGS validate ${CONFIGS}/bad/param_missing.yaml ENV ${TESTLIB})
-cli_test(validate_unknown_plugin 2 "unknown_plugin\\.yaml:15:15: policies\\[0\\]\\.search\\.plugin: unknown search plugin 'fixd' \\(did you mean 'fixed'\\?\\); known search plugins: coordinate, fixed, grid, joint, nlopt, random, weighted_best" ARGS validate ${CONFIGS}/bad/unknown_plugin.yaml)
+cli_test(validate_unknown_plugin 2 "unknown_plugin\\.yaml:15:15: policies\\[0\\]\\.search\\.plugin: unknown search plugin 'fixd' \\(did you mean 'fixed'\\?\\); known search plugins: coordinate, fixed, grid, horizon, joint, nlopt, random, weighted_best" ARGS validate ${CONFIGS}/bad/unknown_plugin.yaml)
 cli_test(validate_factory_throws 2 "factory_throws\\.yaml:[0-9]+:[0-9]+: .*refused to start: gain and mode do not go together" ARGS validate ${CONFIGS}/bad/factory_throws.yaml ENV ${TESTLIB})
 
 # `infosched simulate` on the paper scenarios: files, plot, statistics, threads.

@@ -99,7 +99,7 @@ TEST(PluginRegistry, UnknownNameSuggestsAndListsKnownNames) {
     FAIL() << "expected UnknownPluginError";
   } catch (const UnknownPluginError& e) {
     expect_contains(e.what(), "unknown search plugin 'randm' (did you mean 'random'?)");
-    expect_contains(e.what(), "known search plugins: coordinate, fixed, grid, joint, nlopt, random, weighted_best");
+    expect_contains(e.what(), "known search plugins: coordinate, fixed, grid, horizon, joint, nlopt, random, weighted_best");
   }
 }
 

@@ -6,8 +6,14 @@ namespace infosched {
 
 RewardObjective::RewardObjective(const Reward& reward, const BeliefView& belief,
                                  std::span<const PlatformAtDecision> platforms,
-                                 double lookahead_s, RandomGenerator& rng)
-    : reward_(reward), belief_(belief), platforms_(platforms), lookahead_s_(lookahead_s), rng_(rng) {
+                                 double lookahead_s, RandomGenerator& rng,
+                                 const DecisionContext* context)
+    : reward_(reward),
+      belief_(belief),
+      platforms_(platforms),
+      lookahead_s_(lookahead_s),
+      rng_(rng),
+      context_(context) {
   plan_.resize(platforms_.size());
 }
 

@@ -11,8 +11,17 @@
 namespace infosched {
 
 ClosedFormReward::ClosedFormReward(RewardMode mode, std::function<double(const StackedMatrix&)> divergence,
-                                   std::function<double(double)> scalar, Linearisation linearisation)
-    : mode_(mode), linearisation_(linearisation), divergence_(std::move(divergence)), scalar_(std::move(scalar)) {}
+                                   std::function<double(double)> scalar, Linearisation linearisation,
+                                   std::optional<DivergenceForm> form)
+    : mode_(mode),
+      linearisation_(linearisation),
+      divergence_(std::move(divergence)),
+      scalar_(std::move(scalar)),
+      form_(form) {
+  if (form_) form_->separable = mode_ == RewardMode::kSeparable;
+}
+
+std::optional<DivergenceForm> ClosedFormReward::divergence_form() const { return form_; }
 
 namespace {
 

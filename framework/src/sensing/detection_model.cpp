@@ -34,4 +34,10 @@ double RangeDetectionModel::at_range(double range_m) const {
   return detection_probability_ * std::exp2(-ratio * ratio);
 }
 
+double RangeDetectionModel::derivative_at_range(double range_m) const {
+  if (half_range_m_ <= 0.0) return 0.0;
+  const double ratio = range_m / half_range_m_;
+  return -2.0 * std::log(2.0) * ratio / half_range_m_ * at_range(range_m);
+}
+
 }  // namespace infosched

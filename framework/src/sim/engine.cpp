@@ -184,7 +184,9 @@ class Run {
     const bool stand_off = policy_.stand_off_m > 0.0 && estimator_ != nullptr;
     BeliefView belief;
     if (uses_belief || stand_off) belief = estimator_->belief(t + policy_.lookahead_s);
-    const std::vector<Vector2> targets = stand_off ? stand_off_targets(belief) : std::vector<Vector2>{};
+    const std::vector<StandOffTarget> tracks = stand_off ? stand_off_tracks(belief) : std::vector<StandOffTarget>{};
+    std::vector<Vector2> targets;
+    for (const auto& track : tracks) targets.push_back(track.position);
     std::vector<std::vector<Vector2>> allowed(n);  // per platform, with the stand-off
     for (std::size_t p = 0; p < n; ++p) {
       const PlatformChoices& choices = policy_.platforms[p];
@@ -193,6 +195,9 @@ class Run {
       a.now = motion.pose(t);
       a.scripted_future = motion.pose(t + policy_.lookahead_s);
       a.controlled = motion.controllable();
+      if (!a.controlled) {
+        for (int step = 1; step <= kMaxPlanSteps; ++step) a.scripted_path.push_back(motion.pose(t + step * policy_.lookahead_s));
+      }
       for (const auto& s : scenario_.platforms[p].sensors) a.sensors.push_back(s.model.get());
       std::vector<Vector2> velocities;
       double continuous = 0.0;
@@ -217,8 +222,17 @@ class Run {
     auto rng = truth_.generator(Stream::kSearch, record_.decisions.size());
     SearchResult result;
     if (uses_belief) {
-      const RewardObjective objective(*policy_.reward, belief, at, policy_.lookahead_s, rng);
+      DecisionContext context;
+      context.belief = &belief;
+      context.reward = policy_.reward.get();
+      context.platforms = at;
+      context.step_s = policy_.lookahead_s;
+      context.stand_off_m = stand_off ? policy_.stand_off_m : 0.0;
+      context.stand_off_targets = tracks;
+      context.previous_plan = plan_;
+      const RewardObjective objective(*policy_.reward, belief, at, policy_.lookahead_s, rng, &context);
       result = policy_.search->search(objective, space, current_, rng);
+      plan_ = std::move(result.plan);
     } else {
       const ZeroObjective objective(static_cast<int>(n));
       result = policy_.search->search(objective, space, current_, rng);
@@ -267,6 +281,7 @@ class Run {
   std::vector<std::vector<double>> last_pulse_s_;
   std::vector<std::vector<std::int64_t>> pulse_count_;
   JointAction current_;
+  std::vector<double> plan_;  // the search's plan from the last decision
   RunRecord record_;
 };
 

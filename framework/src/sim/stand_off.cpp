@@ -6,16 +6,28 @@
 
 namespace infosched {
 
-std::vector<Vector2> stand_off_targets(const BeliefView& belief) {
-  std::map<std::pair<int, int>, std::pair<Vector2, double>> sums;
+std::vector<StandOffTarget> stand_off_tracks(const BeliefView& belief) {
+  struct Sum {
+    Vector2 position = Vector2::Zero();
+    Vector2 velocity = Vector2::Zero();
+    double weight = 0.0;
+  };
+  std::map<std::pair<int, int>, Sum> sums;
   for (const auto& c : belief.components) {
     if (!(c.weight > 0.0)) continue;
-    auto& [position, weight] = sums.try_emplace({c.hypothesis, c.target}, Vector2::Zero(), 0.0).first->second;
-    position += c.weight * Vector2(c.mean[kX], c.mean[kY]);
-    weight += c.weight;
+    Sum& sum = sums[{c.hypothesis, c.target}];
+    sum.position += c.weight * position_of(c.mean);
+    sum.velocity += c.weight * velocity_of(c.mean);
+    sum.weight += c.weight;
   }
+  std::vector<StandOffTarget> out;
+  for (const auto& [key, sum] : sums) out.push_back({sum.position / sum.weight, sum.velocity / sum.weight});
+  return out;
+}
+
+std::vector<Vector2> stand_off_targets(const BeliefView& belief) {
   std::vector<Vector2> out;
-  for (const auto& [key, sum] : sums) out.push_back(sum.first / sum.second);
+  for (const auto& t : stand_off_tracks(belief)) out.push_back(t.position);
   return out;
 }
 

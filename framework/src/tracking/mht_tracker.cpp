@@ -247,6 +247,7 @@ void MhtTracker::prune_hypotheses() {
 BeliefView MhtTracker::belief(double t) const {
   BeliefView view;
   view.time_s = t;
+  view.process_noise_q = options_.process_noise_q;
   // Hypotheses share unchanged tracks; a shared track's components appear once
   // with the summed share (rewards are linear in the component weights), under
   // the hypothesis and target index of its first occurrence. A track's share

@@ -15,7 +15,7 @@ class KlReward final : public ClosedFormReward {
       : ClosedFormReward(
             reward_mode(p), [](const StackedMatrix& psi) { return expected_kl(psi); },
             [](double psi) { return expected_kl(psi); },
-            linearisation(p)) {}
+            linearisation(p), DivergenceForm{.kind = DivergenceForm::Kind::kKullbackLeibler}) {}
 };
 
 std::vector<PluginDescriptor> plugins() {

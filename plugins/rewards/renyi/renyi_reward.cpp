@@ -15,7 +15,7 @@ class RenyiReward final : public ClosedFormReward {
       : ClosedFormReward(
             reward_mode(p), [alpha = p.real("alpha")](const StackedMatrix& psi) { return expected_renyi(psi, alpha); },
             [alpha = p.real("alpha")](double psi) { return expected_renyi(psi, alpha); },
-            linearisation(p)) {}
+            linearisation(p), DivergenceForm{.kind = DivergenceForm::Kind::kRenyi, .alpha = p.real("alpha")}) {}
 };
 
 std::vector<PluginDescriptor> plugins() {

@@ -68,6 +68,27 @@ class AoaSensor final : public SensorModel {
     return detection_.at_range(offset(x, pose).norm());
   }
 
+  // H = [-dy, 0, dx, 0] / r^2 with d = target - sensor, so moving the
+  // sensor by e changes d by -e.
+  bool position_derivatives(const StateVector& x, const PlatformPose& pose, const SensorSetting& setting,
+                            LinearisationAtPose& out) const override {
+    const Vector2 d = offset(x, pose);
+    const double r2 = d.squaredNorm(), r4 = r2 * r2, r = std::sqrt(r2);
+    out.jacobian = jacobian(x, pose, setting);
+    out.noise = noise_covariance(x, pose, setting);
+    out.detection = detection_.at_range(r);
+    const double cross = (d.x() * d.x() - d.y() * d.y()) / r4, twice = 2.0 * d.x() * d.y() / r4;
+    for (auto& dh : out.d_jacobian) dh = MeasurementJacobian::Zero(1, kStateDim);
+    out.d_jacobian[0](0, kX) = -twice;
+    out.d_jacobian[0](0, kY) = cross;
+    out.d_jacobian[1](0, kX) = cross;
+    out.d_jacobian[1](0, kY) = twice;
+    for (auto& dr : out.d_noise) dr = MeasurementMatrix::Zero(1, 1);
+    const double dpd = detection_.derivative_at_range(r);
+    out.d_detection = {-dpd * d.x() / r, -dpd * d.y() / r};
+    return true;
+  }
+
   MeasurementVector sample(const StateVector& x, const PlatformPose& pose,
                            const SensorSetting& setting, RandomGenerator& rng) const override {
     MeasurementVector z = measure(x, pose, setting);

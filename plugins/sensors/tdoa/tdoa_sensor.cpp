@@ -75,6 +75,34 @@ class TdoaSensor final : public SensorModel {
     return detection_.at_range(0.5 * (g.d1 + g.d2).norm());
   }
 
+  // H's position part is (u1 - u2) / c with u = d / |d| the unit vectors
+  // from the sub-sensors; moving the platform by e moves both sub-sensors by
+  // e, and du/de = -(I - u u') / |d|.
+  bool position_derivatives(const StateVector& x, const PlatformPose& pose, const SensorSetting& setting,
+                            LinearisationAtPose& out) const override {
+    const Geometry g = geometry(x, pose, setting);
+    out.jacobian = jacobian(x, pose, setting);
+    out.noise = noise_covariance(x, pose, setting);
+    const Vector2 centre_offset = 0.5 * (g.d1 + g.d2);
+    const double range = centre_offset.norm();
+    out.detection = detection_.at_range(range);
+    const double n1 = g.d1.norm(), n2 = g.d2.norm();
+    const Vector2 u1 = g.d1 / n1, u2 = g.d2 / n2;
+    const Matrix2 grad = -((Matrix2::Identity() - u1 * u1.transpose()) / n1 -
+                           (Matrix2::Identity() - u2 * u2.transpose()) / n2) /
+                         speed_of_light_mps_;
+    const double dpd = range > 0.0 ? detection_.derivative_at_range(range) / range : 0.0;
+    for (int axis = 0; axis < 2; ++axis) {
+      const auto a = static_cast<std::size_t>(axis);
+      out.d_jacobian[a] = MeasurementJacobian::Zero(1, kStateDim);
+      out.d_jacobian[a](0, kX) = grad(0, axis);
+      out.d_jacobian[a](0, kY) = grad(1, axis);
+      out.d_noise[a] = MeasurementMatrix::Zero(1, 1);
+      out.d_detection[a] = -dpd * centre_offset[axis];
+    }
+    return true;
+  }
+
   MeasurementVector sample(const StateVector& x, const PlatformPose& pose,
                            const SensorSetting& setting, RandomGenerator& rng) const override {
     MeasurementVector z = measure(x, pose, setting);

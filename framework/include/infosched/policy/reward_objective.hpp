@@ -8,25 +8,19 @@
 
 #include "infosched/model/platform_pose.hpp"
 #include "infosched/reward/reward.hpp"
+#include "infosched/search/decision_context.hpp"
 #include "infosched/search/objective.hpp"
 
 namespace infosched {
 
 class SensorModel;
 
-struct PlatformAtDecision {
-  PlatformPose now;               // pose at t_k
-  PlatformPose scripted_future;   // pose at t_k + T if the platform is not controlled
-  bool controlled = false;
-  std::vector<const SensorModel*> sensors;  // by index on the platform
-};
-
 class RewardObjective final : public Objective {
  public:
   // `belief` is predicted to t_k + T. All references must outlive the object.
   RewardObjective(const Reward& reward, const BeliefView& belief,
                   std::span<const PlatformAtDecision> platforms, double lookahead_s,
-                  RandomGenerator& rng);
+                  RandomGenerator& rng, const DecisionContext* context = nullptr);
 
   int platform_count() const override { return static_cast<int>(platforms_.size()); }
   double evaluate(std::span<const PlatformAction> joint) const override;
@@ -35,6 +29,7 @@ class RewardObjective final : public Objective {
   void evaluate_platform(int platform, std::span<const PlatformAction> base,
                          std::span<const PlatformAction> candidates,
                          std::span<double> rewards) const override;
+  const DecisionContext* context() const override { return context_; }
 
  private:
   const Reward& reward_;
@@ -42,6 +37,7 @@ class RewardObjective final : public Objective {
   std::span<const PlatformAtDecision> platforms_;
   double lookahead_s_;
   RandomGenerator& rng_;
+  const DecisionContext* context_;
   PlannedMeasurement planned(std::size_t platform, const PlatformAction& a) const;
   mutable std::vector<PlannedMeasurement> plan_;  // reused: no allocation per evaluation
 };

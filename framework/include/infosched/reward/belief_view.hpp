@@ -25,6 +25,9 @@ struct BeliefComponent {
 
 struct BeliefView {
   double time_s = 0.0;  // the time the components are predicted to (t_k + T)
+  // q (m^2/s^3) of the constant-velocity model the components were predicted
+  // with, for planners that predict them further ahead.
+  double process_noise_q = 0.0;
   std::vector<double> hypothesis_probabilities;
   std::vector<BeliefComponent> components;
 };

@@ -44,9 +44,12 @@ class ClosedFormReward : public Reward {
  public:
   // `divergence(psi)` for a stacked Psi; `scalar(psi)` for 1-D (the hot path).
   ClosedFormReward(RewardMode mode, std::function<double(const StackedMatrix&)> divergence,
-                   std::function<double(double)> scalar, Linearisation linearisation = Linearisation::kJacobian);
+                   std::function<double(double)> scalar, Linearisation linearisation = Linearisation::kJacobian,
+                   std::optional<DivergenceForm> form = std::nullopt);
 
   RewardProperties properties() const override;
+  // `form` as given, its `separable` set from the mode.
+  std::optional<DivergenceForm> divergence_form() const override;
   RewardEstimate evaluate(const BeliefView& belief, std::span<const PlannedMeasurement> plan,
                           RandomGenerator& rng) const override;
 
@@ -62,6 +65,7 @@ class ClosedFormReward : public Reward {
   UnscentedTransform ut_;
   std::function<double(const StackedMatrix&)> divergence_;
   std::function<double(double)> scalar_;
+  std::optional<DivergenceForm> form_;
 };
 
 }  // namespace infosched

@@ -25,6 +25,7 @@
 //   the sensor: the platform at the target) gets nothing from that sensor; it
 //   is not an error.
 
+#include <optional>
 #include <span>
 
 #include "infosched/math/random.hpp"
@@ -47,6 +48,15 @@ struct RewardProperties {
   bool deterministic = true;
 };
 
+// The closed form a reward computes, for planners that differentiate it
+// along a plan (Jacobian linearisation, SPEC section 3).
+struct DivergenceForm {
+  enum class Kind { kRenyi, kKullbackLeibler };
+  Kind kind = Kind::kRenyi;
+  double alpha = 0.5;     // the Renyi order (unused for KL)
+  bool separable = true;  // the mean over planned sensors (false: joint stacking)
+};
+
 class Reward {
  public:
   virtual ~Reward();
@@ -59,6 +69,10 @@ class Reward {
   virtual RewardEstimate evaluate(const BeliefView& belief,
                                   std::span<const PlannedMeasurement> plan,
                                   RandomGenerator& rng) const = 0;
+
+  // The closed form of evaluate() if it is one the framework knows, so that a
+  // planner can differentiate it; empty (the default) otherwise.
+  virtual std::optional<DivergenceForm> divergence_form() const;
 };
 
 }  // namespace infosched

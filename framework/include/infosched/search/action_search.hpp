@@ -7,6 +7,7 @@
 
 #include <optional>
 #include <span>
+#include <vector>
 
 #include "infosched/math/random.hpp"
 #include "infosched/search/action_space.hpp"
@@ -24,12 +25,19 @@ struct SearchCapabilities {
   bool exhaustive = false;
   // May return velocities off the discrete set, inside |v| <= max_speed_mps.
   bool continuous_velocity = false;
+  // Plans several steps ahead from the objective's DecisionContext: the
+  // policy needs a reward with a closed form (Reward::divergence_form) and a
+  // velocity-controlled platform with continuous velocities.
+  bool plans_ahead = false;
 };
 
 struct SearchResult {
   JointAction action;
   std::optional<double> reward;  // objective value of `action`, if evaluated
   int evaluations = 0;           // objective evaluations spent
+  // The search's own state for the next decision of the same run (a planner's
+  // plan beyond the first step); handed back in DecisionContext::previous_plan.
+  std::vector<double> plan;
 };
 
 class ActionSearch {

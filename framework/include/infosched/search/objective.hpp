@@ -8,6 +8,8 @@
 
 namespace infosched {
 
+struct DecisionContext;
+
 class Objective {
  public:
   virtual ~Objective();
@@ -24,6 +26,11 @@ class Objective {
   virtual void evaluate_platform(int platform, std::span<const PlatformAction> base,
                                  std::span<const PlatformAction> candidates,
                                  std::span<double> rewards) const;
+
+  // What the objective is made of, for searches that plan several steps
+  // ahead or keep the stand-off themselves (search/decision_context.hpp);
+  // null for objectives that are not a reward of the belief.
+  virtual const DecisionContext* context() const;
 };
 
 }  // namespace infosched

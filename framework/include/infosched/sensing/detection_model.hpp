@@ -19,6 +19,8 @@ class RangeDetectionModel {
   static ParameterSchema parameters();
 
   double at_range(double range_m) const;
+  // d at_range / d range_m.
+  double derivative_at_range(double range_m) const;
 
  private:
   double detection_probability_;

@@ -18,6 +18,7 @@
 #include "infosched/model/platform_pose.hpp"
 #include "infosched/sensing/birth_options.hpp"
 #include "infosched/sensing/measurement_space.hpp"
+#include "infosched/sensing/position_derivatives.hpp"
 #include "infosched/sensing/sensor_setting.hpp"
 
 namespace infosched {
@@ -72,6 +73,14 @@ class SensorModel {
   virtual GaussianMixture birth_density(const MeasurementVector& z, const PlatformPose& pose,
                                         const SensorSetting& setting,
                                         const BirthOptions& options) const = 0;
+
+  // Optional, for gradient-based planners: fills `out` with the linearisation
+  // at (x, pose, setting) and its analytic derivatives with respect to the
+  // platform's position, and returns true. The default returns false, and the
+  // framework takes central differences instead (position_derivatives.hpp);
+  // the conformance suite checks a sensor's own against them.
+  virtual bool position_derivatives(const StateVector& x, const PlatformPose& pose, const SensorSetting& setting,
+                                    LinearisationAtPose& out) const;
 };
 
 }  // namespace infosched

@@ -13,10 +13,14 @@
 
 #include "infosched/math/types.hpp"
 #include "infosched/reward/belief_view.hpp"
+#include "infosched/search/decision_context.hpp"
 
 namespace infosched {
 
-// The targets' positions at belief.time_s: one per (hypothesis, target).
+// The targets' weighted mean positions and velocities at belief.time_s: one
+// per (hypothesis, target).
+std::vector<StandOffTarget> stand_off_tracks(const BeliefView& belief);
+// Their positions only.
 std::vector<Vector2> stand_off_targets(const BeliefView& belief);
 
 // Distance at t + T from `targets` of a platform at `position` flying `velocity`.
