@@ -4,7 +4,11 @@ add_subdirectory(plugins)
 set(TEST_PLUGIN_DIR ${PROJECT_BINARY_DIR}/test_plugins)
 file(GLOB UNIT_SOURCES CONFIGURE_DEPENDS unit/*.cpp conformance/*.cpp)
 add_executable(infosched_tests ${UNIT_SOURCES})
-target_link_libraries(infosched_tests PRIVATE infosched::core GTest::gtest_main infosched_warnings)
+target_link_libraries(infosched_tests PRIVATE infosched::core GTest::gtest_main infosched_warnings Ceres::ceres)
+# horizon_planner_test differentiates the planner's objective with its own
+# Jet gradient (plugins/search/horizon/horizon_gradient.hpp).
+find_package(Ceres 2.1 REQUIRED)
+target_include_directories(infosched_tests PRIVATE ${PROJECT_SOURCE_DIR}/plugins/search/horizon)
 target_compile_definitions(infosched_tests PRIVATE
   INFOSCHED_TEST_PLUGIN_DIR="${TEST_PLUGIN_DIR}"
   INFOSCHED_BUILTIN_PLUGIN_DIR="${INFOSCHED_PLUGIN_OUTPUT_DIR}"
@@ -18,7 +22,7 @@ add_dependencies(infosched_tests infosched_test_no_manifest infosched_test_wrong
   infosched_sensor_aoa infosched_sensor_tdoa infosched_search_fixed infosched_search_random
   infosched_reward_renyi infosched_reward_kl infosched_reward_montecarlo
   infosched_search_grid infosched_search_coordinate infosched_search_joint infosched_search_weighted_best
-  infosched_search_nlopt)
+  infosched_search_nlopt infosched_search_horizon)
 gtest_discover_tests(infosched_tests DISCOVERY_TIMEOUT 120
   PROPERTIES ENVIRONMENT "INFOSCHED_PLUGIN_PATH=")
 

@@ -52,10 +52,11 @@ struct BuiltinSearchFactory {
   }
 };
 constexpr char kGrid[] = "grid", kCoordinate[] = "coordinate", kJoint[] = "joint", kWeightedBest[] = "weighted_best",
-               kNlopt[] = "nlopt";
+               kNlopt[] = "nlopt", kHorizon[] = "horizon";
 using SearchFactories =
     ::testing::Types<FixedFactory, RandomFactory, BuiltinSearchFactory<kGrid>, BuiltinSearchFactory<kCoordinate>,
-                     BuiltinSearchFactory<kJoint>, BuiltinSearchFactory<kWeightedBest>, BuiltinSearchFactory<kNlopt>>;
+                     BuiltinSearchFactory<kJoint>, BuiltinSearchFactory<kWeightedBest>, BuiltinSearchFactory<kNlopt>,
+                     BuiltinSearchFactory<kHorizon>>;
 INSTANTIATE_TYPED_TEST_SUITE_P(Builtin, SearchConformance, SearchFactories);
 
 TEST(ConformanceCanFail, SensorWithWrongJacobianFailsTheJacobianCheck) {

@@ -99,15 +99,27 @@ set_tests_properties(run.cardinality_with_clutter PROPERTIES DEPENDS cli.run_tra
 
 # Stand-off: paper B with 300 m for the scheduled policies. Without it the
 # coordinate policy's platforms come within metres of a target (run_b above).
+# The stand-off holds against the estimate at each t_k + T; the true distance
+# between decisions may fall short by the chord's sagitta (a 200 m step on a
+# 300 m circle: 17 m) plus the estimate's error early in a run (2 sigma, about
+# 80 m): at least 200 m. A continuous search with the constraint (nlopt, the
+# planner) flies along that boundary, the grid's correction farther out.
+set(STAND_OFF_FLOOR_M 200)
 cli_test(run_stand_off 0 "nlopt .*realisations in" ARGS run ${PAPER}/trajectory_stand_off.yaml --runs 20 --out ${RUN_OUT}/stand_off --no-plot)
 foreach(policy scheduled weighted_best nlopt)
   add_test(NAME run.stand_off_kept_${policy}
-    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_stand_off.py ${RUN_OUT}/stand_off ${policy} 240 C1 C2)
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_stand_off.py ${RUN_OUT}/stand_off ${policy} ${STAND_OFF_FLOOR_M} C1 C2)
   set_tests_properties(run.stand_off_kept_${policy} PROPERTIES DEPENDS cli.run_stand_off)
 endforeach()
 add_test(NAME run.without_stand_off_platforms_close_in
-  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_stand_off.py ${RUN_OUT}/run_b scheduled --closer-than 240 C1 C2)
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_stand_off.py ${RUN_OUT}/run_b scheduled --closer-than ${STAND_OFF_FLOOR_M} C1 C2)
 set_tests_properties(run.without_stand_off_platforms_close_in PROPERTIES DEPENDS cli.run_trajectory)
+# The horizon planner (h = 3) on paper B keeps it too, and runs end to end.
+cli_test(run_horizon_b 0 "horizon3 .*realisations in" ARGS run ${PROJECT_SOURCE_DIR}/configs/horizon/paper_b_planner.yaml
+  --runs 6 --policy scheduled --policy horizon3 --out ${RUN_OUT}/horizon_b --no-plot)
+add_test(NAME run.stand_off_kept_horizon3
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_stand_off.py ${RUN_OUT}/horizon_b horizon3 ${STAND_OFF_FLOOR_M} C1 C2)
+set_tests_properties(run.stand_off_kept_horizon3 PROPERTIES DEPENDS cli.run_horizon_b)
 
 # The stress suite (configs/stress), short versions. Clutter only: the share
 # of realisations with any reported track; docs/results.md asks <= 1% and the

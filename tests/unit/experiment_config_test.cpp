@@ -93,6 +93,49 @@ TEST(ExperimentConfig, AStandOffNeedsASteeredPlatformAndRoomToKeepIt) {
                                                      "ok.yaml", r));
 }
 
+// The planner (search plugin `horizon`): h outside 1..10, a reward without a
+// closed form or in joint mode, no reward, no platform with continuous
+// velocities: each a config error at the policy's search.
+TEST(ExperimentConfig, APlanningSearchNeedsAClosedFormRewardAndContinuousVelocities) {
+  const std::string from = "    search: {plugin: fixed}";
+  auto planner = [](const std::string& reward, const std::string& params, const std::string& velocities) {
+    return reward + "    search: {plugin: horizon" + params + "}\n    actions:\n      - {platform: west, velocities: " +
+           velocities + "}";
+  };
+  const std::string renyi = "    reward: {plugin: renyi}\n";
+  const std::string continuous = "{directions: 8, speeds: 2, continuous: true}";
+  for (const char* steps : {"0", "11", "2.5"}) {
+    const ConfigError e = error_of(good_with(from, planner(renyi, std::string(", params: {steps: ") + steps + "}", continuous)));
+    EXPECT_EQ(e.where().key_path, "policies[0].search.params.steps") << e.what();
+  }
+  auto build_error = [&](const std::string& text) {
+    auto r = registry();
+    const ExperimentConfig cfg = load_experiment_config_from_string(text, "planner.yaml", r);
+    try {
+      build_policies(cfg);
+    } catch (const ConfigError& e) {
+      return e;
+    }
+    ADD_FAILURE() << "no ConfigError for:\n" << text;
+    return ConfigError({}, "none");
+  };
+  ConfigError e = build_error(good_with(from, planner("", "", continuous)));
+  EXPECT_EQ(e.where().key_path, "policies[0].search") << e.what();
+  EXPECT_NE(e.problem().find("give the policy a `reward`"), std::string::npos) << e.what();
+  e = build_error(good_with(from, planner("    reward: {plugin: montecarlo}\n", "", continuous)));
+  EXPECT_NE(e.problem().find("'montecarlo' has none (use renyi or kl)"), std::string::npos) << e.what();
+  e = build_error(good_with(from, planner("    reward: {plugin: kl, params: {mode: joint}}\n", "", continuous)));
+  EXPECT_NE(e.problem().find("use mode: separable"), std::string::npos) << e.what();
+  e = build_error(good_with(from, planner(renyi, "", "{directions: 8, speeds: 2}")));
+  EXPECT_NE(e.problem().find("continuous velocities"), std::string::npos) << e.what();
+  // A platform that is not velocity-controlled cannot be given velocities at all.
+  ConfigError f = error_of(good_with(from, renyi + "    search: {plugin: horizon}\n    actions:\n      - {platform: east, velocities: " + continuous + "}"));
+  EXPECT_NE(f.problem().find("is not velocity-controlled"), std::string::npos) << f.what();
+  auto r = registry();
+  const ExperimentConfig ok = load_experiment_config_from_string(good_with(from, planner(renyi, ", params: {steps: 4}", continuous)), "ok.yaml", r);
+  EXPECT_NO_THROW(build_policies(ok));
+}
+
 TEST(ExperimentConfig, ReadsAGoodConfig) {
   auto r = registry();
   const auto cfg = load_experiment_config_from_string(kGood, "good.yaml", r);

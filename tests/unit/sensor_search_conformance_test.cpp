@@ -18,7 +18,7 @@ namespace {
 
 using conformance::LinearPositionSensor;
 
-enum class SensorDefect { kNone, kJacobian, kResidual, kNoise, kDetection, kSampling, kBirth, kNan };
+enum class SensorDefect { kNone, kJacobian, kPositionDerivatives, kResidual, kNoise, kDetection, kSampling, kBirth, kNan };
 
 // The linear position sensor with one thing wrong.
 class BrokenSensor final : public SensorModel {
@@ -43,6 +43,24 @@ class BrokenSensor final : public SensorModel {
     MeasurementMatrix r = ok_.noise_covariance(x, p, s);
     if (d_ == SensorDefect::kNoise) r(0, 1) = 2.0 * r(0, 0);  // not positive definite
     return r;
+  }
+  // The linear sensor's H and R do not depend on the platform position: all
+  // derivatives are zero (the defect: one that is not).
+  bool position_derivatives(const StateVector& x, const PlatformPose& p, const SensorSetting& s,
+                            LinearisationAtPose& out) const override {
+    out = conformance_zero_derivatives(jacobian(x, p, s), noise_covariance(x, p, s), detection_probability(x, p, s));
+    if (d_ == SensorDefect::kPositionDerivatives) out.d_jacobian[1](0, kX) = 1e-3;
+    return true;
+  }
+  static LinearisationAtPose conformance_zero_derivatives(const MeasurementJacobian& h, const MeasurementMatrix& r,
+                                                          double pd) {
+    LinearisationAtPose out;
+    out.jacobian = h;
+    out.noise = r;
+    out.detection = pd;
+    for (auto& d : out.d_jacobian) d = MeasurementJacobian::Zero(h.rows(), kStateDim);
+    for (auto& d : out.d_noise) d = MeasurementMatrix::Zero(r.rows(), r.cols());
+    return out;
   }
   MeasurementVector residual(const MeasurementVector& a, const MeasurementVector& b) const override {
     MeasurementVector r = ok_.residual(a, b);
@@ -76,6 +94,7 @@ TEST(SensorConformanceChecks, EachBrokenSensorFailsItsCheck) {
   test::expect_all_pass(conformance::check_sensor(BrokenSensor(SensorDefect::kNone), o), "sensor");
   const std::vector<std::pair<SensorDefect, std::string>> cases{
       {SensorDefect::kJacobian, "jacobian_matches_finite_differences"},
+      {SensorDefect::kPositionDerivatives, "position_derivatives_match_finite_differences"},
       {SensorDefect::kResidual, "residual_wraps_angles"},
       {SensorDefect::kNoise, "noise_spd_and_detection_probability"},
       {SensorDefect::kDetection, "noise_spd_and_detection_probability"},

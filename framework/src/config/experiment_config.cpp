@@ -541,6 +541,39 @@ Scenario build_scenario(const ExperimentConfig& config) {
   return s;
 }
 
+namespace {
+
+// A search that plans ahead differentiates the reward's closed form along the
+// plan and steers platforms with continuous velocities: say so at the search
+// if the policy gives it neither.
+void check_planning_policy(const ExperimentConfig& config, const PolicyConfig& pc, const Policy& p) {
+  const std::string search = "search plugin '" + pc.search.plugin.descriptor->name + "' plans ahead";
+  if (!p.reward) {
+    throw ConfigError(pc.search.where, search + " on the policy's reward; give the policy a `reward` (renyi or kl)");
+  }
+  const auto form = p.reward->divergence_form();
+  const std::string reward = pc.reward->plugin.descriptor->name;
+  if (!form) {
+    throw ConfigError(pc.search.where, search + " by differentiating the reward's closed form; reward plugin '" +
+                                           reward + "' has none (use renyi or kl)");
+  }
+  if (!form->separable) {
+    throw ConfigError(pc.search.where, search + " with separable rewards only; reward plugin '" + reward +
+                                           "' is in mode joint (use mode: separable)");
+  }
+  bool steers = false;
+  for (std::size_t i = 0; i < config.platforms.size(); ++i) {
+    steers = steers || (config.platforms[i].motion.controllable() && pc.platforms[i].continuous_velocity);
+  }
+  if (!steers) {
+    throw ConfigError(pc.search.where, search + " for velocity-controlled platforms with continuous velocities; "
+                                                "this policy has none (give a platform of motion type 'controlled' "
+                                                "`velocities: {directions: .., speeds: .., continuous: true}`)");
+  }
+}
+
+}  // namespace
+
 std::vector<Policy> build_policies(const ExperimentConfig& config) {
   std::vector<Policy> out;
   for (const auto& pc : config.policies) {
@@ -551,6 +584,7 @@ std::vector<Policy> build_policies(const ExperimentConfig& config) {
     p.platforms = pc.platforms;
     if (pc.reward) p.reward = try_create(*pc.reward, &PluginRegistry::create_reward);
     p.search = try_create(pc.search, &PluginRegistry::create_search);
+    if (p.search->capabilities().plans_ahead) check_planning_policy(config, pc, p);
     out.push_back(std::move(p));
   }
   return out;

@@ -1,6 +1,7 @@
 #include "infosched/conformance/sensor_checks.hpp"
 
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 #include "conformance/geometry_sampler.hpp"
@@ -86,6 +87,91 @@ CheckResult check_sensor_jacobian(const SensorModel& sensor, const SensorCheckOp
   std::ostringstream s;
   s << tested << " geometries, worst relative error " << worst << ", " << above_tolerance
     << " above " << o.jacobian_tolerance;
+  if (above_tolerance > tested / 50) {
+    return CheckResult::fail(name, s.str() + " (more than 2% of the geometries), e.g. at " + worst_case);
+  }
+  return CheckResult::pass(name, s.str());
+}
+
+CheckResult check_sensor_position_derivatives(const SensorModel& sensor, const SensorCheckOptions& o) {
+  const std::string name = "position_derivatives_match_finite_differences";
+  auto rng = make_keyed_generator(o.seed, 7);
+  constexpr double kClearlyWrong = 1e-2;
+  double worst = 0.0;
+  int tested = 0, above_tolerance = 0;
+  std::string worst_case;
+  for (int k = 0; k < o.geometries; ++k) {
+    const Geometry g = random_geometry(sensor, rng, 200.0, 20000.0);
+    LinearisationAtPose analytic;
+    LinearisationAtPose numeric;
+    try {
+      if (!sensor.position_derivatives(g.state, g.pose, g.setting, analytic)) {
+        return CheckResult::pass(name, "the sensor offers no analytic position derivatives (planners take central "
+                                       "differences)");
+      }
+      numeric = numeric_position_derivatives(sensor, g.state, g.pose, g.setting);
+    } catch (const DegenerateGeometryError&) {
+      continue;
+    }
+    ++tested;
+    // Each derivative relative to the scale of its value's change over the
+    // range (a derivative of exactly zero is compared absolutely to that scale).
+    const double range = std::max(1.0, (position_of(g.state) - g.pose.position).norm());
+    auto relative = [&](double a, double n, double value_scale) {
+      const double scale = std::max({std::abs(n), std::abs(a), value_scale / range, 1e-300});
+      return std::abs(a - n) / scale;
+    };
+    double err = 0.0;
+    std::string what;
+    auto track = [&](double e, const std::string& label) {
+      if (!(e <= err)) {
+        err = std::isfinite(e) ? e : std::numeric_limits<double>::infinity();
+        what = label;
+      }
+    };
+    if (analytic.jacobian.rows() != numeric.jacobian.rows() || analytic.noise.rows() != numeric.noise.rows()) {
+      return CheckResult::fail(name, "position_derivatives() filled a linearisation of another size than jacobian() "
+                                     "and noise_covariance() give");
+    }
+    for (int axis = 0; axis < 2; ++axis) {
+      const auto a = static_cast<std::size_t>(axis);
+      const std::string xy = axis == 0 ? "x" : "y";
+      if (analytic.d_jacobian[a].rows() != numeric.d_jacobian[a].rows() ||
+          analytic.d_noise[a].rows() != numeric.d_noise[a].rows()) {
+        return CheckResult::fail(name, "d/d" + xy + " of the Jacobian or noise has the wrong size");
+      }
+      const double h_scale = numeric.jacobian.norm();
+      for (int r = 0; r < numeric.jacobian.rows(); ++r) {
+        const double row_scale = std::max(numeric.d_jacobian[a].row(r).norm(), analytic.d_jacobian[a].row(r).norm());
+        const double e = (analytic.d_jacobian[a].row(r) - numeric.d_jacobian[a].row(r)).norm() /
+                         std::max({row_scale, h_scale / range, 1e-300});
+        track(e, "dH/d" + xy + " row " + std::to_string(r));
+      }
+      const double r_scale = numeric.noise.norm();
+      track((analytic.d_noise[a] - numeric.d_noise[a]).norm() /
+                std::max({numeric.d_noise[a].norm(), r_scale / range, 1e-300}),
+            "dR/d" + xy);
+      track(relative(analytic.d_detection[a], numeric.d_detection[a], numeric.detection), "dP_D/d" + xy);
+    }
+    track((analytic.jacobian - numeric.jacobian).norm() / std::max(numeric.jacobian.norm(), 1e-300), "H itself");
+    if (err > kClearlyWrong) {
+      std::ostringstream s;
+      s << what << " differs from central differences by " << err << " (relative) at " << describe(g);
+      return CheckResult::fail(name, s.str());
+    }
+    if (err > o.jacobian_tolerance) {
+      ++above_tolerance;
+      if (worst_case.empty()) worst_case = describe(g);
+    }
+    worst = std::max(worst, err);
+  }
+  if (tested < o.geometries / 2) {
+    return CheckResult::fail(name, "only " + std::to_string(tested) + " of " + std::to_string(o.geometries) +
+                                       " random geometries could be evaluated");
+  }
+  std::ostringstream s;
+  s << tested << " geometries, worst relative error " << worst << ", " << above_tolerance << " above "
+    << o.jacobian_tolerance;
   if (above_tolerance > tested / 50) {
     return CheckResult::fail(name, s.str() + " (more than 2% of the geometries), e.g. at " + worst_case);
   }
@@ -355,7 +441,8 @@ CheckResult check_sensor_degenerate_geometry(const SensorModel& sensor,
 }
 
 CheckReport check_sensor(const SensorModel& sensor, const SensorCheckOptions& o) {
-  return {check_sensor_jacobian(sensor, o),       check_sensor_residual(sensor, o),
+  return {check_sensor_jacobian(sensor, o),       check_sensor_position_derivatives(sensor, o),
+          check_sensor_residual(sensor, o),
           check_sensor_noise_and_detection(sensor, o), check_sensor_sampling(sensor, o),
           check_sensor_birth(sensor, o),          check_sensor_degenerate_geometry(sensor, o)};
 }

@@ -3,7 +3,11 @@
 // then for each velocity-controlled platform in turn (others held) maximises
 // the objective over (speed, heading) in [0, v_max] x [-pi, pi] with a
 // derivative-free NLopt algorithm. A result below the grid's is discarded, so
-// it never scores below the best grid action.
+// it never scores below the best grid action. With a stand-off (the
+// decision context's), the distance to each target is an inequality
+// constraint: COBYLA takes it directly, any other algorithm runs inside
+// NLopt's augmented Lagrangian (AUGLAG); a result that still breaks it is
+// discarded like one that scores below the grid.
 
 #include <nlopt.hpp>
 
@@ -15,6 +19,7 @@
 #include "infosched/plugin/manifest.hpp"
 #include "infosched/search/action_search.hpp"
 #include "infosched/search/coordinate_step.hpp"
+#include "infosched/search/decision_context.hpp"
 
 namespace {
 
@@ -41,6 +46,20 @@ struct PlatformProblem {
   std::size_t platform;
   int evaluations = 0;
 };
+
+// D - |rho + v(x) T - target| <= 0: the platform keeps the stand-off.
+struct StandOffConstraint {
+  Vector2 position;
+  double step_s;
+  Vector2 target;
+  double stand_off_m;
+};
+
+double stand_off_constraint(unsigned, const double* x, double*, void* data) {
+  const auto* c = static_cast<const StandOffConstraint*>(data);
+  const Vector2 v(x[0] * std::cos(x[1]), x[0] * std::sin(x[1]));
+  return c->stand_off_m - (c->position + c->step_s * v - c->target).norm();
+}
 
 double polar_objective(unsigned, const double* x, double*, void* data) {
   auto* p = static_cast<PlatformProblem*>(data);
@@ -74,8 +93,26 @@ class NloptSearch final : public ActionSearch {
       PlatformProblem problem{&objective, &trial, static_cast<std::size_t>(p)};
       const Vector2 v0 = r.action[static_cast<std::size_t>(p)].velocity;
       std::vector<double> x{std::min(v0.norm(), s.max_speed_mps()), v0.norm() > 0 ? std::atan2(v0.y(), v0.x()) : 0.0};
+      const std::vector<double> start = x;
+      // The stand-off constraints of this platform (none without a context).
+      std::vector<StandOffConstraint> constraints;
+      const DecisionContext* context = objective.context();
+      if (context != nullptr && context->stand_off_m > 0.0) {
+        for (const auto& t : context->stand_off_targets) {
+          constraints.push_back({context->platforms[static_cast<std::size_t>(p)].now.position, context->step_s,
+                                 t.position, context->stand_off_m});
+        }
+      }
       try {
-        nlopt::opt opt(algorithm_, 2);
+        const bool wrapped = !constraints.empty() && algorithm_ != nlopt::LN_COBYLA;
+        nlopt::opt opt(wrapped ? nlopt::AUGLAG : algorithm_, 2);
+        if (wrapped) {
+          nlopt::opt local(algorithm_, 2);
+          local.set_xtol_rel(xtol_rel_);
+          local.set_maxeval(max_evaluations_);
+          opt.set_local_optimizer(local);
+        }
+        for (auto& c : constraints) opt.add_inequality_constraint(stand_off_constraint, &c, 1e-6);
         opt.set_lower_bounds({0.0, -kPi});
         opt.set_upper_bounds({s.max_speed_mps(), kPi});
         opt.set_max_objective(polar_objective, &problem);
@@ -88,7 +125,14 @@ class NloptSearch final : public ActionSearch {
         trial[static_cast<std::size_t>(p)].velocity = {x[0] * std::cos(x[1]), x[0] * std::sin(x[1])};
         value = objective.evaluate(trial);
         ++problem.evaluations;
-        if (value > best) {
+        // A start that breaks the stand-off (a space the framework did not
+        // filter) loses to any result that keeps it.
+        bool keeps = true, start_keeps = true;
+        for (auto& c : constraints) {
+          keeps = keeps && stand_off_constraint(2, x.data(), nullptr, &c) <= 1e-6;
+          start_keeps = start_keeps && stand_off_constraint(2, start.data(), nullptr, &c) <= 1e-6;
+        }
+        if (keeps && (value > best || !start_keeps)) {
           best = value;
           r.action = trial;
         }

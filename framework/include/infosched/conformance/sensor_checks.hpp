@@ -30,6 +30,12 @@ struct SensorCheckOptions {
 // may differ by more than 1e-2 (relative, per row), and at most 2% by more than
 // jacobian_tolerance (rounding near singular geometry).
 CheckResult check_sensor_jacobian(const SensorModel& sensor, const SensorCheckOptions& o = {});
+// A sensor's own position_derivatives() (if it offers them) agree with
+// central differences of jacobian(), noise_covariance() and
+// detection_probability() in the platform position, the same way: none off by
+// more than 1e-2 (relative to the derivative's scale), at most 2% beyond
+// jacobian_tolerance. Passes (saying so) for a sensor that offers none.
+CheckResult check_sensor_position_derivatives(const SensorModel& sensor, const SensorCheckOptions& o = {});
 // residual(z, z) = 0, angle components wrapped to (-pi, pi] (also across +-pi),
 // linear components antisymmetric.
 CheckResult check_sensor_residual(const SensorModel& sensor, const SensorCheckOptions& o = {});

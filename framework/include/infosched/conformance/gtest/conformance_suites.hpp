@@ -52,6 +52,9 @@ TYPED_TEST_SUITE_P(SensorConformance);
 TYPED_TEST_P(SensorConformance, JacobianMatchesFiniteDifferences) {
   INFOSCHED_EXPECT_CHECK(check_sensor_jacobian(*this->sensor_, this->options_));
 }
+TYPED_TEST_P(SensorConformance, PositionDerivativesMatchFiniteDifferences) {
+  INFOSCHED_EXPECT_CHECK(check_sensor_position_derivatives(*this->sensor_, this->options_));
+}
 TYPED_TEST_P(SensorConformance, ResidualWrapsAngles) {
   INFOSCHED_EXPECT_CHECK(check_sensor_residual(*this->sensor_, this->options_));
 }
@@ -68,7 +71,7 @@ TYPED_TEST_P(SensorConformance, DegenerateGeometryIsReported) {
   INFOSCHED_EXPECT_CHECK(check_sensor_degenerate_geometry(*this->sensor_, this->options_));
 }
 REGISTER_TYPED_TEST_SUITE_P(SensorConformance, JacobianMatchesFiniteDifferences,
-                            ResidualWrapsAngles, NoiseIsSpdAndDetectionIsAProbability,
+                            PositionDerivativesMatchFiniteDifferences, ResidualWrapsAngles, NoiseIsSpdAndDetectionIsAProbability,
                             SamplingMatchesNoiseModel, BirthDensityCoversTruth,
                             DegenerateGeometryIsReported);
 
