@@ -7,6 +7,9 @@
 // - the Monte Carlo reward on the same decision at about 1% standard error.
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
+#include <chrono>
+
 #include "infosched/config/experiment_config.hpp"
 #include "infosched/conformance/load_plugin.hpp"
 #include "infosched/policy/reward_objective.hpp"
@@ -120,6 +123,19 @@ ActionSpace space_for(const Decision& d, const Policy& p) {
   return ActionSpace(std::move(spaces));
 }
 
+DecisionContext context_for(const Decision& d, const Policy& p, const BeliefView& belief,
+                            const std::vector<double>& previous_plan) {
+  DecisionContext context;
+  context.belief = &belief;
+  context.reward = p.reward.get();
+  context.platforms = d.platforms;
+  context.step_s = p.lookahead_s;
+  context.stand_off_m = p.stand_off_m;
+  if (p.stand_off_m > 0.0) context.stand_off_targets = stand_off_tracks(belief);
+  context.previous_plan = previous_plan;
+  return context;
+}
+
 // One decision of `policy_name` on the belief `belief_policy`'s run has at
 // `until_s` (the same belief for every search compared on it).
 void BM_DecisionOn(benchmark::State& state, const char* config_name, const char* belief_policy,
@@ -132,26 +148,38 @@ void BM_DecisionOn(benchmark::State& state, const char* config_name, const char*
   JointAction previous;
   for (int j = 0; j < space.platform_count(); ++j) previous.push_back(space.platform(j).action(0));
   auto rng = make_keyed_generator(2);
-  double evaluations = 0.0, decisions = 0.0;
-  for (auto _ : state) {
+  double evaluations = 0.0;
+  std::vector<double> times_us;
+  // A planner's previous plan, as at every decision of a run after the first
+  // (its shifted copy is one of the starts).
+  std::vector<double> previous_plan;
+  for (int warm = 0; warm < 2; ++warm) {
     const BeliefView belief = d->tracker->belief(d->time_s + p->lookahead_s);
-    DecisionContext context;
-    context.belief = &belief;
-    context.reward = p->reward.get();
-    context.platforms = d->platforms;
-    context.step_s = p->lookahead_s;
-    context.stand_off_m = p->stand_off_m;
-    if (p->stand_off_m > 0.0) context.stand_off_targets = stand_off_tracks(belief);
+    DecisionContext context = context_for(*d, *p, belief, previous_plan);
+    const RewardObjective objective(*p->reward, belief, d->platforms, p->lookahead_s, rng, &context);
+    previous_plan = p->search->search(objective, space, previous, rng).plan;
+  }
+  for (auto _ : state) {
+    const auto started = std::chrono::steady_clock::now();
+    const BeliefView belief = d->tracker->belief(d->time_s + p->lookahead_s);
+    const DecisionContext context = context_for(*d, *p, belief, previous_plan);
     const RewardObjective objective(*p->reward, belief, d->platforms, p->lookahead_s, rng, &context);
     const SearchResult r = p->search->search(objective, space, previous, rng);
-    evaluations += r.evaluations;
-    ++decisions;
     benchmark::DoNotOptimize(r.reward);
+    times_us.push_back(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - started).count());
+    evaluations += r.evaluations;
   }
-  state.counters["evaluations"] = decisions > 0 ? evaluations / decisions : 0.0;
+  std::sort(times_us.begin(), times_us.end());
+  const auto quantile = [&](double q) {
+    return times_us.empty() ? 0.0 : times_us[static_cast<std::size_t>(q * static_cast<double>(times_us.size() - 1))];
+  };
+  state.counters["evaluations"] = times_us.empty() ? 0.0 : evaluations / static_cast<double>(times_us.size());
+  state.counters["p50_us"] = quantile(0.5);
+  state.counters["p99_us"] = quantile(0.99);
   state.counters["belief_components"] =
       static_cast<double>(d->tracker->belief(d->time_s + p->lookahead_s).components.size());
 }
+
 void BM_Decision(benchmark::State& state, const char* config_name, const char* policy_name, double until_s) {
   BM_DecisionOn(state, config_name, policy_name, policy_name, until_s);
 }

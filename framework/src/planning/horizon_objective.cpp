@@ -220,11 +220,11 @@ double HorizonObjective::prepare(std::span<const double> parameters) {
         if (!m.valid[c]) continue;
         const LinearisationAtPose& l = m.linearisation[c];
         m.scalar = m.scalar && l.jacobian.rows() == 1;
-        for (int col = 0; col < 4; ++col) {
-          used[static_cast<std::size_t>(col)] = used[static_cast<std::size_t>(col)] ||
-                                                !l.jacobian.col(col).isZero(0.0) ||
-                                                !l.d_jacobian[0].col(col).isZero(0.0) ||
-                                                !l.d_jacobian[1].col(col).isZero(0.0);
+        for (int row = 0; row < l.jacobian.rows(); ++row) {
+          for (int col = 0; col < 4; ++col) {
+            used[static_cast<std::size_t>(col)] = used[static_cast<std::size_t>(col)] || l.jacobian(row, col) != 0.0 ||
+                                                  l.d_jacobian[0](row, col) != 0.0 || l.d_jacobian[1](row, col) != 0.0;
+          }
         }
       }
       m.column_count = 0;

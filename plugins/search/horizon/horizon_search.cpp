@@ -205,7 +205,7 @@ std::vector<PluginDescriptor> plugins() {
            .defaults_to(std::int64_t{3})
            .at_least(1)
            .at_most(kMaxPlanSteps),
-       ParameterSpec::integer("max_iterations", "", "L-BFGS iterations per start").defaults_to(std::int64_t{20}).at_least(1),
+       ParameterSpec::integer("max_iterations", "", "L-BFGS iterations per start").defaults_to(std::int64_t{10}).at_least(1),
        ParameterSpec::integer("random_starts", "", "random plans tried besides the grid's and the previous plan")
            .defaults_to(std::int64_t{0})
            .at_least(0),
