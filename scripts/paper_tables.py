@@ -31,7 +31,7 @@ def tables(out_dir):
                    f"{fmt(p['pcrlb_position_m'])} | {fmt(p['rms_over_pcrlb_paired'], 2)} | {fmt(p['nees_mean'], 2)} | "
                    f"{100 * p['final_cardinality_correct']:.1f}% | {fmt(d['median'], 0)} / {fmt(d['p99'], 0)} |")
     windows = list(s["policies"][0][f"paired_vs_{ref}"].keys())
-    out += ["", f"Paired against {ref} (MSE difference, m², 95% interval; RMS over the window, m):", "",
+    out += ["", f"Paired against {ref} (MSE difference, m², 95% interval, and as a share of {ref}'s MSE; RMS over the window, m):", "",
             "| policy | " + " | ".join(f"{w} [{s['policies'][0][f'paired_vs_{ref}'][w]['from_s']:g}, "
                                        f"{s['policies'][0][f'paired_vs_{ref}'][w]['to_s']:g}] s: RMS | MSE difference"
                                        for w in windows) + " |",
@@ -40,7 +40,10 @@ def tables(out_dir):
         cells = []
         for w in windows:
             c = p[f"paired_vs_{ref}"][w]
-            diff = "—" if p["name"] == ref else f"{c['mse_difference_m2']:.0f} ± {c['mse_difference_ci95_m2']:.0f}"
+            ref_mse = c["reference_rms_position_m"] ** 2
+            diff = "—" if p["name"] == ref else (
+                f"{c['mse_difference_m2']:.0f} ± {c['mse_difference_ci95_m2']:.0f} "
+                f"({100 * c['mse_difference_m2'] / ref_mse:+.0f} ± {100 * c['mse_difference_ci95_m2'] / ref_mse:.0f}%)")
             cells += [fmt(c["rms_position_m"]), diff]
         out.append(f"| {p['name']} | " + " | ".join(cells) + " |")
     return "\n".join(out) + "\n"

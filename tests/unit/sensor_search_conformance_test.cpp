@@ -106,14 +106,17 @@ TEST(SensorConformanceChecks, EachBrokenSensorFailsItsCheck) {
   }
 }
 
-enum class SearchDefect { kNone, kNondeterministic, kWrongReward };
+enum class SearchDefect { kNone, kNondeterministic, kWrongReward, kIgnoresStandOff };
 
 // Exhaustive over the grid (correct), or with one thing wrong.
 class BrokenSearch final : public ActionSearch {
  public:
   explicit BrokenSearch(SearchDefect d) : d_(d) {}
   SearchCapabilities capabilities() const override {
-    return {.optimises = true, .exhaustive = true, .continuous_velocity = false};
+    return {.optimises = true,
+            .exhaustive = true,
+            .continuous_velocity = false,
+            .plans_ahead = d_ == SearchDefect::kIgnoresStandOff};
   }
   SearchResult search(const Objective& f, const ActionSpace& space, std::span<const PlatformAction>,
                       RandomGenerator& rng) const override {
@@ -144,6 +147,11 @@ class BrokenSearch final : public ActionSearch {
       for (int p = 0; p < space.platform_count(); ++p) best.action.push_back(space.platform(p).action(0));
       best.reward = f.evaluate(best.action);
     }
+    // Claims to plan ahead, but flies straight on whatever the stand-off.
+    if (d_ == SearchDefect::kIgnoresStandOff && f.context() != nullptr && space.platform(0).continuous_velocity()) {
+      best.action[0].velocity = {space.platform(0).max_speed_mps(), 0.0};
+      best.reward = f.evaluate(best.action);
+    }
     (void)rng;
     return best;
   }
@@ -157,7 +165,8 @@ TEST(SearchConformanceChecks, EachBrokenSearchFailsItsCheck) {
   test::expect_all_pass(conformance::check_search(BrokenSearch(SearchDefect::kNone), o), "search");
   const std::vector<std::pair<SearchDefect, std::string>> cases{
       {SearchDefect::kNondeterministic, "deterministic_for_a_seed"},
-      {SearchDefect::kWrongReward, "reported_reward_matches_objective"}};
+      {SearchDefect::kWrongReward, "reported_reward_matches_objective"},
+      {SearchDefect::kIgnoresStandOff, "works_with_a_decision_context"}};
   for (const auto& [defect, check] : cases) {
     test::expect_check_fails(conformance::check_search(BrokenSearch(defect), o), check, "search");
   }

@@ -7,6 +7,10 @@
 #include <sstream>
 
 #include "conformance/geometry_sampler.hpp"
+#include "infosched/conformance/linear_position_sensor.hpp"
+#include "infosched/policy/reward_objective.hpp"
+#include "infosched/reward/closed_form_reward.hpp"
+#include "infosched/search/decision_context.hpp"
 
 namespace infosched::conformance {
 
@@ -266,9 +270,96 @@ CheckResult check_search_reports_reward(const ActionSearch& search, const Search
              : CheckResult::skip(name, "the search reports no reward");
 }
 
+CheckResult check_search_with_decision_context(const ActionSearch& search, const SearchCheckOptions& o) {
+  const std::string name = "works_with_a_decision_context";
+  const LinearPositionSensor sensor(25.0);
+  const ClosedFormReward reward(
+      RewardMode::kSeparable, [](const StackedMatrix& psi) { return expected_renyi(psi, 0.5); },
+      [](double psi) { return expected_renyi(psi, 0.5); }, Linearisation::kJacobian,
+      DivergenceForm{.kind = DivergenceForm::Kind::kRenyi, .alpha = 0.5});
+  auto rng = make_keyed_generator(o.seed, 27);
+  BeliefView belief;
+  belief.time_s = 2.0;
+  belief.process_noise_q = 0.5;
+  belief.hypothesis_probabilities = {1.0};
+  const Vector2 centres[2] = {{400.0, 0.0}, {-2000.0, 1500.0}};
+  for (int t = 0; t < 2; ++t) {
+    for (int i = 0; i < 3; ++i) {
+      BeliefComponent c;
+      c.weight = 1.0 / 6.0;
+      c.target = t;
+      c.mean << centres[t].x() + 50.0 * uniform(rng, -1.0, 1.0), 3.0, centres[t].y() + 50.0 * uniform(rng, -1.0, 1.0), -2.0;
+      c.covariance = Eigen::Vector4d(900.0 * (1 + i), 25.0, 400.0 * (1 + i), 25.0).asDiagonal();
+      belief.components.push_back(c);
+    }
+  }
+  std::vector<PlatformAtDecision> platforms(2);
+  platforms[0].controlled = true;
+  platforms[0].sensors = {&sensor};
+  platforms[1].now.position = {-500.0, -500.0};
+  platforms[1].sensors = {&sensor};
+  for (int n = 1; n <= kMaxPlanSteps; ++n) {
+    PlatformPose pose;
+    pose.position = Vector2(-500.0, -500.0) + Vector2(20.0, 0.0) * (2.0 * n);
+    pose.time_s = 2.0 * n;
+    platforms[1].scripted_path.push_back(pose);
+  }
+  platforms[1].scripted_future = platforms[1].scripted_path[0];
+  DecisionContext context;
+  context.belief = &belief;
+  context.reward = &reward;
+  context.platforms = platforms;
+  context.step_s = 2.0;
+  context.stand_off_m = 300.0;
+  context.stand_off_targets = {{{400.0, 0.0}, {3.0, -2.0}}, {{-2000.0, 1500.0}, {3.0, -2.0}}};
+  const ActionSpace space(std::vector<PlatformActionSpace>{
+      PlatformActionSpace({{0, {SensorSetting{}}}}, velocity_set(8, 3, 100.0), 100.0),
+      PlatformActionSpace({{0, {SensorSetting{}}}}, {Vector2(20.0, 0.0)})});
+  auto run = [&](std::uint64_t seed, std::span<const double> previous_plan, SearchResult& out) {
+    DecisionContext c = context;
+    c.previous_plan = previous_plan;
+    auto search_rng = make_keyed_generator(seed, 28);
+    const RewardObjective objective(reward, belief, platforms, 2.0, search_rng, &c);
+    const std::string problem = run_checked(search, objective, space, search_rng, out);
+    if (!problem.empty()) return problem;
+    std::string why;
+    if (!space.contains(out.action, 1e-6, &why)) return "the result is outside the action space: " + why;
+    if (out.reward) {
+      const double actual = objective.evaluate(out.action);
+      if (std::abs(*out.reward - actual) > 1e-9 * (1.0 + std::abs(actual))) {
+        return "reported reward " + std::to_string(*out.reward) + ", the objective at the action is " +
+               std::to_string(actual);
+      }
+    }
+    return std::string();
+  };
+  SearchResult first, again, next;
+  if (auto p = run(1, {}, first); !p.empty()) return CheckResult::fail(name, p);
+  if (auto p = run(1, {}, again); !p.empty()) return CheckResult::fail(name, p);
+  if (!(first.action == again.action)) return CheckResult::fail(name, "the same seed gave another action");
+  if (auto p = run(2, first.plan, next); !p.empty()) {
+    return CheckResult::fail(name, "with its own plan handed back as previous_plan: " + p);
+  }
+  if (search.capabilities().plans_ahead) {
+    for (const SearchResult* r : {&first, &next}) {
+      const Vector2 at = platforms[0].now.position + 2.0 * (*r).action[0].velocity;
+      for (const auto& t : context.stand_off_targets) {
+        if ((at - t.position).norm() < context.stand_off_m - 1e-6) {
+          std::ostringstream s;
+          s << "a search that plans ahead must keep the stand-off itself: the platform ends the step "
+            << (at - t.position).norm() << " m from a target (stand-off 300 m)";
+          return CheckResult::fail(name, s.str());
+        }
+      }
+    }
+  }
+  return CheckResult::pass(name);
+}
+
 CheckReport check_search(const ActionSearch& search, const SearchCheckOptions& o) {
   return {check_search_inside_space(search, o), check_search_deterministic(search, o),
-          check_search_finds_optimum(search, o), check_search_reports_reward(search, o)};
+          check_search_finds_optimum(search, o), check_search_reports_reward(search, o),
+          check_search_with_decision_context(search, o)};
 }
 
 }  // namespace infosched::conformance

@@ -25,6 +25,16 @@ CheckResult check_search_finds_optimum(const ActionSearch& search, const SearchC
 // A reported reward equals the objective at the returned action.
 CheckResult check_search_reports_reward(const ActionSearch& search, const SearchCheckOptions& o = {});
 
+// With a DecisionContext (Objective::context(): a belief of two targets seen
+// by 2-D position sensors, the Renyi closed form, one controlled platform with
+// continuous velocities and a scripted one, a 300 m stand-off from a target
+// the unconstrained search would approach), the search's result is inside
+// the space, the same for the same seed, its reported reward the objective's;
+// its plan, handed back as the next decision's previous_plan, is accepted. A
+// search that plans ahead (SearchCapabilities::plans_ahead) must also keep the
+// stand-off itself.
+CheckResult check_search_with_decision_context(const ActionSearch& search, const SearchCheckOptions& o = {});
+
 CheckReport check_search(const ActionSearch& search, const SearchCheckOptions& o = {});
 
 }  // namespace infosched::conformance

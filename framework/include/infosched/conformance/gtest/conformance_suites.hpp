@@ -127,8 +127,11 @@ TYPED_TEST_P(SearchConformance, FindsOptimum) {
 TYPED_TEST_P(SearchConformance, ReportedRewardMatchesObjective) {
   INFOSCHED_EXPECT_CHECK(check_search_reports_reward(*this->search_, this->options_));
 }
+TYPED_TEST_P(SearchConformance, WorksWithADecisionContext) {
+  INFOSCHED_EXPECT_CHECK(check_search_with_decision_context(*this->search_, this->options_));
+}
 REGISTER_TYPED_TEST_SUITE_P(SearchConformance, ResultInsideActionSpace, DeterministicForASeed,
-                            FindsOptimum, ReportedRewardMatchesObjective);
+                            FindsOptimum, ReportedRewardMatchesObjective, WorksWithADecisionContext);
 
 // A test program need not instantiate every kind.
 GTEST_ALLOW_UNINSTANTIATED_PARAMETERIZED_TEST(SensorConformance);
