@@ -27,6 +27,42 @@ std::string describe(const Geometry& g) {
 }
 }  // namespace
 
+namespace {
+
+// The verdict of a derivative check over random geometries: no geometry may
+// be clearly wrong (checked by the caller), and at most 2% may miss the tight
+// tolerance (rounding near singular geometry).
+struct DerivativeTally {
+  int tested = 0;
+  int above_tolerance = 0;
+  double worst = 0.0;
+  std::string worst_case;
+
+  void add(double err, double tolerance, const std::string& where) {
+    ++tested;
+    if (err > tolerance) {
+      ++above_tolerance;
+      if (worst_case.empty()) worst_case = where;
+    }
+    worst = std::max(worst, err);
+  }
+
+  CheckResult verdict(const std::string& name, int geometries, double tolerance) const {
+    if (tested < geometries / 2) {
+      return CheckResult::fail(name, "only " + std::to_string(tested) + " of " + std::to_string(geometries) +
+                                         " random geometries could be evaluated");
+    }
+    std::ostringstream s;
+    s << tested << " geometries, worst relative error " << worst << ", " << above_tolerance << " above " << tolerance;
+    if (above_tolerance > tested / 50) {
+      return CheckResult::fail(name, s.str() + " (more than 2% of the geometries), e.g. at " + worst_case);
+    }
+    return CheckResult::pass(name, s.str());
+  }
+};
+
+}  // namespace
+
 CheckResult check_sensor_jacobian(const SensorModel& sensor, const SensorCheckOptions& o) {
   const std::string name = "jacobian_matches_finite_differences";
   auto rng = make_keyed_generator(o.seed, 1);
@@ -35,9 +71,7 @@ CheckResult check_sensor_jacobian(const SensorModel& sensor, const SensorCheckOp
   // gradient vanishes) rounding in h swamps the differences: a few such cases
   // may miss the tight tolerance, but none may be far off, as a wrong Jacobian is.
   constexpr double kClearlyWrong = 1e-2;
-  double worst = 0.0;
-  int tested = 0, above_tolerance = 0;
-  std::string worst_case;
+  DerivativeTally tally;
   for (int k = 0; k < o.geometries; ++k) {
     const Geometry g = random_geometry(sensor, rng, 200.0, 20000.0);
     MeasurementJacobian analytic;
@@ -61,7 +95,7 @@ CheckResult check_sensor_jacobian(const SensorModel& sensor, const SensorCheckOp
                                          "x" + std::to_string(analytic.cols()) + ", expected " +
                                          std::to_string(d) + "x4");
     }
-    ++tested;
+    double geometry_err = 0.0;
     for (int r = 0; r < d; ++r) {
       const double scale = numeric.row(r).norm();
       const double err = (analytic.row(r) - numeric.row(r)).norm() / std::max(scale, 1e-300);
@@ -72,34 +106,18 @@ CheckResult check_sensor_jacobian(const SensorModel& sensor, const SensorCheckOp
           << "], numeric [" << numeric.row(r) << "]";
         return CheckResult::fail(name, s.str());
       }
-      if (err > o.jacobian_tolerance) {
-        ++above_tolerance;
-        if (worst_case.empty()) worst_case = describe(g);
-      }
-      worst = std::max(worst, err);
+      geometry_err = std::max(geometry_err, err);
     }
+    tally.add(geometry_err, o.jacobian_tolerance, describe(g));
   }
-  if (tested < o.geometries / 2) {
-    return CheckResult::fail(name, "only " + std::to_string(tested) + " of " +
-                                       std::to_string(o.geometries) +
-                                       " random geometries could be evaluated");
-  }
-  std::ostringstream s;
-  s << tested << " geometries, worst relative error " << worst << ", " << above_tolerance
-    << " above " << o.jacobian_tolerance;
-  if (above_tolerance > tested / 50) {
-    return CheckResult::fail(name, s.str() + " (more than 2% of the geometries), e.g. at " + worst_case);
-  }
-  return CheckResult::pass(name, s.str());
+  return tally.verdict(name, o.geometries, o.jacobian_tolerance);
 }
 
 CheckResult check_sensor_position_derivatives(const SensorModel& sensor, const SensorCheckOptions& o) {
   const std::string name = "position_derivatives_match_finite_differences";
   auto rng = make_keyed_generator(o.seed, 7);
   constexpr double kClearlyWrong = 1e-2;
-  double worst = 0.0;
-  int tested = 0, above_tolerance = 0;
-  std::string worst_case;
+  DerivativeTally tally;
   for (int k = 0; k < o.geometries; ++k) {
     const Geometry g = random_geometry(sensor, rng, 200.0, 20000.0);
     LinearisationAtPose analytic;
@@ -113,7 +131,6 @@ CheckResult check_sensor_position_derivatives(const SensorModel& sensor, const S
     } catch (const DegenerateGeometryError&) {
       continue;
     }
-    ++tested;
     // Each derivative relative to the scale of its value's change over the
     // range (a derivative of exactly zero is compared absolutely to that scale).
     const double range = std::max(1.0, (position_of(g.state) - g.pose.position).norm());
@@ -159,23 +176,9 @@ CheckResult check_sensor_position_derivatives(const SensorModel& sensor, const S
       s << what << " differs from central differences by " << err << " (relative) at " << describe(g);
       return CheckResult::fail(name, s.str());
     }
-    if (err > o.jacobian_tolerance) {
-      ++above_tolerance;
-      if (worst_case.empty()) worst_case = describe(g);
-    }
-    worst = std::max(worst, err);
+    tally.add(err, o.jacobian_tolerance, describe(g));
   }
-  if (tested < o.geometries / 2) {
-    return CheckResult::fail(name, "only " + std::to_string(tested) + " of " + std::to_string(o.geometries) +
-                                       " random geometries could be evaluated");
-  }
-  std::ostringstream s;
-  s << tested << " geometries, worst relative error " << worst << ", " << above_tolerance << " above "
-    << o.jacobian_tolerance;
-  if (above_tolerance > tested / 50) {
-    return CheckResult::fail(name, s.str() + " (more than 2% of the geometries), e.g. at " + worst_case);
-  }
-  return CheckResult::pass(name, s.str());
+  return tally.verdict(name, o.geometries, o.jacobian_tolerance);
 }
 
 CheckResult check_sensor_residual(const SensorModel& sensor, const SensorCheckOptions& o) {

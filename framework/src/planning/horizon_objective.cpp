@@ -111,9 +111,8 @@ HorizonObjective::HorizonObjective(const DecisionContext& context, const ActionS
 std::vector<double> HorizonObjective::parameters_holding(std::span<const PlatformAction> joint) const {
   std::vector<double> out(static_cast<std::size_t>(parameter_count()));
   for (std::size_t i = 0; i < planned_.size(); ++i) {
-    const Vector2 v = joint[static_cast<std::size_t>(planned_[i])].velocity;
-    const double ratio = std::min(v.norm() / max_speed_[i], 1.0 - 1e-6);
-    const Vector2 q = v.norm() > 0.0 ? Vector2(std::atanh(ratio) * v.normalized()) : Vector2::Zero();
+    const Vector2 q =
+        horizon_detail::unsquash(joint[static_cast<std::size_t>(planned_[i])].velocity, max_speed_[i]);
     for (int step = 0; step < steps_; ++step) {
       const std::size_t at = 2 * (static_cast<std::size_t>(step) * planned_.size() + i);
       out[at] = q.x();

@@ -168,9 +168,7 @@ class HorizonSearch final : public ActionSearch {
       if (!s.continuous_velocity()) continue;
       platforms.push_back(p);
       speeds.push_back(s.max_speed_mps());
-      const Vector2 v = grid[static_cast<std::size_t>(p)].velocity;
-      const double ratio = std::min(v.norm() / s.max_speed_mps(), 1.0 - 1e-6);
-      const Vector2 q = v.norm() > 0.0 ? Vector2(std::atanh(ratio) * v.normalized()) : Vector2::Zero();
+      const Vector2 q = horizon_detail::unsquash(grid[static_cast<std::size_t>(p)].velocity, s.max_speed_mps());
       x.push_back(q.x());
       x.push_back(q.y());
     }

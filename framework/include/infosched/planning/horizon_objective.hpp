@@ -28,6 +28,7 @@
 // position (LinearisationAtPose), which is exact for the first derivatives at
 // the point prepare() was called with.
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <span>
@@ -181,6 +182,12 @@ Eigen::Matrix<T, 2, 1> squash(const T& qx, const T& qy, double max_speed) {
     scale = tanh(r) / r;
   }
   return {max_speed * scale * qx, max_speed * scale * qy};
+}
+
+// The parameters q of velocity v (|v| < v_max; at v_max, just inside).
+inline Vector2 unsquash(const Vector2& v, double max_speed) {
+  const double ratio = std::min(v.norm() / max_speed, 1.0 - 1e-6);
+  return v.norm() > 0.0 ? Vector2(std::atanh(ratio) * v.normalized()) : Vector2::Zero();
 }
 
 // f of a 1-D measurement with psi = S / R (SPEC 3).
