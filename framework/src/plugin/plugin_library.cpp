@@ -145,6 +145,14 @@ std::shared_ptr<const PluginLibrary> PluginLibrary::load(const std::filesystem::
     throw ManifestError(lib->path_, "building the plugin list threw a non-standard exception");
   }
   check_descriptors(lib->path_, lib->plugins_);
+  // A plugin accepted stays mapped until the process exits (its objects still
+  // share ownership of the library): its dependencies may keep state that
+  // must not outlive their code, such as the flag registry gflags builds at
+  // load time under Ceres (the horizon planner), which unloading would leave
+  // behind as leaked memory and dangling registrations.
+  if (::dlopen(lib->path_.c_str(), RTLD_LAZY | RTLD_NOLOAD | RTLD_NODELETE) == nullptr) {
+    throw LibraryLoadError(lib->path_, "could not be pinned in memory: " + dynamic_loader_reason(file));
+  }
   return lib;
 }
 
