@@ -1,0 +1,90 @@
+# The stress suite's mixed scenario (configs/stress/mixed.yaml: three targets,
+# one born and one dying mid-run, clutter, P_D < 1, mixed platform kinds, AOA
+# and TDOA) with the horizon planner (h = 3) against the coordinate grid, both
+# with a 300 m stand-off: the planner on a belief with births, deaths and
+# false alarms, and a static platform choosing among 5 sensor settings.
+description: "Stress mixed scenario: the horizon planner (h = 3) against the coordinate grid"
+experiment:
+  name: mixed_planner
+  realisations: 100
+  seed: 7
+  threads: 2
+scenario:
+  duration_s: 90
+  scan_period_s: 2
+  targets:
+    - name: T1
+      initial_state: [600, 25, 3200, -8]
+      process_noise_q: 0.25
+    - name: T2                      # appears mid-run
+      initial_state: [3600, -20, 1200, 12]
+      process_noise_q: 0.25
+      appear_s: 25
+      scan_period_s: 3
+    - name: T3                      # disappears mid-run
+      initial_state: [2200, 4, 400, 28]
+      process_noise_q: 0.25
+      disappear_s: 60
+      scan_period_s: 2.5
+tracker:
+  process_noise_q: 0.25
+  birth:
+    components: 12
+    min_range_m: 100
+    max_range_m: 6000
+    velocity_std_mps: 40
+    rate_hz: 0.005
+  max_hypotheses: 20
+  hypothesis_ratio: 0.001
+metrics:
+  time_step_s: 1
+  ospa_cutoff_m: 500
+  ospa_order: 2
+  average_from_s: 20
+  windows:
+    - {name: after_30s, from_s: 30, to_s: 90}
+platforms:
+  - name: C1
+    motion: {type: controlled, position: [400, 400], max_speed_mps: 60}
+    sensors:
+      - plugin: aoa
+        params: {sigma_deg: 1, detection_probability: 0.9}
+        false_alarm_rate_hz: 0.1
+  - name: C2
+    motion: {type: controlled, position: [3600, 3600], max_speed_mps: 60}
+    sensors:
+      - plugin: aoa
+        params: {sigma_deg: 1, detection_probability: 0.9}
+        false_alarm_rate_hz: 0.1
+  - name: S3
+    motion: {type: static, position: [2000, 2000]}
+    sensors:
+      - plugin: aoa
+        params: {sigma_deg: 2, detection_probability: 0.9}
+        false_alarm_rate_hz: 0.1
+      - plugin: tdoa
+        params: {sigma_ns: 6, r_m: 50, detection_probability: 0.9}
+        false_alarm_rate_hz: 0.1
+  - name: W4
+    motion: {type: waypoints, waypoints: [[0, 4200], [4200, 4200]], speed_mps: 40}
+    sensors:
+      - plugin: aoa
+        params: {sigma_deg: 1.5, detection_probability: 0.9}
+        false_alarm_rate_hz: 0.1
+policies:
+  - name: renyi
+    reward: {plugin: renyi, params: {alpha: 0.5}}
+    search: {plugin: coordinate}
+    stand_off_m: 300
+    actions:
+      - {platform: C1, velocities: {directions: 8, speeds: 2}}
+      - {platform: C2, velocities: {directions: 8, speeds: 2}}
+      - {platform: S3, sensors: [aoa, tdoa], settings: {tdoa: {orientation_deg: {count: 4}}}}
+  - name: horizon3
+    reward: {plugin: renyi, params: {alpha: 0.5}}
+    search: {plugin: horizon, params: {steps: 3}}
+    stand_off_m: 300
+    actions:
+      - {platform: C1, velocities: {directions: 8, speeds: 2, continuous: true}}
+      - {platform: C2, velocities: {directions: 8, speeds: 2, continuous: true}}
+      - {platform: S3, sensors: [aoa, tdoa], settings: {tdoa: {orientation_deg: {count: 4}}}}
