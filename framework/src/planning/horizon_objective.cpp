@@ -135,11 +135,6 @@ std::vector<double> HorizonObjective::parameters_shifted(std::span<const double>
   return out;
 }
 
-Vector2 HorizonObjective::velocity(std::span<const double> parameters, int step, int index) const {
-  const std::size_t at = 2 * (static_cast<std::size_t>(step) * planned_.size() + static_cast<std::size_t>(index));
-  return horizon_detail::squash(parameters[at], parameters[at + 1], max_speed_[static_cast<std::size_t>(index)]);
-}
-
 PlatformPose HorizonObjective::pose_at(int platform, int step, const Vector2& position) const {
   const PlatformAtDecision& at = context_.platforms[static_cast<std::size_t>(platform)];
   if (!at.controlled) return at.scripted_path[static_cast<std::size_t>(step)];

@@ -34,12 +34,9 @@ double expected_kl(const StackedMatrix& psi) {
   return l.matrixLLT().diagonal().array().log().sum();
 }
 
-double expected_renyi(double psi, double alpha) {
-  return (std::log1p(alpha * psi) - alpha * std::log1p(psi)) / (2.0 * (1.0 - alpha)) +
-         0.5 * (1.0 - 1.0 / (1.0 + alpha * psi));
-}
+double expected_renyi(double psi, double alpha) { return expected_renyi_of(psi, alpha); }
 
-double expected_kl(double psi) { return 0.5 * std::log1p(psi); }
+double expected_kl(double psi) { return expected_kl_of(psi); }
 
 int append_whitened(const MeasurementJacobian& h, const MeasurementMatrix& r, double scale,
                     StackedJacobian& out, int row) {

@@ -36,6 +36,7 @@
 
 #include <Eigen/Core>
 
+#include "infosched/reward/expected_divergence.hpp"
 #include "infosched/search/action_space.hpp"
 #include "infosched/search/decision_context.hpp"
 #include "infosched/sensing/position_derivatives.hpp"
@@ -82,8 +83,6 @@ class HorizonObjective {
   // `previous` (a plan of this layout, maybe of other length) moved on by one
   // step, its last step repeated; empty if it does not fit.
   std::vector<double> parameters_shifted(std::span<const double> previous) const;
-  // The velocity of planned platform `index` at `step` (0-based).
-  Vector2 velocity(std::span<const double> parameters, int step, int index) const;
 
   // J at `parameters` in plain doubles. Chooses each step's sensors and
   // remembers the choices and linearisations for value<T>() at this point.
@@ -190,14 +189,10 @@ inline Vector2 unsquash(const Vector2& v, double max_speed) {
   return v.norm() > 0.0 ? Vector2(std::atanh(ratio) * v.normalized()) : Vector2::Zero();
 }
 
-// f of a 1-D measurement with psi = S / R (SPEC 3).
+// f of a 1-D measurement with psi = S / R: the rewards' own scalar forms.
 template <typename T>
 T scalar_divergence(const DivergenceForm& form, const T& psi) {
-  using std::log;
-  if (form.kind == DivergenceForm::Kind::kKullbackLeibler) return 0.5 * log(1.0 + psi);
-  const double alpha = form.alpha;
-  return (log(1.0 + alpha * psi) - alpha * log(1.0 + psi)) / (2.0 * (1.0 - alpha)) +
-         0.5 * (1.0 - 1.0 / (1.0 + alpha * psi));
+  return form.kind == DivergenceForm::Kind::kKullbackLeibler ? expected_kl_of(psi) : expected_renyi_of(psi, form.alpha);
 }
 
 // f of a measurement with noise R and predicted measurement covariance S
@@ -257,17 +252,6 @@ HorizonObjective::Lifted<T> HorizonObjective::lift(const LinearisationAtPose& l,
 template <typename T>
 T HorizonObjective::gain(const Lifted<T>& m, const Eigen::Matrix<T, 4, 4>& p) const {
   using Small = Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic, 0, 2, 2>;
-  if (m.h.rows() == 1) {
-    T s(0.0);
-    for (int i = 0; i < 4; ++i) {
-      T row(0.0);
-      for (int j = 0; j < 4; ++j) row += p(i, j) * m.h(0, j);
-      s += m.h(0, i) * row;
-    }
-    Small ss(1, 1);
-    ss(0, 0) = s;
-    return m.pd * horizon_detail::divergence<T>(form_, m.r, ss);
-  }
   const Small s = m.h * p * m.h.transpose();
   return m.pd * horizon_detail::divergence<T>(form_, m.r, s);
 }
@@ -276,29 +260,15 @@ template <typename T>
 void HorizonObjective::update(const Lifted<T>& m, Eigen::Matrix<T, 4, 4>& p) {
   // P+ = P - P_D P H' (P_D S + R)^-1 H P: the Kalman update with R / P_D.
   using Small = Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic, 0, 2, 2>;
-  if (m.h.rows() == 1) {
-    T u[4];
-    T s(0.0);
-    for (int i = 0; i < 4; ++i) {
-      u[i] = T(0.0);
-      for (int j = 0; j < 4; ++j) u[i] += p(i, j) * m.h(0, j);
-      s += m.h(0, i) * u[i];
-    }
-    const T c = m.pd / (m.pd * s + m.r(0, 0));
-    for (int i = 0; i < 4; ++i) {
-      const T cu = c * u[i];
-      for (int j = i; j < 4; ++j) {
-        p(i, j) -= cu * u[j];
-        if (j != i) p(j, i) = p(i, j);
-      }
-    }
-    return;
-  }
   const Eigen::Matrix<T, 4, Eigen::Dynamic, 0, 4, 2> ph = p * m.h.transpose();
   const Small inn = m.pd * (m.h * ph) + m.r;
   Small inverse(inn.rows(), inn.cols());
-  const T det = inn(0, 0) * inn(1, 1) - inn(0, 1) * inn(1, 0);
-  inverse << inn(1, 1) / det, -inn(0, 1) / det, -inn(1, 0) / det, inn(0, 0) / det;
+  if (inn.rows() == 1) {
+    inverse(0, 0) = 1.0 / inn(0, 0);
+  } else {
+    const T det = inn(0, 0) * inn(1, 1) - inn(0, 1) * inn(1, 0);
+    inverse << inn(1, 1) / det, -inn(0, 1) / det, -inn(1, 0) / det, inn(0, 0) / det;
+  }
   p -= m.pd * ph * inverse * ph.transpose();
 }
 

@@ -8,6 +8,8 @@
 // Measurement dimensions up to kMaxStackedDim (stacked joint measurements);
 // nothing here allocates.
 
+#include <cmath>
+
 #include <Eigen/Core>
 
 #include "infosched/math/types.hpp"
@@ -32,6 +34,19 @@ double expected_kl(const StackedMatrix& psi);
 // Scalar measurement forms (psi >= 0).
 double expected_renyi(double psi, double alpha);
 double expected_kl(double psi);
+
+// The same for any scalar type T (an automatic-differentiation type passes
+// through: the horizon planner differentiates them).
+template <typename T>
+T expected_renyi_of(const T& psi, double alpha) {
+  using std::log1p;
+  return (log1p(alpha * psi) - alpha * log1p(psi)) / (2.0 * (1.0 - alpha)) + 0.5 * (1.0 - 1.0 / (1.0 + alpha * psi));
+}
+template <typename T>
+T expected_kl_of(const T& psi) {
+  using std::log1p;
+  return 0.5 * log1p(psi);
+}
 
 // R^-1/2 H for one sensor: H premultiplied by the inverse Cholesky factor of R,
 // appended to `out` at row `row`. Returns the number of rows added. Throws
