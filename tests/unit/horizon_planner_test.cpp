@@ -207,6 +207,28 @@ TEST(HorizonObjective, OneStepEqualsTheRewardOfTheFirstAction) {
   }
 }
 
+// max_components merges each target's components (West's, moments kept):
+// a cap at or above the belief's size changes nothing; one component per
+// target keeps each target's share and its mean, so the one-step value stays
+// near the full mixture's and the penalty's targets are untouched.
+TEST(HorizonObjective, ReducedBeliefKeepsEachTargetsShare) {
+  const Decision d(21);
+  auto value_with = [&](int cap) {
+    HorizonObjective f(d.context, d.space(), d.base(), {.steps = 1, .max_components = cap});
+    return f.prepare(std::vector<double>(static_cast<std::size_t>(f.parameter_count()), 0.3));
+  };
+  const double all = value_with(0);
+  EXPECT_EQ(value_with(8), all);
+  EXPECT_EQ(value_with(100), all);
+  // 2 components (one per target): the same total weight, and a merged
+  // Gaussian at least as spread as its parts (more to learn), so the value
+  // moves but stays of the same size.
+  const double merged = value_with(2);
+  EXPECT_GT(merged, 0.5 * all);
+  EXPECT_LT(merged, 2.0 * all);
+  EXPECT_NE(merged, all);
+}
+
 TEST(HorizonObjective, RefusesWhatItCannotPlan) {
   const Decision d(3);
   const ActionSpace space = d.space();

@@ -232,7 +232,9 @@ TEST(MhtTracker, TheBeliefIsBoundedAndWeighsTracksByExistence) {
   const double r = 0.05 / 0.25;
   TrackerOptions o;
   o.belief_min_existence = 0.0;
+  o.process_noise_q = 0.37;
   const BeliefView view = confirmed_and_tentative(o);
+  EXPECT_EQ(view.process_noise_q, 0.37);  // planners predict the belief further with it
   ASSERT_EQ(view.components.size(), 2u);
   EXPECT_NEAR(view.components[0].weight, 1.0 / (1.0 + r), 1e-12);
   EXPECT_NEAR(view.components[1].weight, r / (1.0 + r), 1e-12);
