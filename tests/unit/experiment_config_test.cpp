@@ -257,6 +257,8 @@ TEST(ExperimentConfig, TrackExistenceSettingsAreChecked) {
   EXPECT_EQ(pieces.where().key_path, "tracker.split.max_pieces");
   const auto threshold = error_of(std::string(kGood) + "tracker:\n  split: {nonlinearity_threshold: -1}\n");
   EXPECT_EQ(threshold.where().key_path, "tracker.split.nonlinearity_threshold");
+  const auto gate = error_of(std::string(kGood) + "tracker:\n  gate_margin: 2\n");
+  EXPECT_EQ(gate.where().key_path, "tracker.gate_margin");
 }
 
 TEST(ExperimentConfig, ComplexKeyIsAConfigError) {

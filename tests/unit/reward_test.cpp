@@ -239,11 +239,77 @@ TEST(RewardObjective, OnePlatformAtATimeEqualsTheWholePlanOnRandomBeliefs) {
         for (std::size_t i = 0; i < candidates.size(); ++i) {
           std::vector<PlatformAction> joint = base;
           joint[static_cast<std::size_t>(p)] = candidates[i];
-          const double whole = objective.evaluate(joint);
+          // The reward of the whole plan, computed here rather than by the
+          // objective (which remembers separable terms).
+          std::vector<PlannedMeasurement> plan;
+          for (std::size_t j = 0; j < joint.size(); ++j) {
+            PlannedMeasurement m;
+            m.platform = static_cast<int>(j);
+            m.sensor = joint[j].sensor;
+            m.model = platforms[j].sensors[static_cast<std::size_t>(joint[j].sensor)];
+            m.pose = platforms[j].now;
+            if (platforms[j].controlled) {
+              m.pose.position += 2.0 * joint[j].velocity;
+              m.pose.velocity = joint[j].velocity;
+            }
+            m.pose.time_s += 2.0;
+            plan.push_back(m);
+          }
+          const double whole = r->evaluate(belief, plan, rng).value;
           EXPECT_NEAR(fast[i], whole, 1e-12 * whole) << mode << " platform " << p << " candidate " << i;
+          EXPECT_NEAR(objective.evaluate(joint), whole, 1e-12 * whole) << mode << " platform " << p;
         }
       }
     }
+  }
+}
+
+// Counts the evaluations of the reward it wraps.
+class CountingReward final : public Reward {
+ public:
+  explicit CountingReward(std::shared_ptr<const Reward> inner) : inner_(std::move(inner)) {}
+  RewardProperties properties() const override { return inner_->properties(); }
+  RewardEstimate evaluate(const BeliefView& belief, std::span<const PlannedMeasurement> plan,
+                          RandomGenerator& rng) const override {
+    ++calls;
+    return inner_->evaluate(belief, plan, rng);
+  }
+  mutable int calls = 0;
+
+ private:
+  std::shared_ptr<const Reward> inner_;
+};
+
+TEST(RewardObjective, ASeparableRewardIsEvaluatedOncePerPlatformAction) {
+  // Every joint action of 3 platforms x 4 actions (64) and every coordinate
+  // step: 12 distinct (platform, action) terms, each computed once.
+  auto rng = make_keyed_generator(41);
+  const test::BearingSensor sensor(0.02, 0.8);
+  std::vector<PlatformAtDecision> platforms(3);
+  for (std::size_t j = 0; j < platforms.size(); ++j) {
+    platforms[j].now.position = {900.0 * j, -500.0 + 200.0 * j};
+    platforms[j].scripted_future = platforms[j].now;
+    platforms[j].controlled = true;
+    platforms[j].sensors = {&sensor};
+  }
+  BeliefView belief;
+  belief.hypothesis_probabilities = {1.0};
+  belief.components.push_back({1.0, StateVector(2000, 3, 2500, -1), random_covariance(rng) * 100.0, 0, 0});
+  std::vector<PlatformAction> actions(4);
+  for (std::size_t i = 0; i < actions.size(); ++i) actions[i].velocity = {10.0 * i, -5.0 * i};
+  for (const std::string mode : {"separable", "joint"}) {
+    const CountingReward counting(reward("renyi", {{"mode", mode}}));
+    const RewardObjective objective(counting, belief, platforms, 2.0, rng);
+    std::vector<double> values;
+    for (const auto& a0 : actions)
+      for (const auto& a1 : actions)
+        for (const auto& a2 : actions) values.push_back(objective.evaluate(std::vector{a0, a1, a2}));
+    std::vector<double> step(actions.size());
+    for (int p = 0; p < 3; ++p) objective.evaluate_platform(p, std::vector{actions[1], actions[2], actions[3]}, actions, step);
+    EXPECT_EQ(counting.calls, mode == "separable" ? 12 : 64 + 12) << mode;
+    // A remembered term gives the value computed afresh.
+    const RewardObjective fresh(counting, belief, platforms, 2.0, rng);
+    EXPECT_EQ(fresh.evaluate(std::vector{actions[3], actions[0], actions[2]}), values[3 * 16 + 0 * 4 + 2]) << mode;
   }
 }
 

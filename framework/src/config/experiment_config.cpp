@@ -138,7 +138,8 @@ TrackerOptions read_tracker(const std::optional<ConfigNode>& node, double scan_p
   node->allow_keys({"process_noise_q", "birth", "max_hypotheses", "hypothesis_ratio",
                     "component_prune_weight", "component_merge_distance", "max_components",
                     "death_after_s", "unscented", "initial_tracks", "target_lifetime_s",
-                    "existence_report_threshold", "existence_prune_threshold", "belief", "split"});
+                    "existence_report_threshold", "existence_prune_threshold", "belief", "split",
+                    "gate_margin"});
   t.process_noise_q = node->real("process_noise_q", t.process_noise_q, 0.0);
   if (auto b = node->get("birth")) {
     b->expect_map();
@@ -161,6 +162,7 @@ TrackerOptions read_tracker(const std::optional<ConfigNode>& node, double scan_p
       node->real("existence_prune_threshold", t.existence_prune_threshold, 1e-12, 0.5);
   t.existence_report_threshold =
       node->real("existence_report_threshold", t.existence_report_threshold, t.existence_prune_threshold, 1.0);
+  t.gate_margin = node->real("gate_margin", t.gate_margin, 0.0, 1.0);
   if (auto sp = node->get("split")) {
     sp->expect_map();
     sp->allow_keys({"nonlinearity_threshold", "max_pieces"});

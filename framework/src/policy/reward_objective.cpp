@@ -15,6 +15,26 @@ RewardObjective::RewardObjective(const Reward& reward, const BeliefView& belief,
       rng_(rng),
       context_(context) {
   plan_.resize(platforms_.size());
+  separable_ = reward_.properties().separable && reward_.properties().deterministic;
+  terms_.resize(platforms_.size());
+}
+
+namespace {
+// Continuous searches rarely repeat an action exactly; past this many terms a
+// platform's new ones are computed without being remembered, so a lookup
+// stays far cheaper than the sum over the belief it saves.
+constexpr std::size_t kMaxRememberedTerms = 64;
+}  // namespace
+
+double RewardObjective::single_term(std::size_t p, const PlatformAction& a) const {
+  auto& remembered = terms_[p];
+  for (const RememberedTerm& t : remembered) {
+    if (t.action == a) return t.value;
+  }
+  const PlannedMeasurement single = planned(p, a);
+  const double value = reward_.evaluate(belief_, std::span(&single, 1), rng_).value;
+  if (remembered.size() < kMaxRememberedTerms) remembered.push_back({a, value});
+  return value;
 }
 
 PlannedMeasurement RewardObjective::planned(std::size_t p, const PlatformAction& a) const {
@@ -39,6 +59,12 @@ double RewardObjective::evaluate(std::span<const PlatformAction> joint) const {
     throw ParameterError("joint action has " + std::to_string(joint.size()) + " entries for " +
                          std::to_string(platforms_.size()) + " platforms");
   }
+  if (separable_) {
+    // The reward's own sum: (1/m) sum_j value({j}), in platform order.
+    double total = 0.0;
+    for (std::size_t p = 0; p < joint.size(); ++p) total += single_term(p, joint[p]);
+    return total / static_cast<double>(joint.size());
+  }
   for (std::size_t p = 0; p < joint.size(); ++p) plan_[p] = planned(p, joint[p]);
   return reward_.evaluate(belief_, plan_, rng_).value;
 }
@@ -46,7 +72,7 @@ double RewardObjective::evaluate(std::span<const PlatformAction> joint) const {
 void RewardObjective::evaluate_platform(int platform, std::span<const PlatformAction> base,
                                         std::span<const PlatformAction> candidates,
                                         std::span<double> rewards) const {
-  if (!reward_.properties().separable || !reward_.properties().deterministic) {
+  if (!separable_) {
     Objective::evaluate_platform(platform, base, candidates, rewards);
     return;
   }
@@ -57,13 +83,9 @@ void RewardObjective::evaluate_platform(int platform, std::span<const PlatformAc
   double others = 0.0;
   for (std::size_t j = 0; j < base.size(); ++j) {
     if (j == p) continue;
-    const PlannedMeasurement single = planned(j, base[j]);
-    others += reward_.evaluate(belief_, std::span(&single, 1), rng_).value;
+    others += single_term(j, base[j]);
   }
-  for (std::size_t i = 0; i < candidates.size(); ++i) {
-    const PlannedMeasurement single = planned(p, candidates[i]);
-    rewards[i] = (others + reward_.evaluate(belief_, std::span(&single, 1), rng_).value) / m;
-  }
+  for (std::size_t i = 0; i < candidates.size(); ++i) rewards[i] = (others + single_term(p, candidates[i])) / m;
 }
 
 }  // namespace infosched

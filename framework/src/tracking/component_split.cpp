@@ -1,6 +1,7 @@
 #include "infosched/tracking/component_split.hpp"
 
 #include <Eigen/Eigenvalues>
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <deque>
@@ -27,7 +28,7 @@ std::string SplitOptions::validate() const {
 }
 
 Nonlinearity measurement_nonlinearity(const GaussianComponent& c, const SensorModel& sensor,
-                                      const PlatformPose& pose, const SensorSetting& setting) {
+                                      const PlatformPose& pose, const SensorSetting& setting, double at_most) {
   const MeasurementVector h0 = sensor.measure(c.mean, pose, setting);
   const auto noise = checked_cholesky(sensor.noise_covariance(c.mean, pose, setting), "measurement noise");
   const auto llt = checked_cholesky(c.covariance, "component covariance");
@@ -64,6 +65,9 @@ Nonlinearity measurement_nonlinearity(const GaussianComponent& c, const SensorMo
   }
   // Along a whitened unit direction u the second difference is u' H u: its
   // largest magnitude is H's largest |eigenvalue|, along its eigenvector.
+  double bound = 0.0;
+  for (int k = 0; k < d; ++k) bound = std::max(bound, hessian[k].norm());
+  if (bound <= at_most) return Nonlinearity{bound, StateVector::Zero()};
   Nonlinearity best;
   for (int k = 0; k < d; ++k) {
     const Eigen::SelfAdjointEigenSolver<StateMatrix> eigen(hessian[k]);
@@ -101,7 +105,8 @@ std::vector<GaussianComponent> split_for_update(const GaussianComponent& c, cons
       done.push_back(std::move(piece));
       continue;
     }
-    const Nonlinearity n = measurement_nonlinearity(piece, sensor, pose, setting);
+    const Nonlinearity n =
+        measurement_nonlinearity(piece, sensor, pose, setting, options.nonlinearity_threshold);
     if (!(n.eta > options.nonlinearity_threshold)) {
       done.push_back(std::move(piece));
       continue;

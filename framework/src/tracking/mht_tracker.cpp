@@ -7,6 +7,7 @@
 
 #include "infosched/errors.hpp"
 #include "infosched/model/constant_velocity.hpp"
+#include "infosched/tracking/association_gate.hpp"
 #include "infosched/tracking/component_split.hpp"
 #include "infosched/tracking/silent_interval.hpp"
 #include "infosched/tracking/ukf_update.hpp"
@@ -133,10 +134,24 @@ void MhtTracker::update(const Measurement& m, const SensorModel& sensor, double 
     if (it == advanced.end()) it = advanced.emplace(t.get(), advance(t, m.time_s)).first;
     return it->second;
   };
+  // A track whose child would fall far below the hypothesis ratio of its
+  // unexplained sibling (the parent's weight cancels in that ratio) is not
+  // updated at all.
+  const double log_gate = options_.hypothesis_ratio > 0.0 ? std::log(options_.hypothesis_ratio) : kMinusInfinity;
+  const bool gating = unexplained_possible && options_.gate_margin > 0.0 && std::isfinite(log_gate);
+  const double log_gated_below = log_unexplained + log_gate + std::log(options_.gate_margin);
   const auto detect_once = [&](const TrackPtr& t) -> const Detected& {
     auto it = detected.find(t.get());
     if (it != detected.end()) return it->second;
     Detected d;
+    if (gating) {
+      const std::optional<double> log_detect = linearised_log_detection(
+          t->density, m.value, sensor, m.pose, m.setting, options_.split.nonlinearity_threshold);
+      if (log_detect && std::log(t->existence) + std::log(pulse_rate) + *log_detect < log_gated_below) {
+        ++gated_updates_;
+        return detected.emplace(t.get(), std::move(d)).first->second;
+      }
+    }
     std::vector<double> log_terms;
     std::vector<GaussianComponent> posterior;
     for (const auto& c : t->density.components()) {
@@ -174,7 +189,6 @@ void MhtTracker::update(const Measurement& m, const SensorModel& sensor, double 
     return detected.emplace(t.get(), std::move(d)).first->second;
   };
 
-  const double log_gate = options_.hypothesis_ratio > 0.0 ? std::log(options_.hypothesis_ratio) : kMinusInfinity;
   std::vector<Hypothesis> children;
   for (const Hypothesis& parent : hypotheses_) {
     // The silent interval since the last measurement, and the tracks that end.

@@ -30,6 +30,7 @@ std::string TrackerOptions::validate() const {
   }
   if (max_hypotheses < 1) return "max_hypotheses must be >= 1";
   if (!(hypothesis_ratio >= 0.0 && hypothesis_ratio < 1.0)) return "hypothesis_ratio must be in [0, 1)";
+  if (!(gate_margin >= 0.0 && gate_margin <= 1.0)) return "gate_margin must be in [0, 1]";
   if (!(component_prune_weight >= 0.0 && component_prune_weight < 1.0)) {
     return "component_prune_weight must be in [0, 1)";
   }

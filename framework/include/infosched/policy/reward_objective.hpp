@@ -39,6 +39,16 @@ class RewardObjective final : public Objective {
   RandomGenerator& rng_;
   const DecisionContext* context_;
   PlannedMeasurement planned(std::size_t platform, const PlatformAction& a) const;
+  // A separable reward's term of one platform's action, remembered for this
+  // decision: searches revisit the same actions (coordinate passes, the joint
+  // product), and each term is a sum over the whole belief.
+  double single_term(std::size_t platform, const PlatformAction& a) const;
+  bool separable_ = false;
+  struct RememberedTerm {
+    PlatformAction action;
+    double value;
+  };
+  mutable std::vector<std::vector<RememberedTerm>> terms_;  // per platform
   mutable std::vector<PlannedMeasurement> plan_;  // reused: no allocation per evaluation
 };
 

@@ -41,9 +41,13 @@ struct Nonlinearity {
   StateVector direction = StateVector::Zero();
 };
 // Throws what the sensor throws for the mean itself (DegenerateGeometryError);
-// a trial point at the receiver counts as infinitely nonlinear.
+// a trial point at the receiver counts as infinitely nonlinear. When every
+// Hessian's Frobenius norm (a bound on its largest |eigenvalue|) is at most
+// `at_most`, eta is that bound, with no direction: the eigenvectors are only
+// worth computing for a component that may be split.
 Nonlinearity measurement_nonlinearity(const GaussianComponent& c, const SensorModel& sensor,
-                                      const PlatformPose& pose, const SensorSetting& setting);
+                                      const PlatformPose& pose, const SensorSetting& setting,
+                                      double at_most = 0.0);
 
 // The component's measurement spread to first order, in noise variances:
 // s^2 = tr(R^-1 H P H'). A cheap gate before measurement_nonlinearity: where

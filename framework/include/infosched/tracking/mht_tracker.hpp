@@ -60,6 +60,8 @@ class MhtTracker final : public Estimator {
   // Component updates refused for numerical trouble (a sigma point at the
   // receiver, a covariance that is not positive definite) since construction.
   std::int64_t rejected_updates() const { return rejected_updates_; }
+  // (track, measurement) pairs the gate spared a full update.
+  std::int64_t gated_updates() const { return gated_updates_; }
 
  private:
   struct Receiver {
@@ -87,6 +89,7 @@ class MhtTracker final : public Estimator {
   double time_s_ = 0.0;
   int next_id_ = 0;
   std::int64_t rejected_updates_ = 0;
+  std::int64_t gated_updates_ = 0;
 };
 
 }  // namespace infosched

@@ -45,6 +45,12 @@ struct TrackerOptions {
   // Components split before an update where the measurement is strongly
   // nonlinear across them (component_split.hpp).
   SplitOptions split;
+  // Gating (association_gate.hpp): a track is not updated with a measurement
+  // when its first-order detection likelihood, existence and pulse rate put
+  // the child below gate_margin x hypothesis_ratio of its unexplained sibling
+  // (the child the hypothesis ratio would drop, with this much to spare).
+  // 0: every track is updated with every measurement.
+  double gate_margin = 1e-6;
   // The belief handed to the rewards: at most this many components (the
   // heaviest), none lighter than belief_min_weight (of a total of 1), and none
   // of a track whose existence is below the floor.
