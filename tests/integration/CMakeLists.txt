@@ -86,9 +86,16 @@ add_test(NAME run.cardinality_trajectory
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_summary.py ${RUN_OUT}/run_b
           random final_cardinality_correct ">=" 0.93)
 set_tests_properties(run.cardinality_trajectory PROPERTIES DEPENDS cli.run_trajectory)
+# The reported covariance is the expected squared error of the best
+# hypothesis' mean over every hypothesis holding the track (it counts the
+# association uncertainty, which clutter makes large). Where the alternatives
+# are the same track with one update more or less, as when B's scheduled
+# platforms close in, that is conservative by a few per cent (mean NEES about
+# 3.6 at 60 realisations): down to 0.85 x 4 is accepted, the upper side is not
+# relaxed.
 foreach(policy random scheduled)
   add_test(NAME run.nees_consistent_trajectory_${policy}
-    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_nees.py ${RUN_OUT}/run_b ${policy} 4)
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_nees.py ${RUN_OUT}/run_b ${policy} 4 0.85)
   set_tests_properties(run.nees_consistent_trajectory_${policy} PROPERTIES DEPENDS cli.run_trajectory)
 endforeach()
 cli_test(run_trajectory_clutter 0 "random .*realisations in" ARGS run ${CMAKE_CURRENT_SOURCE_DIR}/../configs/trajectory_clutter.yaml --runs 60 --out ${RUN_OUT}/run_c --no-plot)

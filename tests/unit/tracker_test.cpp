@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/LU>
+#include <algorithm>
 #include <cmath>
 
 #include "infosched/conformance/linear_position_sensor.hpp"
@@ -150,6 +151,55 @@ TEST(MhtTracker, ASilentIntervalLowersExistenceAndWeighsHypotheses) {
   ASSERT_EQ(tracker.hypotheses().size(), 1u);
   ASSERT_EQ(tracker.hypotheses()[0].tracks.size(), 2u);
   EXPECT_NEAR(tracker.hypotheses()[0].tracks[0]->existence, r, 1e-12);
+}
+
+TEST(MhtTracker, AReportedCovarianceCountsTheAssociationUncertainty) {
+  // Two measurements d apart: the first track either took the second
+  // (one hypothesis) or did not (another, with a second track). Its reported
+  // mean is the best hypothesis'; its covariance is that mean's expected
+  // squared error over both, sum_h w_h (P_h + d_h d_h') / sum_h w_h with
+  // w_h = P(h) e_h and d_h the offset of hypothesis h's mean.
+  const LinearPositionSensor sensor(10.0);
+  TrackerOptions o;
+  o.birth_rate_hz = 0.3;
+  o.max_hypotheses = 10;
+  o.hypothesis_ratio = 0.0;
+  MhtTracker tracker(o);
+  Measurement m;
+  m.value = MeasurementVector::Zero(2);
+  tracker.update(m, sensor, 0.01);
+  // At the distance d where the track explains the second as well as a new
+  // target or false alarm does: r pulse_rate N(d; 0, 2 sigma^2) = (beta + lambda) / V.
+  const double volume = sensor.measurement_space(PlatformPose{}, SensorSetting{}).volume();
+  const double r = 0.3 / 0.31, variance = 2.0 * 100.0;
+  const double d = std::sqrt(-2.0 * variance * std::log(0.31 / volume * 2.0 * kPi * variance / (r * o.pulse_rate_hz)));
+  m.value << d, 0.0;
+  tracker.update(m, sensor, 0.01);
+  ASSERT_EQ(tracker.hypotheses().size(), 2u);
+  ASSERT_NEAR(std::exp(tracker.hypotheses()[1].log_weight), 0.5, 1e-6);
+  const Hypothesis& best = tracker.hypotheses()[0];
+  const int id = best.tracks[0]->id;
+  const StateVector mean = best.tracks[0]->density.mean();
+  StateMatrix expected = StateMatrix::Zero();
+  double total = 0.0;
+  for (const Hypothesis& h : tracker.hypotheses()) {
+    for (const auto& t : h.tracks) {
+      if (t->id != id) continue;
+      const double w = std::exp(h.log_weight) * t->existence;
+      const StateVector d = t->density.mean() - mean;
+      expected += w * (t->density.covariance() + d * d.transpose());
+      total += w;
+    }
+  }
+  expected /= total;
+  const auto estimates = tracker.estimates(0.0);
+  const auto reported = std::find_if(estimates.begin(), estimates.end(), [&](const auto& e) { return e.id == id; });
+  ASSERT_NE(reported, estimates.end());
+  EXPECT_LT((reported->mean - mean).norm(), 1e-12);
+  EXPECT_LT((reported->covariance - expected).norm(), 1e-9 * expected.norm());
+  // The two hypotheses' means differ by d / 2 in x, with probability 1/2
+  // each: far more than the best hypothesis' own position spread says.
+  EXPECT_GT(reported->covariance(kX, kX), best.tracks[0]->density.covariance()(kX, kX) + 0.2 * d * d / 4.0);
 }
 
 TEST(MhtTracker, KeepsTheBestKAndDropsUnlikelyHypotheses) {

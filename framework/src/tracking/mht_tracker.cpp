@@ -6,6 +6,7 @@
 #include <unordered_map>
 
 #include "infosched/errors.hpp"
+#include "infosched/math/spd.hpp"
 #include "infosched/model/constant_velocity.hpp"
 #include "infosched/tracking/association_gate.hpp"
 #include "infosched/tracking/component_split.hpp"
@@ -340,16 +341,35 @@ std::vector<TrackEstimate> MhtTracker::estimates(double t) const {
   // A track's existence marginalised over the hypotheses (a track keeps its id
   // through updates): a track that only the best hypothesis holds, narrowly,
   // is not reported as certain.
+  // The reported mean is the best hypothesis' (the mean of the hypotheses
+  // that hold the track is pulled off by the few that gave it another
+  // target's measurement), but its covariance is that mean's expected squared
+  // error under all of them: sum_h w_h (P_h + (m_h - m)(m_h - m)') / sum_h w_h
+  // with w_h = P(h) x existence. Under clutter the best hypothesis alone is
+  // confident about an association history that may be wrong.
   const double log_total = log_sum_exp(log_weights);
   std::unordered_map<int, double> marginal;
   for (std::size_t h = 0; h < hypotheses_.size(); ++h) {
     const double p = std::exp(log_weights[h] - log_total);
     for (const auto& track : advanced[h]) marginal[track->id] += p * track->existence;
   }
-  for (const auto& p : advanced[best]) {
-    const double existence = marginal[p->id];
+  for (const auto& reported : advanced[best]) {
+    const double existence = marginal[reported->id];
     if (existence < options_.existence_report_threshold) continue;
-    out.push_back(TrackEstimate{p->id, p->density.mean(), p->density.covariance(), existence});
+    const StateVector mean = reported->density.mean();
+    StateMatrix spread = StateMatrix::Zero();
+    double total = 0.0;
+    for (std::size_t h = 0; h < hypotheses_.size(); ++h) {
+      const double p = std::exp(log_weights[h] - log_total);
+      for (const auto& track : advanced[h]) {
+        if (track->id != reported->id) continue;
+        const double w = p * track->existence;
+        const StateVector offset = track->density.mean() - mean;
+        spread += w * (track->density.covariance() + offset * offset.transpose());
+        total += w;
+      }
+    }
+    out.push_back(TrackEstimate{reported->id, mean, symmetrised(StateMatrix(spread / total)), existence});
   }
   return out;
 }
