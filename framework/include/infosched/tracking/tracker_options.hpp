@@ -36,7 +36,9 @@ struct TrackerOptions {
   int max_hypotheses = 10;          // K
   double hypothesis_ratio = 1e-3;   // drop hypotheses below this ratio of the best
   double component_prune_weight = 1e-4;
-  double component_merge_distance = 0.0;  // squared Mahalanobis; 0: no merging
+  // Components within this squared Mahalanobis distance (in the heavier
+  // one's covariance) are merged after each update; 0: no merging.
+  double component_merge_distance = 2.0;
   int max_components = 24;
   // A track unobserved this long is removed whatever its existence (a safety
   // net for tracks no receiver can see).
