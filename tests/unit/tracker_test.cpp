@@ -289,10 +289,13 @@ TEST(MhtTracker, TheBeliefIsBoundedAndWeighsTracksByExistence) {
   EXPECT_NEAR(view.components[0].weight, 1.0 / (1.0 + r), 1e-12);
   EXPECT_NEAR(view.components[1].weight, r / (1.0 + r), 1e-12);
   EXPECT_NEAR(view.components[1].existence, r, 1e-15);
+  // A cap below the number of targets still keeps each target, merged to one
+  // component (belief_reduction_test.cpp tests the merge itself).
   o.belief_max_components = 1;
   const BeliefView one = confirmed_and_tentative(o);
-  ASSERT_EQ(one.components.size(), 1u);
-  EXPECT_NEAR(one.components[0].weight, 1.0 / (1.0 + r), 1e-12);  // the heaviest
+  ASSERT_EQ(one.components.size(), 2u);
+  EXPECT_NEAR(one.components[0].weight, 1.0 / (1.0 + r), 1e-12);
+  EXPECT_NEAR(one.components[1].weight, r / (1.0 + r), 1e-12);
   o.belief_max_components = 96;
   o.belief_min_existence = 0.5;
   const BeliefView confirmed = confirmed_and_tentative(o);

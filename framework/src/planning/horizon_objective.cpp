@@ -2,11 +2,11 @@
 
 #include <algorithm>
 #include <limits>
-#include <map>
 
 #include "infosched/errors.hpp"
 #include "infosched/math/gaussian_mixture.hpp"
 #include "infosched/model/constant_velocity.hpp"
+#include "infosched/tracking/belief_reduction.hpp"
 #include "infosched/sensing/sensor_model.hpp"
 
 namespace infosched {
@@ -14,29 +14,16 @@ namespace infosched {
 namespace {
 
 // The belief's components, each (hypothesis, target) reduced to its share of
-// `max_components` (0: all) by West's merge, which keeps its weight, mean and
-// covariance.
+// `max_components` (0: all), keeping its weight, mean and covariance.
 std::vector<GaussianComponent> planning_components(const BeliefView& belief, int max_components) {
-  std::map<std::pair<int, int>, GaussianMixture> groups;
-  std::size_t total = 0;
+  BeliefView reduced;
   for (const auto& c : belief.components) {
-    if (!(c.weight > 0.0)) continue;
-    groups[{c.hypothesis, c.target}].add({c.weight, c.mean, c.covariance});
-    ++total;
+    if (c.weight > 0.0) reduced.components.push_back(c);
   }
-  const bool reducing = max_components > 0 && total > static_cast<std::size_t>(max_components);
+  reduce_belief(reduced, static_cast<std::size_t>(std::max(0, max_components)));
   std::vector<GaussianComponent> out;
-  for (auto& [key, mixture] : groups) {
-    if (reducing) {
-      const double share = static_cast<double>(mixture.size()) * max_components / static_cast<double>(total);
-      const double weight = mixture.total_weight();
-      mixture.reduce(std::max<std::size_t>(1, static_cast<std::size_t>(share)));
-      // reduce() may renormalise: keep the group's share of the belief
-      const double kept = mixture.total_weight();
-      for (auto& c : mixture.components()) c.weight *= weight / kept;
-    }
-    for (const auto& c : mixture.components()) out.push_back(c);
-  }
+  out.reserve(reduced.components.size());
+  for (const auto& c : reduced.components) out.push_back({c.weight, c.mean, c.covariance});
   return out;
 }
 

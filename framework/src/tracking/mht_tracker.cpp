@@ -9,6 +9,7 @@
 #include "infosched/math/spd.hpp"
 #include "infosched/model/constant_velocity.hpp"
 #include "infosched/tracking/association_gate.hpp"
+#include "infosched/tracking/belief_reduction.hpp"
 #include "infosched/tracking/component_split.hpp"
 #include "infosched/tracking/silent_interval.hpp"
 #include "infosched/tracking/ukf_update.hpp"
@@ -306,16 +307,12 @@ BeliefView MhtTracker::belief(double t) const {
       view.components[entry.first_component + k].weight *= entry.share;
     }
   }
-  // A bounded belief: the heaviest components, so a decision costs about the
-  // same whatever the clutter (the rewards are sums over components).
+  // A bounded belief, so a decision costs about the same whatever the
+  // clutter (the rewards are sums over components): negligible components
+  // dropped, then each target's merged down to its share of the cap.
   std::erase_if(view.components,
                 [&](const BeliefComponent& c) { return c.weight < options_.belief_min_weight; });
-  const auto cap = static_cast<std::size_t>(options_.belief_max_components);
-  if (view.components.size() > cap) {
-    std::stable_sort(view.components.begin(), view.components.end(),
-                     [](const BeliefComponent& a, const BeliefComponent& b) { return a.weight > b.weight; });
-    view.components.resize(cap);
-  }
+  reduce_belief(view, static_cast<std::size_t>(options_.belief_max_components));
   return view;
 }
 

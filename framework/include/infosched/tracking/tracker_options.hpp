@@ -53,9 +53,10 @@ struct TrackerOptions {
   // (the child the hypothesis ratio would drop, with this much to spare).
   // 0: every track is updated with every measurement.
   double gate_margin = 1e-6;
-  // The belief handed to the rewards: at most this many components (the
-  // heaviest), none lighter than belief_min_weight (of a total of 1), and none
-  // of a track whose existence is below the floor.
+  // The belief handed to the rewards: none lighter than belief_min_weight (of
+  // a total of 1), none of a track whose existence is below the floor, and
+  // each target merged down to its share of belief_max_components
+  // (tracking/belief_reduction.hpp; at least one component per target).
   int belief_max_components = 96;
   double belief_min_weight = 1e-3;
   double belief_min_existence = 0.05;
