@@ -1,0 +1,99 @@
+# Stress case: heavy_clutter.yaml with a 150 m stand-off for the scheduled
+# policies. Without one their platforms fly to within metres of a target
+# (the linearised reward grows without bound as the range shrinks); there a
+# false alarm's bearing can be explained by the track almost as well as by
+# clutter, and one taken for the target moves the estimate by as much as the
+# range with a covariance that shrinks by the range squared: the mean NEES of
+# heavy_clutter's KL policy is dominated by such realisations. This file
+# measures the same scenario with the platforms kept off.
+description: "Stress: heavy clutter, scheduled platforms kept 150 m off the targets"
+experiment:
+  name: stress_heavy_clutter_stand_off
+  realisations: 100
+  seed: 7
+  threads: 2
+scenario:
+  duration_s: 90
+  scan_period_s: 2
+  targets:
+    - name: T1
+      initial_state: [600, 25, 3200, -8]
+      process_noise_q: 0.25
+    - name: T2                      # appears mid-run
+      initial_state: [3600, -20, 1200, 12]
+      process_noise_q: 0.25
+      appear_s: 25
+      scan_period_s: 3
+    - name: T3                      # disappears mid-run
+      initial_state: [2200, 4, 400, 28]
+      process_noise_q: 0.25
+      disappear_s: 60
+      scan_period_s: 2.5
+tracker:
+  process_noise_q: 0.25
+  birth:
+    components: 12
+    min_range_m: 100
+    max_range_m: 6000
+    velocity_std_mps: 40
+    rate_hz: 0.005
+  max_hypotheses: 60                # heavy clutter needs a larger hypothesis budget (20: 92.5% right)
+  hypothesis_ratio: 0.001
+metrics:
+  time_step_s: 1
+  ospa_cutoff_m: 500
+  ospa_order: 2
+  average_from_s: 20
+  windows:
+    - {name: after_30s, from_s: 30, to_s: 90}
+platforms:
+  - name: C1
+    motion: {type: controlled, position: [400, 400], max_speed_mps: 60}
+    sensors:
+      - plugin: aoa
+        params: {sigma_deg: 1, detection_probability: 0.9}
+        false_alarm_rate_hz: 0.5
+  - name: C2
+    motion: {type: controlled, position: [3600, 3600], max_speed_mps: 60}
+    sensors:
+      - plugin: aoa
+        params: {sigma_deg: 1, detection_probability: 0.9}
+        false_alarm_rate_hz: 0.5
+  - name: S3
+    motion: {type: static, position: [2000, 2000]}
+    sensors:
+      - plugin: aoa
+        params: {sigma_deg: 2, detection_probability: 0.9}
+        false_alarm_rate_hz: 0.5
+      - plugin: tdoa
+        params: {sigma_ns: 6, r_m: 50, detection_probability: 0.9}
+        false_alarm_rate_hz: 0.5
+  - name: W4
+    motion: {type: waypoints, waypoints: [[0, 4200], [4200, 4200]], speed_mps: 40}
+    sensors:
+      - plugin: aoa
+        params: {sigma_deg: 1.5, detection_probability: 0.9}
+        false_alarm_rate_hz: 0.5
+policies:
+  - name: random
+    search: {plugin: random}
+    actions:
+      - {platform: C1, velocities: {directions: 8, speeds: 2}}
+      - {platform: C2, velocities: {directions: 8, speeds: 2}}
+      - {platform: S3, sensors: [aoa, tdoa], settings: {tdoa: {orientation_deg: {count: 4}}}}
+  - name: renyi
+    reward: {plugin: renyi, params: {alpha: 0.5}}
+    stand_off_m: 150
+    search: {plugin: coordinate}
+    actions:
+      - {platform: C1, velocities: {directions: 8, speeds: 2}}
+      - {platform: C2, velocities: {directions: 8, speeds: 2}}
+      - {platform: S3, sensors: [aoa, tdoa], settings: {tdoa: {orientation_deg: {count: 4}}}}
+  - name: kl
+    reward: {plugin: kl}
+    stand_off_m: 150
+    search: {plugin: coordinate}
+    actions:
+      - {platform: C1, velocities: {directions: 8, speeds: 2}}
+      - {platform: C2, velocities: {directions: 8, speeds: 2}}
+      - {platform: S3, sensors: [aoa, tdoa], settings: {tdoa: {orientation_deg: {count: 4}}}}
