@@ -144,13 +144,16 @@ add_test(NAME run.stress_clutter_only_reports_no_track
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_false_tracks.py ${RUN_OUT}/stress_clutter_only 0.015)
 set_tests_properties(run.stress_clutter_only_reports_no_track PROPERTIES DEPENDS cli.run_stress_clutter_only)
 # Mixed platforms, targets that come and go, P_D 0.9, 0.1 false alarms/s per
-# receiver: the number of targets right at the end, and the scheduled policy's
-# GOSPA below random's (paired over 30 realisations).
+# receiver: the number of targets right at the end, the scheduled policy's
+# GOSPA below random's (paired over 30 realisations), and both policies' mean
+# NEES inside issue 10's [3, 6] (6.4 for renyi before the reported covariance
+# counted the association uncertainty and components were merged; 4.4-4.7 now).
 cli_test(run_stress_mixed 0 "renyi .*realisations in" ARGS run ${STRESS}/mixed.yaml --runs 30 --policy random --policy renyi --out ${RUN_OUT}/stress_mixed --no-plot)
 add_test(NAME run.stress_mixed_holds_the_targets
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_summary.py ${RUN_OUT}/stress_mixed
           random final_cardinality_correct ">=" 0.9  renyi final_cardinality_correct ">=" 0.9
-          random uncovered_share "<" 0.05  renyi paired_vs_random.all.gospa_difference_m "<" -5)
+          random uncovered_share "<" 0.05  renyi paired_vs_random.all.gospa_difference_m "<" -5
+          random nees_mean "<" 6  renyi nees_mean "<" 6  random nees_mean ">" 3  renyi nees_mean ">" 3)
 set_tests_properties(run.stress_mixed_holds_the_targets PROPERTIES DEPENDS cli.run_stress_mixed)
 
 # Thread-count invariance with the tracker in the loop (clutter, missed
