@@ -32,7 +32,12 @@ tracker:
     max_range_m: 6000
     velocity_std_mps: 40
     rate_hz: 0.005
-  max_hypotheses: 60                # heavy clutter needs a larger hypothesis budget (20: 92.5% right)
+  # Heavy clutter needs a large hypothesis budget. Measured at 100
+  # realisations: with 60 the right association history is sometimes pruned,
+  # and a few realisations then reach NEES 1000+ (mean NEES 24-29, RMS/PCRLB
+  # 1.29-1.44); with 120, KL's mean NEES is still 24; with 200 it is 5.6-6.6
+  # and RMS/PCRLB 1.25, at twice the run time (73 s for 100 realisations).
+  max_hypotheses: 200
   hypothesis_ratio: 0.001
 metrics:
   time_step_s: 1
