@@ -55,6 +55,13 @@ endif()
 include(CMakePackageConfigHelpers)
 install(EXPORT infoschedTargets NAMESPACE infosched::
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/infosched)
+# What a plugin project without a build type is built as: the framework's own
+# build type when it optimises, else Release.
+if(CMAKE_BUILD_TYPE MATCHES "^(Release|RelWithDebInfo|MinSizeRel)$")
+  set(INFOSCHED_PLUGIN_DEFAULT_BUILD_TYPE ${CMAKE_BUILD_TYPE})
+else()
+  set(INFOSCHED_PLUGIN_DEFAULT_BUILD_TYPE Release)
+endif()
 configure_package_config_file(cmake/infoschedConfig.cmake.in
   ${PROJECT_BINARY_DIR}/infoschedConfig.cmake
   INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/infosched

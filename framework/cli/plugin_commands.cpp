@@ -3,6 +3,7 @@
 #include <iomanip>
 #include <iostream>
 #include <nlohmann/json.hpp>
+#include <set>
 
 #include "commands.hpp"
 #include "infosched/conformance/plugin_checks.hpp"
@@ -34,7 +35,16 @@ nlohmann::json plugin_json(const PluginInfo& p) {
   }
   return {{"kind", to_string(d.kind)},       {"name", d.name},
           {"version", d.version},            {"description", d.description},
-          {"library", p.library->path().string()}, {"parameters", params}};
+          {"library", p.library->path().string()}, {"optimised", p.library->optimised()},
+          {"parameters", params}};
+}
+
+// An -O0 plugin gives the same results many times slower; nothing else
+// would tell its author.
+std::string unoptimised_warning(const PluginLibrary& lib) {
+  return "warning: " + lib.path().string() +
+         " was compiled without optimisation; it gives the same results many times slower "
+         "(configure its build with -DCMAKE_BUILD_TYPE=Release)";
 }
 
 int list(bool json) {
@@ -47,6 +57,12 @@ int list(bool json) {
     return 0;
   }
   if (plugins.empty()) std::cout << "no plugins found\n";
+  std::set<const PluginLibrary*> warned;
+  for (const auto& p : plugins) {
+    if (!p.library->optimised() && warned.insert(p.library.get()).second) {
+      std::cerr << unoptimised_warning(*p.library) << "\n";
+    }
+  }
   for (const auto& p : plugins) {
     std::cout << std::left << std::setw(8) << to_string(p.descriptor->kind) << std::setw(16)
               << p.descriptor->name << std::setw(9) << p.descriptor->version
@@ -107,6 +123,7 @@ int check(const std::string& library) {
   std::cout << "library " << lib->path().string() << ": manifest OK (ABI "
             << framework_abi_version() << ", built against infosched " << lib->framework_version()
             << "), " << lib->plugins().size() << " plugin(s)\n";
+  if (!lib->optimised()) std::cout << "  WARN  " << unoptimised_warning(*lib) << "\n";
   bool ok = true;
   for (const auto& p : registry.plugins()) {
     std::cout << to_string(p.descriptor->kind) << " plugin '" << p.descriptor->name << "':\n";

@@ -5,7 +5,7 @@ static std::vector<infosched::PluginDescriptor> no_plugins() { return {}; }
 
 static const infosched::ManifestHeader* future_manifest() {
   static const infosched::ManifestHeader header{infosched::kManifestMagic, 999u,
-                                                INFOSCHED_COMPILER_TAG, "9.9.9", &no_plugins};
+                                                INFOSCHED_COMPILER_TAG, "9.9.9", &no_plugins, 1u};
   return &header;
 }
 BOOST_DLL_ALIAS(future_manifest, infosched_plugins)

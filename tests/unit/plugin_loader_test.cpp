@@ -67,6 +67,16 @@ TEST(PluginLoader, CompilerMismatch) {
   expect_contains(msg, INFOSCHED_COMPILER_TAG);
 }
 
+TEST(PluginLoader, RecordsWhetherALibraryWasOptimised) {
+  EXPECT_FALSE(PluginLibrary::load(test_lib("unoptimised"))->optimised());
+  // The other test plugins are built like this test, with the build type's flags.
+#if defined(__OPTIMIZE__)
+  EXPECT_TRUE(PluginLibrary::load(test_lib("test_plugins"))->optimised());
+#else
+  EXPECT_FALSE(PluginLibrary::load(test_lib("test_plugins"))->optimised());
+#endif
+}
+
 TEST(PluginLoader, TwoPluginsWithOneNameInOneLibrary) {
   const auto msg = load_error<ManifestError>(test_lib("duplicate_names"));
   expect_contains(msg, "infosched_test_duplicate_names.so");

@@ -136,6 +136,7 @@ std::shared_ptr<const PluginLibrary> PluginLibrary::load(const std::filesystem::
                                            "'; rebuild the plugin with the same toolchain");
   }
   lib->framework_version_ = header->framework_version ? header->framework_version : "";
+  lib->optimised_ = header->optimised != 0;
   if (header->plugins == nullptr) throw ManifestError(lib->path_, "the manifest lists no plugins");
   try {
     lib->plugins_ = header->plugins();

@@ -25,6 +25,8 @@ class PluginLibrary {
 
   const std::filesystem::path& path() const { return path_; }
   const std::string& framework_version() const { return framework_version_; }
+  // False for a library compiled without optimisation (ManifestHeader).
+  bool optimised() const { return optimised_; }
   const std::vector<PluginDescriptor>& plugins() const { return plugins_; }
 
  private:
@@ -32,6 +34,7 @@ class PluginLibrary {
   PluginLibrary() = default;
   std::filesystem::path path_;
   std::string framework_version_;
+  bool optimised_ = true;
   std::unique_ptr<Handle> handle_;  // declared before plugins_: destroyed after them
   std::vector<PluginDescriptor> plugins_;
 };
