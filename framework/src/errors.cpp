@@ -34,6 +34,7 @@ AbiMismatchError::~AbiMismatchError() = default;
 UnknownPluginError::~UnknownPluginError() = default;
 PluginFactoryError::~PluginFactoryError() = default;
 ParameterError::~ParameterError() = default;
+UndeclaredParameterError::~UndeclaredParameterError() = default;
 NumericalError::~NumericalError() = default;
 NotPositiveDefiniteError::~NotPositiveDefiniteError() = default;
 DegenerateGeometryError::~DegenerateGeometryError() = default;

@@ -31,6 +31,7 @@ cli_test(check_not_a_library 2 "not_a_library\\.so': not a shared library" ARGS 
 cli_test(check_no_manifest 2 "does not export the 'infosched_plugins' alias" ARGS plugins check ${TEST_PLUGIN_DIR}/infosched_test_no_manifest.so)
 cli_test(check_unoptimised 0 "WARN  warning: .*infosched_test_unoptimised\\.so was compiled without optimisation.*-DCMAKE_BUILD_TYPE=Release.*all checks passed" ARGS plugins check ${TEST_PLUGIN_DIR}/infosched_test_unoptimised.so)
 cli_test(list_unoptimised 0 "warning: .*infosched_test_unoptimised\\.so was compiled without optimisation" ARGS plugins list ENV ${TEST_PLUGIN_DIR})
+cli_test(check_reads_undeclared 1 "FAIL  instantiate_with_defaults: .*search plugin 'reads_undeclared' has a defect: it reads parameter 'sigma_ms', which it does not declare \\(it declares: sigma_m\\); did you mean 'sigma_m'\\?" ARGS plugins check ${TEST_PLUGIN_DIR}/infosched_test_reads_undeclared.so)
 cli_test(check_wrong_abi 2 "ABI version 999, but this framework uses ABI version [0-9]+;" ARGS plugins check ${TEST_PLUGIN_DIR}/infosched_test_wrong_abi.so)
 cli_test(check_duplicate 2 "two plugins share the name 'twin'" ARGS plugins check ${TEST_PLUGIN_DIR}/infosched_test_duplicate_names.so)
 cli_test(broken_library_on_path_warns 0 "search +fixed.*warning: .*no_manifest" ARGS plugins list ENV ${TEST_PLUGIN_DIR}/infosched_test_no_manifest.so)

@@ -2,7 +2,7 @@
 # config and conformance tests. Built with the same helper as real plugins.
 set(TEST_PLUGIN_DIR ${PROJECT_BINARY_DIR}/test_plugins)
 foreach(name no_manifest wrong_abi wrong_compiler duplicate_names clashing_name
-             manifest_throws test_plugins)
+             manifest_throws test_plugins reads_undeclared)
   infosched_add_plugin(infosched_test_${name} SOURCES ${name}.cpp OUTPUT_DIRECTORY ${TEST_PLUGIN_DIR})
 endforeach()
 # A well-formed library compiled without optimisation (the target's -O0 comes

@@ -67,6 +67,27 @@ TEST(PluginLoader, CompilerMismatch) {
   expect_contains(msg, INFOSCHED_COMPILER_TAG);
 }
 
+TEST(PluginRegistry, APluginReadingAnUndeclaredParameterIsReportedAsItsDefect) {
+  PluginRegistry registry;
+  registry.add_library(test_lib("reads_undeclared"));
+  const PluginInfo p = registry.resolve(PluginKind::kSearch, "reads_undeclared");
+  try {
+    PluginRegistry::create_search(p, ParameterSet::resolve(p.descriptor->parameters, {}));
+    FAIL() << "expected PluginFactoryError";
+  } catch (const PluginFactoryError& e) {
+    expect_contains(e.what(), "infosched_test_reads_undeclared.so");
+    expect_contains(e.what(), "search plugin 'reads_undeclared' has a defect: it reads parameter 'sigma_ms', "
+                              "which it does not declare (it declares: sigma_m); did you mean 'sigma_m'?");
+    expect_contains(e.what(), "The config is not at fault");
+  }
+  // A parameter the plugin declares but the caller left out is a plain
+  // ParameterError, not blamed on the plugin... after validation there is none:
+  // every declared parameter is given or defaulted.
+  const ParameterSet resolved = ParameterSet::resolve(p.descriptor->parameters, {});
+  EXPECT_TRUE(resolved.has("sigma_m"));
+  EXPECT_THROW(resolved.real("sigma_ms"), UndeclaredParameterError);
+}
+
 TEST(PluginLoader, RecordsWhetherALibraryWasOptimised) {
   EXPECT_FALSE(PluginLibrary::load(test_lib("unoptimised"))->optimised());
   // The other test plugins are built like this test, with the build type's flags.

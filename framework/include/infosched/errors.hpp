@@ -97,6 +97,15 @@ class ParameterError : public Error {
   ~ParameterError() override;
 };
 
+// A plugin read a parameter that is not in the set it was given, which after
+// validation holds exactly the parameters it declares: a defect of the
+// plugin, not of the user's config.
+class UndeclaredParameterError : public ParameterError {
+ public:
+  using ParameterError::ParameterError;
+  ~UndeclaredParameterError() override;
+};
+
 // Numerical trouble caught where it starts: NaN input, a covariance that is not
 // positive definite, a degenerate measurement geometry.
 class NumericalError : public Error {

@@ -210,7 +210,17 @@ bool ParameterSet::has(std::string_view name) const { return values_.find(name) 
 
 const ParameterValue& ParameterSet::at(std::string_view name) const {
   auto it = values_.find(name);
-  if (it == values_.end()) throw ParameterError("no parameter '" + std::string(name) + "'");
+  if (it == values_.end()) {
+    // Validation fills every declared parameter (given or default), so what
+    // is missing was never declared.
+    std::vector<std::string> declared;
+    for (const auto& [key, value] : values_) declared.push_back(key);
+    const std::string hint = closest_match(name, declared);
+    throw UndeclaredParameterError(
+        "reads parameter '" + std::string(name) + "', which it does not declare (it declares: " +
+        (declared.empty() ? std::string("none") : join(declared)) + ")" +
+        (hint.empty() ? "" : "; did you mean '" + hint + "'?"));
+  }
   return it->second;
 }
 
