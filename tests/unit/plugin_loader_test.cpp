@@ -78,11 +78,10 @@ TEST(PluginRegistry, APluginReadingAnUndeclaredParameterIsReportedAsItsDefect) {
     expect_contains(e.what(), "infosched_test_reads_undeclared.so");
     expect_contains(e.what(), "search plugin 'reads_undeclared' has a defect: it reads parameter 'sigma_ms', "
                               "which it does not declare (it declares: sigma_m); did you mean 'sigma_m'?");
-    expect_contains(e.what(), "The config is not at fault");
+    expect_contains(e.what(), "(the config is not at fault;");
   }
-  // A parameter the plugin declares but the caller left out is a plain
-  // ParameterError, not blamed on the plugin... after validation there is none:
-  // every declared parameter is given or defaulted.
+  // After validation every declared parameter is given or defaulted, so a
+  // miss is always a name the plugin did not declare.
   const ParameterSet resolved = ParameterSet::resolve(p.descriptor->parameters, {});
   EXPECT_TRUE(resolved.has("sigma_m"));
   EXPECT_THROW(resolved.real("sigma_ms"), UndeclaredParameterError);

@@ -40,8 +40,8 @@ std::shared_ptr<T> create(const PluginInfo& plugin, PluginKind kind, const Facto
   } catch (const UndeclaredParameterError& e) {
     throw PluginFactoryError(file, std::string(to_string(kind)) + " plugin '" + d.name +
                                        "' has a defect: it " + e.what() +
-                                       ". The config is not at fault; `infosched plugins check " +
-                                       file.string() + "` shows this to the plugin's author");
+                                       " (the config is not at fault; `infosched plugins check " +
+                                       file.string() + "` shows this to the plugin's author)");
   } catch (const std::exception& e) {
     throw PluginFactoryError(file, std::string(to_string(kind)) + " plugin '" + d.name +
                                        "' refused to start: " + e.what());
