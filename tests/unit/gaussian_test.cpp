@@ -5,11 +5,14 @@
 #include <Eigen/Cholesky>
 #include <Eigen/LU>
 #include <cmath>
+#include <limits>
+#include <vector>
 
 #include "infosched/errors.hpp"
 
 #include "infosched/math/angles.hpp"
 #include "infosched/math/gaussian_mixture.hpp"
+#include "infosched/math/log_sum_exp.hpp"
 #include "infosched/math/random.hpp"
 
 namespace infosched {
@@ -163,6 +166,24 @@ TEST(GaussianMixtureReduce, KeepsWeightMeanAndCovarianceAndMergesNeighbours) {
   GaussianMixture capped(cs);
   capped.cap(4);
   EXPECT_LT(capped.covariance().trace(), 0.5 * cov.trace());
+}
+
+}  // namespace
+}  // namespace infosched
+
+namespace infosched {
+namespace {
+
+TEST(LogSumExp, MatchesTheDirectSumAndDoesNotOverflow) {
+  const std::vector<double> small{-1.0, 0.5, 2.0};
+  EXPECT_NEAR(log_sum_exp(small), std::log(std::exp(-1.0) + std::exp(0.5) + std::exp(2.0)), 1e-14);
+  // exp(1000) overflows; factoring out the largest term does not.
+  const std::vector<double> large{1000.0, 1000.0};
+  EXPECT_NEAR(log_sum_exp(large), 1000.0 + std::log(2.0), 1e-12);
+  const double minus_infinity = -std::numeric_limits<double>::infinity();
+  EXPECT_EQ(log_sum_exp(std::vector<double>{}), minus_infinity);
+  EXPECT_EQ(log_sum_exp(std::vector<double>{minus_infinity, minus_infinity}), minus_infinity);
+  EXPECT_NEAR(log_sum_exp(std::vector<double>{minus_infinity, 3.0}), 3.0, 1e-15);
 }
 
 }  // namespace

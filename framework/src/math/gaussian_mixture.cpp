@@ -7,6 +7,7 @@
 
 #include "infosched/errors.hpp"
 #include "infosched/math/gaussian.hpp"
+#include "infosched/math/log_sum_exp.hpp"
 #include "infosched/math/spd.hpp"
 
 namespace infosched {
@@ -145,11 +146,7 @@ double GaussianMixture::log_density(const StateVector& x) const {
   for (const auto& c : components_) {
     terms.push_back(std::log(c.weight) + Gaussian{c.mean, c.covariance}.log_density(x));
   }
-  const double top = *std::max_element(terms.begin(), terms.end());
-  if (!std::isfinite(top)) return top;
-  double sum = 0.0;
-  for (double t : terms) sum += std::exp(t - top);
-  return top + std::log(sum);
+  return log_sum_exp(terms);
 }
 
 }  // namespace infosched

@@ -1,10 +1,11 @@
 #include "infosched/tracking/association_gate.hpp"
 
 #include <cmath>
-#include <limits>
+#include <vector>
 
 #include "infosched/errors.hpp"
 #include "infosched/math/gaussian.hpp"
+#include "infosched/math/log_sum_exp.hpp"
 #include "infosched/math/spd.hpp"
 
 namespace infosched {
@@ -12,8 +13,8 @@ namespace infosched {
 std::optional<double> linearised_log_detection(const GaussianMixture& density, const MeasurementVector& z,
                                                const SensorModel& sensor, const PlatformPose& pose,
                                                const SensorSetting& setting, double max_spread_sq) {
-  double top = -std::numeric_limits<double>::infinity();
-  double sum = 0.0;  // sum of exp(term - top)
+  std::vector<double> terms;
+  terms.reserve(density.size());
   try {
     for (const GaussianComponent& c : density.components()) {
       if (c.weight <= 0.0) continue;
@@ -28,17 +29,12 @@ std::optional<double> linearised_log_detection(const GaussianMixture& density, c
       const double term = std::log(c.weight) + std::log(pd) +
                           log_normal_density(innovation, symmetrised(MeasurementMatrix(spread + r)));
       if (!std::isfinite(term)) return std::nullopt;
-      if (term > top) {
-        sum = sum * std::exp(top - term) + 1.0;
-        top = term;
-      } else {
-        sum += std::exp(term - top);
-      }
+      terms.push_back(term);
     }
   } catch (const NumericalError&) {
     return std::nullopt;
   }
-  return std::isfinite(top) ? top + std::log(sum) : top;
+  return log_sum_exp(terms);
 }
 
 }  // namespace infosched

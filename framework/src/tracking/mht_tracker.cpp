@@ -6,6 +6,7 @@
 #include <unordered_map>
 
 #include "infosched/errors.hpp"
+#include "infosched/math/log_sum_exp.hpp"
 #include "infosched/math/spd.hpp"
 #include "infosched/model/constant_velocity.hpp"
 #include "infosched/tracking/association_gate.hpp"
@@ -19,15 +20,6 @@ namespace infosched {
 namespace {
 
 constexpr double kMinusInfinity = -std::numeric_limits<double>::infinity();
-
-double log_sum_exp(const std::vector<double>& v) {
-  double top = kMinusInfinity;
-  for (double x : v) top = std::max(top, x);
-  if (!std::isfinite(top)) return top;
-  double sum = 0.0;
-  for (double x : v) sum += std::exp(x - top);
-  return top + std::log(sum);
-}
 
 }  // namespace
 
@@ -345,10 +337,11 @@ std::vector<TrackEstimate> MhtTracker::estimates(double t) const {
   // with w_h = P(h) x existence. Under clutter the best hypothesis alone is
   // confident about an association history that may be wrong.
   const double log_total = log_sum_exp(log_weights);
+  std::vector<double> probability(hypotheses_.size());
   std::unordered_map<int, double> marginal;
   for (std::size_t h = 0; h < hypotheses_.size(); ++h) {
-    const double p = std::exp(log_weights[h] - log_total);
-    for (const auto& track : advanced[h]) marginal[track->id] += p * track->existence;
+    probability[h] = std::exp(log_weights[h] - log_total);
+    for (const auto& track : advanced[h]) marginal[track->id] += probability[h] * track->existence;
   }
   for (const auto& reported : advanced[best]) {
     const double existence = marginal[reported->id];
@@ -357,10 +350,9 @@ std::vector<TrackEstimate> MhtTracker::estimates(double t) const {
     StateMatrix spread = StateMatrix::Zero();
     double total = 0.0;
     for (std::size_t h = 0; h < hypotheses_.size(); ++h) {
-      const double p = std::exp(log_weights[h] - log_total);
       for (const auto& track : advanced[h]) {
         if (track->id != reported->id) continue;
-        const double w = p * track->existence;
+        const double w = probability[h] * track->existence;
         const StateVector offset = track->density.mean() - mean;
         spread += w * (track->density.covariance() + offset * offset.transpose());
         total += w;
