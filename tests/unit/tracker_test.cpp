@@ -12,6 +12,7 @@
 #include "infosched/math/angles.hpp"
 #include "infosched/math/gaussian.hpp"
 #include "infosched/metrics/assignment.hpp"
+#include "infosched/metrics/score.hpp"
 #include "infosched/model/constant_velocity.hpp"
 #include "infosched/sensing/range_parameterisation.hpp"
 #include "infosched/tracking/mht_tracker.hpp"
@@ -388,6 +389,72 @@ TEST(Assignment, IsOptimalNotGreedy) {
   const auto gated = assign_estimates(truth, std::vector<Vector2>{{500, 0}}, 100.0);
   EXPECT_EQ(gated[0], -1);
   EXPECT_EQ(gated[1], -1);
+}
+
+TEST(Assignment, OnTheWholeStatePairsCrossingTracksByTheirVelocity) {
+  // Two targets crossing: 5 m apart, one flying east and one north. Each track
+  // carries the velocity of one but sits nearer the other, so the position
+  // assignment pairs them the wrong way round.
+  const StateVector east{0, 40, 0, 0}, north{5, 0, 0, 40};
+  const StateMatrix p = Eigen::Vector4d(100, 25, 100, 25).asDiagonal();
+  const std::vector<StateEstimate> tracks{{StateVector{6, 40, 0, 0}, p}, {StateVector{-1, 0, 0, 40}, p}};
+  const std::vector<StateVector> truth{east, north};
+  const std::vector<Vector2> truth_xy{position_of(east), position_of(north)};
+  const std::vector<Vector2> track_xy{position_of(tracks[0].mean), position_of(tracks[1].mean)};
+  const auto by_position = assign_estimates(truth_xy, track_xy, 500.0);
+  ASSERT_EQ(by_position[0], 1);
+  const auto by_state = assign_states(truth, tracks, 500.0);
+  EXPECT_EQ(by_state[0], 0);
+  EXPECT_EQ(by_state[1], 1);
+}
+
+TEST(Assignment, OnTheWholeStatePairsAsManyAsTheCutOffAllows) {
+  // Track 0 (wide) is within the cut-off of both targets, track 1 (tight) only
+  // of target A. The least-NEES single pair would be A with track 0, which
+  // would leave B unpaired; both must be paired.
+  const std::vector<StateVector> truth{StateVector{0, 0, 0, 0}, StateVector{90, 0, 0, 0}};
+  const StateMatrix wide = Eigen::Vector4d(1e4, 1, 1e4, 1).asDiagonal();
+  const StateMatrix tight = Eigen::Vector4d(100, 1, 100, 1).asDiagonal();
+  const std::vector<StateEstimate> tracks{{StateVector{45, 0, 0, 0}, wide}, {StateVector{-40, 0, 0, 0}, tight}};
+  const auto a = assign_states(truth, tracks, 50.0);
+  EXPECT_EQ(a[0], 1);
+  EXPECT_EQ(a[1], 0);
+  // Beyond the cut-off nothing is paired, however small the NEES.
+  const std::vector<StateEstimate> far{{StateVector{60, 0, 0, 0}, Eigen::Vector4d(1e8, 1, 1e8, 1).asDiagonal()}};
+  EXPECT_EQ(assign_states(std::vector<StateVector>{truth[0]}, far, 50.0)[0], -1);
+}
+
+TEST(Score, NeesAndTrackIdentityFollowTheWholeStateThroughACrossing) {
+  // The crossing above, as one metric bin and then a second bin where the
+  // targets are apart: a tracker that kept both identities shows a small NEES
+  // and no label switch.
+  Scenario s;
+  s.duration_s = 10.0;
+  TargetSpec east, north;
+  east.initial_state = StateVector{0, 40, 0, 0};
+  north.initial_state = StateVector{5, 0, 0, 40};
+  s.targets.push_back({"east", east});
+  s.targets.push_back({"north", north});
+  const Truth truth(s, 1, 0);
+  const StateMatrix p = Eigen::Vector4d(100, 25, 100, 25).asDiagonal();
+  MetricOptions metrics;
+  metrics.ospa_cutoff_m = 500.0;
+  const std::vector<TrackEstimate> crossing{{7, StateVector{6, 40, 0, 0}, p, 1.0},
+                                            {8, StateVector{-1, 0, 0, 40}, p, 1.0}};
+  const BinMetrics b = score_estimates(truth, 0.0, crossing, metrics);
+  ASSERT_EQ(b.nees_count, 2);
+  EXPECT_NEAR(b.nees, 2 * 36.0 / 100.0, 1e-9);
+  EXPECT_EQ(b.assigned_track[0], 7);
+  EXPECT_EQ(b.assigned_track[1], 8);
+  // The position error is still the position assignment's (1 m each), as GOSPA.
+  EXPECT_NEAR(b.squared_error_m2, 2.0, 1e-9);
+  const std::vector<TrackEstimate> apart{{7, StateVector{400, 40, 0, 0}, p, 1.0},
+                                         {8, StateVector{5, 0, 400, 40}, p, 1.0}};
+  PolicyEvaluation run;
+  run.bins = {b, score_estimates(truth, 10.0, apart, metrics)};
+  count_track_continuity(truth, {0.0, 10.0}, run);
+  EXPECT_EQ(run.label_switches, 0);
+  EXPECT_EQ(run.track_breaks, 0);
 }
 
 }  // namespace

@@ -1,5 +1,6 @@
 #include "infosched/metrics/assignment.hpp"
 
+#include <Eigen/Cholesky>
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -65,6 +66,52 @@ std::vector<int> assign_estimates(std::span<const Vector2> truth, std::span<cons
       out[i] = static_cast<int>(j);
     } else {
       out[j] = static_cast<int>(i);
+    }
+  }
+  return out;
+}
+
+std::vector<int> assign_states(std::span<const StateVector> truth, std::span<const StateEstimate> estimates,
+                               double cutoff_m) {
+  std::vector<int> out(truth.size(), -1);
+  if (truth.empty() || estimates.empty()) return out;
+  const bool truth_rows = truth.size() <= estimates.size();
+  const std::size_t rows = truth_rows ? truth.size() : estimates.size();
+  const std::size_t cols = truth_rows ? estimates.size() : truth.size();
+  // NEES of each pair within the cut-off (infinite otherwise); a pair that
+  // cannot be made costs more than every allowed pair together, so the most
+  // pairs come first and the NEES decides among them.
+  std::vector<std::vector<double>> nees(truth.size(), std::vector<double>(estimates.size()));
+  double allowed_total = 0.0;
+  for (std::size_t i = 0; i < truth.size(); ++i) {
+    for (std::size_t j = 0; j < estimates.size(); ++j) {
+      const StateVector e = truth[i] - estimates[j].mean;
+      double v = std::numeric_limits<double>::infinity();
+      if (position_of(e).norm() < cutoff_m) {
+        const Eigen::LDLT<StateMatrix> ldlt(estimates[j].covariance);
+        if (ldlt.info() == Eigen::Success) v = e.dot(ldlt.solve(e));
+        if (!std::isfinite(v) || v < 0.0) v = std::numeric_limits<double>::infinity();
+      }
+      nees[i][j] = v;
+      if (std::isfinite(v)) allowed_total += v;
+    }
+  }
+  const double unpaired = 2.0 * allowed_total + 1.0;
+  std::vector<std::vector<double>> cost(rows, std::vector<double>(cols));
+  for (std::size_t r = 0; r < rows; ++r) {
+    for (std::size_t c = 0; c < cols; ++c) {
+      const double v = truth_rows ? nees[r][c] : nees[c][r];
+      cost[r][c] = std::isfinite(v) ? v : unpaired;
+    }
+  }
+  const auto pick = best_injection(cost, cols);
+  for (std::size_t r = 0; r < rows; ++r) {
+    const auto c = static_cast<std::size_t>(pick[r]);
+    if (cost[r][c] >= unpaired) continue;
+    if (truth_rows) {
+      out[r] = static_cast<int>(c);
+    } else {
+      out[c] = static_cast<int>(r);
     }
   }
   return out;

@@ -33,15 +33,38 @@ BinMetrics score_estimates(const Truth& truth, double t, const std::vector<Track
   b.gospa_localisation = g.localisation;
   b.gospa_missed = g.missed;
   b.gospa_false = g.false_tracks;
+  // Position errors (RMS, paired MSE) on the position assignment, as GOSPA.
   const auto assigned = assign_estimates(truth_positions, estimate_positions, metrics.ospa_cutoff_m);
   for (std::size_t i = 0; i < assigned.size(); ++i) {
     if (assigned[i] < 0) continue;
     const TrackEstimate& e = estimates[static_cast<std::size_t>(assigned[i])];
-    b.assigned_track[target_index[i]] = e.id;
     const StateVector error = e.mean - truth_states[i];
     b.target_squared_error_m2[target_index[i]] = error[kX] * error[kX] + error[kY] * error[kY];
     b.squared_error_m2 += b.target_squared_error_m2[target_index[i]];
     ++b.assigned;
+  }
+  // NEES and track identity: the same targets and estimates as the position
+  // assignment, re-paired on the whole state. Where two targets cross, the
+  // positions alone pair a track with the target whose velocity it does not
+  // carry, and a consistent tracker would show a NEES in the thousands and a
+  // label switch it did not make.
+  std::vector<std::size_t> paired_truth, paired_estimate;
+  for (std::size_t i = 0; i < assigned.size(); ++i) {
+    if (assigned[i] < 0) continue;
+    paired_truth.push_back(i);
+    paired_estimate.push_back(static_cast<std::size_t>(assigned[i]));
+  }
+  std::vector<StateVector> sub_truth;
+  std::vector<StateEstimate> sub_estimates;
+  for (std::size_t i : paired_truth) sub_truth.push_back(truth_states[i]);
+  for (std::size_t j : paired_estimate) sub_estimates.push_back({estimates[j].mean, estimates[j].covariance});
+  const auto same_target = assign_states(sub_truth, sub_estimates, metrics.ospa_cutoff_m);
+  for (std::size_t k = 0; k < same_target.size(); ++k) {
+    if (same_target[k] < 0) continue;
+    const std::size_t i = paired_truth[k];
+    const TrackEstimate& e = estimates[paired_estimate[static_cast<std::size_t>(same_target[k])]];
+    b.assigned_track[target_index[i]] = e.id;
+    const StateVector error = e.mean - truth_states[i];
     const double nees = error.dot(e.covariance.inverse() * error);
     if (std::isfinite(nees)) {
       b.nees += nees;

@@ -15,6 +15,20 @@ namespace infosched {
 std::vector<int> assign_estimates(std::span<const Vector2> truth, std::span<const Vector2> estimates,
                                   double cutoff_m, double order = 2.0);
 
+// For each true state the index of the estimate that is the same target,
+// judged on the whole state (-1: none). Only pairs closer in position than
+// `cutoff_m` may be paired; among the assignments with the most such pairs it
+// takes the one with the least total NEES, (x - m)' P^-1 (x - m). Where
+// targets are apart this is the position assignment; where two cross, it
+// pairs each track with the target whose velocity it carries, which the
+// position alone cannot tell. Exhaustive for up to 8, greedy beyond.
+struct StateEstimate {
+  StateVector mean;
+  StateMatrix covariance;
+};
+std::vector<int> assign_states(std::span<const StateVector> truth, std::span<const StateEstimate> estimates,
+                               double cutoff_m);
+
 // The generalised OSPA distance (GOSPA; Rahmathullah, Garcia-Fernandez and
 // Svensson 2017) with alpha = 2, and its parts: with the optimal assignment,
 // GOSPA^p = sum over assigned pairs of d^p + c^p / 2 (missed + false).

@@ -18,7 +18,7 @@ struct BinMetrics {
   double ospa_m = 0.0;
   double cardinality = 0.0;       // estimated number of targets
   double true_cardinality = 0.0;
-  double nees = 0.0;              // sum over assigned targets (4-D state)
+  double nees = 0.0;              // sum over targets paired on the whole state (assign_states)
   int nees_count = 0;
   double bound_m2 = 0.0;          // sum over present targets with a bound
   int bound_count = 0;
@@ -34,8 +34,9 @@ struct BinMetrics {
   int paired_count = 0;
   // Per target: squared position error of its assigned estimate, NaN if none.
   std::vector<double> target_squared_error_m2;
-  // Per target of the scenario: the id of the track assigned to it, -1 if it
-  // is absent or has none (for track breaks and label switches).
+  // Per target of the scenario: the id of the track paired with it on the
+  // whole state (assign_states), -1 if it is absent or has none (for track
+  // breaks and label switches).
   std::vector<int> assigned_track;
 };
 
