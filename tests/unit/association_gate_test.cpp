@@ -4,6 +4,7 @@
 // hypothesis ratio drops anyway, so the hypotheses must not change).
 
 #include <gtest/gtest.h>
+#include <random>
 
 #include <Eigen/LU>
 #include <cmath>

@@ -303,7 +303,7 @@ struct OneObserver {
 
 TEST(HorizonPlanner, OneStepFindsTheFineGridOptimum) {
   auto planner = conformance::load_search_plugin(kBuiltins / "infosched_search_horizon.so", "horizon", {{"steps", std::int64_t{1}}});
-  for (const Vector2 target : {Vector2(1500.0, 400.0), Vector2(-700.0, 900.0), Vector2(300.0, -1200.0)}) {
+  for (const Vector2& target : {Vector2(1500.0, 400.0), Vector2(-700.0, 900.0), Vector2(300.0, -1200.0)}) {
     OneObserver o(target, 150.0, 600.0);
     auto rng = make_keyed_generator(3, 0);
     const RewardObjective objective(*o.reward, o.belief, o.platforms, 2.0, rng, &o.context);

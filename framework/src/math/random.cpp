@@ -16,12 +16,17 @@ std::uint64_t mix(std::uint64_t z) {
 }
 }  // namespace
 
+RandomGenerator::RandomGenerator(std::uint64_t seed) {
+  // SplitMix64 outputs seed + k gamma, mixed: consecutive outputs of one
+  // sequence, so the four words are distinct and not all zero.
+  for (std::size_t k = 0; k < state_.size(); ++k) state_[k] = mix(seed + k * 0x9e3779b97f4a7c15ull);
+}
+
 RandomGenerator make_keyed_generator(std::uint64_t seed, std::uint64_t a, std::uint64_t b,
                                      std::uint64_t c, std::uint64_t d) {
   std::uint64_t h = mix(seed);
   for (std::uint64_t k : {a, b, c, d}) h = mix(h ^ mix(k));
-  std::seed_seq seq{static_cast<std::uint32_t>(h), static_cast<std::uint32_t>(h >> 32)};
-  return RandomGenerator(seq);
+  return RandomGenerator(h);
 }
 
 double uniform01(RandomGenerator& rng) {
