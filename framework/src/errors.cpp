@@ -38,5 +38,6 @@ UndeclaredParameterError::~UndeclaredParameterError() = default;
 NumericalError::~NumericalError() = default;
 NotPositiveDefiniteError::~NotPositiveDefiniteError() = default;
 DegenerateGeometryError::~DegenerateGeometryError() = default;
+TrackInitiationError::~TrackInitiationError() = default;
 
 }  // namespace infosched

@@ -130,4 +130,14 @@ class DegenerateGeometryError : public NumericalError {
   ~DegenerateGeometryError() override;
 };
 
+// A sensor was asked to start a track and cannot: it does not initiate
+// tracks (SensorModel::initiates_tracks() is false). A DegenerateGeometryError,
+// so every caller that skips a measurement which cannot start a target skips
+// this one too.
+class TrackInitiationError : public DegenerateGeometryError {
+ public:
+  using DegenerateGeometryError::DegenerateGeometryError;
+  ~TrackInitiationError() override;
+};
+
 }  // namespace infosched

@@ -334,6 +334,24 @@ CheckResult check_sensor_birth(const SensorModel& sensor, const SensorCheckOptio
   // diffuse enough.)
   const double annulus = kPi * (o.birth.max_range_m * o.birth.max_range_m - o.birth.min_range_m * o.birth.min_range_m);
   double worst_area_share = 0.0;
+  if (!sensor.initiates_tracks()) {
+    // It says it starts no track: it must refuse every measurement.
+    for (int k = 0; k < o.geometries; ++k) {
+      const Geometry g =
+          random_geometry(sensor, rng, 2.0 * o.birth.min_range_m, 0.5 * o.birth.max_range_m);
+      try {
+        const MeasurementVector z = sensor.sample(g.state, g.pose, g.setting, rng);
+        sensor.birth_density(z, g.pose, g.setting, o.birth);
+      } catch (const DegenerateGeometryError&) {
+        continue;
+      }
+      return CheckResult::fail(name, "initiates_tracks() is false, yet birth_density returned a density at " +
+                                         describe(g) + " (the tracker would never use it: remove it, or return "
+                                         "true from initiates_tracks())");
+    }
+    return CheckResult::pass(name, "does not initiate tracks; birth_density refused all " +
+                                       std::to_string(o.geometries) + " geometries");
+  }
   for (int k = 0; k < o.geometries; ++k) {
     const Geometry g =
         random_geometry(sensor, rng, 2.0 * o.birth.min_range_m, 0.5 * o.birth.max_range_m);
@@ -341,6 +359,10 @@ CheckResult check_sensor_birth(const SensorModel& sensor, const SensorCheckOptio
     try {
       const MeasurementVector z = sensor.sample(g.state, g.pose, g.setting, rng);
       birth = sensor.birth_density(z, g.pose, g.setting, o.birth);
+    } catch (const TrackInitiationError&) {
+      return CheckResult::fail(name, "initiates_tracks() is true (the default), but birth_density is not "
+                                     "written: write it, or return false from initiates_tracks() if one "
+                                     "measurement cannot place a target");
     } catch (const DegenerateGeometryError&) {
       continue;
     }

@@ -95,9 +95,12 @@ void MhtTracker::update(const Measurement& m, const SensorModel& sensor, double 
 
   // A measurement not from a tracked target starts a track whose existence is
   // the odds of a new target against a false alarm.
+  // A sensor that does not initiate tracks only updates existing ones: what no
+  // track explains is a false alarm.
   TrackPtr birth;
-  const double unexplained_rate = options_.birth_rate_hz + false_alarm_rate_hz;
-  if (options_.birth_rate_hz > 0.0) {
+  const bool may_start = options_.birth_rate_hz > 0.0 && sensor.initiates_tracks();
+  const double unexplained_rate = (may_start ? options_.birth_rate_hz : 0.0) + false_alarm_rate_hz;
+  if (may_start) {
     const double existence = options_.birth_rate_hz / unexplained_rate;
     if (existence >= options_.existence_prune_threshold) {
       try {

@@ -4,6 +4,8 @@
 // A sensor model describes one kind of passive receiver: what it measures of a
 // target given the platform's pose and the sensor's setting, how noisy that is,
 // how likely a detection is, and how to start a target from one measurement.
+// A minimal sensor writes four methods: measurement_space, measure,
+// noise_covariance and birth_density; the rest have defaults built on them.
 // Implementations are immutable after construction and must be safe to call
 // from several threads at once. Methods that meet a degenerate geometry (target
 // at the sensor, NaN input, ...) throw DegenerateGeometryError rather than
@@ -27,16 +29,12 @@ class SensorModel {
  public:
   virtual ~SensorModel();
 
-  // Number of measurement components (1 or 2). Constant for the object.
-  virtual int measurement_dimension() const = 0;
-
-  // The values the scheduler may set per measurement, in the order used by
-  // SensorSetting. Empty if the sensor has none. The span stays valid for the
-  // object's lifetime.
-  virtual std::span<const SettingSpec> settings() const = 0;
+  // --- What every sensor writes ---------------------------------------------
 
   // The sensor's measurement space seen from `pose` with `setting`: which
   // components are angles and their support (for false alarms and clutter).
+  // Its dimension and which components are angles must not depend on the pose
+  // or the setting (the defaults below read them at a reference pose).
   virtual MeasurementSpace measurement_space(const PlatformPose& pose,
                                              const SensorSetting& setting) const = 0;
 
@@ -45,34 +43,59 @@ class SensorModel {
   virtual MeasurementVector measure(const StateVector& x, const PlatformPose& pose,
                                     const SensorSetting& setting) const = 0;
 
-  // Analytic Jacobian dh/dx at `x` (d x 4). Throws DegenerateGeometryError where
-  // h is not differentiable.
-  virtual MeasurementJacobian jacobian(const StateVector& x, const PlatformPose& pose,
-                                       const SensorSetting& setting) const = 0;
-
   // Measurement noise covariance R (d x d, symmetric positive definite).
   virtual MeasurementMatrix noise_covariance(const StateVector& x, const PlatformPose& pose,
                                              const SensorSetting& setting) const = 0;
-
-  // a - b in measurement space, with angle components wrapped to (-pi, pi].
-  virtual MeasurementVector residual(const MeasurementVector& a,
-                                     const MeasurementVector& b) const = 0;
-
-  // Probability in [0, 1] that a pulse from a target at `x` is detected.
-  virtual double detection_probability(const StateVector& x, const PlatformPose& pose,
-                                       const SensorSetting& setting) const = 0;
-
-  // A noisy measurement of `x`, drawn with `rng` (for simulation).
-  virtual MeasurementVector sample(const StateVector& x, const PlatformPose& pose,
-                                   const SensorSetting& setting, RandomGenerator& rng) const = 0;
 
   // A density over the state of a target that could have produced `z`: a
   // range-parameterised Gaussian mixture (weights normalised) built as
   // `options` says. Throws DegenerateGeometryError if `z` is impossible for the
   // geometry (e.g. a time difference longer than the baseline allows).
+  // Default: throws TrackInitiationError; a sensor that cannot place a target
+  // from one measurement (a range rate, say) leaves it so and returns false
+  // from initiates_tracks().
   virtual GaussianMixture birth_density(const MeasurementVector& z, const PlatformPose& pose,
                                         const SensorSetting& setting,
-                                        const BirthOptions& options) const = 0;
+                                        const BirthOptions& options) const;
+
+  // --- Defaults a sensor may override ----------------------------------------
+
+  // Whether this sensor's measurements may start a track. Default true. When
+  // false the tracker only updates existing tracks with its measurements; one
+  // that no track explains is a false alarm (or unassociated), never a birth,
+  // and the conformance kit checks that birth_density refuses.
+  virtual bool initiates_tracks() const;
+
+  // Number of measurement components (1..kMaxMeasurementDim). Constant for the
+  // object. Default: measurement_space(reference_pose(), default setting).dimension.
+  virtual int measurement_dimension() const;
+
+  // The values the scheduler may set per measurement, in the order used by
+  // SensorSetting. Default: none. The span stays valid for the object's lifetime.
+  virtual std::span<const SettingSpec> settings() const;
+
+  // Jacobian dh/dx at `x` (d x 4). Throws DegenerateGeometryError where h is
+  // not differentiable. Default: central differences of measure() through
+  // residual() (so an angle wraps), steps cbrt(machine epsilon) x max(1, |x_i|);
+  // an analytic Jacobian is faster and exact, and the conformance kit checks
+  // either against finite differences.
+  virtual MeasurementJacobian jacobian(const StateVector& x, const PlatformPose& pose,
+                                       const SensorSetting& setting) const;
+
+  // a - b in measurement space, with angle components wrapped to (-pi, pi].
+  // Default: from the angle flags of the measurement space.
+  virtual MeasurementVector residual(const MeasurementVector& a,
+                                     const MeasurementVector& b) const;
+
+  // Probability in [0, 1] that a pulse from a target at `x` is detected.
+  // Default 1; RangeDetectionModel gives the standard parameters.
+  virtual double detection_probability(const StateVector& x, const PlatformPose& pose,
+                                       const SensorSetting& setting) const;
+
+  // A noisy measurement of `x`, drawn with `rng` (for simulation). Default:
+  // measure(x) + L n with L L' = R and n standard normal, angles wrapped.
+  virtual MeasurementVector sample(const StateVector& x, const PlatformPose& pose,
+                                   const SensorSetting& setting, RandomGenerator& rng) const;
 
   // Optional, for gradient-based planners: fills `out` with the linearisation
   // at (x, pose, setting) and its analytic derivatives with respect to the
@@ -81,6 +104,11 @@ class SensorModel {
   // the conformance suite checks a sensor's own against them.
   virtual bool position_derivatives(const StateVector& x, const PlatformPose& pose, const SensorSetting& setting,
                                     LinearisationAtPose& out) const;
+
+  // The pose and setting the defaults read the measurement space at: the
+  // origin, at rest, and every setting at its declared default.
+  static PlatformPose reference_pose();
+  SensorSetting default_setting() const;
 };
 
 }  // namespace infosched

@@ -1,0 +1,180 @@
+// SensorModel's defaults: a sensor that writes only measurement_space,
+// measure, noise_covariance and birth_density passes the whole conformance
+// kit, its default Jacobian matches the analytic one, and a sensor that does
+// not initiate tracks (a range rate) is checked for it and never starts one
+// in the tracker.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "infosched/conformance/sensor_checks.hpp"
+#include "infosched/errors.hpp"
+#include "infosched/math/angles.hpp"
+#include "infosched/sensing/range_parameterisation.hpp"
+#include "infosched/tracking/mht_tracker.hpp"
+
+namespace infosched {
+namespace {
+
+Vector2 offset_of(const StateVector& x, const PlatformPose& pose) {
+  const Vector2 d = position_of(x) - pose.position;
+  if (!x.allFinite() || !(d.norm() > 1e-6)) throw DegenerateGeometryError("test sensor: target at the sensor");
+  return d;
+}
+
+// A bearing sensor written as a minimal plugin: four methods.
+class MinimalBearing final : public SensorModel {
+ public:
+  MeasurementSpace measurement_space(const PlatformPose&, const SensorSetting&) const override {
+    MeasurementSpace s;
+    s.components[0] = {true, -kPi, kPi};
+    return s;
+  }
+  MeasurementVector measure(const StateVector& x, const PlatformPose& pose, const SensorSetting&) const override {
+    const Vector2 d = offset_of(x, pose);
+    return MeasurementVector::Constant(1, std::atan2(d.y(), d.x()));
+  }
+  MeasurementMatrix noise_covariance(const StateVector&, const PlatformPose&, const SensorSetting&) const override {
+    return MeasurementMatrix::Constant(1, 1, sigma_ * sigma_);
+  }
+  GaussianMixture birth_density(const MeasurementVector& z, const PlatformPose& pose, const SensorSetting&,
+                                const BirthOptions& o) const override {
+    const Vector2 along(std::cos(z[0]), std::sin(z[0])), across(-along.y(), along.x());
+    const auto ranges = range_parameterisation(o);
+    GaussianMixture m;
+    for (const auto& [r, r_std] : ranges) {
+      const Matrix2 cov = r_std * r_std * along * along.transpose() +
+                          (r * sigma_) * (r * sigma_) * across * across.transpose();
+      m.add(birth_component(1.0 / static_cast<double>(ranges.size()), pose.position + r * along, cov,
+                            o.velocity_std_mps));
+    }
+    return m;
+  }
+  double sigma_ = deg_to_rad(1.0);
+};
+
+// A range-rate (Doppler) receiver: one range rate says nothing about where a
+// target is, so it does not initiate tracks and writes no birth density.
+class RangeRate : public SensorModel {
+ public:
+  bool initiates_tracks() const override { return false; }
+  MeasurementSpace measurement_space(const PlatformPose&, const SensorSetting&) const override {
+    MeasurementSpace s;
+    s.components[0] = {false, -400.0, 400.0};
+    return s;
+  }
+  MeasurementVector measure(const StateVector& x, const PlatformPose& pose, const SensorSetting&) const override {
+    const Vector2 d = offset_of(x, pose);
+    const Vector2 v(x[kVx] - pose.velocity.x(), x[kVy] - pose.velocity.y());
+    return MeasurementVector::Constant(1, d.dot(v) / d.norm());
+  }
+  MeasurementMatrix noise_covariance(const StateVector&, const PlatformPose&, const SensorSetting&) const override {
+    return MeasurementMatrix::Constant(1, 1, 0.5 * 0.5);
+  }
+};
+
+// The same, but it claims not to initiate tracks and still returns a density.
+class RangeRateWithBirth final : public RangeRate {
+ public:
+  GaussianMixture birth_density(const MeasurementVector&, const PlatformPose& pose, const SensorSetting&,
+                                const BirthOptions& o) const override {
+    GaussianMixture m;
+    m.add(birth_component(1.0, pose.position, Matrix2::Identity() * 1e6, o.velocity_std_mps));
+    return m;
+  }
+};
+
+TEST(SensorDefaults, AMinimalSensorPassesTheConformanceKit) {
+  const MinimalBearing sensor;
+  EXPECT_EQ(sensor.measurement_dimension(), 1);
+  EXPECT_TRUE(sensor.settings().empty());
+  EXPECT_TRUE(sensor.initiates_tracks());
+  for (const auto& r : conformance::check_sensor(sensor)) EXPECT_TRUE(r.passed) << r.name << ": " << r.detail;
+}
+
+TEST(SensorDefaults, TheNumericJacobianMatchesTheAnalyticOne) {
+  const MinimalBearing sensor;
+  PlatformPose pose;
+  pose.position = Vector2(100.0, -50.0);
+  // Bearings within a step of +-pi: the difference must go through the
+  // wrapped residual.
+  for (const StateVector& x : {StateVector{3100, 5, 900, -2}, StateVector{-2900, 0, -50.0001, 1},
+                               StateVector{-2900, 0, -49.9999, 1}}) {
+    const Vector2 d = position_of(x) - pose.position;
+    const double r2 = d.squaredNorm();
+    const MeasurementJacobian h = sensor.jacobian(x, pose, {});
+    // d atan2(dy, dx) = (-dy, dx) / r^2; central differences with a step of
+    // cbrt(eps) |x| err by about (step / r)^2 relative.
+    const double tolerance = 1e-8 / std::sqrt(r2);
+    EXPECT_NEAR(h(0, kX), -d.y() / r2, tolerance);
+    EXPECT_NEAR(h(0, kY), d.x() / r2, tolerance);
+    EXPECT_NEAR(h(0, kVx), 0.0, 1e-12);
+    EXPECT_NEAR(h(0, kVy), 0.0, 1e-12);
+  }
+}
+
+TEST(SensorDefaults, ResidualAndSampleWrapAngles) {
+  const MinimalBearing sensor;
+  MeasurementVector a(1), b(1);
+  a << 3.1;
+  b << -3.1;
+  EXPECT_NEAR(sensor.residual(a, b)[0], 6.2 - 2 * kPi, 1e-12);
+  const RangeRate doppler;
+  EXPECT_NEAR(doppler.residual(a, b)[0], 6.2, 1e-12);  // not an angle: no wrap
+  auto rng = make_keyed_generator(3);
+  PlatformPose pose;
+  const StateVector west{-1000, 0, 0.0, 0};  // bearing pi: half the draws wrap
+  for (int i = 0; i < 1000; ++i) {
+    const double z = sensor.sample(west, pose, {}, rng)[0];
+    ASSERT_GT(z, -kPi);
+    ASSERT_LE(z, kPi);
+  }
+}
+
+TEST(SensorDefaults, ASensorThatDoesNotInitiateTracksIsCheckedForIt) {
+  const RangeRate doppler;
+  EXPECT_THROW(doppler.birth_density(MeasurementVector::Zero(1), {}, {}, BirthOptions{}), TrackInitiationError);
+  for (const auto& r : conformance::check_sensor(doppler)) EXPECT_TRUE(r.passed) << r.name << ": " << r.detail;
+  const conformance::CheckResult claims = conformance::check_sensor_birth(RangeRateWithBirth{});
+  EXPECT_FALSE(claims.passed);
+  EXPECT_NE(claims.detail.find("initiates_tracks() is false"), std::string::npos) << claims.detail;
+}
+
+TEST(SensorDefaults, ASensorThatInitiatesTracksMustWriteABirthDensity) {
+  class NoBirth final : public RangeRate {
+    bool initiates_tracks() const override { return true; }
+  };
+  const conformance::CheckResult r = conformance::check_sensor_birth(NoBirth{});
+  EXPECT_FALSE(r.passed);
+  EXPECT_NE(r.detail.find("birth_density is not written"), std::string::npos) << r.detail;
+}
+
+TEST(SensorDefaults, TheTrackerStartsNoTrackFromASensorThatDoesNotInitiateThem) {
+  TrackerOptions options;
+  options.birth_rate_hz = 0.01;
+  const RangeRateWithBirth doppler;  // even one that would return a density
+  const MinimalBearing bearing;
+  const auto feed = [&](const SensorModel& sensor, MhtTracker& tracker) {
+    PlatformPose pose;
+    const StateVector x{2000, -10, 1500, 5};
+    auto rng = make_keyed_generator(9);
+    for (int k = 1; k <= 10; ++k) {
+      pose.time_s = k;
+      Measurement m;
+      m.time_s = k;
+      m.pose = pose;
+      m.value = sensor.sample(x, pose, {}, rng);
+      tracker.update(m, sensor, 0.1);
+    }
+  };
+  MhtTracker from_doppler(options);
+  feed(doppler, from_doppler);
+  for (const auto& h : from_doppler.hypotheses()) EXPECT_TRUE(h.tracks.empty());
+  MhtTracker from_bearings(options);  // the control: bearings do start one
+  feed(bearing, from_bearings);
+  EXPECT_FALSE(from_bearings.estimates(10.0).empty());
+}
+
+}  // namespace
+}  // namespace infosched
