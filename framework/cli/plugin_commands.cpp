@@ -115,7 +115,42 @@ int describe(const std::string& name, const std::string& kind_name, bool json) {
   return 0;
 }
 
-int check(const std::string& library) {
+// `--param [plugin.]key=value`: for every plugin of the library that declares
+// `key` (or only the one named), the value read as the declared type.
+std::map<std::string, std::map<std::string, ParameterValue>> given_parameters(
+    const PluginRegistry& registry, const std::vector<std::string>& params) {
+  std::map<std::string, std::map<std::string, ParameterValue>> out;
+  for (const std::string& item : params) {
+    const std::size_t eq = item.find('=');
+    if (eq == std::string::npos || eq == 0) {
+      throw ParameterError("--param '" + item + "': expected key=value or plugin.key=value");
+    }
+    std::string key = item.substr(0, eq), plugin;
+    const std::string text = item.substr(eq + 1);
+    if (const std::size_t dot = key.find('.'); dot != std::string::npos) {
+      plugin = key.substr(0, dot);
+      key = key.substr(dot + 1);
+    }
+    std::vector<std::string> declared;
+    bool used = false;
+    for (const auto& p : registry.plugins()) {
+      if (!plugin.empty() && p.descriptor->name != plugin) continue;
+      for (const auto& spec : p.descriptor->parameters) declared.push_back(p.descriptor->name + "." + spec.name);
+      if (const ParameterSpec* spec = find_parameter(p.descriptor->parameters, key)) {
+        out[p.descriptor->name][key] = parse_value(*spec, text);
+        used = true;
+      }
+    }
+    if (!used) {
+      throw ParameterError("--param '" + item + "': no plugin in the library declares '" +
+                           (plugin.empty() ? key : plugin + "." + key) + "'; declared: " +
+                           (declared.empty() ? std::string("none") : join(declared)));
+    }
+  }
+  return out;
+}
+
+int check(const std::string& library, const std::vector<std::string>& params) {
   // Only the library under test: a clean registry, so its names cannot clash
   // with the built-ins.
   PluginRegistry registry;
@@ -124,10 +159,12 @@ int check(const std::string& library) {
             << framework_abi_version() << ", built against infosched " << lib->framework_version()
             << "), " << lib->plugins().size() << " plugin(s)\n";
   if (!lib->optimised()) std::cout << "  WARN  " << unoptimised_warning(*lib) << "\n";
+  const auto given = given_parameters(registry, params);
   bool ok = true;
   for (const auto& p : registry.plugins()) {
     std::cout << to_string(p.descriptor->kind) << " plugin '" << p.descriptor->name << "':\n";
-    for (const auto& r : conformance::check_plugin(p)) {
+    const auto it = given.find(p.descriptor->name);
+    for (const auto& r : conformance::check_plugin(p, it == given.end() ? decltype(it->second){} : it->second)) {
       const char* status = r.skipped ? "SKIP" : (r.passed ? "PASS" : "FAIL");
       std::cout << "  " << status << "  " << r.name;
       if (!r.detail.empty()) std::cout << ": " << r.detail;
@@ -165,8 +202,14 @@ void add_plugin_commands(CLI::App& app, Command& selected) {
   auto* check_cmd = plugins->add_subcommand(
       "check", "load a plugin library, validate its manifest and run the conformance checks");
   auto library = std::make_shared<std::string>();
+  auto params = std::make_shared<std::vector<std::string>>();
   check_cmd->add_option("LIBRARY", *library, "path of the plugin library (.so)")->required();
-  check_cmd->callback([&selected, library] { selected = [library] { return check(*library); }; });
+  check_cmd->add_option("--param", *params,
+                        "check with this value instead of the default: key=value (every plugin that declares "
+                        "key) or plugin.key=value; repeatable");
+  check_cmd->callback([&selected, library, params] {
+    selected = [library, params] { return check(*library, *params); };
+  });
 }
 
 }  // namespace infosched::cli

@@ -32,6 +32,15 @@ cli_test(check_no_manifest 2 "does not export the 'infosched_plugins' alias" ARG
 cli_test(check_unoptimised 0 "WARN  warning: .*infosched_test_unoptimised\\.so was compiled without optimisation.*-DCMAKE_BUILD_TYPE=Release.*all checks passed" ARGS plugins check ${TEST_PLUGIN_DIR}/infosched_test_unoptimised.so)
 cli_test(list_unoptimised 0 "warning: .*infosched_test_unoptimised\\.so was compiled without optimisation" ARGS plugins list ENV ${TEST_PLUGIN_DIR})
 cli_test(check_reads_undeclared 1 "FAIL  instantiate_with_defaults: .*search plugin 'reads_undeclared' has a defect: it reads parameter 'sigma_ms', which it does not declare \\(it declares: sigma_m\\); did you mean 'sigma_m'\\?" ARGS plugins check ${TEST_PLUGIN_DIR}/infosched_test_reads_undeclared.so)
+# A read of an undeclared parameter on a branch the defaults never take is
+# found by creating the plugin with each parameter changed.
+cli_test(check_reads_undeclared_on_a_branch 1 "reads_undeclared_on_a_branch':.*PASS  instantiate_with_defaults.*FAIL  instantiate_with_each_parameter_changed: with robust = true: .*reads parameter 'huber_k', which it does not declare \\(it declares: huber_threshold, robust\\)" ARGS plugins check ${TEST_PLUGIN_DIR}/infosched_test_reads_undeclared.so)
+# --param: checked with the given value, read as the declared type; a key no
+# plugin declares, or a value of the wrong type, is a clear error.
+cli_test(check_with_param 0 "PASS  instantiate_with_given_parameters.*all checks passed" ARGS plugins check ${BUILTIN}/infosched_sensor_aoa.so --param sigma_deg=0.5 --param aoa.detection_probability=0.8)
+cli_test(check_param_undeclared 2 "--param 'sigma_m=2': no plugin in the library declares 'sigma_m'; declared: aoa.sigma_deg" ARGS plugins check ${BUILTIN}/infosched_sensor_aoa.so --param sigma_m=2)
+cli_test(check_param_wrong_type 2 "parameter 'sigma_deg': cannot read 'wide' as a real number" ARGS plugins check ${BUILTIN}/infosched_sensor_aoa.so --param sigma_deg=wide)
+cli_test(check_param_out_of_range 1 "FAIL  instantiate_with_given_parameters: cannot create with the given parameters: .*sigma_deg" ARGS plugins check ${BUILTIN}/infosched_sensor_aoa.so --param sigma_deg=-1)
 cli_test(check_wrong_abi 2 "ABI version 999, but this framework uses ABI version [0-9]+;" ARGS plugins check ${TEST_PLUGIN_DIR}/infosched_test_wrong_abi.so)
 cli_test(check_duplicate 2 "two plugins share the name 'twin'" ARGS plugins check ${TEST_PLUGIN_DIR}/infosched_test_duplicate_names.so)
 cli_test(broken_library_on_path_warns 0 "search +fixed.*warning: .*no_manifest" ARGS plugins list ENV ${TEST_PLUGIN_DIR}/infosched_test_no_manifest.so)

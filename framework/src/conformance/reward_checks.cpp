@@ -160,9 +160,12 @@ CheckResult check_reward_deterministic(const Reward& reward, const RewardCheckOp
 
 namespace {
 // |a - b| within rounding and three combined standard errors.
+// Equal up to rounding and, for a Monte Carlo reward, 4.5 reported standard
+// errors: a check makes tens of comparisons, and at 3 a correct estimator
+// failed one in a few seeds (the normal tail beyond 4.5 is 7e-6 per comparison).
 bool agree(const RewardEstimate& a, const RewardEstimate& b, double b_scale = 1.0) {
   const double tolerance = 1e-9 * std::abs(b.value * b_scale) + 1e-12 +
-                           3.0 * std::sqrt(a.std_error * a.std_error + b_scale * b_scale * b.std_error * b.std_error);
+                           4.5 * std::sqrt(a.std_error * a.std_error + b_scale * b_scale * b.std_error * b.std_error);
   return std::abs(a.value - b_scale * b.value) <= tolerance;
 }
 }  // namespace
@@ -200,8 +203,9 @@ CheckResult check_reward_detection_probability(const Reward& reward, const Rewar
     const RewardEstimate full = reward.evaluate(belief, plan_for({&sure}), rng);
     const RewardEstimate partial = reward.evaluate(belief, plan_for({&unsure}), rng);
     if (!agree(partial, full, 0.35)) {
-      return CheckResult::fail(name, "P_D = 0.35 gives " + number(partial.value) + ", P_D = 1 gives " +
-                                         number(full.value) + "; expected 0.35 times that");
+      return CheckResult::fail(name, "P_D = 0.35 gives " + number(partial.value) + " (standard error " +
+                                         number(partial.std_error) + "), P_D = 1 gives " + number(full.value) +
+                                         " (" + number(full.std_error) + "); expected 0.35 times that");
     }
   }
   return CheckResult::pass(name);

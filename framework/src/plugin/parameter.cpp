@@ -248,4 +248,59 @@ const std::vector<double>& ParameterSet::real_list(std::string_view name) const 
   return typed<std::vector<double>>(at(name), name, "a list of reals");
 }
 
+ParameterValue parse_value(const ParameterSpec& spec, const std::string& text) {
+  const auto fail = [&]() -> ParameterError {
+    return ParameterError("parameter '" + spec.name + "': cannot read '" + text + "' as " + spec.allowed());
+  };
+  const auto number = [&](const std::string& t) {
+    std::size_t used = 0;
+    double v = 0.0;
+    try {
+      v = std::stod(t, &used);
+    } catch (const std::exception&) {
+      throw fail();
+    }
+    if (used != t.size()) throw fail();
+    return v;
+  };
+  switch (spec.type) {
+    case ParameterType::kReal:
+      return number(text);
+    case ParameterType::kInteger: {
+      std::size_t used = 0;
+      std::int64_t v = 0;
+      try {
+        v = std::stoll(text, &used);
+      } catch (const std::exception&) {
+        throw fail();
+      }
+      if (used != text.size()) throw fail();
+      return v;
+    }
+    case ParameterType::kBoolean:
+      if (text == "true") return true;
+      if (text == "false") return false;
+      throw fail();
+    case ParameterType::kString:
+      return text;
+    case ParameterType::kRealList: {
+      std::string body = text;
+      if (body.size() >= 2 && body.front() == '[' && body.back() == ']') body = body.substr(1, body.size() - 2);
+      std::vector<double> values;
+      std::size_t start = 0;
+      while (start <= body.size() && !body.empty()) {
+        const std::size_t comma = body.find(',', start);
+        std::string item = body.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
+        item.erase(0, item.find_first_not_of(' '));
+        item.erase(item.find_last_not_of(' ') + 1);
+        values.push_back(number(item));
+        if (comma == std::string::npos) break;
+        start = comma + 1;
+      }
+      return values;
+    }
+  }
+  throw fail();
+}
+
 }  // namespace infosched

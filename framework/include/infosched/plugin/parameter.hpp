@@ -65,6 +65,12 @@ const ParameterSpec* find_parameter(const ParameterSchema& schema, std::string_v
 // A value as YAML would spell it: 3, 0.5, true, "aoa", [1, 2].
 std::string format_value(const ParameterValue& value);
 
+// `text` read as the declared type of `spec` (a command-line value: 3, 0.5,
+// true, aoa, [1, 2] or 1,2). Throws ParameterError naming the parameter and
+// what it allows if the text is not of that type; the constraints are checked
+// later, by ParameterSet::resolve.
+ParameterValue parse_value(const ParameterSpec& spec, const std::string& text);
+
 // Validated parameter values handed to a plugin's factory: every declared
 // parameter is present (defaults filled in) with its declared type.
 class ParameterSet {
