@@ -34,3 +34,50 @@ function(infosched_add_plugin name)
     install(TARGETS ${name} LIBRARY DESTINATION ${INFOSCHED_PLUGIN_INSTALL_DIR})
   endif()
 endfunction()
+
+# infosched_add_plugin_test(<plugin target> [SOURCES <test.cpp>...]
+#                           [PARAMS <[plugin.]key=value>...])
+#
+# Enrols a plugin library's conformance checks in CTest, in one line:
+#  - <target>.plugins_check runs `infosched plugins check` on the built library
+#    (with --param for each of PARAMS): every plugin in it, its manifest, and
+#    the checks of its kind with its defaults and with each parameter changed;
+#  - with SOURCES, a GoogleTest program built from them against the typed
+#    conformance suites, with INFOSCHED_PLUGIN_FILE defined as the library's
+#    path, so a source holds one line per plugin:
+#      INFOSCHED_SENSOR_CONFORMANCE(ExampleRange, "example_range");
+# A macro around the function, so enable_testing() takes effect in the
+# caller's directory (it sets a variable there).
+macro(infosched_add_plugin_test)
+  enable_testing()
+  _infosched_add_plugin_test(${ARGN})
+endmacro()
+
+function(_infosched_add_plugin_test target)
+  cmake_parse_arguments(ARG "" "" "SOURCES;PARAMS" ${ARGN})
+  if(TARGET infosched::infosched)
+    set(cli infosched::infosched)
+  elseif(TARGET infosched)
+    set(cli infosched)
+  else()
+    message(FATAL_ERROR "infosched_add_plugin_test(${target}): no infosched program target")
+  endif()
+  set(params)
+  foreach(p IN LISTS ARG_PARAMS)
+    list(APPEND params --param ${p})
+  endforeach()
+  add_test(NAME ${target}.plugins_check COMMAND ${cli} plugins check $<TARGET_FILE:${target}> ${params})
+  if(ARG_SOURCES)
+    find_package(GTest REQUIRED)
+    add_executable(${target}_conformance ${ARG_SOURCES})
+    if(TARGET infosched::core)
+      target_link_libraries(${target}_conformance PRIVATE infosched::core GTest::gtest_main)
+    else()
+      target_link_libraries(${target}_conformance PRIVATE infosched_core GTest::gtest_main)
+    endif()
+    target_compile_definitions(${target}_conformance PRIVATE INFOSCHED_PLUGIN_FILE="$<TARGET_FILE:${target}>")
+    add_dependencies(${target}_conformance ${target})
+    include(GoogleTest)
+    gtest_discover_tests(${target}_conformance)
+  endif()
+endfunction()

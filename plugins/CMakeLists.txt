@@ -13,3 +13,14 @@ add_subdirectory(search/joint)
 add_subdirectory(search/weighted_best)
 add_subdirectory(search/nlopt)
 add_subdirectory(search/horizon)
+
+# Each built-in is checked as an out-of-tree plugin is: `infosched plugins
+# check` on its library, from CTest (infosched_add_plugin_test).
+if(INFOSCHED_BUILD_TESTS)
+  foreach(plugin infosched_sensor_aoa infosched_sensor_tdoa infosched_reward_renyi infosched_reward_kl
+                 infosched_reward_montecarlo infosched_search_fixed infosched_search_random infosched_search_grid
+                 infosched_search_coordinate infosched_search_joint infosched_search_weighted_best
+                 infosched_search_nlopt infosched_search_horizon)
+    infosched_add_plugin_test(${plugin})
+  endforeach()
+endif()

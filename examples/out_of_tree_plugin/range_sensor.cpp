@@ -1,110 +1,64 @@
-// Example out-of-tree sensor plugin `example_range`: measures the distance to
-// the target (for instance an active ranging sensor), h(x) = ||p - rho||.
-// Its birth density is a ring of components around the sensor.
-
+// Example out-of-tree sensor plugin `example_range`: the distance to the
+// target, h(x) = ||p - rho|| (an active ranging sensor, say). It writes what
+// every sensor must; SensorModel's defaults give the Jacobian (central
+// differences), the residual, sampling and the dimension.
 #include <cmath>
 
 #include "infosched/errors.hpp"
 #include "infosched/math/angles.hpp"
 #include "infosched/plugin/manifest.hpp"
+#include "infosched/sensing/detection_model.hpp"
+#include "infosched/sensing/range_parameterisation.hpp"
 #include "infosched/sensing/sensor_model.hpp"
 
 namespace {
-
 using namespace infosched;
 
 class RangeSensor final : public SensorModel {
  public:
-  explicit RangeSensor(const ParameterSet& p)
-      : sigma_m_(p.real("sigma_m")), ring_components_(static_cast<int>(p.integer("ring_components"))) {}
-
-  int measurement_dimension() const override { return 1; }
-  std::span<const SettingSpec> settings() const override { return {}; }
+  explicit RangeSensor(const ParameterSet& p) : sigma_m_(p.real("sigma_m")), detection_(p) {}
 
   MeasurementSpace measurement_space(const PlatformPose&, const SensorSetting&) const override {
-    MeasurementSpace s;
-    s.components[0] = {false, 0.0, 50000.0};
-    return s;
+    return MeasurementSpace{1, {{{false, 0.0, 50000.0}}}};  // bounded: its volume gives the clutter density
   }
-  MeasurementVector measure(const StateVector& x, const PlatformPose& pose,
-                            const SensorSetting&) const override {
-    MeasurementVector z(1);
-    z[0] = offset(x, pose).norm();
-    return z;
+  MeasurementVector measure(const StateVector& x, const PlatformPose& pose, const SensorSetting&) const override {
+    return MeasurementVector::Constant(1, range(x, pose));
   }
-  MeasurementJacobian jacobian(const StateVector& x, const PlatformPose& pose,
-                               const SensorSetting&) const override {
-    const Vector2 d = offset(x, pose);
-    MeasurementJacobian h = MeasurementJacobian::Zero(1, kStateDim);
-    h(0, kX) = d.x() / d.norm();
-    h(0, kY) = d.y() / d.norm();
-    return h;
-  }
-  MeasurementMatrix noise_covariance(const StateVector&, const PlatformPose&,
-                                     const SensorSetting&) const override {
+  MeasurementMatrix noise_covariance(const StateVector&, const PlatformPose&, const SensorSetting&) const override {
     return MeasurementMatrix::Constant(1, 1, sigma_m_ * sigma_m_);
   }
-  MeasurementVector residual(const MeasurementVector& a, const MeasurementVector& b) const override {
-    return a - b;
+  double detection_probability(const StateVector& x, const PlatformPose& p, const SensorSetting&) const override {
+    return detection_.at_range(range(x, p));  // the standard detection_probability, detection_half_range_m
   }
-  double detection_probability(const StateVector&, const PlatformPose&,
-                               const SensorSetting&) const override {
-    return 1.0;
-  }
-  MeasurementVector sample(const StateVector& x, const PlatformPose& pose, const SensorSetting& s,
-                           RandomGenerator& rng) const override {
-    MeasurementVector z = measure(x, pose, s);
-    z[0] += sigma_m_ * standard_normal(rng);
-    return z;
-  }
-  GaussianMixture birth_density(const MeasurementVector& z, const PlatformPose& pose,
-                                const SensorSetting&, const BirthOptions& o) const override {
+  // A ring of 36 components at the measured range; neighbouring arcs overlap
+  // (tangential std 1.5 x that of a uniform spread over one arc).
+  GaussianMixture birth_density(const MeasurementVector& z, const PlatformPose& pose, const SensorSetting&,
+                                const BirthOptions& o) const override {
     if (!(z[0] > 0.0)) throw DegenerateGeometryError("example_range: non-positive range");
     GaussianMixture ring;
-    // Tangential std of a uniform spread over one arc, widened a little so
-    // neighbouring components overlap.
-    const double arc = 2.0 * kPi * z[0] / ring_components_;
-    const double tangential_std = 1.5 * arc / std::sqrt(12.0);
-    for (int i = 0; i < ring_components_; ++i) {
-      const double angle = 2.0 * kPi * i / ring_components_;
-      const Vector2 u(std::cos(angle), std::sin(angle)), t(-u.y(), u.x());
-      const Matrix2 cov = sigma_m_ * sigma_m_ * u * u.transpose() +
-                          tangential_std * tangential_std * t * t.transpose();
-      GaussianComponent c;
-      c.weight = 1.0 / ring_components_;
-      c.mean << pose.position.x() + z[0] * u.x(), 0.0, pose.position.y() + z[0] * u.y(), 0.0;
-      c.covariance.setZero();
-      c.covariance(kX, kX) = cov(0, 0);
-      c.covariance(kX, kY) = c.covariance(kY, kX) = cov(0, 1);
-      c.covariance(kY, kY) = cov(1, 1);
-      c.covariance(kVx, kVx) = c.covariance(kVy, kVy) = o.velocity_std_mps * o.velocity_std_mps;
-      ring.add(c);
+    for (int i = 0; i < 36; ++i) {
+      const Vector2 u(std::cos(2.0 * kPi * i / 36), std::sin(2.0 * kPi * i / 36)),
+          t = 1.5 * (2.0 * kPi * z[0] / 36) / std::sqrt(12.0) * Vector2(-u.y(), u.x());
+      const Matrix2 cov = sigma_m_ * sigma_m_ * u * u.transpose() + t * t.transpose();
+      ring.add(birth_component(1.0 / 36, pose.position + z[0] * u, cov, o.velocity_std_mps));
     }
     return ring;
   }
 
  private:
-  static Vector2 offset(const StateVector& x, const PlatformPose& pose) {
-    if (!x.allFinite()) throw DegenerateGeometryError("example_range: non-finite state");
-    const Vector2 d = position_of(x) - pose.position;
-    if (d.norm() < 1e-3) throw DegenerateGeometryError("example_range: target at the sensor");
-    return d;
+  static double range(const StateVector& x, const PlatformPose& pose) {
+    const double r = (position_of(x) - pose.position).norm();
+    return r > 1e-3 ? r : throw DegenerateGeometryError("example_range: target at the sensor, or NaN");
   }
   double sigma_m_;
-  int ring_components_;
+  RangeDetectionModel detection_;
 };
 
 std::vector<PluginDescriptor> plugins() {
-  return {sensor_plugin<RangeSensor>(
-      "example_range", "0.1.0", "Example out-of-tree plugin: range-only sensor",
-      {ParameterSpec::real("sigma_m", "m", "range noise standard deviation")
-           .defaults_to(10.0)
-           .greater_than(0.0),
-       ParameterSpec::integer("ring_components", "", "components of the birth ring")
-           .defaults_to(std::int64_t{36})
-           .at_least(4)})};
+  ParameterSchema schema{ParameterSpec::real("sigma_m", "m", "range noise std").defaults_to(10.0).greater_than(0.0)};
+  for (auto& p : RangeDetectionModel::parameters()) schema.push_back(std::move(p));
+  return {sensor_plugin<RangeSensor>("example_range", "0.2.0", "Example: range-only sensor", std::move(schema))};
 }
-
 }  // namespace
 
 INFOSCHED_PLUGIN_LIBRARY(plugins)

@@ -8,5 +8,7 @@ target_link_libraries(infosched PRIVATE infosched::core CLI11::CLI11 nlohmann_js
 set_target_properties(infosched PROPERTIES
   BUILD_RPATH "${PROJECT_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}"
   INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
-install(TARGETS infosched RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+# Exported, so a plugin project can run `infosched plugins check` from CTest
+# (infosched_add_plugin_test).
+install(TARGETS infosched EXPORT infoschedTargets RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(FILES ${PROJECT_SOURCE_DIR}/scripts/infosched_plot.py DESTINATION ${CMAKE_INSTALL_DATADIR}/infosched)

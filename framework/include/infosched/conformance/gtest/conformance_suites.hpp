@@ -1,17 +1,19 @@
 #pragma once
-// Typed GoogleTest suites over the conformance checks. A plugin author enrols a
-// plugin with one line per kind, naming a factory type with a static make():
+// Typed GoogleTest suites over the conformance checks. A plugin built with
+// infosched_add_plugin() and tested with infosched_add_plugin_test() (CMake)
+// enrols each of its plugins with one line, from any namespace:
 //
-//   struct MySensorFactory {
-//     static std::shared_ptr<const infosched::SensorModel> make() { ... }
-//   };
-//   namespace infosched::conformance {
-//   INSTANTIATE_TYPED_TEST_SUITE_P(Mine, SensorConformance, MySensorFactory);
-//   }
+//   INFOSCHED_SENSOR_CONFORMANCE(ExampleRange, "example_range");
+//   INFOSCHED_REWARD_CONFORMANCE(MyReward, "my_reward");
+//   INFOSCHED_SEARCH_CONFORMANCE(MySearch, "my_search");
 //
-// The same for RewardConformance (make() returns a Reward) and SearchConformance
-// (an ActionSearch). Options can be tuned by giving the factory a static
-// `options()` returning the kind's *CheckOptions.
+// The first argument names the test suite; the plugin is created with its
+// defaults from the library under test (INFOSCHED_PLUGIN_FILE, defined by
+// infosched_add_plugin_test). For other parameters or check options, write a
+// factory type with a static make() (and optionally a static options()
+// returning the kind's *CheckOptions) and enrol it with
+// INFOSCHED_SENSOR_CONFORMANCE_WITH(Name, Factory) (and the reward and search
+// forms).
 
 #include <gtest/gtest.h>
 
@@ -21,6 +23,9 @@
 #include "infosched/conformance/reward_checks.hpp"
 #include "infosched/conformance/search_checks.hpp"
 #include "infosched/conformance/sensor_checks.hpp"
+#include "infosched/conformance/load_plugin.hpp"
+#include "infosched/reward/reward.hpp"
+#include "infosched/search/action_search.hpp"
 
 namespace infosched::conformance {
 
@@ -139,3 +144,35 @@ GTEST_ALLOW_UNINSTANTIATED_PARAMETERIZED_TEST(RewardConformance);
 GTEST_ALLOW_UNINSTANTIATED_PARAMETERIZED_TEST(SearchConformance);
 
 }  // namespace infosched::conformance
+
+// Enrolment from any namespace (GoogleTest pastes the suite's name into
+// identifiers, so INSTANTIATE_TYPED_TEST_SUITE_P must sit in its namespace).
+#define INFOSCHED_DETAIL_CONFORMANCE_WITH(suite, name, factory)               \
+  namespace infosched::conformance {                                          \
+  INSTANTIATE_TYPED_TEST_SUITE_P(name, suite, factory);                       \
+  }                                                                           \
+  static_assert(true, "")
+#define INFOSCHED_SENSOR_CONFORMANCE_WITH(name, factory) \
+  INFOSCHED_DETAIL_CONFORMANCE_WITH(SensorConformance, name, factory)
+#define INFOSCHED_REWARD_CONFORMANCE_WITH(name, factory) \
+  INFOSCHED_DETAIL_CONFORMANCE_WITH(RewardConformance, name, factory)
+#define INFOSCHED_SEARCH_CONFORMANCE_WITH(name, factory) \
+  INFOSCHED_DETAIL_CONFORMANCE_WITH(SearchConformance, name, factory)
+
+// The plugin `plugin` of the library under test, with its defaults.
+#define INFOSCHED_DETAIL_PLUGIN_FACTORY(name, loader, type, plugin)                            \
+  namespace infosched::conformance {                                                            \
+  struct name##PluginFactory {                                                                  \
+    static std::shared_ptr<const type> make() { return loader(INFOSCHED_PLUGIN_FILE, plugin); } \
+  };                                                                                            \
+  }                                                                                             \
+  static_assert(true, "")
+#define INFOSCHED_SENSOR_CONFORMANCE(name, plugin)                                              \
+  INFOSCHED_DETAIL_PLUGIN_FACTORY(name, load_sensor_plugin, ::infosched::SensorModel, plugin); \
+  INFOSCHED_SENSOR_CONFORMANCE_WITH(name, name##PluginFactory)
+#define INFOSCHED_REWARD_CONFORMANCE(name, plugin)                                         \
+  INFOSCHED_DETAIL_PLUGIN_FACTORY(name, load_reward_plugin, ::infosched::Reward, plugin); \
+  INFOSCHED_REWARD_CONFORMANCE_WITH(name, name##PluginFactory)
+#define INFOSCHED_SEARCH_CONFORMANCE(name, plugin)                                               \
+  INFOSCHED_DETAIL_PLUGIN_FACTORY(name, load_search_plugin, ::infosched::ActionSearch, plugin); \
+  INFOSCHED_SEARCH_CONFORMANCE_WITH(name, name##PluginFactory)
