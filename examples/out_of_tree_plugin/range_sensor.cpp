@@ -14,7 +14,15 @@
 namespace {
 using namespace infosched;
 
+double range(const StateVector& x, const PlatformPose& pose) {
+  const double r = (position_of(x) - pose.position).norm();
+  return r > 1e-3 ? r : throw DegenerateGeometryError("example_range: target at the sensor, or NaN");
+}
+
 class RangeSensor final : public SensorModel {
+  double sigma_m_;
+  RangeDetectionModel detection_;
+
  public:
   explicit RangeSensor(const ParameterSet& p) : sigma_m_(p.real("sigma_m")), detection_(p) {}
 
@@ -44,14 +52,6 @@ class RangeSensor final : public SensorModel {
     }
     return ring;
   }
-
- private:
-  static double range(const StateVector& x, const PlatformPose& pose) {
-    const double r = (position_of(x) - pose.position).norm();
-    return r > 1e-3 ? r : throw DegenerateGeometryError("example_range: target at the sensor, or NaN");
-  }
-  double sigma_m_;
-  RangeDetectionModel detection_;
 };
 
 std::vector<PluginDescriptor> plugins() {
