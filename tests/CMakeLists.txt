@@ -28,3 +28,4 @@ gtest_discover_tests(infosched_tests DISCOVERY_TIMEOUT 120
   PROPERTIES ENVIRONMENT "INFOSCHED_PLUGIN_PATH=")
 
 add_subdirectory(integration)
+add_subdirectory(docs)

@@ -1,0 +1,17 @@
+# The plugin guide's code, compiled and tested: docs/writing-a-plugin.md marks
+# the blocks to build with <!-- compiled: NAME -->; they are extracted at
+# configure time (again whenever the guide changes) and built as a plugin with
+# its conformance suite, the way the guide tells an author to.
+set(GUIDE ${PROJECT_SOURCE_DIR}/docs/writing-a-plugin.md)
+set(SNIPPETS ${CMAKE_CURRENT_BINARY_DIR}/guide)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${GUIDE})
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+execute_process(COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/extract_snippets.py ${GUIDE} ${SNIPPETS}
+                RESULT_VARIABLE extracted OUTPUT_VARIABLE names ERROR_VARIABLE problem)
+if(NOT extracted EQUAL 0)
+  message(FATAL_ERROR "docs/writing-a-plugin.md: ${problem}")
+endif()
+infosched_add_plugin(infosched_guide_sensor SOURCES ${SNIPPETS}/my_sensor.cpp
+  OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+infosched_add_plugin_test(infosched_guide_sensor SOURCES ${SNIPPETS}/my_conformance_test.cpp
+  PARAMS sigma_deg=0.5)
