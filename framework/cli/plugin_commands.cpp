@@ -1,13 +1,16 @@
 // `infosched plugins list|describe|check`.
 
+#include <filesystem>
 #include <iomanip>
 #include <iostream>
 #include <nlohmann/json.hpp>
 #include <set>
 
 #include "commands.hpp"
+#include "plugin_templates.hpp"
 #include "infosched/conformance/plugin_checks.hpp"
 #include "infosched/errors.hpp"
+#include "infosched/io/atomic_file.hpp"
 #include "infosched/plugin/abi.hpp"
 #include "infosched/plugin/plugin_registry.hpp"
 #include "infosched/util/suggest.hpp"
@@ -176,6 +179,27 @@ int check(const std::string& library, const std::vector<std::string>& params) {
   return ok ? 0 : 1;
 }
 
+int new_plugin(const std::string& kind, const std::string& name, const std::string& dir) {
+  const auto files = plugin_template(kind, name);
+  const std::filesystem::path folder = dir.empty() ? std::filesystem::path(name) : std::filesystem::path(dir);
+  // Nothing is overwritten: an author's edits are not lost to a second run.
+  for (const auto& f : files) {
+    if (std::filesystem::exists(folder / f.path)) {
+      throw ParameterError("plugins new: " + (folder / f.path).string() + " exists; nothing was written");
+    }
+  }
+  std::filesystem::create_directories(folder);
+  for (const auto& f : files) write_file_atomically(folder / f.path, f.text);
+  std::cout << "wrote " << kind << " plugin '" << name << "' in " << folder.string() << ":";
+  for (const auto& f : files) std::cout << " " << f.path;
+  std::cout << "\nbuild and check it against the installed infosched:\n"
+            << "  cmake -S " << folder.string() << " -B " << (folder / "build").string()
+            << " -DCMAKE_PREFIX_PATH=<infosched prefix>\n"
+            << "  cmake --build " << (folder / "build").string() << " && ctest --test-dir "
+            << (folder / "build").string() << "\n";
+  return 0;
+}
+
 }  // namespace
 
 void add_plugin_commands(CLI::App& app, Command& selected) {
@@ -202,6 +226,20 @@ void add_plugin_commands(CLI::App& app, Command& selected) {
   auto* check_cmd = plugins->add_subcommand(
       "check", "load a plugin library, validate its manifest and run the conformance checks");
   auto library = std::make_shared<std::string>();
+  auto* new_cmd = plugins->add_subcommand(
+      "new", "write a plugin project (source, conformance test, CMakeLists.txt) that passes plugins check");
+  auto new_kind = std::make_shared<std::string>();
+  auto new_name = std::make_shared<std::string>();
+  auto new_dir = std::make_shared<std::string>();
+  new_cmd->add_option("KIND", *new_kind, "sensor, reward or search")
+      ->required()
+      ->check(CLI::IsMember({"sensor", "reward", "search"}));
+  new_cmd->add_option("NAME", *new_name, "the plugin's name (lower case, digits, underscores)")->required();
+  new_cmd->add_option("DIR", *new_dir, "folder to write (default: NAME); must not hold the files yet");
+  new_cmd->callback([&selected, new_kind, new_name, new_dir] {
+    selected = [new_kind, new_name, new_dir] { return new_plugin(*new_kind, *new_name, *new_dir); };
+  });
+
   auto params = std::make_shared<std::vector<std::string>>();
   check_cmd->add_option("LIBRARY", *library, "path of the plugin library (.so)")->required();
   check_cmd->add_option("--param", *params,

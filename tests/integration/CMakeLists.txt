@@ -229,3 +229,7 @@ add_test(NAME track.score_matches_run
 add_test(NAME abi.fingerprint_matches_version
   COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/abi/abi_fingerprint.py ${PROJECT_SOURCE_DIR}/framework/include
           ${PROJECT_SOURCE_DIR}/tests/abi/fingerprint.txt)
+
+add_test(NAME cli.plugins_new
+  COMMAND ${CMAKE_COMMAND} -DINFOSCHED=$<TARGET_FILE:infosched> -DDIR=${CMAKE_CURRENT_BINARY_DIR}/plugins_new
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/plugins_new.cmake)

@@ -1,0 +1,224 @@
+#include "plugin_templates.hpp"
+
+#include <cctype>
+#include <regex>
+
+#include "infosched/errors.hpp"
+
+namespace infosched::cli {
+
+namespace {
+
+// Placeholders: @NAME@ (the plugin name) and @CLASS@ (it in CamelCase).
+constexpr const char* kSensor = R"TEMPLATE(// Sensor plugin `@NAME@`, from `infosched plugins new sensor`: a bearings
+// receiver to start from. A sensor writes measurement_space, measure,
+// noise_covariance and birth_density; SensorModel's defaults give the rest
+// (Jacobian by central differences, residual, sampling), and you override one
+// when you can do better. docs/writing-a-plugin.md explains each part.
+#include <cmath>
+
+#include "infosched/errors.hpp"
+#include "infosched/math/angles.hpp"
+#include "infosched/plugin/manifest.hpp"
+#include "infosched/sensing/detection_model.hpp"
+#include "infosched/sensing/range_parameterisation.hpp"
+#include "infosched/sensing/sensor_model.hpp"
+
+namespace {
+using namespace infosched;
+
+class @CLASS@ final : public SensorModel {
+ public:
+  explicit @CLASS@(const ParameterSet& p) : sigma_rad_(deg_to_rad(p.real("sigma_deg"))), detection_(p) {}
+
+  MeasurementSpace measurement_space(const PlatformPose&, const SensorSetting&) const override {
+    return MeasurementSpace{1, {{{true, -kPi, kPi}}}};  // bounded: its volume gives the clutter density
+  }
+  MeasurementVector measure(const StateVector& x, const PlatformPose& pose, const SensorSetting&) const override {
+    const Vector2 d = offset(x, pose);
+    return MeasurementVector::Constant(1, std::atan2(d.y(), d.x()));
+  }
+  MeasurementMatrix noise_covariance(const StateVector&, const PlatformPose&, const SensorSetting&) const override {
+    return MeasurementMatrix::Constant(1, 1, sigma_rad_ * sigma_rad_);
+  }
+  double detection_probability(const StateVector& x, const PlatformPose& pose, const SensorSetting&) const override {
+    return detection_.at_range(offset(x, pose).norm());
+  }
+  // Where a target that gave `z` may be: one component per range of the range
+  // parameterisation, along the bearing. A sensor that cannot place a target
+  // from one measurement returns false from initiates_tracks() instead.
+  GaussianMixture birth_density(const MeasurementVector& z, const PlatformPose& pose, const SensorSetting&,
+                                const BirthOptions& o) const override {
+    const Vector2 along(std::cos(z[0]), std::sin(z[0])), across(-along.y(), along.x());
+    const auto ranges = range_parameterisation(o);
+    GaussianMixture birth;
+    for (const auto& [r, r_std] : ranges) {
+      const Matrix2 cov = r_std * r_std * along * along.transpose() +
+                          (r * sigma_rad_) * (r * sigma_rad_) * across * across.transpose();
+      birth.add(birth_component(1.0 / ranges.size(), pose.position + r * along, cov, o.velocity_std_mps));
+    }
+    return birth;
+  }
+
+ private:
+  // Throws where the measurement is undefined, rather than return NaN.
+  static Vector2 offset(const StateVector& x, const PlatformPose& pose) {
+    const Vector2 d = position_of(x) - pose.position;
+    if (!(d.norm() > 1e-6)) throw DegenerateGeometryError("@NAME@: target at the sensor, or NaN");
+    return d;
+  }
+  double sigma_rad_;
+  RangeDetectionModel detection_;
+};
+
+std::vector<PluginDescriptor> plugins() {
+  ParameterSchema schema{
+      ParameterSpec::real("sigma_deg", "deg", "bearing noise std").defaults_to(2.0).greater_than(0.0).less_than(90.0)};
+  for (auto& p : RangeDetectionModel::parameters()) schema.push_back(std::move(p));
+  return {sensor_plugin<@CLASS@>("@NAME@", "0.1.0", "a bearings receiver (from the template)", std::move(schema))};
+}
+}  // namespace
+
+INFOSCHED_PLUGIN_LIBRARY(plugins)
+)TEMPLATE";
+
+constexpr const char* kReward = R"TEMPLATE(// Reward plugin `@NAME@`, from `infosched plugins new reward`: a closed-form
+// expected divergence to start from. ClosedFormReward does the linearisation,
+// the detection probabilities and the sum over belief components; you give
+// the divergence as a function of the information matrix
+// Psi = R^-1/2 H P H' R^-1/2 (here the mutual information 1/2 log|I + Psi|),
+// for a stacked measurement and for a scalar one.
+#include <cmath>
+
+#include "infosched/plugin/manifest.hpp"
+#include "infosched/reward/closed_form_reward.hpp"
+#include "infosched/reward/reward_mode_parameter.hpp"
+
+namespace {
+using namespace infosched;
+
+class @CLASS@ final : public ClosedFormReward {
+ public:
+  explicit @CLASS@(const ParameterSet& p)
+      : ClosedFormReward(
+            reward_mode(p), [](const StackedMatrix& psi) { return expected_kl(psi); },
+            [](double psi) { return 0.5 * std::log1p(psi); }, linearisation(p)) {}
+};
+
+std::vector<PluginDescriptor> plugins() {
+  return {reward_plugin<@CLASS@>("@NAME@", "0.1.0", "an expected divergence (from the template)",
+                                 {reward_mode_parameter(), linearisation_parameter()})};
+}
+}  // namespace
+
+INFOSCHED_PLUGIN_LIBRARY(plugins)
+)TEMPLATE";
+
+constexpr const char* kSearch = R"TEMPLATE(// Search plugin `@NAME@`, from `infosched plugins new search`: each platform
+// in turn tries every one of its discrete actions with the others held, for
+// `passes` rounds (exact in one pass for a separable reward). A search must
+// return an action inside the space, and the same one for the same seed.
+#include "infosched/plugin/manifest.hpp"
+#include "infosched/search/action_search.hpp"
+#include "infosched/search/coordinate_step.hpp"
+
+namespace {
+using namespace infosched;
+
+class @CLASS@ final : public ActionSearch {
+ public:
+  explicit @CLASS@(const ParameterSet& p) : passes_(static_cast<int>(p.integer("passes"))) {}
+
+  SearchCapabilities capabilities() const override {
+    return {.optimises = true, .exhaustive = false, .continuous_velocity = false};
+  }
+  SearchResult search(const Objective& objective, const ActionSpace& space,
+                      std::span<const PlatformAction> previous, RandomGenerator&) const override {
+    SearchResult r;
+    r.action = starting_point(space, previous);
+    for (int pass = 0; pass < passes_; ++pass) coordinate_pass(objective, space, r.action, r.evaluations);
+    r.reward = objective.evaluate(r.action);
+    ++r.evaluations;
+    return r;
+  }
+
+ private:
+  int passes_;
+};
+
+std::vector<PluginDescriptor> plugins() {
+  return {search_plugin<@CLASS@>("@NAME@", "0.1.0", "coordinate passes over discrete actions (from the template)",
+                                 {ParameterSpec::integer("passes", "", "coordinate passes per decision")
+                                      .defaults_to(std::int64_t{2})
+                                      .at_least(1)
+                                      .at_most(20)})};
+}
+}  // namespace
+
+INFOSCHED_PLUGIN_LIBRARY(plugins)
+)TEMPLATE";
+
+constexpr const char* kConformance = R"TEMPLATE(// The conformance suites for `@NAME@`, on the library this project builds.
+#include "infosched/conformance/gtest/conformance_suites.hpp"
+
+INFOSCHED_@KIND@_CONFORMANCE(@CLASS@, "@NAME@");
+)TEMPLATE";
+
+constexpr const char* kCMake = R"TEMPLATE(# Plugin `@NAME@`, from `infosched plugins new`. Build and test against the
+# installed infosched:
+#
+#   cmake -S . -B build -DCMAKE_PREFIX_PATH=<infosched prefix>
+#   cmake --build build && ctest --test-dir build
+#   infosched plugins check build/@NAME@.so
+cmake_minimum_required(VERSION 3.25)
+project(@NAME@ LANGUAGES CXX)
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+
+find_package(infosched 0.1 CONFIG REQUIRED)
+
+infosched_add_plugin(@NAME@ SOURCES @NAME@.cpp OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+infosched_add_plugin_test(@NAME@ SOURCES @NAME@_conformance_test.cpp)
+)TEMPLATE";
+
+// my_doppler -> MyDoppler.
+std::string camel_case(const std::string& name) {
+  std::string out;
+  bool start_of_word = true;
+  for (char c : name) {
+    if (c == '_') {
+      start_of_word = true;
+      continue;
+    }
+    out += start_of_word ? static_cast<char>(std::toupper(static_cast<unsigned char>(c))) : c;
+    start_of_word = false;
+  }
+  return out;
+}
+
+std::string fill(std::string text, const std::string& name, const std::string& cls, const std::string& kind) {
+  for (const auto& [key, value] : {std::pair<std::string, std::string>{"@NAME@", name}, {"@CLASS@", cls}, {"@KIND@", kind}}) {
+    for (std::size_t at = text.find(key); at != std::string::npos; at = text.find(key, at + value.size()))
+      text.replace(at, key.size(), value);
+  }
+  return text;
+}
+
+}  // namespace
+
+std::vector<TemplateFile> plugin_template(const std::string& kind, const std::string& name) {
+  if (!std::regex_match(name, std::regex("[a-z][a-z0-9_]*"))) {
+    throw ParameterError("plugin name '" + name +
+                         "': use lower-case letters, digits and underscores, starting with a letter");
+  }
+  const char* source = kind == "sensor" ? kSensor : kind == "reward" ? kReward : kind == "search" ? kSearch : nullptr;
+  if (!source) throw ParameterError("plugin kind '" + kind + "': expected sensor, reward or search");
+  std::string upper_kind = kind;
+  for (char& c : upper_kind) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+  const std::string cls = camel_case(name) + (kind == "sensor" ? "Sensor" : kind == "reward" ? "Reward" : "Search");
+  return {{name + ".cpp", fill(source, name, cls, upper_kind)},
+          {name + "_conformance_test.cpp", fill(kConformance, name, camel_case(name), upper_kind)},
+          {"CMakeLists.txt", fill(kCMake, name, cls, upper_kind)}};
+}
+
+}  // namespace infosched::cli
