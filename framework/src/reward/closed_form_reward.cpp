@@ -12,12 +12,19 @@ namespace infosched {
 
 ClosedFormReward::ClosedFormReward(RewardMode mode, std::function<double(const StackedMatrix&)> divergence,
                                    std::function<double(double)> scalar, Linearisation linearisation,
-                                   std::optional<DivergenceForm> form)
+                                   std::optional<DivergenceForm> form, Marginal marginal)
     : mode_(mode),
       linearisation_(linearisation),
+      marginal_(marginal),
       divergence_(std::move(divergence)),
       scalar_(std::move(scalar)),
       form_(form) {
+  if (marginal_ != Marginal::kState) {
+    if (linearisation_ == Linearisation::kUnscented) {
+      throw ParameterError("a position or velocity marginal needs linearisation 'jacobian', not 'unscented'");
+    }
+    form_.reset();  // the planners' objective is of the whole state
+  }
   if (form_) form_->separable = mode_ == RewardMode::kSeparable;
 }
 
@@ -26,18 +33,22 @@ std::optional<DivergenceForm> ClosedFormReward::divergence_form() const { return
 namespace {
 
 // E over which planned sensors detect (independently, each with its own P_D)
-// of the divergence of the detected sensors' stacked measurement; if none
-// detects, nothing is learnt. Sensors with P_D = 1 are always in, so with
+// of the value of the detected sensors' stacked rows, `value_of(rows, n)`; if
+// none detects, nothing is learnt. Sensors with P_D = 1 are always in, so with
 // every P_D = 1 this is one evaluation of the whole stack.
-double expected_over_detections(const StackedPsi& s, const std::function<double(const StackedMatrix&)>& divergence) {
+template <typename ValueOfRows>
+double expected_over_detections(const StackedPsi& s, int total_rows, ValueOfRows value_of) {
   std::array<int, kMaxStackedDim> uncertain{};
+  std::array<int, kMaxStackedDim> rows{};
   int u = 0;
   for (int b = 0; b < s.blocks; ++b) {
     if (s.block[b].pd < 1.0) uncertain[u++] = b;
   }
-  if (u == 0) return s.psi.rows() > 0 ? divergence(s.psi) : 0.0;
+  if (u == 0) {
+    for (int r = 0; r < total_rows; ++r) rows[r] = r;
+    return total_rows > 0 ? value_of(rows, total_rows) : 0.0;
+  }
   double total = 0.0;
-  std::array<int, kMaxStackedDim> rows{};
   for (unsigned mask = 0; mask < (1u << u); ++mask) {
     double probability = 1.0;
     std::array<bool, kMaxStackedDim> detected{};
@@ -54,12 +65,41 @@ double expected_over_detections(const StackedPsi& s, const std::function<double(
       for (int r = 0; r < s.block[b].rows; ++r) rows[n++] = s.block[b].row + r;
     }
     if (n == 0) continue;
-    StackedMatrix sub(n, n);
-    for (int i = 0; i < n; ++i)
-      for (int j = 0; j < n; ++j) sub(i, j) = s.psi(rows[i], rows[j]);
-    total += probability * divergence(sub);
+    total += probability * value_of(rows, n);
   }
   return total;
+}
+
+// The divergence of the stacked Psi's rows and columns `rows`.
+double divergence_of_rows(const StackedMatrix& psi, const std::array<int, kMaxStackedDim>& rows, int n,
+                          const std::function<double(const StackedMatrix&)>& divergence) {
+  StackedMatrix sub(n, n);
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j) sub(i, j) = psi(rows[i], rows[j]);
+  return divergence(sub);
+}
+
+// Psi_m of the position (x, y) or velocity (vx, vy) marginal after the
+// measurement whose whitened Jacobian R^-1/2 H is `hw`'s rows `rows`: the
+// posterior P+ = P - P Hw' (Hw P Hw' + I)^-1 Hw P, its marginal Pm+ = L L',
+// Psi_m = L^-1 Pm L^-T - I.
+StackedMatrix marginal_psi(const StateMatrix& p, const StackedJacobian& hw, const std::array<int, kMaxStackedDim>& rows,
+                           int n, Marginal marginal) {
+  StackedJacobian used(n, kStateDim);
+  for (int i = 0; i < n; ++i) used.row(i) = hw.row(rows[i]);
+  const Eigen::Matrix<double, Eigen::Dynamic, kStateDim, 0, kMaxStackedDim, kStateDim> hp = used * p;
+  StackedMatrix s = hp * used.transpose();
+  s.diagonal().array() += 1.0;
+  const StateMatrix posterior = p - hp.transpose() * s.llt().solve(hp);
+  const int a = marginal == Marginal::kPosition ? kX : kVx, b = marginal == Marginal::kPosition ? kY : kVy;
+  Matrix2 prior_m, posterior_m;
+  prior_m << p(a, a), p(a, b), p(b, a), p(b, b);
+  posterior_m << posterior(a, a), posterior(a, b), posterior(b, a), posterior(b, b);
+  const Eigen::LLT<Matrix2> llt(posterior_m);
+  if (llt.info() != Eigen::Success) throw NotPositiveDefiniteError("marginal posterior covariance is not positive definite");
+  const Matrix2 l_inv = llt.matrixL().solve(Matrix2::Identity());
+  const Matrix2 psi = l_inv * prior_m * l_inv.transpose() - Matrix2::Identity();
+  return symmetrised(StackedMatrix(psi));
 }
 
 }  // namespace
@@ -132,7 +172,12 @@ double ClosedFormReward::separable(const BeliefView& belief, std::span<const Pla
         const MeasurementJacobian h = m.model->jacobian(c.mean, m.pose, m.setting);
         const MeasurementMatrix r = m.model->noise_covariance(c.mean, m.pose, m.setting);
         double value;
-        if (h.rows() == 1) {
+        if (marginal_ != Marginal::kState) {
+          StackedJacobian hw(h.rows(), kStateDim);
+          append_whitened(h, r, 1.0, hw, 0);
+          std::array<int, kMaxStackedDim> all{0, 1};
+          value = divergence_(marginal_psi(c.covariance, hw, all, static_cast<int>(h.rows()), marginal_));
+        } else if (h.rows() == 1) {
           const auto hr = h.row(0);
           value = scalar_(hr.dot(c.covariance * hr.transpose()) / r(0, 0));
         } else {
@@ -155,7 +200,10 @@ double ClosedFormReward::joint(const BeliefView& belief, std::span<const Planned
   for (const BeliefComponent& c : belief.components) {
     if (c.weight <= 0.0) continue;
     if (linearisation_ == Linearisation::kUnscented) {
-      total += c.weight * expected_over_detections(unscented_psi(c, plan), divergence_);
+      const StackedPsi s = unscented_psi(c, plan);
+      total += c.weight * expected_over_detections(s, static_cast<int>(s.psi.rows()), [&](const auto& rows, int n) {
+                 return divergence_of_rows(s.psi, rows, n, divergence_);
+               });
       continue;
     }
     StackedPsi s;
@@ -173,9 +221,17 @@ double ClosedFormReward::joint(const BeliefView& belief, std::span<const Planned
       }
     }
     if (rows == 0) continue;
+    if (marginal_ != Marginal::kState) {
+      total += c.weight * expected_over_detections(s, rows, [&](const auto& used, int n) {
+                 return divergence_(marginal_psi(c.covariance, hw, used, n, marginal_));
+               });
+      continue;
+    }
     const StackedJacobian used = hw.topRows(rows);
     s.psi = psi_from_whitened(used, c.covariance);
-    total += c.weight * expected_over_detections(s, divergence_);
+    total += c.weight * expected_over_detections(s, rows, [&](const auto& sub, int n) {
+               return divergence_of_rows(s.psi, sub, n, divergence_);
+             });
   }
   return total;
 }

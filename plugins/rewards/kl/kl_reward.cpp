@@ -15,12 +15,12 @@ class KlReward final : public ClosedFormReward {
       : ClosedFormReward(
             reward_mode(p), [](const StackedMatrix& psi) { return expected_kl(psi); },
             [](double psi) { return expected_kl(psi); },
-            linearisation(p), DivergenceForm{.kind = DivergenceForm::Kind::kKullbackLeibler}) {}
+            linearisation(p), DivergenceForm{.kind = DivergenceForm::Kind::kKullbackLeibler}, marginal(p)) {}
 };
 
 std::vector<PluginDescriptor> plugins() {
   return {reward_plugin<KlReward>("kl", "1.0.0", "Expected Kullback-Leibler divergence (mutual information)",
-                                  {reward_mode_parameter(), linearisation_parameter()})};
+                                  {reward_mode_parameter(), linearisation_parameter(), marginal_parameter()})};
 }
 
 }  // namespace

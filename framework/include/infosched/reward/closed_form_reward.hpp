@@ -13,6 +13,8 @@
 // transform's predicted measurement covariance of the component (statistical
 // linearisation: it stays bounded where the Jacobian's grows without limit,
 // e.g. a bearing at short range).
+// With a Marginal, the divergence is of the position's or the velocity's
+// marginal instead of the whole state's.
 // A component a sensor cannot measure (degenerate geometry) contributes 0.
 
 #include <array>
@@ -40,12 +42,23 @@ struct StackedPsi {
 };
 enum class Linearisation { kJacobian, kUnscented };
 
+// Which part of the state the divergence is of: the whole state (the paper),
+// or the marginal of the position or of the velocity. The whole state also
+// rewards velocity information, which a user who scores positions may not
+// want. A marginal's expected divergence is still closed form: with the
+// marginal's prior and posterior covariances Pm and Pm+ = L L', it is the same
+// function of Psi_m = L^-1 Pm L^-T - I (whose eigenvalues are those of
+// Pm+^-1 Pm - I) as the whole state's is of Psi.
+enum class Marginal { kState, kPosition, kVelocity };
+
 class ClosedFormReward : public Reward {
  public:
   // `divergence(psi)` for a stacked Psi; `scalar(psi)` for 1-D (the hot path).
+  // A marginal other than the whole state needs the Jacobian linearisation
+  // (ParameterError otherwise) and offers planners no divergence form.
   ClosedFormReward(RewardMode mode, std::function<double(const StackedMatrix&)> divergence,
                    std::function<double(double)> scalar, Linearisation linearisation = Linearisation::kJacobian,
-                   std::optional<DivergenceForm> form = std::nullopt);
+                   std::optional<DivergenceForm> form = std::nullopt, Marginal marginal = Marginal::kState);
 
   RewardProperties properties() const override;
   // `form` as given, its `separable` set from the mode.
@@ -62,6 +75,7 @@ class ClosedFormReward : public Reward {
 
   RewardMode mode_;
   Linearisation linearisation_;
+  Marginal marginal_;
   UnscentedTransform ut_;
   std::function<double(const StackedMatrix&)> divergence_;
   std::function<double(double)> scalar_;

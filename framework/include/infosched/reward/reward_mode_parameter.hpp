@@ -1,6 +1,7 @@
 #pragma once
 // The parameters the closed-form divergence rewards share: the mode
-// (separable or joint) and the linearisation (Jacobian or unscented).
+// (separable or joint), the linearisation (Jacobian or unscented) and the
+// marginal scored (whole state, position or velocity).
 
 #include "infosched/plugin/parameter.hpp"
 #include "infosched/reward/closed_form_reward.hpp"
@@ -25,6 +26,19 @@ inline ParameterSpec linearisation_parameter() {
 
 inline Linearisation linearisation(const ParameterSet& p) {
   return p.string("linearisation") == "unscented" ? Linearisation::kUnscented : Linearisation::kJacobian;
+}
+
+inline ParameterSpec marginal_parameter() {
+  return ParameterSpec::string("marginal",
+                               "state: the divergence of the whole state (the paper); position or velocity: of "
+                               "that marginal only (needs linearisation jacobian; not for the horizon planner)")
+      .defaults_to(std::string("state"))
+      .one_of({"state", "position", "velocity"});
+}
+
+inline Marginal marginal(const ParameterSet& p) {
+  const std::string& m = p.string("marginal");
+  return m == "position" ? Marginal::kPosition : m == "velocity" ? Marginal::kVelocity : Marginal::kState;
 }
 
 inline RewardMode reward_mode(const ParameterSet& p) {
