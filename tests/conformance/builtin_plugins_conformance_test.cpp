@@ -26,12 +26,17 @@ struct TdoaFactory {
     return load_sensor_plugin(kBuiltins / "infosched_sensor_tdoa.so", "tdoa");
   }
 };
+struct RangeRateFactory {
+  static std::shared_ptr<const SensorModel> make() {
+    return load_sensor_plugin(kBuiltins / "infosched_sensor_range_rate.so", "range_rate");
+  }
+};
 struct LinearPositionFactory {
   static std::shared_ptr<const SensorModel> make() {
     return std::make_shared<LinearPositionSensor>(25.0);
   }
 };
-using SensorFactories = ::testing::Types<AoaFactory, TdoaFactory, LinearPositionFactory>;
+using SensorFactories = ::testing::Types<AoaFactory, TdoaFactory, RangeRateFactory, LinearPositionFactory>;
 INSTANTIATE_TYPED_TEST_SUITE_P(Builtin, SensorConformance, SensorFactories);
 
 struct FixedFactory {

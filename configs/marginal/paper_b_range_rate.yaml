@@ -1,7 +1,9 @@
-# Paper experiment B scored on what a user of positions cares about: the
-# scheduled policy with the Renyi divergence of the whole state (the paper)
-# against the same with the divergence of the position marginal only
-# (renyi marginal: position). Everything else is configs/paper/trajectory.yaml.
+# Paper experiment B where each controlled platform carries a range-rate
+# receiver (0.5 m/s) beside its AOA one and measures with one of them per scan
+# (the plugin author's trial of issue 17). A range rate informs the velocity
+# directly, so the whole state's divergence prefers it; a user who scores
+# positions may not. Policies: the Renyi divergence of the whole state and of
+# the position marginal. Everything else is configs/paper/trajectory.yaml.
 # Paper experiment B (Hanselmann et al., Fig. 6-8): trajectory control. Two
 # targets, three AOA sensors (1 deg): two velocity-controlled (p = 8
 # directions, q = 3 speeds, v_max = 100 m/s), one flying a scripted straight
@@ -14,7 +16,7 @@
 # weighted-best and continuous NLopt variants.
 description: "Paper experiment B: trajectory control"
 experiment:
-  name: trajectory
+  name: marginal_paper_b_range_rate
   realisations: 200
   seed: 1
   threads: 2
@@ -52,11 +54,15 @@ platforms:
     sensors:
       - plugin: aoa
         params: {sigma_deg: 1}
+      - plugin: range_rate
+        params: {sigma_mps: 0.5}
   - name: C2
     motion: {type: controlled, position: [800, 300], max_speed_mps: 100}
     sensors:
       - plugin: aoa
         params: {sigma_deg: 1}
+      - plugin: range_rate
+        params: {sigma_mps: 0.5}
   - name: S3
     # 3465.5 m in 80 s.
     motion: {type: waypoints, waypoints: [[3000, 3000], [600, 500]], speed_mps: 43.319}
@@ -64,17 +70,17 @@ platforms:
       - plugin: aoa
         params: {sigma_deg: 1}
 policies:
-  - name: scheduled         # the paper: Renyi of the whole state (the paired reference)
-    reward: {plugin: renyi, params: {alpha: 0.5}}
+  - name: state             # Renyi of the whole state (the paper; paired reference)
+    reward: {plugin: renyi, params: {alpha: 0.5, marginal: state}}
     search: {plugin: coordinate}
     lookahead_s: 2
     actions:
-      - {platform: C1, velocities: {directions: 8, speeds: 3}}
-      - {platform: C2, velocities: {directions: 8, speeds: 3}}
+      - {platform: C1, sensors: [aoa, range_rate], velocities: {directions: 8, speeds: 3}}
+      - {platform: C2, sensors: [aoa, range_rate], velocities: {directions: 8, speeds: 3}}
   - name: position          # Renyi of the position marginal only
     reward: {plugin: renyi, params: {alpha: 0.5, marginal: position}}
     search: {plugin: coordinate}
     lookahead_s: 2
     actions:
-      - {platform: C1, velocities: {directions: 8, speeds: 3}}
-      - {platform: C2, velocities: {directions: 8, speeds: 3}}
+      - {platform: C1, sensors: [aoa, range_rate], velocities: {directions: 8, speeds: 3}}
+      - {platform: C2, sensors: [aoa, range_rate], velocities: {directions: 8, speeds: 3}}
