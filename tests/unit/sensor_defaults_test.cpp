@@ -7,7 +7,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
 
+#include "infosched/conformance/load_plugin.hpp"
 #include "infosched/conformance/sensor_checks.hpp"
 #include "infosched/errors.hpp"
 #include "infosched/math/angles.hpp"
@@ -111,6 +113,40 @@ TEST(SensorDefaults, TheNumericJacobianMatchesTheAnalyticOne) {
     EXPECT_NEAR(h(0, kY), d.x() / r2, tolerance);
     EXPECT_NEAR(h(0, kVx), 0.0, 1e-12);
     EXPECT_NEAR(h(0, kVy), 0.0, 1e-12);
+  }
+}
+
+TEST(SensorDefaults, TheNumericJacobianMatchesTheBuiltInSensorsAnalyticOnes) {
+  // SensorModel::jacobian called on aoa and tdoa themselves: the default
+  // central differences of their measure() against their own analytic H.
+  const std::filesystem::path dir = INFOSCHED_BUILTIN_PLUGIN_DIR;
+  auto rng = make_keyed_generator(12);
+  for (const std::string name : {"aoa", "tdoa"}) {
+    const auto sensor = conformance::load_sensor_plugin(dir / ("infosched_sensor_" + name + ".so"), name);
+    const SensorSetting setting = sensor->default_setting();
+    int compared = 0;
+    for (int k = 0; k < 200; ++k) {
+      PlatformPose pose;
+      pose.position = Vector2(4000.0 * uniform01(rng) - 2000.0, 4000.0 * uniform01(rng) - 2000.0);
+      const StateVector x{4000.0 * uniform01(rng) - 2000.0, 20.0 * standard_normal(rng),
+                          4000.0 * uniform01(rng) - 2000.0, 20.0 * standard_normal(rng)};
+      if ((position_of(x) - pose.position).norm() < 200.0) continue;
+      MeasurementJacobian analytic, numeric;
+      try {
+        analytic = sensor->jacobian(x, pose, setting);
+        numeric = sensor->SensorModel::jacobian(x, pose, setting);
+      } catch (const DegenerateGeometryError&) {
+        continue;  // e.g. a TDOA on its baseline's extension
+      }
+      ++compared;
+      // Central differences at a relative step of cbrt(eps): relative error
+      // about 1e-10 at these ranges; 1e-6 of the row's size leaves margin.
+      for (int i = 0; i < analytic.rows(); ++i) {
+        const double scale = analytic.row(i).norm();
+        EXPECT_LT((numeric.row(i) - analytic.row(i)).norm(), 1e-6 * scale) << name << " geometry " << k;
+      }
+    }
+    EXPECT_GT(compared, 150) << name;
   }
 }
 
