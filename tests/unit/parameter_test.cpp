@@ -52,5 +52,31 @@ TEST(ParameterSet, TypedAccessRejectsTheWrongType) {
   EXPECT_THROW(p.real("nope"), ParameterError);
 }
 
+TEST(ParseValue, ReadsTheDeclaredTypeAndNamesWhatIsAllowed) {
+  const auto real = ParameterSpec::real("sigma_deg", "deg", "noise").defaults_to(1.0);
+  const auto count = ParameterSpec::integer("components", "", "count").defaults_to(std::int64_t{3});
+  const auto flag = ParameterSpec::boolean("robust", "flag").defaults_to(false);
+  const auto name = ParameterSpec::string("mode", "mode").defaults_to(std::string("a"));
+  const auto list = ParameterSpec::real_list("ranges", "m", "list").defaults_to(std::vector<double>{1.0});
+  EXPECT_EQ(std::get<double>(parse_value(real, "0.5")), 0.5);
+  EXPECT_EQ(std::get<double>(parse_value(real, "2")), 2.0);
+  EXPECT_EQ(std::get<std::int64_t>(parse_value(count, "12")), 12);
+  EXPECT_EQ(std::get<bool>(parse_value(flag, "true")), true);
+  EXPECT_EQ(std::get<std::string>(parse_value(name, "3")), "3");  // a string stays a string
+  EXPECT_EQ(std::get<std::vector<double>>(parse_value(list, "[1, 2.5,3]")), (std::vector<double>{1, 2.5, 3}));
+  EXPECT_EQ(std::get<std::vector<double>>(parse_value(list, "4,5")), (std::vector<double>{4, 5}));
+  for (const auto& [spec, text] : {std::pair{real, std::string("wide")}, {real, "0.5x"}, {real, "nan"}, {real, "inf"},
+                                   {count, "1.5"}, {flag, "yes"}, {list, "[1,,2]"}}) {
+    try {
+      parse_value(spec, text);
+      ADD_FAILURE() << spec.name << " accepted '" << text << "'";
+    } catch (const ParameterError& e) {
+      EXPECT_NE(std::string(e.what()).find("parameter '" + spec.name + "': cannot read '" + text + "' as"),
+                std::string::npos)
+          << e.what();
+    }
+  }
+}
+
 }  // namespace
 }  // namespace infosched

@@ -260,7 +260,7 @@ ParameterValue parse_value(const ParameterSpec& spec, const std::string& text) {
     } catch (const std::exception&) {
       throw fail();
     }
-    if (used != t.size()) throw fail();
+    if (used != t.size() || !std::isfinite(v)) throw fail();
     return v;
   };
   switch (spec.type) {
