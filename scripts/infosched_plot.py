@@ -202,7 +202,51 @@ def plot_all_run(directory):
         plot_paths(directory)
 
 
+def plot_sweep(table, key, metric, out):
+    """METRIC of every policy against the swept KEY, with the 95% interval
+    where sweep.csv has one (RMS, GOSPA); other swept keys, if any, must be
+    fixed by the reader: each of their combinations is a separate line."""
+    rows = read_rows(table)
+    others = [k for k in rows[0].keys() if k not in ("point", key, "policy", "realisations")
+              and not k.startswith(("rms", "gospa", "nees", "final"))]
+    fig, ax = plt.subplots(figsize=(6.4, 4.0))
+    lines = {}
+    for r in rows:
+        label = r["policy"] + "".join(f", {k}={r[k]}" for k in others)
+        lines.setdefault(label, []).append(r)
+    numeric = all(is_number(r[key]) for r in rows)
+    for label, rs in lines.items():
+        rs = sorted(rs, key=lambda r: float(r[key]) if numeric else r["point"])
+        x = [float(r[key]) if numeric else r[key] for r in rs]
+        y = [float(r[metric]) if r[metric] else math.nan for r in rs]
+        if metric == "rms_position_m":
+            low = [y_ - float(r["rms_ci95_low_m"]) for y_, r in zip(y, rs)]
+            high = [float(r["rms_ci95_high_m"]) - y_ for y_, r in zip(y, rs)]
+            ax.errorbar(x, y, yerr=[low, high], marker="o", capsize=3, label=label)
+        elif metric == "gospa_m":
+            ax.errorbar(x, y, yerr=[float(r["gospa_ci95_m"]) for r in rs], marker="o", capsize=3, label=label)
+        else:
+            ax.plot(x, y, marker="o", label=label)
+    ax.set_xlabel(key)
+    ax.set_ylabel(metric)
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=8)
+    ax.set_title("sweep: " + metric + " (95% intervals)" if metric in ("rms_position_m", "gospa_m") else "sweep: " + metric)
+    save(fig, out)
+
+
+def is_number(text):
+    try:
+        float(text)
+        return True
+    except ValueError:
+        return False
+
+
 def main(argv):
+    if len(argv) == 6 and argv[1] == "sweep":
+        plot_sweep(argv[2], argv[3], argv[4], argv[5])
+        return 0
     commands = {"scenario": plot_scenario, "run": plot_all_run}
     if len(argv) != 3 or argv[1] not in commands:
         sys.stderr.write(__doc__)

@@ -1,5 +1,6 @@
 add_executable(infosched main.cpp plugin_commands.cpp validate_command.cpp simulate_command.cpp
-  run_command.cpp run_outputs.cpp reward_command.cpp track_command.cpp cli_support.cpp plot_script.cpp plugin_templates.cpp)
+  run_command.cpp run_outputs.cpp reward_command.cpp track_command.cpp cli_support.cpp plot_script.cpp plugin_templates.cpp
+  sweep_command.cpp)
 target_compile_definitions(infosched PRIVATE INFOSCHED_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(infosched PRIVATE infosched::core CLI11::CLI11 nlohmann_json::nlohmann_json
                                         Boost::filesystem

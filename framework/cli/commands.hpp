@@ -24,7 +24,23 @@ PluginRegistry default_registry();
 const Policy& find_policy(const std::vector<Policy>& policies, const std::string& name,
                           const std::string& config_file);
 
+// `infosched run`: every policy of a config over Monte Carlo realisations,
+// with summary.json, timeseries.csv, runs.csv, actions.csv, paths.csv and plots
+// in `out` (docs/outputs.md). Returns the exit status.
+struct RunOptions {
+  std::string config;
+  int runs = 0;     // 0: the config's
+  int threads = 0;  // 0: the config's
+  long long seed = -1;
+  std::string out;
+  std::vector<std::string> policies;  // empty: all
+  bool plot = true;
+  bool resume = false;
+};
+int run_experiment(const RunOptions& options);
+
 void add_plugin_commands(CLI::App& app, Command& selected);
+void add_sweep_command(CLI::App& app, Command& selected);
 void add_validate_command(CLI::App& app, Command& selected);
 void add_simulate_command(CLI::App& app, Command& selected);
 void add_run_command(CLI::App& app, Command& selected);

@@ -16,6 +16,7 @@ int main(int argc, char** argv) {
   infosched::cli::add_validate_command(app, selected);
   infosched::cli::add_simulate_command(app, selected);
   infosched::cli::add_run_command(app, selected);
+  infosched::cli::add_sweep_command(app, selected);
   infosched::cli::add_reward_command(app, selected);
   infosched::cli::add_track_command(app, selected);
   try {

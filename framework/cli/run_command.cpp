@@ -33,17 +33,6 @@ namespace infosched::cli {
 
 namespace {
 
-struct RunOptions {
-  std::string config;
-  int runs = 0;     // 0: the config's
-  int threads = 0;  // 0: the config's
-  long long seed = -1;
-  std::string out;
-  std::vector<std::string> policies;  // empty: all
-  bool plot = true;
-  bool resume = false;
-};
-
 // FNV-1a: a stable fingerprint of what a run's records depend on.
 std::string fingerprint(const std::string& text) {
   std::uint64_t h = 1469598103934665603ull;
@@ -111,7 +100,9 @@ nlohmann::json paired_json(const std::vector<PairedComparison>& comparisons) {
   return out;
 }
 
-int run(const RunOptions& o) {
+}  // namespace
+
+int run_experiment(const RunOptions& o) {
   const auto wall_start = std::chrono::steady_clock::now();
   PluginRegistry registry = default_registry();
   const ExperimentConfig config = load_experiment_config(o.config, registry);
@@ -272,8 +263,6 @@ int run(const RunOptions& o) {
   return 0;
 }
 
-}  // namespace
-
 void add_run_command(CLI::App& app, Command& selected) {
   auto* cmd = app.add_subcommand("run", "run every policy of a config over Monte Carlo realisations");
   auto o = std::make_shared<RunOptions>();
@@ -285,7 +274,7 @@ void add_run_command(CLI::App& app, Command& selected) {
   cmd->add_option("--policy", o->policies, "run only this policy (repeatable; default: all)");
   cmd->add_flag("!--no-plot", o->plot, "skip the plots");
   cmd->add_flag("--resume", o->resume, "reuse the realisations already recorded under OUT/records");
-  cmd->callback([&selected, o] { selected = [o] { return run(*o); }; });
+  cmd->callback([&selected, o] { selected = [o] { return run_experiment(*o); }; });
 }
 
 }  // namespace infosched::cli

@@ -233,3 +233,13 @@ add_test(NAME abi.fingerprint_matches_version
 add_test(NAME cli.plugins_new
   COMMAND ${CMAKE_COMMAND} -DINFOSCHED=$<TARGET_FILE:infosched> -DDIR=${CMAKE_CURRENT_BINARY_DIR}/plugins_new
           -P ${CMAKE_CURRENT_SOURCE_DIR}/plugins_new.cmake)
+
+# Sweeps: a bad point stops the sweep before anything runs, naming the point;
+# a small sweep writes one row per point and policy.
+cli_test(sweep_bad_point 2 "sweep point_01 \\(policies\\[S2\\]\\.reward\\.params\\.alpha=1\\.5\\): .*alpha.*1 of 2 sweep points are invalid; nothing was run"
+  ARGS sweep ${PROJECT_SOURCE_DIR}/configs/paper/type_orientation.yaml --set "policies[S2].reward.params.alpha=0.5,1.5"
+       --out ${CMAKE_CURRENT_BINARY_DIR}/sweep_bad --runs 2 --no-plot)
+add_test(NAME cli.sweep_table
+  COMMAND ${CMAKE_COMMAND} -DINFOSCHED=$<TARGET_FILE:infosched> -DDIR=${CMAKE_CURRENT_BINARY_DIR}/sweep_table
+          -DCONFIG=${PROJECT_SOURCE_DIR}/configs/paper/type_orientation.yaml
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/sweep_table.cmake)
