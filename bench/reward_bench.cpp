@@ -187,6 +187,14 @@ BENCHMARK_CAPTURE(BM_Decision, scenario_a_S2, "paper/type_orientation.yaml", "S2
 BENCHMARK_CAPTURE(BM_Decision, scenario_b_coordinate, "paper/trajectory.yaml", "scheduled", 30.0)->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(BM_Decision, scenario_b_weighted_best, "paper/trajectory.yaml", "weighted_best", 30.0)->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(BM_Decision, scenario_b_nlopt, "paper/trajectory.yaml", "nlopt", 30.0)->Unit(benchmark::kMicrosecond);
+// One coordinate-search decision for teams of m platforms on the same 8
+// targets and grid (configs/scale/team_mNN.yaml); scripts/measure_team_scaling.sh
+// fits the log-log slope of its median against m.
+BENCHMARK_CAPTURE(BM_Decision, team_m02, "scale/team_m02.yaml", "renyi", 30.0)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_Decision, team_m04, "scale/team_m04.yaml", "renyi", 30.0)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_Decision, team_m08, "scale/team_m08.yaml", "renyi", 30.0)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_Decision, team_m16, "scale/team_m16.yaml", "renyi", 30.0)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_Decision, team_m32, "scale/team_m32.yaml", "renyi", 30.0)->Unit(benchmark::kMicrosecond);
 // The planner on the coordinate policy's belief at 30 s (two controlled
 // platforms, the scripted one measuring too), and the grid on the same.
 BENCHMARK_CAPTURE(BM_DecisionOn, scenario_b_planner_belief_coordinate, "horizon/paper_b_planner.yaml", "scheduled",

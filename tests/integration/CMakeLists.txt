@@ -243,3 +243,7 @@ add_test(NAME cli.sweep_table
   COMMAND ${CMAKE_COMMAND} -DINFOSCHED=$<TARGET_FILE:infosched> -DDIR=${CMAKE_CURRENT_BINARY_DIR}/sweep_table
           -DCONFIG=${PROJECT_SOURCE_DIR}/configs/paper/type_orientation.yaml
           -P ${CMAKE_CURRENT_SOURCE_DIR}/sweep_table.cmake)
+
+# A team of 16 controlled platforms and 8 targets runs end to end (issue 15).
+cli_test(run_team_m16 0 "2 realisations in" ARGS run ${PROJECT_SOURCE_DIR}/configs/scale/team_m16.yaml --runs 2
+         --out ${CMAKE_CURRENT_BINARY_DIR}/team_m16 --no-plot)
