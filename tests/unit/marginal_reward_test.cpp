@@ -96,6 +96,20 @@ MonteCarlo monte_carlo(const BeliefComponent& c, const MeasurementJacobian& h, c
   return {mean, std::sqrt((sq / samples - mean * mean) / samples)};
 }
 
+BeliefView one_component_belief() {
+  BeliefView belief;
+  belief.hypothesis_probabilities = {1.0};
+  belief.components = {component()};
+  return belief;
+}
+
+// The sensors the tests measure with: linear in position (2-D) and aoa (1-D).
+struct Sensors {
+  conformance::LinearPositionSensor linear{25.0};
+  std::shared_ptr<SensorModel> aoa = conformance::load_sensor_plugin(kPlugins / "infosched_sensor_aoa.so", "aoa");
+  std::vector<const SensorModel*> all() const { return {&linear, aoa.get()}; }
+};
+
 PlannedMeasurement planned(const SensorModel& sensor) {
   PlannedMeasurement m;
   m.model = &sensor;
@@ -104,14 +118,11 @@ PlannedMeasurement planned(const SensorModel& sensor) {
 }
 
 TEST(MarginalReward, TheWholeStateIsTheFullReward) {
-  const conformance::LinearPositionSensor sensor(25.0);
-  const auto aoa = conformance::load_sensor_plugin(kPlugins / "infosched_sensor_aoa.so", "aoa");
-  BeliefView belief;
-  belief.hypothesis_probabilities = {1.0};
-  belief.components = {component()};
+  const Sensors sensors;
+  const BeliefView belief = one_component_belief();
   auto rng = make_keyed_generator(1);
   for (const std::string plugin : {"renyi", "kl"}) {
-    for (const SensorModel* s : {static_cast<const SensorModel*>(&sensor), static_cast<const SensorModel*>(aoa.get())}) {
+    for (const SensorModel* s : sensors.all()) {
       const PlannedMeasurement m = planned(*s);
       const double full = reward(plugin, "state")->evaluate(belief, std::span(&m, 1), rng).value;
       std::map<std::string, ParameterValue> p;
@@ -127,14 +138,11 @@ TEST(MarginalReward, TheWholeStateIsTheFullReward) {
 }
 
 TEST(MarginalReward, PositionAndVelocityMatchMonteCarlo) {
-  const conformance::LinearPositionSensor sensor(25.0);
-  const auto aoa = conformance::load_sensor_plugin(kPlugins / "infosched_sensor_aoa.so", "aoa");
-  BeliefView belief;
-  belief.hypothesis_probabilities = {1.0};
-  belief.components = {component()};
+  const Sensors sensors;
+  const BeliefView belief = one_component_belief();
   auto rng = make_keyed_generator(2);
   const int samples = 40000;
-  for (const SensorModel* s : {static_cast<const SensorModel*>(&sensor), static_cast<const SensorModel*>(aoa.get())}) {
+  for (const SensorModel* s : sensors.all()) {
     const PlannedMeasurement m = planned(*s);
     const MeasurementJacobian h = s->jacobian(belief.components[0].mean, m.pose, m.setting);
     const MeasurementMatrix r = s->noise_covariance(belief.components[0].mean, m.pose, m.setting);
@@ -157,9 +165,7 @@ TEST(MarginalReward, AMarginalNeverGainsMoreThanTheWholeState) {
   // position, so the position marginal carries all of it; the velocity's
   // carries less.
   const conformance::LinearPositionSensor sensor(25.0);
-  BeliefView belief;
-  belief.hypothesis_probabilities = {1.0};
-  belief.components = {component()};
+  const BeliefView belief = one_component_belief();
   auto rng = make_keyed_generator(3);
   const PlannedMeasurement m = planned(sensor);
   for (const std::string plugin : {"renyi", "kl"}) {
@@ -173,9 +179,7 @@ TEST(MarginalReward, JointModeTakesTheExpectationOverDetections) {
   // Joint mode over one sensor with P_D: P_D times the value of a sure
   // detection, which is the separable value.
   const conformance::LinearPositionSensor sure(25.0), unsure(25.0, 0.35);
-  BeliefView belief;
-  belief.hypothesis_probabilities = {1.0};
-  belief.components = {component()};
+  const BeliefView belief = one_component_belief();
   auto rng = make_keyed_generator(4);
   const PlannedMeasurement a = planned(sure), b = planned(unsure);
   for (const std::string plugin : {"renyi", "kl"}) {
