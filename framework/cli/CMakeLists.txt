@@ -1,6 +1,20 @@
 add_executable(infosched main.cpp plugin_commands.cpp validate_command.cpp simulate_command.cpp
   run_command.cpp run_outputs.cpp reward_command.cpp track_command.cpp cli_support.cpp plot_script.cpp plugin_templates.cpp
   sweep_command.cpp)
+# `plugins new sensor` writes the plugin guide's sensor: extracted from
+# docs/writing-a-plugin.md (again whenever the guide changes) into a header.
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+set(INFOSCHED_GUIDE ${PROJECT_SOURCE_DIR}/docs/writing-a-plugin.md)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${INFOSCHED_GUIDE})
+execute_process(COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/extract_snippets.py ${INFOSCHED_GUIDE}
+                        ${CMAKE_CURRENT_BINARY_DIR}/guide
+                RESULT_VARIABLE extracted ERROR_VARIABLE problem OUTPUT_QUIET)
+if(NOT extracted EQUAL 0)
+  message(FATAL_ERROR "docs/writing-a-plugin.md: ${problem}")
+endif()
+file(READ ${CMAKE_CURRENT_BINARY_DIR}/guide/my_sensor.cpp GUIDE_SENSOR)
+configure_file(guide_sensor.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/guide_sensor.hpp @ONLY)
+target_include_directories(infosched PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_compile_definitions(infosched PRIVATE INFOSCHED_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(infosched PRIVATE infosched::core CLI11::CLI11 nlohmann_json::nlohmann_json
                                         Boost::filesystem

@@ -3,6 +3,7 @@
 #include <cctype>
 #include <regex>
 
+#include "guide_sensor.hpp"
 #include "infosched/errors.hpp"
 
 namespace infosched::cli {
@@ -10,77 +11,25 @@ namespace infosched::cli {
 namespace {
 
 // Placeholders: @NAME@ (the plugin name) and @CLASS@ (it in CamelCase).
-constexpr const char* kSensor = R"TEMPLATE(// Sensor plugin `@NAME@`, from `infosched plugins new sensor`: a bearings
-// receiver to start from. A sensor writes measurement_space, measure,
-// noise_covariance and birth_density; SensorModel's defaults give the rest
-// (Jacobian by central differences, residual, sampling), and you override one
-// when you can do better. docs/writing-a-plugin.md explains each part.
-#include <cmath>
-
-#include "infosched/errors.hpp"
-#include "infosched/math/angles.hpp"
-#include "infosched/plugin/manifest.hpp"
-#include "infosched/sensing/detection_model.hpp"
-#include "infosched/sensing/range_parameterisation.hpp"
-#include "infosched/sensing/sensor_model.hpp"
-
-namespace {
-using namespace infosched;
-
-class @CLASS@ final : public SensorModel {
- public:
-  explicit @CLASS@(const ParameterSet& p) : sigma_rad_(deg_to_rad(p.real("sigma_deg"))), detection_(p) {}
-
-  MeasurementSpace measurement_space(const PlatformPose&, const SensorSetting&) const override {
-    return MeasurementSpace{1, {{{true, -kPi, kPi}}}};  // bounded: its volume gives the clutter density
-  }
-  MeasurementVector measure(const StateVector& x, const PlatformPose& pose, const SensorSetting&) const override {
-    const Vector2 d = offset(x, pose);
-    return MeasurementVector::Constant(1, std::atan2(d.y(), d.x()));
-  }
-  MeasurementMatrix noise_covariance(const StateVector&, const PlatformPose&, const SensorSetting&) const override {
-    return MeasurementMatrix::Constant(1, 1, sigma_rad_ * sigma_rad_);
-  }
-  double detection_probability(const StateVector& x, const PlatformPose& pose, const SensorSetting&) const override {
-    return detection_.at_range(offset(x, pose).norm());
-  }
-  // Where a target that gave `z` may be: one component per range of the range
-  // parameterisation, along the bearing. A sensor that cannot place a target
-  // from one measurement returns false from initiates_tracks() instead.
-  GaussianMixture birth_density(const MeasurementVector& z, const PlatformPose& pose, const SensorSetting&,
-                                const BirthOptions& o) const override {
-    const Vector2 along(std::cos(z[0]), std::sin(z[0])), across(-along.y(), along.x());
-    const auto ranges = range_parameterisation(o);
-    GaussianMixture birth;
-    for (const auto& [r, r_std] : ranges) {
-      const Matrix2 cov = r_std * r_std * along * along.transpose() +
-                          (r * sigma_rad_) * (r * sigma_rad_) * across * across.transpose();
-      birth.add(birth_component(1.0 / ranges.size(), pose.position + r * along, cov, o.velocity_std_mps));
-    }
-    return birth;
-  }
-
- private:
-  // Throws where the measurement is undefined, rather than return NaN.
-  static Vector2 offset(const StateVector& x, const PlatformPose& pose) {
-    const Vector2 d = position_of(x) - pose.position;
-    if (!(d.norm() > 1e-6)) throw DegenerateGeometryError("@NAME@: target at the sensor, or NaN");
-    return d;
-  }
-  double sigma_rad_;
-  RangeDetectionModel detection_;
-};
-
-std::vector<PluginDescriptor> plugins() {
-  ParameterSchema schema{
-      ParameterSpec::real("sigma_deg", "deg", "bearing noise std").defaults_to(2.0).greater_than(0.0).less_than(90.0)};
-  for (auto& p : RangeDetectionModel::parameters()) schema.push_back(std::move(p));
-  return {sensor_plugin<@CLASS@>("@NAME@", "0.1.0", "a bearings receiver (from the template)", std::move(schema))};
-}
-}  // namespace
-
-INFOSCHED_PLUGIN_LIBRARY(plugins)
+// The sensor is the plugin guide's (guide_sensor.hpp), with its name and
+// class replaced; this comment goes first.
+constexpr const char* kSensorIntro = R"TEMPLATE(// Sensor plugin `@NAME@`, from `infosched plugins new sensor`: a bearings
+// receiver to start from (the one docs/writing-a-plugin.md walks through). A
+// sensor writes measurement_space, measure, noise_covariance and
+// birth_density; SensorModel's defaults give the rest (Jacobian by central
+// differences, residual, sampling), and you override one when you can do better.
 )TEMPLATE";
+
+// The guide's sensor without its "extracted from" line, named @NAME@/@CLASS@.
+std::string sensor_source() {
+  std::string text = kGuideSensor;
+  text.erase(0, text.find('\n') + 1);
+  for (const auto& [from, to] : {std::pair<std::string, std::string>{"MySensor", "@CLASS@"}, {"my_sensor", "@NAME@"}}) {
+    for (std::size_t at = text.find(from); at != std::string::npos; at = text.find(from, at + to.size()))
+      text.replace(at, from.size(), to);
+  }
+  return kSensorIntro + text;
+}
 
 constexpr const char* kReward = R"TEMPLATE(// Reward plugin `@NAME@`, from `infosched plugins new reward`: a closed-form
 // expected divergence to start from. ClosedFormReward does the linearisation,
@@ -211,8 +160,10 @@ std::vector<TemplateFile> plugin_template(const std::string& kind, const std::st
     throw ParameterError("plugin name '" + name +
                          "': use lower-case letters, digits and underscores, starting with a letter");
   }
-  const char* source = kind == "sensor" ? kSensor : kind == "reward" ? kReward : kind == "search" ? kSearch : nullptr;
-  if (!source) throw ParameterError("plugin kind '" + kind + "': expected sensor, reward or search");
+  if (kind != "sensor" && kind != "reward" && kind != "search") {
+    throw ParameterError("plugin kind '" + kind + "': expected sensor, reward or search");
+  }
+  const std::string source = kind == "sensor" ? sensor_source() : kind == "reward" ? kReward : kSearch;
   std::string upper_kind = kind;
   for (char& c : upper_kind) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
   const std::string cls = camel_case(name) + (kind == "sensor" ? "Sensor" : kind == "reward" ? "Reward" : "Search");

@@ -6,7 +6,7 @@ set(GUIDE ${PROJECT_SOURCE_DIR}/docs/writing-a-plugin.md)
 set(SNIPPETS ${CMAKE_CURRENT_BINARY_DIR}/guide)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${GUIDE})
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
-execute_process(COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/extract_snippets.py ${GUIDE} ${SNIPPETS}
+execute_process(COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/extract_snippets.py ${GUIDE} ${SNIPPETS}
                 RESULT_VARIABLE extracted OUTPUT_VARIABLE names ERROR_VARIABLE problem)
 if(NOT extracted EQUAL 0)
   message(FATAL_ERROR "docs/writing-a-plugin.md: ${problem}")

@@ -41,7 +41,7 @@ def main():
     outdir.mkdir(parents=True, exist_ok=True)
     for name, code in found.items():
         target = outdir / name
-        header = f"// Extracted from {guide.name} by tests/docs/extract_snippets.py; edit the guide.\n"
+        header = f"// Extracted from {guide.name} by scripts/extract_snippets.py; edit the guide.\n"
         if not target.exists() or target.read_text() != header + code:
             target.write_text(header + code)
     print(" ".join(sorted(found)))
