@@ -9,9 +9,11 @@
 #include <Eigen/LU>
 #include <cmath>
 #include <limits>
+#include <numbers>
 
 #include "infosched/conformance/linear_position_sensor.hpp"
 #include "infosched/metrics/aggregate.hpp"
+#include "infosched/metrics/origin_uncertainty.hpp"
 #include "infosched/metrics/position_bound.hpp"
 #include "infosched/metrics/score.hpp"
 #include "infosched/model/constant_velocity.hpp"
@@ -201,6 +203,48 @@ TEST(PositionBound, BearingsOnlyMatchesACovarianceRecursionWithNumericJacobians)
   // recursion over 9 updates keeps it well below 1e-5.
   expect_recursion(s, truth, pulses, times, bound, CovarianceRecursion(p0, 0.0, 0.05), pd, 1e-5);
   EXPECT_LT(bound.back()[0], 0.5 * bound.front()[0]);  // the bearings did inform
+}
+
+TEST(PositionBound, FalseAlarmsReduceEachDetectionsInformationByTheOriginFactor) {
+  // The bearings case above with 0.4 false alarms per second at the
+  // receiver: each pulse's information is P_D q, q the origin-uncertainty
+  // factor for c = rate * sigma * period / (2 pi P_D).
+  StateVector x0;
+  x0 << 3000, -5, 4000, 2;
+  const double pd = 0.7, sigma = 0.02, rate = 0.4;
+  auto sensor = std::make_shared<test::BearingSensor>(sigma, pd);
+  Scenario s = one_target(x0, 0.05, sensor);
+  s.platforms[0].sensors[0].false_alarm_rate_hz = rate;
+  const double period = s.targets[0].spec.scan_period_s;
+  const Truth truth(s, 5, 0);
+  std::vector<PulseRecord> pulses;
+  for (int i = 0; i < 9; ++i) {
+    PulseRecord pulse{0.5 + 1.1 * i, 0, 0, 0, {}, {}, true};
+    pulse.pose.position = {40.0 * i, -25.0 * i * (i % 2 ? 1 : -1)};
+    pulse.pose.time_s = pulse.time_s;
+    pulses.push_back(pulse);
+  }
+  StateMatrix p0 = StateMatrix::Zero();
+  p0.diagonal() << 500.0 * 500.0, 100.0, 500.0 * 500.0, 100.0;
+  TrackerOptions tracker;
+  tracker.initial_tracks.push_back(gaussian_track(x0, p0));
+  const std::vector<double> times{0.0, 1.0, 4.0, 7.3, 10.0};
+  const auto bound = position_bound_mse(s, truth, pulses, times, tracker);
+  const double q = detection_information_fraction(rate * sigma * period / (2.0 * std::numbers::pi * pd), 1);
+  EXPECT_LT(q, 0.99);
+  expect_recursion(s, truth, pulses, times, bound, CovarianceRecursion(p0, 0.0, 0.05), pd * q, 1e-5);
+
+  s.platforms[0].sensors[0].false_alarm_rate_hz = 0.0;
+  const auto clear = position_bound_mse(s, truth, pulses, times, tracker);
+  EXPECT_GT(bound.back()[0], clear.back()[0]);  // false alarms raise the bound
+
+  // A fixed-rate receiver: the pulse period is the arrival model's.
+  s.platforms[0].sensors[0].false_alarm_rate_hz = rate;
+  s.platforms[0].sensors[0].arrival.fixed_rate = true;
+  s.platforms[0].sensors[0].arrival.period_s = 0.5;
+  const auto fixed = position_bound_mse(s, truth, pulses, times, tracker);
+  const double q_fixed = detection_information_fraction(rate * sigma * 0.5 / (2.0 * std::numbers::pi * pd), 1);
+  expect_recursion(s, truth, pulses, times, fixed, CovarianceRecursion(p0, 0.0, 0.05), pd * q_fixed, 1e-5);
 }
 
 TEST(PositionBound, PairedRatioUsesOnlyTargetsWithBothAnEstimateAndABound) {

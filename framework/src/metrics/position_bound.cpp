@@ -8,6 +8,7 @@
 
 #include "infosched/errors.hpp"
 #include "infosched/math/spd.hpp"
+#include "infosched/metrics/origin_uncertainty.hpp"
 #include "infosched/model/constant_velocity.hpp"
 
 namespace infosched {
@@ -19,6 +20,15 @@ StateMatrix predict_covariance(const StateMatrix& p, double q, double tau) {
   if (tau <= 0.0) return p;
   const StateMatrix f = cv_transition(tau);
   return symmetrised(StateMatrix(f * p * f.transpose() + cv_process_noise(q, tau)));
+}
+
+// c of origin_uncertainty.hpp: the receiver's false-alarm intensity in
+// whitened measurement coordinates over the emitter's detection rate.
+double clutter_ratio(double false_alarm_rate_hz, const MeasurementMatrix& r, const MeasurementSpace& space,
+                     double pulse_period_s, double pd) {
+  if (false_alarm_rate_hz <= 0.0 || pd <= 0.0) return 0.0;
+  const double whitened_volume = std::sqrt(r.determinant());
+  return false_alarm_rate_hz * whitened_volume / space.volume() * pulse_period_s / pd;
 }
 
 }  // namespace
@@ -89,8 +99,9 @@ std::vector<std::vector<double>> position_bound_mse(const Scenario& scenario, co
     for (const PulseRecord& pulse : pulses) {
       if (pulse.target != static_cast<int>(i)) continue;
       emit_until(pulse.time_s);
-      const SensorModel& sensor =
-          *scenario.platforms[static_cast<std::size_t>(pulse.platform)].sensors[static_cast<std::size_t>(pulse.sensor)].model;
+      const SensorInstance& instance =
+          scenario.platforms[static_cast<std::size_t>(pulse.platform)].sensors[static_cast<std::size_t>(pulse.sensor)];
+      const SensorModel& sensor = *instance.model;
       const StateVector x = target.state(pulse.time_s);
       try {
         if (!started) {
@@ -103,7 +114,12 @@ std::vector<std::vector<double>> position_bound_mse(const Scenario& scenario, co
           const MeasurementJacobian h = sensor.jacobian(x, pulse.pose, pulse.setting);
           const MeasurementMatrix r = sensor.noise_covariance(x, pulse.pose, pulse.setting);
           const double pd = sensor.detection_probability(x, pulse.pose, pulse.setting);
-          const StateMatrix j = StateMatrix(pred.inverse()) + pd * h.transpose() * r.inverse() * h;
+          const double fraction = detection_information_fraction(
+              clutter_ratio(instance.false_alarm_rate_hz, r, sensor.measurement_space(pulse.pose, pulse.setting),
+                            instance.arrival.fixed_rate ? instance.arrival.period_s : target.spec().scan_period_s,
+                            pd),
+              static_cast<int>(r.rows()));
+          const StateMatrix j = StateMatrix(pred.inverse()) + pd * fraction * h.transpose() * r.inverse() * h;
           p = symmetrised(StateMatrix(j.inverse()));
         }
         t_p = pulse.time_s;

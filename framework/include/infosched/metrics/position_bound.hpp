@@ -3,9 +3,17 @@
 // true trajectory with the pulses actually received (times, receivers,
 // sensors, settings). Information recursion (SPEC; Tichavsky et al. 1998):
 //   J_k^- = (Q + F J_{k-1}^-1 F')^-1,   J_k = J_k^- + P_D H' R^-1 H,
-// with H the sensor's Jacobian at the true state. P_D < 1 enters through the
-// information reduction factor P_D (Niu et al.; false alarms are not
-// accounted for, which makes the bound optimistic, i.e. still a lower bound).
+// with H the sensor's Jacobian at the true state. A receiver's missed
+// detections and false alarms enter through the information reduction
+// factor P_D q (Niu, Willett & Bar-Shalom 2001): q (origin_uncertainty.hpp)
+// is the share of a detection's information left when it may be a false
+// alarm, for the tracker's model in which an emitter's pulses arrive at the
+// receiver at their rate (1 / scan_period_s, or 1 / arrival period) at
+// unknown times. (An estimator told each pulse's
+// time could set aside every false alarm between pulses; its bound is the one
+// with q = 1. The tracker is not told, so that is not the bound it can reach.)
+// Other targets' measurements are not counted as confusers: the bound stays
+// a lower bound, slightly optimistic where targets are close.
 // Q is the truth's own process noise (TargetSpec::process_noise_q): the bound
 // holds for targets that move as the truth does.
 //
