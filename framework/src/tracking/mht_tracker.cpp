@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <map>
+#include <set>
 #include <unordered_map>
 
 #include "infosched/errors.hpp"
@@ -12,6 +14,7 @@
 #include "infosched/tracking/association_gate.hpp"
 #include "infosched/tracking/belief_reduction.hpp"
 #include "infosched/tracking/component_split.hpp"
+#include "infosched/tracking/same_target.hpp"
 #include "infosched/tracking/silent_interval.hpp"
 #include "infosched/tracking/ukf_update.hpp"
 
@@ -330,9 +333,14 @@ std::vector<TrackEstimate> MhtTracker::estimates(double t) const {
     log_weights[h] = log_w;
     if (log_w > log_weights[best]) best = h;
   }
-  // A track's existence marginalised over the hypotheses (a track keeps its id
-  // through updates): a track that only the best hypothesis holds, narrowly,
-  // is not reported as certain.
+  // A track's existence marginalised over the hypotheses: a track that only
+  // the best hypothesis holds, narrowly, is not reported as certain. The same
+  // target can be held under different ids (born from different
+  // measurements in different hypotheses), so in each hypothesis a reported
+  // track's counterpart is the track with its id, else the nearest track
+  // statistically indistinguishable from it, each used once
+  // (same_target_counterparts). Counting by id alone splits such a target's
+  // existence between its ids, and neither is reported.
   // The reported mean is the best hypothesis' (the mean of the hypotheses
   // that hold the track is pulled off by the few that gave it another
   // target's measurement), but its covariance is that mean's expected squared
@@ -340,28 +348,40 @@ std::vector<TrackEstimate> MhtTracker::estimates(double t) const {
   // with w_h = P(h) x existence. Under clutter the best hypothesis alone is
   // confident about an association history that may be wrong.
   const double log_total = log_sum_exp(log_weights);
-  std::vector<double> probability(hypotheses_.size());
-  std::unordered_map<int, double> marginal;
+  const std::vector<TrackPtr>& reported = advanced[best];
+  std::vector<double> existence(reported.size(), 0.0);
+  std::vector<StateMatrix> spread(reported.size(), StateMatrix::Zero());
+  std::vector<StateVector> means;
+  for (const auto& r : reported) means.push_back(r->density.mean());
+  std::vector<std::map<int, double>> id_weights(reported.size());  // counterparts' ids and their weights
   for (std::size_t h = 0; h < hypotheses_.size(); ++h) {
-    probability[h] = std::exp(log_weights[h] - log_total);
-    for (const auto& track : advanced[h]) marginal[track->id] += probability[h] * track->existence;
-  }
-  for (const auto& reported : advanced[best]) {
-    const double existence = marginal[reported->id];
-    if (existence < options_.existence_report_threshold) continue;
-    const StateVector mean = reported->density.mean();
-    StateMatrix spread = StateMatrix::Zero();
-    double total = 0.0;
-    for (std::size_t h = 0; h < hypotheses_.size(); ++h) {
-      for (const auto& track : advanced[h]) {
-        if (track->id != reported->id) continue;
-        const double w = probability[h] * track->existence;
-        const StateVector offset = track->density.mean() - mean;
-        spread += w * (track->density.covariance() + offset * offset.transpose());
-        total += w;
-      }
+    const double probability = std::exp(log_weights[h] - log_total);
+    const std::vector<int> counterpart = same_target_counterparts(reported, advanced[h]);
+    for (std::size_t r = 0; r < reported.size(); ++r) {
+      if (counterpart[r] < 0) continue;
+      const Track& track = *advanced[h][static_cast<std::size_t>(counterpart[r])];
+      const double w = probability * track.existence;
+      const StateVector offset = track.density.mean() - means[r];
+      spread[r] += w * (track.density.covariance() + offset * offset.transpose());
+      existence[r] += w;
+      id_weights[r][track.id] += w;
     }
-    out.push_back(TrackEstimate{reported->id, mean, symmetrised(StateMatrix(spread / total)), existence});
+  }
+  // The reported id is the oldest (smallest) of those that hold at least a
+  // tenth of the track's weight, and no other reported track's: the best
+  // hypothesis flipping between two ids of one target does not switch the
+  // label each time.
+  std::set<int> own_ids;
+  for (const auto& r : reported) own_ids.insert(r->id);
+  for (std::size_t r = 0; r < reported.size(); ++r) {
+    if (existence[r] < options_.existence_report_threshold) continue;
+    int id = reported[r]->id;
+    for (const auto& [candidate, w] : id_weights[r]) {  // ascending ids
+      if (w < 0.1 * existence[r] || (candidate != id && own_ids.count(candidate) > 0)) continue;
+      id = candidate;
+      break;
+    }
+    out.push_back(TrackEstimate{id, means[r], symmetrised(StateMatrix(spread[r] / existence[r])), existence[r]});
   }
   return out;
 }
