@@ -1,6 +1,22 @@
 add_executable(infosched main.cpp plugin_commands.cpp validate_command.cpp simulate_command.cpp
   run_command.cpp run_outputs.cpp reward_command.cpp track_command.cpp cli_support.cpp plot_script.cpp plugin_templates.cpp
-  sweep_command.cpp)
+  sweep_command.cpp distributed_run.cpp process_group_common.cpp)
+# MPI (issue 15): `mpirun -n K infosched run` spreads realisations over the
+# ranks. On when Open MPI is found; a build without it runs as one process.
+option(INFOSCHED_WITH_MPI "Build `infosched run` with MPI when an MPI library is found" ON)
+if(INFOSCHED_WITH_MPI)
+  find_package(MPI COMPONENTS CXX)
+endif()
+if(INFOSCHED_WITH_MPI AND MPI_CXX_FOUND)
+  target_sources(infosched PRIVATE process_group_mpi.cpp)
+  target_link_libraries(infosched PRIVATE MPI::MPI_CXX)
+  set(INFOSCHED_HAVE_MPI ON CACHE INTERNAL "infosched is built with MPI")
+  message(STATUS "infosched: MPI runs on (${MPI_CXX_LIBRARIES})")
+else()
+  target_sources(infosched PRIVATE process_group_single.cpp)
+  set(INFOSCHED_HAVE_MPI OFF CACHE INTERNAL "infosched is built with MPI")
+  message(STATUS "infosched: MPI runs off (no MPI library found, or INFOSCHED_WITH_MPI=OFF)")
+endif()
 # `plugins new sensor` writes the plugin guide's sensor: extracted from
 # docs/writing-a-plugin.md (again whenever the guide changes) into a header.
 find_package(Python3 REQUIRED COMPONENTS Interpreter)

@@ -18,6 +18,8 @@
 #include <sstream>
 
 #include "commands.hpp"
+#include "distributed_run.hpp"
+#include "infosched/errors.hpp"
 #include "infosched/config/experiment_config.hpp"
 #include "infosched/io/atomic_file.hpp"
 #include "infosched/io/realisation_record.hpp"
@@ -48,9 +50,10 @@ std::string fingerprint(const std::string& text) {
 // Progress on stderr: a bar with ETA on a terminal, a line per tenth otherwise.
 class Progress {
  public:
-  explicit Progress(std::size_t total) : total_(total), tty_(isatty(STDERR_FILENO) != 0) {}
+  Progress(std::size_t total, bool shown) : total_(total), tty_(isatty(STDERR_FILENO) != 0), shown_(shown) {}
   void step() {
     ++done_;
+    if (!shown_) return;
     const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
     const double eta = done_ ? elapsed * static_cast<double>(total_ - done_) / static_cast<double>(done_) : 0.0;
     if (tty_) {
@@ -69,6 +72,7 @@ class Progress {
   std::size_t total_;
   std::size_t done_ = 0;
   bool tty_;
+  bool shown_;
   std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
 };
 
@@ -139,6 +143,23 @@ int run_experiment(const RunOptions& o) {
   key += "\nframework=" + std::string(library_version()) + "\nrecord_format=5";
   const std::string print = fingerprint(key);
 
+  // Under MPI the realisations run over the ranks first; rank 0 then
+  // aggregates their records below exactly as a resumed run does.
+  ProcessGroup& group = ProcessGroup::world();
+  std::size_t resumed = 0;
+  const auto compute = [&](std::size_t r) {
+    const Truth truth(scenario, seed, r);
+    std::vector<PolicyEvaluation> per_policy;
+    for (const Policy& p : policies) {
+      per_policy.push_back(evaluate_policy(scenario, truth, p, config.tracker, config.metrics));
+    }
+    return per_policy;
+  };
+  if (group.distributed()) {
+    resumed = run_over_ranks(group, runs, o.resume, out, print, threads, compute);
+    if (group.rank() != 0) return 0;
+  }
+
   std::vector<std::string> names;
   for (const auto& p : policies) names.push_back(p.name);
   std::vector<ComparisonWindow> windows{{"all", config.metrics.average_from_s, scenario.duration_s}};
@@ -155,25 +176,30 @@ int run_experiment(const RunOptions& o) {
   RunsCsv runs_csv(out / "runs.csv", names, times, config.metrics.average_from_s);
   PathsCsv paths_csv(out / "paths.csv", scenario, names, times, seed);
 
-  Progress progress(runs);
-  std::size_t resumed = 0;
+  Progress progress(runs, !group.distributed());
   std::mutex resumed_mutex;
   run_realisations_in_order<std::vector<PolicyEvaluation>>(
       runs, threads,
       [&](std::size_t r) {
-        if (o.resume) {
+        if (o.resume || group.distributed()) {
           if (auto record = read_record(out, r, print)) {
             if (record->policies.size() == policies.size()) {
-              std::lock_guard<std::mutex> lock(resumed_mutex);
-              ++resumed;
+              if (!group.distributed()) {
+                std::lock_guard<std::mutex> lock(resumed_mutex);
+                ++resumed;
+              }
               return std::move(record->policies);
             }
           }
+          if (group.distributed()) {
+            throw Error("realisation " + std::to_string(r) + " has no record after the MPI ranks finished");
+          }
         }
-        const Truth truth(scenario, seed, r);
         std::vector<PolicyEvaluation> per_policy;
-        for (const Policy& p : policies) {
-          per_policy.push_back(evaluate_policy(scenario, truth, p, config.tracker, config.metrics));
+        try {
+          per_policy = compute(r);
+        } catch (const std::exception& e) {
+          throw Error("realisation " + std::to_string(r) + ": " + e.what());
         }
         write_record(out, r, RealisationRecord{print, per_policy});
         return per_policy;
@@ -189,6 +215,7 @@ int run_experiment(const RunOptions& o) {
         progress.step();
       });
   if (o.resume) std::printf("resumed %zu of %zu realisations from %s\n", resumed, runs, (out / "records").string().c_str());
+  if (group.distributed()) std::printf("ran on %d MPI ranks of %d threads each\n", group.size(), threads);
 
   std::vector<PolicySummary> summaries;
   for (std::size_t p = 0; p < policies.size(); ++p) {

@@ -3,7 +3,10 @@
 // own folder (DIR/point_NN, with the config it ran), every point validated
 // before any runs; DIR/sweep.csv holds every point's headline metrics per
 // policy with 95% intervals, and DIR/sweep_<metric>.png plots one against the
-// first swept value.
+// first swept value. `--resume` resumes every point from its records; under
+// `mpirun -n K` each point's realisations are spread over the ranks.
+
+#include <unistd.h>
 
 #include <cmath>
 #include <fstream>
@@ -17,6 +20,7 @@
 #include "infosched/errors.hpp"
 #include "infosched/io/atomic_file.hpp"
 #include "plot_script.hpp"
+#include "process_group.hpp"
 
 namespace infosched::cli {
 
@@ -31,6 +35,31 @@ struct SweepOptions {
   long long seed = -1;
   std::string metric = "rms_position_m";
   bool plot = true;
+  bool resume = false;
+};
+
+// Where a rank other than 0 of an MPI job keeps its copies of the point
+// configs (rank 0 writes DIR/point_NN/config.yaml; the others only read the
+// config and must not write the same files): a directory of its own, removed
+// when the sweep ends.
+class PrivateConfigDir {
+ public:
+  explicit PrivateConfigDir(int rank) {
+    if (rank == 0) return;
+    path_ = std::filesystem::temp_directory_path() /
+            ("infosched-sweep-" + std::to_string(getpid()) + "-rank" + std::to_string(rank));
+  }
+  ~PrivateConfigDir() {
+    std::error_code ignored;
+    if (!path_.empty()) std::filesystem::remove_all(path_, ignored);
+  }
+  // The folder a point's config goes in.
+  std::filesystem::path point_folder(const std::filesystem::path& out, const std::string& point) const {
+    return (path_.empty() ? out : path_) / point;
+  }
+
+ private:
+  std::filesystem::path path_;
 };
 
 std::string point_name(std::size_t i) {
@@ -99,6 +128,12 @@ int sweep(const SweepOptions& o) {
   const auto points = sweep_points(options);
   const std::string text = read_text(o.config);
   const std::filesystem::path out(o.out);
+  // Under MPI every rank validates every point and takes part in each
+  // point's run (its realisations spread over the ranks); rank 0 alone
+  // writes the outputs and prints.
+  ProcessGroup& group = ProcessGroup::world();
+  const bool lead = group.rank() == 0;
+  const PrivateConfigDir private_dir(group.rank());
 
   // Every point is written and validated before anything runs.
   std::vector<std::filesystem::path> configs;
@@ -106,7 +141,7 @@ int sweep(const SweepOptions& o) {
   for (std::size_t i = 0; i < points.size(); ++i) {
     std::string label;
     for (const auto& p : points[i]) label += (label.empty() ? "" : ", ") + p.path + "=" + p.value;
-    const std::filesystem::path file = out / point_name(i) / "config.yaml";
+    const std::filesystem::path file = private_dir.point_folder(out, point_name(i)) / "config.yaml";
     try {
       const std::filesystem::path config_dir = std::filesystem::path(o.config).parent_path();
       const std::string changed =
@@ -125,6 +160,7 @@ int sweep(const SweepOptions& o) {
     configs.push_back(file);
   }
   if (!problems.empty()) {
+    if (!lead) return 2;
     for (const auto& p : problems) std::cerr << "infosched: error: sweep " << p << "\n";
     std::cerr << "infosched: error: " << problems.size() << " of " << points.size()
               << " sweep points are invalid; nothing was run\n";
@@ -132,12 +168,15 @@ int sweep(const SweepOptions& o) {
   }
 
   for (std::size_t i = 0; i < points.size(); ++i) {
-    std::cout << "== " << point_name(i) << ":";
-    for (const auto& p : points[i]) std::cout << " " << p.path << "=" << p.value;
-    std::cout << "\n";
+    if (lead) {
+      std::cout << "== " << point_name(i) << ":";
+      for (const auto& p : points[i]) std::cout << " " << p.path << "=" << p.value;
+      std::cout << "\n" << std::flush;
+    }
     RunOptions run;
     run.config = configs[i].string();
-    run.out = configs[i].parent_path().string();
+    run.out = (out / point_name(i)).string();
+    run.resume = o.resume;
     run.runs = o.runs;
     run.threads = o.threads;
     run.seed = o.seed;
@@ -145,6 +184,7 @@ int sweep(const SweepOptions& o) {
     const int status = run_experiment(run);
     if (status != 0) return status;
   }
+  if (!lead) return 0;
 
   // The table: one row per point and policy.
   std::ostringstream csv;
@@ -205,6 +245,7 @@ void add_sweep_command(CLI::App& app, Command& selected) {
       ->check(CLI::IsMember({"rms_position_m", "gospa_m", "nees_mean", "final_cardinality_correct",
                              "rms_over_pcrlb_paired"}));
   cmd->add_flag("!--no-plot", o->plot, "skip the plot");
+  cmd->add_flag("--resume", o->resume, "reuse each point's realisations already recorded under DIR/point_NN/records");
   cmd->callback([&selected, o] { selected = [o] { return sweep(*o); }; });
 }
 

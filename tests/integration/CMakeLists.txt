@@ -198,6 +198,22 @@ add_test(NAME run.resume_after_kill
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/resume_test.py $<TARGET_FILE:infosched>
           ${PAPER}/trajectory.yaml ${RUN_OUT}/resume 16)
 
+# MPI runs (issue 15): byte-identical to a single-process run for any rank
+# and thread count, resume after a killed rank, and a failing realisation
+# reported on rank 0. Only in a build with MPI and a launcher to run it.
+if(INFOSCHED_HAVE_MPI AND MPIEXEC_EXECUTABLE)
+  add_test(NAME run.mpi_matches_single_process
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/mpi_test.py ${MPIEXEC_EXECUTABLE} $<TARGET_FILE:infosched>
+            ${PAPER}/type_orientation.yaml ${PAPER}/trajectory.yaml ${CONFIGS}/mpi/fails_sometimes.yaml
+            ${TEST_PLUGIN_DIR} ${RUN_OUT}/mpi)
+  set_tests_properties(run.mpi_matches_single_process PROPERTIES TIMEOUT 900)
+endif()
+# A build without MPI refuses a launcher's job of several processes.
+if(NOT INFOSCHED_HAVE_MPI)
+  cli_test(run_without_mpi_refuses_a_job 2 "built without MPI" ARGS run ${PAPER}/type_orientation.yaml --runs 2 --no-plot --out ${RUN_OUT}/no_mpi)
+  set_tests_properties(cli.run_without_mpi_refuses_a_job PROPERTIES ENVIRONMENT "OMPI_COMM_WORLD_SIZE=2")
+endif()
+
 # Bring your own data: malformed trajectory files, and the tutorial config.
 set(CSV ${CMAKE_CURRENT_SOURCE_DIR}/../configs/csv)
 cli_test(csv_missing_column 2 "missing_column\\.csv:1:1: missing column 'y_m'" ARGS validate ${CSV}/missing_column.yaml)

@@ -7,6 +7,7 @@
 
 #include "infosched/errors.hpp"
 #include "infosched/math/angles.hpp"
+#include "infosched/math/random.hpp"
 #include "infosched/sensing/sensor_model.hpp"
 #include "test_searches.hpp"
 
@@ -39,6 +40,21 @@ class LazyOptimiser : public test_plugins::FirstActionSearch {
   SearchCapabilities capabilities() const override {
     return {.optimises = true, .exhaustive = false, .continuous_velocity = false};
   }
+};
+
+// Picks the first action, but throws at a decision with the given
+// probability: a run that fails in some realisation (the MPI failure test).
+class FailsSometimes : public test_plugins::FirstActionSearch {
+ public:
+  explicit FailsSometimes(const ParameterSet& p) : FirstActionSearch(p), probability_(p.real("probability")) {}
+  SearchResult search(const Objective& f, const ActionSpace& space, std::span<const PlatformAction> previous,
+                      RandomGenerator& rng) const override {
+    if (uniform01(rng) < probability_) throw std::runtime_error("fails_sometimes: injected failure");
+    return FirstActionSearch::search(f, space, previous, rng);
+  }
+
+ private:
+  double probability_;
 };
 
 // A bearings sensor whose Jacobian has one sign wrong.
@@ -123,6 +139,11 @@ std::vector<PluginDescriptor> plugins() {
                .at_least(0.0)}),
       search_plugin<EscapingSearch>("escapes", "1.0.0", "returns actions outside the space", {}),
       search_plugin<LazyOptimiser>("lazy_optimiser", "1.0.0", "claims to optimise, returns its start", {}),
+      search_plugin<FailsSometimes>("fails_sometimes", "1.0.0", "first action; throws at a decision now and then",
+                                    {ParameterSpec::real("probability", "", "per decision, in [0, 1]")
+                                         .defaults_to(0.01)
+                                         .at_least(0)
+                                         .at_most(1)}),
       sensor_plugin<WrongJacobianSensor>("wrong_jacobian", "1.0.0", "Jacobian sign bug", {}),
       sensor_plugin<PointSpaceSensor>("point_space", "1.0.0", "measurement space of zero volume", {}),
   };

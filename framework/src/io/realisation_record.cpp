@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <sstream>
 
 #include "infosched/errors.hpp"
 #include "infosched/io/atomic_file.hpp"
@@ -97,11 +98,29 @@ std::filesystem::path record_path(const std::filesystem::path& output_dir, std::
   return output_dir / "records" / name;
 }
 
-void write_record(const std::filesystem::path& output_dir, std::size_t realisation, const RealisationRecord& record) {
+std::string record_text(const RealisationRecord& record) {
   json policies = json::array();
   for (const auto& p : record.policies) policies.push_back(to_json(p));
-  write_file_atomically(record_path(output_dir, realisation),
-                        json{{"fingerprint", record.fingerprint}, {"policies", policies}}.dump());
+  return json{{"fingerprint", record.fingerprint}, {"policies", policies}}.dump();
+}
+
+RealisationRecord parse_record(const std::string& text, const std::string& fingerprint, const std::string& where) {
+  try {
+    const json j = json::parse(text);
+    RealisationRecord r;
+    r.fingerprint = j.at("fingerprint").get<std::string>();
+    if (r.fingerprint != fingerprint) {
+      throw Error(where + " belongs to another run (config text, seed, policies, plugin or framework versions differ); remove the output directory or choose another --out");
+    }
+    for (const auto& p : j.at("policies")) r.policies.push_back(from_json(p));
+    return r;
+  } catch (const json::exception& e) {
+    throw Error("cannot read the record " + where + ": " + e.what());
+  }
+}
+
+void write_record(const std::filesystem::path& output_dir, std::size_t realisation, const RealisationRecord& record) {
+  write_file_atomically(record_path(output_dir, realisation), record_text(record));
 }
 
 std::optional<RealisationRecord> read_record(const std::filesystem::path& output_dir, std::size_t realisation,
@@ -110,18 +129,9 @@ std::optional<RealisationRecord> read_record(const std::filesystem::path& output
   std::error_code ec;
   if (!std::filesystem::exists(path, ec)) return std::nullopt;
   std::ifstream in(path);
-  try {
-    const json j = json::parse(in);
-    RealisationRecord r;
-    r.fingerprint = j.at("fingerprint").get<std::string>();
-    if (r.fingerprint != fingerprint) {
-      throw Error(path.string() + " belongs to another run (config text, seed, policies, plugin or framework versions differ); remove the output directory or choose another --out");
-    }
-    for (const auto& p : j.at("policies")) r.policies.push_back(from_json(p));
-    return r;
-  } catch (const json::exception& e) {
-    throw Error("cannot read the record " + path.string() + ": " + e.what());
-  }
+  std::stringstream text;
+  text << in.rdbuf();
+  return parse_record(text.str(), fingerprint, path.string());
 }
 
 }  // namespace infosched

@@ -20,6 +20,12 @@ struct RealisationRecord {
 
 std::filesystem::path record_path(const std::filesystem::path& output_dir, std::size_t realisation);
 
+// The record as the text written to its file (one JSON object), and back:
+// parse_record throws Error naming `where` if the text is not a record or
+// belongs to another run. An MPI rank sends its records to rank 0 as text.
+std::string record_text(const RealisationRecord& record);
+RealisationRecord parse_record(const std::string& text, const std::string& fingerprint, const std::string& where);
+
 void write_record(const std::filesystem::path& output_dir, std::size_t realisation, const RealisationRecord& record);
 
 // The record if it exists, is whole and carries `fingerprint`; nullopt if it
