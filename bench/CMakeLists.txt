@@ -1,7 +1,7 @@
 # Google Benchmark kernels. Separate from the tests: timings are measured
 # here, never asserted. Run: build/default/bin/infosched_bench
 add_executable(infosched_bench sensor_model_bench.cpp math_bench.cpp tracker_bench.cpp reward_bench.cpp)
-target_link_libraries(infosched_bench PRIVATE infosched::core benchmark::benchmark_main infosched_warnings)
+target_link_libraries(infosched_bench PRIVATE infosched::internal benchmark::benchmark_main infosched_warnings)
 target_compile_definitions(infosched_bench PRIVATE
   INFOSCHED_BUILTIN_PLUGIN_DIR="${INFOSCHED_PLUGIN_OUTPUT_DIR}"
   INFOSCHED_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -9,10 +9,32 @@ set_target_properties(infosched_core PROPERTIES
   VERSION ${PROJECT_VERSION}
   SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
 target_compile_features(infosched_core PUBLIC cxx_std_20)
+# The SDK (sdk_headers.txt) is what infosched::core offers its users: in the
+# build tree a directory of links to exactly those headers, once installed the
+# headers themselves. The framework's own program, tests and benchmarks see
+# every header through infosched::internal; the plugins, in-tree as out of
+# tree, see the SDK alone.
+file(STRINGS sdk_headers.txt INFOSCHED_SDK_HEADERS REGEX "^[^#]")
+set(INFOSCHED_SDK_INCLUDE ${PROJECT_BINARY_DIR}/sdk/include)
+file(REMOVE_RECURSE ${INFOSCHED_SDK_INCLUDE})
+foreach(header IN LISTS INFOSCHED_SDK_HEADERS)
+  if(NOT EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/include/${header})
+    message(FATAL_ERROR "framework/sdk_headers.txt lists ${header}, which does not exist")
+  endif()
+  get_filename_component(dir ${header} DIRECTORY)
+  file(MAKE_DIRECTORY ${INFOSCHED_SDK_INCLUDE}/${dir})
+  file(CREATE_LINK ${CMAKE_CURRENT_SOURCE_DIR}/include/${header} ${INFOSCHED_SDK_INCLUDE}/${header} SYMBOLIC)
+  install(FILES include/${header} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/${dir})
+endforeach()
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS sdk_headers.txt)
 target_include_directories(infosched_core
-  PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
-         $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
-  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include ${CMAKE_CURRENT_SOURCE_DIR}/src
+  PUBLIC $<BUILD_INTERFACE:${INFOSCHED_SDK_INCLUDE}>
+         $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+add_library(infosched_internal INTERFACE)
+add_library(infosched::internal ALIAS infosched_internal)
+target_include_directories(infosched_internal INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(infosched_internal INTERFACE infosched_core)
 target_link_libraries(infosched_core
   PUBLIC Eigen3::Eigen Boost::headers
   PRIVATE Boost::filesystem yaml-cpp nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS}
@@ -26,4 +48,3 @@ install(TARGETS infosched_core EXPORT infoschedTargets
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-install(DIRECTORY include/infosched DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

@@ -32,7 +32,7 @@ file(READ ${CMAKE_CURRENT_BINARY_DIR}/guide/my_sensor.cpp GUIDE_SENSOR)
 configure_file(guide_sensor.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/guide_sensor.hpp @ONLY)
 target_include_directories(infosched PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_compile_definitions(infosched PRIVATE INFOSCHED_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-target_link_libraries(infosched PRIVATE infosched::core CLI11::CLI11 nlohmann_json::nlohmann_json
+target_link_libraries(infosched PRIVATE infosched::internal CLI11::CLI11 nlohmann_json::nlohmann_json
                                         Boost::filesystem
                                         infosched_warnings)
 # Find libinfosched_core next to the program in the build tree and once installed.

@@ -246,6 +246,11 @@ add_test(NAME abi.fingerprint_matches_version
   COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/abi/abi_fingerprint.py ${PROJECT_SOURCE_DIR}/framework/include
           ${PROJECT_SOURCE_DIR}/tests/abi/fingerprint.txt)
 
+# The plugin SDK's header list is closed under #include (plugins compile against it alone).
+add_test(NAME abi.sdk_headers_closed
+  COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/abi/sdk_headers.py ${PROJECT_SOURCE_DIR}/framework/include
+          ${PROJECT_SOURCE_DIR}/framework/sdk_headers.txt)
+
 add_test(NAME cli.plugins_new
   COMMAND ${CMAKE_COMMAND} -DINFOSCHED=$<TARGET_FILE:infosched> -DDIR=${CMAKE_CURRENT_BINARY_DIR}/plugins_new
           -P ${CMAKE_CURRENT_SOURCE_DIR}/plugins_new.cmake)
