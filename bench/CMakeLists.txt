@@ -7,5 +7,5 @@ target_compile_definitions(infosched_bench PRIVATE
   INFOSCHED_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 set_target_properties(infosched_bench PROPERTIES BUILD_RPATH "${PROJECT_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
 add_dependencies(infosched_bench infosched_sensor_aoa infosched_sensor_tdoa infosched_search_fixed
-  infosched_search_random infosched_search_grid infosched_search_coordinate infosched_search_weighted_best
+  infosched_search_random infosched_search_coordinate infosched_search_weighted_best
   infosched_search_nlopt infosched_reward_renyi infosched_reward_kl infosched_reward_montecarlo)

@@ -8,7 +8,6 @@ add_subdirectory(rewards/kl)
 add_subdirectory(rewards/montecarlo)
 add_subdirectory(search/fixed)
 add_subdirectory(search/random)
-add_subdirectory(search/grid)
 add_subdirectory(search/coordinate)
 add_subdirectory(search/joint)
 add_subdirectory(search/weighted_best)
@@ -20,7 +19,7 @@ add_subdirectory(search/horizon)
 if(INFOSCHED_BUILD_TESTS)
   foreach(plugin infosched_sensor_aoa infosched_sensor_tdoa infosched_sensor_range_rate
                  infosched_reward_renyi infosched_reward_kl
-                 infosched_reward_montecarlo infosched_search_fixed infosched_search_random infosched_search_grid
+                 infosched_reward_montecarlo infosched_search_fixed infosched_search_random
                  infosched_search_coordinate infosched_search_joint infosched_search_weighted_best
                  infosched_search_nlopt infosched_search_horizon)
     infosched_add_plugin_test(${plugin})

@@ -1,6 +1,9 @@
-// Search plugin `coordinate`: multi-platform search one platform at a time,
-// the others held at their current choice, repeated until no platform changes
-// (or `passes` is reached). Cost linear in the number of platforms.
+// Search plugins `coordinate` and `grid`: multi-platform search one platform
+// at a time, exhaustive over that platform's discrete actions, the others
+// held at their current choice, repeated until no platform changes (or
+// `passes` is reached). Cost linear in the number of platforms. `grid` is the
+// same search with one pass by default (exact for a separable reward), the
+// name the paper's configs use.
 
 #include "infosched/plugin/manifest.hpp"
 #include "infosched/search/action_search.hpp"
@@ -32,10 +35,19 @@ class CoordinateSearch final : public ActionSearch {
   int passes_;
 };
 
+ParameterSpec passes(std::int64_t default_passes) {
+  return ParameterSpec::integer("passes", "", "maximum passes over the platforms")
+      .defaults_to(default_passes)
+      .at_least(1);
+}
+
 std::vector<PluginDescriptor> plugins() {
-  return {search_plugin<CoordinateSearch>(
-      "coordinate", "1.0.0", "One platform at a time, others held, repeated until no change",
-      {ParameterSpec::integer("passes", "", "maximum passes over the platforms").defaults_to(std::int64_t{5}).at_least(1)})};
+  return {search_plugin<CoordinateSearch>("coordinate", "1.0.0",
+                                          "One platform at a time, others held, repeated until no change",
+                                          {passes(5)}),
+          search_plugin<CoordinateSearch>(
+              "grid", "1.0.0", "Exhaustive over each platform's discrete actions: coordinate with one pass by default",
+              {passes(1)})};
 }
 
 }  // namespace
