@@ -18,7 +18,7 @@
 #include <string>
 #include <vector>
 
-#include "infosched/sim/policy_evaluation.hpp"
+#include "infosched/metrics/policy_evaluation.hpp"
 #include "process_group.hpp"
 
 namespace infosched::cli {

@@ -25,7 +25,7 @@
 #include "infosched/io/realisation_record.hpp"
 #include "infosched/metrics/aggregate.hpp"
 #include "infosched/sim/parallel_runner.hpp"
-#include "infosched/sim/policy_evaluation.hpp"
+#include "infosched/evaluation/evaluate_policy.hpp"
 #include "infosched/util/suggest.hpp"
 #include "infosched/version.hpp"
 #include "plot_script.hpp"

@@ -12,7 +12,7 @@
 
 #include "infosched/io/atomic_file.hpp"
 #include "infosched/metrics/aggregate.hpp"
-#include "infosched/sim/policy_evaluation.hpp"
+#include "infosched/metrics/policy_evaluation.hpp"
 #include "infosched/sim/scenario.hpp"
 
 namespace infosched::cli {

@@ -11,7 +11,7 @@
 
 #include "infosched/conformance/linear_position_sensor.hpp"
 #include "infosched/math/angles.hpp"
-#include "infosched/sim/measurement.hpp"
+#include "infosched/sensing/measurement.hpp"
 #include "infosched/tracking/association_gate.hpp"
 #include "infosched/tracking/mht_tracker.hpp"
 #include "support/bearing_sensor.hpp"

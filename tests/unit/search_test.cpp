@@ -7,7 +7,7 @@
 #include "infosched/conformance/load_plugin.hpp"
 #include "infosched/config/experiment_config.hpp"
 #include "infosched/search/coordinate_step.hpp"
-#include "infosched/sim/policy_evaluation.hpp"
+#include "infosched/evaluation/evaluate_policy.hpp"
 
 namespace infosched {
 namespace {

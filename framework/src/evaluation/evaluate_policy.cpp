@@ -1,4 +1,4 @@
-#include "infosched/sim/policy_evaluation.hpp"
+#include "infosched/evaluation/evaluate_policy.hpp"
 
 #include <time.h>
 

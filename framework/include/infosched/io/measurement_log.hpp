@@ -7,7 +7,7 @@
 #include <map>
 #include <vector>
 
-#include "infosched/sim/measurement.hpp"
+#include "infosched/sensing/measurement.hpp"
 #include "infosched/sim/scenario.hpp"
 
 namespace infosched {

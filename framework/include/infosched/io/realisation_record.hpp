@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "infosched/sim/policy_evaluation.hpp"
+#include "infosched/metrics/policy_evaluation.hpp"
 
 namespace infosched {
 

@@ -11,7 +11,7 @@
 
 #include "infosched/metrics/latency_histogram.hpp"
 
-#include "infosched/sim/policy_evaluation.hpp"
+#include "infosched/metrics/policy_evaluation.hpp"
 
 namespace infosched {
 

@@ -1,14 +1,13 @@
 #pragma once
-// One realisation of one policy with the tracker in the loop, scored per time
-// bin: squared position error of assigned targets, OSPA, cardinality, NEES and
-// the Cramer-Rao bound along the true trajectories.
+// The scores of one realisation of one policy with the tracker in the loop,
+// per time bin: squared position error of assigned targets, OSPA, GOSPA,
+// cardinality, NEES and the Cramer-Rao bound along the true trajectories
+// (evaluation/evaluate_policy.hpp computes them).
 
 #include <cstdint>
 #include <vector>
 
-#include "infosched/metrics/metric_options.hpp"
 #include "infosched/sim/engine.hpp"
-#include "infosched/tracking/tracker_options.hpp"
 
 namespace infosched {
 
@@ -63,8 +62,5 @@ struct PolicyEvaluation {
   std::vector<Decision> decisions;   // for action statistics
   std::vector<std::vector<PlatformSnapshot>> platforms;  // [bin][platform]
 };
-
-PolicyEvaluation evaluate_policy(const Scenario& scenario, const Truth& truth, const Policy& policy,
-                                 const TrackerOptions& tracker, const MetricOptions& metrics);
 
 }  // namespace infosched

@@ -5,7 +5,7 @@
 #include <vector>
 
 #include "infosched/metrics/metric_options.hpp"
-#include "infosched/sim/policy_evaluation.hpp"
+#include "infosched/metrics/policy_evaluation.hpp"
 #include "infosched/sim/truth.hpp"
 #include "infosched/tracking/mht_tracker.hpp"
 

@@ -10,8 +10,8 @@
 #include <vector>
 
 #include "infosched/policy/policy.hpp"
-#include "infosched/sim/estimator.hpp"
-#include "infosched/sim/measurement.hpp"
+#include "infosched/tracking/estimator.hpp"
+#include "infosched/sensing/measurement.hpp"
 #include "infosched/sim/scenario.hpp"
 #include "infosched/sim/truth.hpp"
 

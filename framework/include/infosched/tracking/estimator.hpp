@@ -3,7 +3,7 @@
 // implements it. A scheduling decision reads belief(t_k + T).
 
 #include "infosched/reward/belief_view.hpp"
-#include "infosched/sim/measurement.hpp"
+#include "infosched/sensing/measurement.hpp"
 
 namespace infosched {
 

@@ -25,7 +25,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "infosched/sim/estimator.hpp"
+#include "infosched/tracking/estimator.hpp"
 #include "infosched/tracking/track.hpp"
 #include "infosched/tracking/tracker_options.hpp"
 
