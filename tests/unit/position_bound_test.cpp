@@ -178,6 +178,43 @@ TEST(PositionBound, MatchesInitialTracksToTheNearestTargetsOneToOne) {
   EXPECT_EQ(matched, (std::vector<int>{2, 0, 1, -1}));
 }
 
+// Nine pulses to an observer that zigzags away from the origin.
+std::vector<PulseRecord> zigzag_observer_pulses() {
+  std::vector<PulseRecord> pulses;
+  for (int i = 0; i < 9; ++i) {
+    PulseRecord pulse{0.5 + 1.1 * i, 0, 0, 0, {}, {}, true};
+    pulse.pose.position = {40.0 * i, -25.0 * i * (i % 2 ? 1 : -1)};
+    pulse.pose.time_s = pulse.time_s;
+    pulses.push_back(pulse);
+  }
+  return pulses;
+}
+
+// A tracker whose one initial track is N(x0, p0).
+TrackerOptions tracker_starting_at(const StateVector& x0, const StateMatrix& p0) {
+  TrackerOptions tracker;
+  tracker.initial_tracks.push_back(gaussian_track(x0, p0));
+  return tracker;
+}
+
+// 500 m in position, 10 m/s in velocity.
+StateMatrix wide_prior() {
+  StateMatrix p0 = StateMatrix::Zero();
+  p0.diagonal() << 500.0 * 500.0, 100.0, 500.0 * 500.0, 100.0;
+  return p0;
+}
+
+// The zigzag case: its pulses, prior and probe times, and the bound they give
+// for a target starting at x0.
+struct ZigzagCase {
+  std::vector<PulseRecord> pulses = zigzag_observer_pulses();
+  StateMatrix p0 = wide_prior();
+  std::vector<double> times{0.0, 1.0, 4.0, 7.3, 10.0};
+  std::vector<std::vector<double>> bound_for(const Scenario& s, const Truth& truth, const StateVector& x0) const {
+    return position_bound_mse(s, truth, pulses, times, tracker_starting_at(x0, p0));
+  }
+};
+
 TEST(PositionBound, BearingsOnlyMatchesACovarianceRecursionWithNumericJacobians) {
   // A moving observer (each pulse's own pose) and P_D < 1.
   StateVector x0;
@@ -186,22 +223,11 @@ TEST(PositionBound, BearingsOnlyMatchesACovarianceRecursionWithNumericJacobians)
   auto sensor = std::make_shared<test::BearingSensor>(0.01, pd);
   const Scenario s = one_target(x0, 0.05, sensor);
   const Truth truth(s, 5, 0);
-  std::vector<PulseRecord> pulses;
-  for (int i = 0; i < 9; ++i) {
-    PulseRecord pulse{0.5 + 1.1 * i, 0, 0, 0, {}, {}, true};
-    pulse.pose.position = {40.0 * i, -25.0 * i * (i % 2 ? 1 : -1)};
-    pulse.pose.time_s = pulse.time_s;
-    pulses.push_back(pulse);
-  }
-  StateMatrix p0 = StateMatrix::Zero();
-  p0.diagonal() << 500.0 * 500.0, 100.0, 500.0 * 500.0, 100.0;
-  TrackerOptions tracker;
-  tracker.initial_tracks.push_back(gaussian_track(x0, p0));
-  const std::vector<double> times{0.0, 1.0, 4.0, 7.3, 10.0};
-  const auto bound = position_bound_mse(s, truth, pulses, times, tracker);
+  const ZigzagCase c;
+  const auto bound = c.bound_for(s, truth, x0);
   // Central differences carry relative error ~1e-9 into the Jacobian; the
   // recursion over 9 updates keeps it well below 1e-5.
-  expect_recursion(s, truth, pulses, times, bound, CovarianceRecursion(p0, 0.0, 0.05), pd, 1e-5);
+  expect_recursion(s, truth, c.pulses, c.times, bound, CovarianceRecursion(c.p0, 0.0, 0.05), pd, 1e-5);
   EXPECT_LT(bound.back()[0], 0.5 * bound.front()[0]);  // the bearings did inform
 }
 
@@ -217,34 +243,23 @@ TEST(PositionBound, FalseAlarmsReduceEachDetectionsInformationByTheOriginFactor)
   s.platforms[0].sensors[0].false_alarm_rate_hz = rate;
   const double period = s.targets[0].spec.scan_period_s;
   const Truth truth(s, 5, 0);
-  std::vector<PulseRecord> pulses;
-  for (int i = 0; i < 9; ++i) {
-    PulseRecord pulse{0.5 + 1.1 * i, 0, 0, 0, {}, {}, true};
-    pulse.pose.position = {40.0 * i, -25.0 * i * (i % 2 ? 1 : -1)};
-    pulse.pose.time_s = pulse.time_s;
-    pulses.push_back(pulse);
-  }
-  StateMatrix p0 = StateMatrix::Zero();
-  p0.diagonal() << 500.0 * 500.0, 100.0, 500.0 * 500.0, 100.0;
-  TrackerOptions tracker;
-  tracker.initial_tracks.push_back(gaussian_track(x0, p0));
-  const std::vector<double> times{0.0, 1.0, 4.0, 7.3, 10.0};
-  const auto bound = position_bound_mse(s, truth, pulses, times, tracker);
+  const ZigzagCase c;
+  const auto bound = c.bound_for(s, truth, x0);
   const double q = detection_information_fraction(rate * sigma * period / (2.0 * std::numbers::pi * pd), 1);
   EXPECT_LT(q, 0.99);
-  expect_recursion(s, truth, pulses, times, bound, CovarianceRecursion(p0, 0.0, 0.05), pd * q, 1e-5);
+  expect_recursion(s, truth, c.pulses, c.times, bound, CovarianceRecursion(c.p0, 0.0, 0.05), pd * q, 1e-5);
 
   s.platforms[0].sensors[0].false_alarm_rate_hz = 0.0;
-  const auto clear = position_bound_mse(s, truth, pulses, times, tracker);
+  const auto clear = c.bound_for(s, truth, x0);
   EXPECT_GT(bound.back()[0], clear.back()[0]);  // false alarms raise the bound
 
   // A fixed-rate receiver: the pulse period is the arrival model's.
   s.platforms[0].sensors[0].false_alarm_rate_hz = rate;
   s.platforms[0].sensors[0].arrival.fixed_rate = true;
   s.platforms[0].sensors[0].arrival.period_s = 0.5;
-  const auto fixed = position_bound_mse(s, truth, pulses, times, tracker);
+  const auto fixed = c.bound_for(s, truth, x0);
   const double q_fixed = detection_information_fraction(rate * sigma * 0.5 / (2.0 * std::numbers::pi * pd), 1);
-  expect_recursion(s, truth, pulses, times, fixed, CovarianceRecursion(p0, 0.0, 0.05), pd * q_fixed, 1e-5);
+  expect_recursion(s, truth, c.pulses, c.times, fixed, CovarianceRecursion(c.p0, 0.0, 0.05), pd * q_fixed, 1e-5);
 }
 
 TEST(PositionBound, PairedRatioUsesOnlyTargetsWithBothAnEstimateAndABound) {
