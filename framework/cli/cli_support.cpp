@@ -25,4 +25,10 @@ const Policy& find_policy(const std::vector<Policy>& policies, const std::string
                         "; the config has: " + join(names));
 }
 
+LoadedExperiment::LoadedExperiment(const std::string& config_file)
+    : registry(default_registry()),
+      config(load_experiment_config(config_file, registry)),
+      scenario(build_scenario(config)),
+      policies(build_policies(config)) {}
+
 }  // namespace infosched::cli

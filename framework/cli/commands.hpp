@@ -8,8 +8,10 @@
 #include <string>
 #include <vector>
 
+#include "infosched/config/experiment_config.hpp"
 #include "infosched/plugin/plugin_registry.hpp"
 #include "infosched/policy/policy.hpp"
+#include "infosched/sim/scenario.hpp"
 
 namespace infosched::cli {
 
@@ -23,6 +25,17 @@ PluginRegistry default_registry();
 // naming the config file and listing the policies it has.
 const Policy& find_policy(const std::vector<Policy>& policies, const std::string& name,
                           const std::string& config_file);
+
+// What run, simulate and track start from: the plugins (default_registry),
+// the config read strictly, and the scenario and policies built from it. The
+// registry is the first member, so it outlives the plugin objects.
+struct LoadedExperiment {
+  explicit LoadedExperiment(const std::string& config_file);
+  PluginRegistry registry;
+  ExperimentConfig config;
+  Scenario scenario;
+  std::vector<Policy> policies;
+};
 
 // `infosched run`: every policy of a config over Monte Carlo realisations,
 // with summary.json, timeseries.csv, runs.csv, actions.csv, paths.csv and plots

@@ -108,10 +108,10 @@ nlohmann::json paired_json(const std::vector<PairedComparison>& comparisons) {
 
 int run_experiment(const RunOptions& o) {
   const auto wall_start = std::chrono::steady_clock::now();
-  PluginRegistry registry = default_registry();
-  const ExperimentConfig config = load_experiment_config(o.config, registry);
-  const Scenario scenario = build_scenario(config);
-  std::vector<Policy> policies = build_policies(config);
+  LoadedExperiment loaded(o.config);
+  const ExperimentConfig& config = loaded.config;
+  const Scenario& scenario = loaded.scenario;
+  std::vector<Policy> policies = std::move(loaded.policies);
   if (!o.policies.empty()) {
     std::vector<Policy> chosen;
     for (const auto& wanted : o.policies) chosen.push_back(find_policy(policies, wanted, o.config));

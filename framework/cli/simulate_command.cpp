@@ -28,10 +28,10 @@ struct SimulateOptions {
 };
 
 int simulate(const SimulateOptions& o) {
-  PluginRegistry registry = default_registry();
-  const ExperimentConfig config = load_experiment_config(o.config, registry);
-  const Scenario scenario = build_scenario(config);
-  const std::vector<Policy> policies = build_policies(config);
+  const LoadedExperiment loaded(o.config);
+  const ExperimentConfig& config = loaded.config;
+  const Scenario& scenario = loaded.scenario;
+  const std::vector<Policy>& policies = loaded.policies;
   const Policy* policy = o.policy.empty() ? &policies.front() : &find_policy(policies, o.policy, o.config);
   const int threads = o.threads > 0 ? o.threads : static_cast<int>(config.experiment.threads);
   const auto runs = run_realisations<SimulatedRealisation>(

@@ -31,9 +31,9 @@ struct TrackOptions {
 };
 
 int track(const TrackOptions& o) {
-  PluginRegistry registry = default_registry();
-  const ExperimentConfig config = load_experiment_config(o.config, registry);
-  const Scenario scenario = build_scenario(config);
+  const LoadedExperiment loaded(o.config);
+  const ExperimentConfig& config = loaded.config;
+  const Scenario& scenario = loaded.scenario;
   const auto log = read_measurement_log(o.measurements, scenario);
   const std::vector<double> times = config.metrics.times(scenario.duration_s);
   std::vector<TrackSnapshot> snapshots;
