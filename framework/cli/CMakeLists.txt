@@ -1,5 +1,5 @@
 add_executable(infosched main.cpp plugin_commands.cpp validate_command.cpp simulate_command.cpp
-  run_command.cpp run_outputs.cpp reward_command.cpp track_command.cpp cli_support.cpp plot_script.cpp plugin_templates.cpp
+  run_command.cpp reward_command.cpp track_command.cpp cli_support.cpp plot_script.cpp plugin_templates.cpp
   sweep_command.cpp distributed_run.cpp process_group_common.cpp)
 # MPI (issue 15): `mpirun -n K infosched run` spreads realisations over the
 # ranks. On when Open MPI is found; a build without it runs as one process.

@@ -5,31 +5,26 @@
 #include <sys/resource.h>
 #include <unistd.h>
 
-#include <algorithm>
 #include <chrono>
-#include <map>
 #include <cmath>
-#include <atomic>
-#include <mutex>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
-#include <nlohmann/json.hpp>
+#include <mutex>
 #include <sstream>
 
 #include "commands.hpp"
 #include "distributed_run.hpp"
-#include "infosched/errors.hpp"
 #include "infosched/config/experiment_config.hpp"
+#include "infosched/errors.hpp"
+#include "infosched/evaluation/evaluate_policy.hpp"
 #include "infosched/io/atomic_file.hpp"
 #include "infosched/io/realisation_record.hpp"
+#include "infosched/io/run_outputs.hpp"
 #include "infosched/metrics/aggregate.hpp"
 #include "infosched/sim/parallel_runner.hpp"
-#include "infosched/evaluation/evaluate_policy.hpp"
-#include "infosched/util/suggest.hpp"
 #include "infosched/version.hpp"
 #include "plot_script.hpp"
-#include "run_outputs.hpp"
 
 namespace infosched::cli {
 
@@ -81,27 +76,6 @@ double peak_memory_mb() {
   rusage usage{};
   getrusage(RUSAGE_SELF, &usage);
   return static_cast<double>(usage.ru_maxrss) / 1024.0;
-}
-
-nlohmann::json number(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
-
-nlohmann::json paired_json(const std::vector<PairedComparison>& comparisons) {
-  nlohmann::json out = nlohmann::json::object();
-  for (const auto& c : comparisons) {
-    out[c.window] = {{"from_s", c.from_s},
-                     {"to_s", c.to_s},
-                     {"rms_position_m", number(c.rms_position_m)},
-                     {"reference_rms_position_m", number(c.reference_rms_position_m)},
-                     {"mse_difference_m2", number(c.mse_difference_m2)},
-                     {"mse_difference_ci95_m2", number(c.mse_difference_ci95_m2)},
-                     {"realisations", c.realisations},
-                     {"gospa_m", number(c.gospa_m)},
-                     {"reference_gospa_m", number(c.reference_gospa_m)},
-                     {"gospa_difference_m", number(c.gospa_difference_m)},
-                     {"gospa_difference_ci95_m", number(c.gospa_difference_ci95_m)},
-                     {"gospa_realisations", c.gospa_realisations}};
-  }
-  return out;
 }
 
 }  // namespace
@@ -224,39 +198,9 @@ int run_experiment(const RunOptions& o) {
   }
   const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
 
-  nlohmann::json summary{{"config", o.config}, {"runs", runs}, {"seed", seed}, {"threads", threads},
-                         {"wall_s", wall_s}, {"version", std::string(library_version())},
-                         {"averages_from_s", config.metrics.average_from_s},
-                         {"peak_memory_mb", peak_memory_mb()}};
-  nlohmann::json list = nlohmann::json::array();
-  for (const auto& s : summaries) {
-    list.push_back({{"name", s.name},
-                    {"rms_position_m", number(s.rms_position_m)},
-                    {"rms_position_final_m", number(s.rms_position_final_m)},
-                    {"pcrlb_position_m", number(s.pcrlb_position_m)},
-                    {"rms_over_pcrlb", number(s.rms_position_m / s.pcrlb_position_m)},
-                    {"rms_over_pcrlb_paired", number(s.rms_over_pcrlb_paired)},
-                    {"ospa_m", number(s.ospa_m)},
-                    {"cardinality_error", number(s.cardinality_error)},
-                    {"final_cardinality_correct", number(s.final_cardinality_correct)},
-                    {"nees_mean", number(s.nees_mean)},
-                    {"gospa_m", number(s.gospa_m)},
-                    {"gospa_parts", {{"localisation_m", number(s.gospa_localisation_m)},
-                                     {"missed", number(s.gospa_missed)},
-                                     {"false", number(s.gospa_false)}}},
-                    {"uncovered_share", number(s.uncovered_share)},
-                    {"track_breaks_per_run", number(s.track_breaks)},
-                    {"label_switches_per_run", number(s.label_switches)},
-                    {"rejected_updates", s.rejected_updates},
-                    {"degenerate_pulses", s.degenerate_pulses},
-                    {"stand_off_corrections", s.stand_off_corrections},
-                    {"decision_time_us", {{"median", number(s.decision_time_median_us)},
-                                          {"p99", number(s.decision_time_p99_us)}}},
-                    {"cpu_s", number(s.cpu_s)},
-                    {"paired_vs_" + summaries.front().name, paired_json(s.comparisons)}});
-  }
-  summary["policies"] = list;
-  write_file_atomically(out / "summary.json", summary.dump(2) + "\n");
+  const RunDescription description{o.config, runs, seed, threads, wall_s, config.metrics.average_from_s,
+                                    peak_memory_mb()};
+  write_file_atomically(out / "summary.json", summary_json(description, summaries));
   write_file_atomically(out / "timeseries.csv", timeseries_csv(summaries));
   runs_csv.commit();
   write_file_atomically(out / "actions.csv", actions.csv());

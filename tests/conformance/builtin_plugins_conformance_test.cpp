@@ -50,16 +50,17 @@ struct RandomFactory {
                               {{"continuous", true}});
   }
 };
-template <const char* Name>
+// The search plugin `Name` from the built-in library infosched_search_<Library>.
+template <const char* Name, const char* Library = Name>
 struct BuiltinSearchFactory {
   static std::shared_ptr<const ActionSearch> make() {
-    return load_search_plugin(kBuiltins / ("infosched_search_" + std::string(Name) + ".so"), Name);
+    return load_search_plugin(kBuiltins / ("infosched_search_" + std::string(Library) + ".so"), Name);
   }
 };
 constexpr char kGrid[] = "grid", kCoordinate[] = "coordinate", kJoint[] = "joint", kWeightedBest[] = "weighted_best",
                kNlopt[] = "nlopt", kHorizon[] = "horizon";
 using SearchFactories =
-    ::testing::Types<FixedFactory, RandomFactory, BuiltinSearchFactory<kGrid>, BuiltinSearchFactory<kCoordinate>,
+    ::testing::Types<FixedFactory, RandomFactory, BuiltinSearchFactory<kGrid, kCoordinate>, BuiltinSearchFactory<kCoordinate>,
                      BuiltinSearchFactory<kJoint>, BuiltinSearchFactory<kWeightedBest>, BuiltinSearchFactory<kNlopt>,
                      BuiltinSearchFactory<kHorizon>>;
 INSTANTIATE_TYPED_TEST_SUITE_P(Builtin, SearchConformance, SearchFactories);

@@ -14,9 +14,11 @@ namespace {
 
 const std::filesystem::path kBuiltins = INFOSCHED_BUILTIN_PLUGIN_DIR;
 
+// The built-in search `name` (grid lives in the coordinate library).
 std::shared_ptr<const ActionSearch> search(const std::string& name,
                                            const std::map<std::string, ParameterValue>& p = {}) {
-  return conformance::load_search_plugin(kBuiltins / ("infosched_search_" + name + ".so"), name, p);
+  const std::string library = name == "grid" ? "coordinate" : name;
+  return conformance::load_search_plugin(kBuiltins / ("infosched_search_" + library + ".so"), name, p);
 }
 
 // Flies `primary`, and at every decision also asks `reference` on the same

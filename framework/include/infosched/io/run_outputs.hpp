@@ -2,7 +2,8 @@
 // The per-realisation outputs of `infosched run` (runs.csv, paths.csv) written
 // as realisations finish, and the per-bin action statistics (actions.csv)
 // accumulated the same way, so a run's memory does not grow with the number
-// of realisations. Realisations must be added in realisation order.
+// of realisations. Realisations must be added in realisation order. Also the
+// time series (timeseries.csv) and the summary (summary.json) of a run.
 
 #include <cstdint>
 #include <filesystem>
@@ -15,7 +16,7 @@
 #include "infosched/metrics/policy_evaluation.hpp"
 #include "infosched/sim/scenario.hpp"
 
-namespace infosched::cli {
+namespace infosched {
 
 // One row per realisation and policy, for users' own statistics.
 class RunsCsv {
@@ -83,4 +84,19 @@ class ActionTable {
 // timeseries.csv from the summaries.
 std::string timeseries_csv(const std::vector<PolicySummary>& policies);
 
-}  // namespace infosched::cli
+// What summary.json says about the run as a whole.
+struct RunDescription {
+  std::string config;
+  std::size_t runs = 0;
+  std::uint64_t seed = 0;
+  int threads = 0;
+  double wall_s = 0.0;
+  double averages_from_s = 0.0;
+  double peak_memory_mb = 0.0;
+};
+
+// summary.json (docs/outputs.md): the run, then each policy's figures and its
+// paired comparisons against the first policy.
+std::string summary_json(const RunDescription& run, const std::vector<PolicySummary>& policies);
+
+}  // namespace infosched

@@ -1,12 +1,14 @@
-#include "run_outputs.hpp"
+#include "infosched/io/run_outputs.hpp"
 
 #include <algorithm>
 #include <cmath>
+#include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "infosched/sim/truth.hpp"
+#include "infosched/version.hpp"
 
-namespace infosched::cli {
+namespace infosched {
 
 RunsCsv::RunsCsv(const std::filesystem::path& path, std::vector<std::string> names, std::vector<double> times,
                  double from_s)
@@ -158,4 +160,65 @@ std::string timeseries_csv(const std::vector<PolicySummary>& policies) {
   return s.str();
 }
 
-}  // namespace infosched::cli
+namespace {
+
+nlohmann::json number(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
+
+nlohmann::json paired_json(const std::vector<PairedComparison>& comparisons) {
+  nlohmann::json out = nlohmann::json::object();
+  for (const auto& c : comparisons) {
+    out[c.window] = {{"from_s", c.from_s},
+                     {"to_s", c.to_s},
+                     {"rms_position_m", number(c.rms_position_m)},
+                     {"reference_rms_position_m", number(c.reference_rms_position_m)},
+                     {"mse_difference_m2", number(c.mse_difference_m2)},
+                     {"mse_difference_ci95_m2", number(c.mse_difference_ci95_m2)},
+                     {"realisations", c.realisations},
+                     {"gospa_m", number(c.gospa_m)},
+                     {"reference_gospa_m", number(c.reference_gospa_m)},
+                     {"gospa_difference_m", number(c.gospa_difference_m)},
+                     {"gospa_difference_ci95_m", number(c.gospa_difference_ci95_m)},
+                     {"gospa_realisations", c.gospa_realisations}};
+  }
+  return out;
+}
+
+}  // namespace
+
+std::string summary_json(const RunDescription& run, const std::vector<PolicySummary>& policies) {
+  nlohmann::json summary{{"config", run.config}, {"runs", run.runs}, {"seed", run.seed}, {"threads", run.threads},
+                         {"wall_s", run.wall_s}, {"version", std::string(library_version())},
+                         {"averages_from_s", run.averages_from_s},
+                         {"peak_memory_mb", run.peak_memory_mb}};
+  nlohmann::json list = nlohmann::json::array();
+  for (const auto& s : policies) {
+    list.push_back({{"name", s.name},
+                    {"rms_position_m", number(s.rms_position_m)},
+                    {"rms_position_final_m", number(s.rms_position_final_m)},
+                    {"pcrlb_position_m", number(s.pcrlb_position_m)},
+                    {"rms_over_pcrlb", number(s.rms_position_m / s.pcrlb_position_m)},
+                    {"rms_over_pcrlb_paired", number(s.rms_over_pcrlb_paired)},
+                    {"ospa_m", number(s.ospa_m)},
+                    {"cardinality_error", number(s.cardinality_error)},
+                    {"final_cardinality_correct", number(s.final_cardinality_correct)},
+                    {"nees_mean", number(s.nees_mean)},
+                    {"gospa_m", number(s.gospa_m)},
+                    {"gospa_parts", {{"localisation_m", number(s.gospa_localisation_m)},
+                                     {"missed", number(s.gospa_missed)},
+                                     {"false", number(s.gospa_false)}}},
+                    {"uncovered_share", number(s.uncovered_share)},
+                    {"track_breaks_per_run", number(s.track_breaks)},
+                    {"label_switches_per_run", number(s.label_switches)},
+                    {"rejected_updates", s.rejected_updates},
+                    {"degenerate_pulses", s.degenerate_pulses},
+                    {"stand_off_corrections", s.stand_off_corrections},
+                    {"decision_time_us", {{"median", number(s.decision_time_median_us)},
+                                          {"p99", number(s.decision_time_p99_us)}}},
+                    {"cpu_s", number(s.cpu_s)},
+                    {"paired_vs_" + policies.front().name, paired_json(s.comparisons)}});
+  }
+  summary["policies"] = list;
+  return summary.dump(2) + "\n";
+}
+
+}  // namespace infosched
