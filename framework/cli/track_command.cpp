@@ -7,11 +7,11 @@
 #include <cmath>
 #include <cstdio>
 #include <iostream>
-#include <nlohmann/json.hpp>
 
 #include "commands.hpp"
 #include "infosched/config/experiment_config.hpp"
 #include "infosched/io/atomic_file.hpp"
+#include "infosched/io/run_outputs.hpp"
 #include "infosched/io/measurement_log.hpp"
 #include "infosched/io/tracks_csv.hpp"
 #include "infosched/metrics/aggregate.hpp"
@@ -77,23 +77,8 @@ int track(const TrackOptions& o) {
     std::vector<const PolicyEvaluation*> column;
     for (const auto& e : scored) column.push_back(&e);
     const PolicySummary s = summarise("replay", times, column, config.metrics.average_from_s, config.metrics.ospa_order);
-    const auto number = [](double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); };
-    const nlohmann::json summary{{"config", o.config},
-                                 {"measurements", o.measurements},
-                                 {"realisations", scored.size()},
-                                 {"averages_from_s", config.metrics.average_from_s},
-                                 {"rms_position_m", number(s.rms_position_m)},
-                                 {"rms_position_final_m", number(s.rms_position_final_m)},
-                                 {"pcrlb_position_m", number(s.pcrlb_position_m)},
-                                 {"rms_over_pcrlb_paired", number(s.rms_over_pcrlb_paired)},
-                                 {"ospa_m", number(s.ospa_m)},
-                                 {"cardinality_error", number(s.cardinality_error)},
-                                 {"final_cardinality_correct", number(s.final_cardinality_correct)},
-                                 {"nees_mean", number(s.nees_mean)},
-                                 {"gospa_m", number(s.gospa_m)},
-                                 {"track_breaks_per_run", number(s.track_breaks)},
-                                 {"label_switches_per_run", number(s.label_switches)}};
-    write_file_atomically(out / "summary.json", summary.dump(2) + "\n");
+    write_file_atomically(out / "summary.json", replay_summary_json(o.config, o.measurements, scored.size(),
+                                                                    config.metrics.average_from_s, s));
     std::printf("RMS %.2f m (final %.2f m), PCRLB %.2f m, OSPA %.2f m, NEES %.2f\n", s.rms_position_m,
                 s.rms_position_final_m, s.pcrlb_position_m, s.ospa_m, s.nees_mean);
   }

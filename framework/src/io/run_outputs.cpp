@@ -183,7 +183,38 @@ nlohmann::json paired_json(const std::vector<PairedComparison>& comparisons) {
   return out;
 }
 
+// How well a policy's tracks did: the figures a run's summary and a replay's
+// share.
+nlohmann::json tracking_figures(const PolicySummary& s) {
+  return {{"rms_position_m", number(s.rms_position_m)},
+          {"rms_position_final_m", number(s.rms_position_final_m)},
+          {"pcrlb_position_m", number(s.pcrlb_position_m)},
+          {"rms_over_pcrlb", number(s.rms_position_m / s.pcrlb_position_m)},
+          {"rms_over_pcrlb_paired", number(s.rms_over_pcrlb_paired)},
+          {"ospa_m", number(s.ospa_m)},
+          {"cardinality_error", number(s.cardinality_error)},
+          {"final_cardinality_correct", number(s.final_cardinality_correct)},
+          {"nees_mean", number(s.nees_mean)},
+          {"gospa_m", number(s.gospa_m)},
+          {"gospa_parts", {{"localisation_m", number(s.gospa_localisation_m)},
+                           {"missed", number(s.gospa_missed)},
+                           {"false", number(s.gospa_false)}}},
+          {"uncovered_share", number(s.uncovered_share)},
+          {"track_breaks_per_run", number(s.track_breaks)},
+          {"label_switches_per_run", number(s.label_switches)}};
+}
+
 }  // namespace
+
+std::string replay_summary_json(const std::string& config, const std::string& measurements, std::size_t realisations,
+                                double averages_from_s, const PolicySummary& replay) {
+  nlohmann::json summary = tracking_figures(replay);
+  summary["config"] = config;
+  summary["measurements"] = measurements;
+  summary["realisations"] = realisations;
+  summary["averages_from_s"] = averages_from_s;
+  return summary.dump(2) + "\n";
+}
 
 std::string summary_json(const RunDescription& run, const std::vector<PolicySummary>& policies) {
   nlohmann::json summary{{"config", run.config}, {"runs", run.runs}, {"seed", run.seed}, {"threads", run.threads},
@@ -192,30 +223,15 @@ std::string summary_json(const RunDescription& run, const std::vector<PolicySumm
                          {"peak_memory_mb", run.peak_memory_mb}};
   nlohmann::json list = nlohmann::json::array();
   for (const auto& s : policies) {
-    list.push_back({{"name", s.name},
-                    {"rms_position_m", number(s.rms_position_m)},
-                    {"rms_position_final_m", number(s.rms_position_final_m)},
-                    {"pcrlb_position_m", number(s.pcrlb_position_m)},
-                    {"rms_over_pcrlb", number(s.rms_position_m / s.pcrlb_position_m)},
-                    {"rms_over_pcrlb_paired", number(s.rms_over_pcrlb_paired)},
-                    {"ospa_m", number(s.ospa_m)},
-                    {"cardinality_error", number(s.cardinality_error)},
-                    {"final_cardinality_correct", number(s.final_cardinality_correct)},
-                    {"nees_mean", number(s.nees_mean)},
-                    {"gospa_m", number(s.gospa_m)},
-                    {"gospa_parts", {{"localisation_m", number(s.gospa_localisation_m)},
-                                     {"missed", number(s.gospa_missed)},
-                                     {"false", number(s.gospa_false)}}},
-                    {"uncovered_share", number(s.uncovered_share)},
-                    {"track_breaks_per_run", number(s.track_breaks)},
-                    {"label_switches_per_run", number(s.label_switches)},
-                    {"rejected_updates", s.rejected_updates},
-                    {"degenerate_pulses", s.degenerate_pulses},
-                    {"stand_off_corrections", s.stand_off_corrections},
-                    {"decision_time_us", {{"median", number(s.decision_time_median_us)},
-                                          {"p99", number(s.decision_time_p99_us)}}},
-                    {"cpu_s", number(s.cpu_s)},
-                    {"paired_vs_" + policies.front().name, paired_json(s.comparisons)}});
+    nlohmann::json p = tracking_figures(s);
+    p["name"] = s.name;
+    p["rejected_updates"] = s.rejected_updates;
+    p["degenerate_pulses"] = s.degenerate_pulses;
+    p["stand_off_corrections"] = s.stand_off_corrections;
+    p["decision_time_us"] = {{"median", number(s.decision_time_median_us)}, {"p99", number(s.decision_time_p99_us)}};
+    p["cpu_s"] = number(s.cpu_s);
+    p["paired_vs_" + policies.front().name] = paired_json(s.comparisons);
+    list.push_back(std::move(p));
   }
   summary["policies"] = list;
   return summary.dump(2) + "\n";

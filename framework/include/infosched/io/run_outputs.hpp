@@ -99,4 +99,9 @@ struct RunDescription {
 // paired comparisons against the first policy.
 std::string summary_json(const RunDescription& run, const std::vector<PolicySummary>& policies);
 
+// summary.json of `infosched track --score`: the replay's tracking figures
+// (those of a run's policy) and what was replayed.
+std::string replay_summary_json(const std::string& config, const std::string& measurements, std::size_t realisations,
+                                double averages_from_s, const PolicySummary& replay);
+
 }  // namespace infosched
