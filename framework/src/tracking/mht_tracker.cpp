@@ -367,21 +367,37 @@ std::vector<TrackEstimate> MhtTracker::estimates(double t) const {
       id_weights[r][track.id] += w;
     }
   }
-  // The reported id is the oldest (smallest) of those that hold at least a
-  // tenth of the track's weight, and no other reported track's: the best
-  // hypothesis flipping between two ids of one target does not switch the
-  // label each time.
-  std::set<int> own_ids;
+  // The label: the one the target was last reported under, if an id that
+  // holds at least a tenth of its weight carries it and no other reported
+  // track has taken it; else the oldest such id that is free (and not
+  // another reported track's own); else its own id (or, taken too, a label
+  // of its own beyond every id). So the best hypothesis flipping between two
+  // ids of one target does not switch its label.
+  std::set<int> own_ids, taken;
   for (const auto& r : reported) own_ids.insert(r->id);
   for (std::size_t r = 0; r < reported.size(); ++r) {
     if (existence[r] < options_.existence_report_threshold) continue;
-    int id = reported[r]->id;
-    for (const auto& [candidate, w] : id_weights[r]) {  // ascending ids
-      if (w < 0.1 * existence[r] || (candidate != id && own_ids.count(candidate) > 0)) continue;
-      id = candidate;
-      break;
+    const int own = reported[r]->id;
+    std::vector<int> holders;  // ascending ids
+    for (const auto& [id, w] : id_weights[r]) {
+      if (w >= 0.1 * existence[r]) holders.push_back(id);
     }
-    out.push_back(TrackEstimate{id, means[r], symmetrised(StateMatrix(spread[r] / existence[r])), existence[r]});
+    int label = -1;
+    for (const int id : holders) {
+      const auto it = reported_label_.find(id);
+      if (it != reported_label_.end() && taken.count(it->second) == 0) {
+        label = it->second;
+        break;
+      }
+    }
+    for (std::size_t k = 0; label < 0 && k < holders.size(); ++k) {
+      const int id = holders[k];
+      if (taken.count(id) == 0 && (id == own || own_ids.count(id) == 0)) label = id;
+    }
+    if (label < 0) label = taken.count(own) == 0 ? own : (1 << 30) + own;
+    taken.insert(label);
+    for (const int id : holders) reported_label_[id] = label;
+    out.push_back(TrackEstimate{label, means[r], symmetrised(StateMatrix(spread[r] / existence[r])), existence[r]});
   }
   return out;
 }

@@ -23,6 +23,7 @@
 // gives the same belief as the closed loop that recorded it.
 
 #include <cstdint>
+#include <map>
 #include <vector>
 
 #include "infosched/tracking/estimator.hpp"
@@ -50,7 +51,9 @@ class MhtTracker final : public Estimator {
 
   // The tracks of the most probable hypothesis at t (after the silent
   // interval to t) whose existence, marginalised over the hypotheses, reaches
-  // the report threshold, as mixture moments predicted to t.
+  // the report threshold, as mixture moments predicted to t. A target keeps
+  // the label (TrackEstimate::id) it was last reported under while a track
+  // id that held it then still holds a tenth of its weight.
   std::vector<TrackEstimate> estimates(double t) const;
   // Probability of the most probable hypothesis.
   double best_probability() const;
@@ -90,6 +93,9 @@ class MhtTracker final : public Estimator {
   int next_id_ = 0;
   std::int64_t rejected_updates_ = 0;
   std::int64_t gated_updates_ = 0;
+  // The label each track id was last reported under. Mutable: naming what
+  // estimates() reports does not change the belief.
+  mutable std::map<int, int> reported_label_;
 };
 
 }  // namespace infosched
