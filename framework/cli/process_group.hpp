@@ -15,7 +15,7 @@ class ProcessGroup {
  public:
   // The group of this process. MPI starts on the first call when a launcher
   // started the process (and stops at exit). A launcher's job of several
-  // processes with a program built without MPI is refused (ConfigError):
+  // processes with a program built without MPI is refused (ParameterError, exit status 2):
   // every process would run every realisation into the same files.
   static ProcessGroup& world();
 

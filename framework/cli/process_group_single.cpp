@@ -12,7 +12,7 @@ namespace infosched::cli {
 ProcessGroup::ProcessGroup() {
   const int job = launcher_job_size();
   if (job > 1) {
-    throw ConfigError("started as one of " + std::to_string(job) +
+    throw ParameterError("started as one of " + std::to_string(job) +
                       " processes by an MPI launcher, but this infosched was built without MPI (configure with "
                       "Open MPI installed, INFOSCHED_WITH_MPI=ON); run it as a single process");
   }
