@@ -91,6 +91,25 @@ TEST(ComponentSplit, PreservesMeanAndCovariance) {
   EXPECT_EQ(split_for_update(far, sensor, PlatformPose{}, SensorSetting{}, SplitOptions{1.0, 27}).size(), 1u);
 }
 
+TEST(ComponentSplit, ALightComponentGetsPiecesByItsShareOfTheTrack) {
+  const SplitOptions options{3.0, 9};
+  EXPECT_EQ(split_for_weight(options, 1.0).max_pieces, 9);
+  EXPECT_EQ(split_for_weight(options, 0.5).max_pieces, 4);   // floor(4.5)
+  EXPECT_EQ(split_for_weight(options, 0.01).max_pieces, 3);  // one split at least
+  EXPECT_EQ(split_for_weight(options, 1.5).max_pieces, 9);   // never above max_pieces
+  EXPECT_EQ(split_for_weight(options, 0.5).nonlinearity_threshold, 3.0);
+  SplitOptions whole = options;
+  whole.pieces_by_weight = false;
+  EXPECT_EQ(split_for_weight(whole, 0.01).max_pieces, 9);
+  SplitOptions never{3.0, 1};
+  EXPECT_EQ(split_for_weight(never, 1.0).max_pieces, 1);  // no split stays no split
+  // On the wide component, a share of a ninth gets one split only.
+  const BearingSensor sensor(M_PI / 180.0);
+  const GaussianComponent c = wide_close_component();
+  EXPECT_EQ(split_for_update(c, sensor, PlatformPose{}, SensorSetting{}, split_for_weight(options, 1.0 / 9.0)).size(), 3u);
+  EXPECT_EQ(split_for_update(c, sensor, PlatformPose{}, SensorSetting{}, split_for_weight(options, 1.0)).size(), 9u);
+}
+
 TEST(ComponentSplit, MatchesAMonteCarloPosteriorWhereOneUkfUpdateDoesNot) {
   const double sigma = M_PI / 180.0, z = 0.45;  // a 1-degree bearing cutting the component off-centre
   const BearingSensor sensor(sigma);

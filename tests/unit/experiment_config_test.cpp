@@ -255,6 +255,9 @@ TEST(ExperimentConfig, TrackExistenceSettingsAreChecked) {
   EXPECT_EQ(cap.where().key_path, "tracker.belief.max_components");
   const auto pieces = error_of(std::string(kGood) + "tracker:\n  split: {max_pieces: 0}\n");
   EXPECT_EQ(pieces.where().key_path, "tracker.split.max_pieces");
+  const auto by_weight = error_of(std::string(kGood) + "tracker:\n  split: {pieces_by_weight: sometimes}\n");
+  EXPECT_EQ(by_weight.where().key_path, "tracker.split.pieces_by_weight");
+  EXPECT_NE(by_weight.problem().find("true or false"), std::string::npos) << by_weight.problem();
   const auto threshold = error_of(std::string(kGood) + "tracker:\n  split: {nonlinearity_threshold: -1}\n");
   EXPECT_EQ(threshold.where().key_path, "tracker.split.nonlinearity_threshold");
   const auto gate = error_of(std::string(kGood) + "tracker:\n  gate_margin: 2\n");

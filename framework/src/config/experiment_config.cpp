@@ -165,9 +165,10 @@ TrackerOptions read_tracker(const std::optional<ConfigNode>& node, double scan_p
   t.gate_margin = node->real("gate_margin", t.gate_margin, 0.0, 1.0);
   if (auto sp = node->get("split")) {
     sp->expect_map();
-    sp->allow_keys({"nonlinearity_threshold", "max_pieces"});
+    sp->allow_keys({"nonlinearity_threshold", "max_pieces", "pieces_by_weight"});
     t.split.nonlinearity_threshold = sp->real("nonlinearity_threshold", t.split.nonlinearity_threshold, 0.0, 1e6);
     t.split.max_pieces = static_cast<int>(sp->integer("max_pieces", t.split.max_pieces, 1, 1000));
+    if (auto by_weight = sp->get("pieces_by_weight")) t.split.pieces_by_weight = by_weight->as_bool();
   }
   if (auto b = node->get("belief")) {
     b->expect_map();

@@ -27,6 +27,14 @@ std::string SplitOptions::validate() const {
   return "";
 }
 
+SplitOptions split_for_weight(const SplitOptions& options, double share) {
+  SplitOptions out = options;
+  if (!options.pieces_by_weight) return out;
+  const double allowed = std::floor(static_cast<double>(options.max_pieces) * std::clamp(share, 0.0, 1.0));
+  out.max_pieces = std::min(options.max_pieces, std::max(3, static_cast<int>(allowed)));
+  return out;
+}
+
 Nonlinearity measurement_nonlinearity(const GaussianComponent& c, const SensorModel& sensor,
                                       const PlatformPose& pose, const SensorSetting& setting, double at_most) {
   const MeasurementVector h0 = sensor.measure(c.mean, pose, setting);

@@ -154,9 +154,11 @@ void MhtTracker::update(const Measurement& m, const SensorModel& sensor, double 
     }
     std::vector<double> log_terms;
     std::vector<GaussianComponent> posterior;
+    const double total_weight = t->density.total_weight();
     for (const auto& c : t->density.components()) {
       try {
-        for (const auto& piece : split_for_update(c, sensor, m.pose, m.setting, options_.split)) {
+        for (const auto& piece :
+             split_for_update(c, sensor, m.pose, m.setting, split_for_weight(options_.split, c.weight / total_weight))) {
           const double pd = sensor.detection_probability(piece.mean, m.pose, m.setting);
           if (pd <= 0.0) continue;
           const UkfUpdate u = ukf_update(piece, m.value, sensor, m.pose, m.setting, ut_);
@@ -269,10 +271,12 @@ BeliefView MhtTracker::belief(double t) const {
   // of targets; tracks below the existence floor are left out.
   struct Entry {
     const Track* track;
-    std::size_t first_component;
+    int hypothesis;
+    int target;
     double share;
   };
   std::vector<Entry> seen;
+  std::unordered_map<const Track*, std::size_t> index_of;  // into seen
   for (std::size_t h = 0; h < hypotheses_.size(); ++h) {
     const Hypothesis& hyp = hypotheses_[h];
     const double p = std::exp(hyp.log_weight);
@@ -287,29 +291,27 @@ BeliefView MhtTracker::belief(double t) const {
       if (track->existence < options_.belief_min_existence) continue;
       const double share = p * track->existence / expected_targets;
       const int index = target++;
-      auto it = std::find_if(seen.begin(), seen.end(), [&](const Entry& e) { return e.track == track; });
-      if (it != seen.end()) {
-        it->share += share;
-        continue;
-      }
-      seen.push_back(Entry{track, view.components.size(), share});
-      for (const auto& c : track->density.components()) {
-        const GaussianComponent pc = predict_component(c, options_.process_noise_q, t - track->time_s);
-        view.components.push_back(BeliefComponent{c.weight, pc.mean, pc.covariance, static_cast<int>(h), index,
-                                                  track->existence});
+      const auto [it, first] = index_of.try_emplace(track, seen.size());
+      if (first) {
+        seen.push_back(Entry{track, static_cast<int>(h), index, share});
+      } else {
+        seen[it->second].share += share;
       }
     }
   }
+  // Only the components heavy enough to be kept are predicted.
   for (const Entry& entry : seen) {
-    for (std::size_t k = 0; k < entry.track->density.size(); ++k) {
-      view.components[entry.first_component + k].weight *= entry.share;
+    for (const auto& c : entry.track->density.components()) {
+      const double weight = c.weight * entry.share;
+      if (weight < options_.belief_min_weight) continue;
+      const GaussianComponent pc = predict_component(c, options_.process_noise_q, t - entry.track->time_s);
+      view.components.push_back(
+          BeliefComponent{weight, pc.mean, pc.covariance, entry.hypothesis, entry.target, entry.track->existence});
     }
   }
   // A bounded belief, so a decision costs about the same whatever the
   // clutter (the rewards are sums over components): negligible components
-  // dropped, then each target's merged down to its share of the cap.
-  std::erase_if(view.components,
-                [&](const BeliefComponent& c) { return c.weight < options_.belief_min_weight; });
+  // left out above, then each target's merged down to its share of the cap.
   reduce_belief(view, static_cast<std::size_t>(options_.belief_max_components));
   return view;
 }

@@ -29,11 +29,23 @@ namespace infosched {
 
 struct SplitOptions {
   double nonlinearity_threshold = 3.0;  // eta above which a component is split; 0: never split
-  int max_pieces = 9;                   // at most this many pieces per component
+  int max_pieces = 9;  // at most this many pieces per component
+  // A component gets max_pieces times its share of its track's weight, at
+  // least 3 (one split): split_for_weight. false: max_pieces for every one.
+  bool pieces_by_weight = true;
 
   // Empty if valid, else a message naming the field and the constraint.
   std::string validate() const;
 };
+
+// The options for a component holding `share` of its track's weight: with
+// pieces_by_weight, its max_pieces is options.max_pieces * share, at least 3
+// (one split) and at most options.max_pieces; else options unchanged. Where a bearing curves across a whole track,
+// every one of its (up to 24) components is wide, and splitting each into
+// 9 pieces spent 3x the time of one split with the tracking figures equal
+// within Monte Carlo error; it is the heavy, wide component (a new track at
+// short range) whose posterior needs the most pieces.
+SplitOptions split_for_weight(const SplitOptions& options, double share);
 
 // The largest eta over the tried directions, and the direction (e = L u).
 struct Nonlinearity {
