@@ -91,7 +91,10 @@ def main(argv):
         print(f"paper A, 40 realisations: mpirun -n {ranks}, {threads} threads per rank: compared")
 
     # 2. Kill rank 1 midway, then resume under MPI.
-    base_b = [program, "run", paper_b, "--runs", "12", "--no-plot", "--policy", "random", "--policy", "scheduled"]
+    # Enough realisations that rank 1 is still busy when it is killed: with 12
+    # the job sometimes finished first on a loaded machine.
+    runs_b = 48
+    base_b = [program, "run", paper_b, "--runs", str(runs_b), "--no-plot", "--policy", "random", "--policy", "scheduled"]
     single_b = os.path.join(out, "b_single")
     run(base_b + ["--threads", "2", "--out", single_b]).check_returncode()
     broken = os.path.join(out, "b_killed")
@@ -114,12 +117,12 @@ def main(argv):
         job.kill()
         failures.append("the job did not end after rank 1 was killed (hang)")
     done = sorted(f for f in os.listdir(records) if f.endswith(".json")) if os.path.isdir(records) else []
-    if not killed or job.returncode == 0 or len(done) >= 12:
+    if not killed or job.returncode == 0 or len(done) >= runs_b:
         failures.append(f"rank 1 was not killed midway (killed={killed}, exit {job.returncode}, {len(done)} records); "
                         "give it more realisations")
     if os.path.exists(os.path.join(broken, "summary.json")):
         failures.append("a job with a killed rank left a summary.json")
-    print(f"paper B: rank 1 killed with {len(done)} of 12 records, mpirun exit {job.returncode}")
+    print(f"paper B: rank 1 killed with {len(done)} of {runs_b} records, mpirun exit {job.returncode}")
     r = run([mpirun, *MPI, "-n", "2", *base_b, "--threads", "1", "--out", broken, "--resume"])
     if r.returncode != 0:
         failures.append(f"the resumed MPI run failed: {r.stderr[-2000:]}")

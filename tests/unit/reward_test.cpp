@@ -138,6 +138,49 @@ TEST(ClosedFormRewards, MatchTheStateSpaceComputationFor1DAnd2DMeasurements) {
   }
 }
 
+// The separable kernel (the belief gathered into arrays, each sensor's
+// linearise_scalar, the divergence element by element) against the
+// state-space computation component by component: many components (an odd
+// count, for the vector loop's remainder), a bearing (no velocity terms; one
+// component at the sensor, which contributes nothing) and a sensor with
+// velocity terms, both through the sensors' default linearise_scalar and the
+// aoa plugin's own.
+TEST(ClosedFormRewards, TheSeparableKernelMatchesTheSumOverComponents) {
+  auto rng = make_keyed_generator(23);
+  const test::BearingSensor bearing(0.02, 0.8);
+  const MatrixSensor linear(random_h(1, rng), random_r(1, rng), 0.7);
+  const auto aoa = conformance::load_sensor_plugin(kBuiltins / "infosched_sensor_aoa.so", "aoa",
+                                                   {{"sigma_deg", 1.5}, {"detection_probability", 0.9}});
+  BeliefView b;
+  b.hypothesis_probabilities = {1.0};
+  for (int i = 0; i < 37; ++i) {
+    StateVector mean;
+    mean << 3000.0 * uniform01(rng) - 1500.0, 10.0, 3000.0 * uniform01(rng) - 1500.0, -5.0;
+    if (i == 11) mean << 0.0, 3.0, 0.0, -1.0;  // at the sensor
+    b.components.push_back(BeliefComponent{0.5 * uniform01(rng) + 0.01, mean, random_covariance(rng), 0, i});
+  }
+  b.components[5].weight = 0.0;  // left out
+  for (const auto& [name, alpha] : {std::pair{"renyi", 0.5}, std::pair{"renyi", 0.3}, std::pair{"kl", 1.0}}) {
+    const auto rw = name == std::string("kl") ? reward("kl") : reward("renyi", {{"alpha", alpha}});
+    for (const SensorModel* sensor : {static_cast<const SensorModel*>(&bearing), static_cast<const SensorModel*>(&linear),
+                                      static_cast<const SensorModel*>(aoa.get())}) {
+      double expected = 0.0;
+      for (const BeliefComponent& c : b.components) {
+        if (c.weight <= 0.0) continue;
+        try {
+          const double pd = sensor->detection_probability(c.mean, {}, {});
+          const Eigen::MatrixXd h = sensor->jacobian(c.mean, {}, {}), r = sensor->noise_covariance(c.mean, {}, {});
+          expected += c.weight * pd * state_space_expected_divergence(c.covariance, h, r, alpha);
+        } catch (const DegenerateGeometryError&) {
+        }
+      }
+      const std::vector<PlannedMeasurement> plan{planned(*sensor)};
+      const double got = rw->evaluate(b, plan, rng).value;
+      EXPECT_NEAR(got, expected, 1e-9 * std::abs(expected)) << name << " alpha " << alpha;
+    }
+  }
+}
+
 TEST(ClosedFormRewards, JointModeMatchesTheStackedStateSpaceComputation) {
   auto rng = make_keyed_generator(19);
   const auto renyi = reward("renyi", {{"alpha", 0.5}, {"mode", std::string("joint")}});

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <limits>
 #include <sstream>
+#include <vector>
 
 #include "conformance/geometry_sampler.hpp"
 #include "infosched/errors.hpp"
@@ -465,11 +466,56 @@ CheckResult check_sensor_degenerate_geometry(const SensorModel& sensor,
   return problem.empty() ? CheckResult::pass(name) : CheckResult::fail(name, problem);
 }
 
+CheckResult check_sensor_scalar_linearisation(const SensorModel& sensor, const SensorCheckOptions& o) {
+  const std::string name = "scalar_linearisation_matches_default";
+  if (sensor.measurement_dimension() != 1) return CheckResult::pass(name, "not a scalar measurement");
+  auto rng = make_keyed_generator(o.seed, 7);
+  ScalarLinearisations own, reference;
+  for (int k = 0; k < o.geometries; ++k) {
+    const Geometry g = random_geometry(sensor, rng, 200.0, 20000.0);
+    std::vector<StateVector> states(3, g.state);
+    states[1][kX] = g.pose.position.x();
+    states[1][kY] = g.pose.position.y();
+    states[2][kX] += 100.0;
+    try {
+      sensor.linearise_scalar(states, g.pose, g.setting, own);
+      sensor.SensorModel::linearise_scalar(states, g.pose, g.setting, reference);
+    } catch (const std::exception& e) {
+      return CheckResult::fail(name, std::string("linearise_scalar threw '") + e.what() + "' at " + describe(g));
+    }
+    if (own.size() != states.size()) {
+      return CheckResult::fail(name, "linearise_scalar gave " + std::to_string(own.size()) + " entries for " +
+                                         std::to_string(states.size()) + " states");
+    }
+    for (std::size_t i = 0; i < states.size(); ++i) {
+      double scale = 0.0;
+      for (int c = 0; c < kStateDim; ++c) scale = std::max(scale, std::abs(reference.jacobian[static_cast<std::size_t>(c)][i]));
+      double jacobian_error = 0.0;
+      for (int c = 0; c < kStateDim; ++c) {
+        const auto column = static_cast<std::size_t>(c);
+        jacobian_error = std::max(jacobian_error, std::abs(own.jacobian[column][i] - reference.jacobian[column][i]));
+      }
+      const bool agrees = std::abs(own.detection[i] - reference.detection[i]) <= 1e-12 &&
+                          jacobian_error <= 1e-9 * std::max(scale, 1e-300) &&
+                          std::abs(own.variance[i] - reference.variance[i]) <= 1e-12 * reference.variance[i];
+      if (!agrees) {
+        std::ostringstream s;
+        s << "state " << i << " of the batch at " << describe(g) << ": detection " << own.detection[i] << " vs "
+          << reference.detection[i] << ", Jacobian off by " << jacobian_error << " (row scale " << scale
+          << "), variance " << own.variance[i] << " vs " << reference.variance[i];
+        return CheckResult::fail(name, s.str());
+      }
+    }
+  }
+  return CheckResult::pass(name, std::to_string(o.geometries) + " batches of 3 states");
+}
+
 CheckReport check_sensor(const SensorModel& sensor, const SensorCheckOptions& o) {
   return {check_sensor_jacobian(sensor, o),       check_sensor_position_derivatives(sensor, o),
           check_sensor_residual(sensor, o),
           check_sensor_noise_and_detection(sensor, o), check_sensor_sampling(sensor, o),
-          check_sensor_birth(sensor, o),          check_sensor_degenerate_geometry(sensor, o)};
+          check_sensor_birth(sensor, o),          check_sensor_degenerate_geometry(sensor, o),
+          check_sensor_scalar_linearisation(sensor, o)};
 }
 
 }  // namespace infosched::conformance

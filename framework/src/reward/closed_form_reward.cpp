@@ -1,14 +1,63 @@
 #include "infosched/reward/closed_form_reward.hpp"
 
+#include <Eigen/Core>
+#include <algorithm>
+#include <array>
 #include <cmath>
+#include <initializer_list>
+#include <vector>
 
 #include "infosched/errors.hpp"
 #include "infosched/math/spd.hpp"
-
-#include <array>
 #include "infosched/sensing/sensor_model.hpp"
 
 namespace infosched {
+
+namespace {
+
+// The belief in structure-of-arrays form, and the kernel's intermediates;
+// one per thread, reused across calls so the kernel does not allocate.
+struct KernelScratch {
+  std::vector<const BeliefComponent*> components;  // those of positive weight
+  std::vector<StateVector> means;
+  std::vector<double> weight;
+  // Covariance entries, upper triangle row by row (kUpper), gathered when a
+  // sensor first needs them: the position block (0, 0), (0, 2), (2, 2) for a
+  // Jacobian without velocity terms (bearings, time differences), else all.
+  std::array<std::vector<double>, 10> covariance;
+  bool have_position = false, have_all = false;
+  ScalarLinearisations linearisations;
+  std::vector<double> psi, value;
+
+  void gather_covariance(std::initializer_list<std::size_t> entries);
+};
+thread_local KernelScratch scratch;
+
+constexpr std::array<std::array<int, 2>, 10> kUpper{
+    {{0, 0}, {0, 1}, {0, 2}, {0, 3}, {1, 1}, {1, 2}, {1, 3}, {2, 2}, {2, 3}, {3, 3}}};
+
+void KernelScratch::gather_covariance(std::initializer_list<std::size_t> entries) {
+  const std::size_t n = components.size();
+  for (const std::size_t e : entries) {
+    std::vector<double>& column = covariance[e];
+    column.resize(n);
+    const int row = kUpper[e][0], col = kUpper[e][1];
+    for (std::size_t i = 0; i < n; ++i) column[i] = components[i]->covariance(row, col);
+  }
+}
+
+// log(1 + x) for x > -1 from libm's log, which is about twice as fast as its
+// log1p: log(u) - ((u - 1) - x) / u with u = 1 + x, the first-order
+// correction for the rounding of u (within a few ulps of log1p, and x itself
+// where u rounds to 1). `inverse_u` is 1 / u, which the caller often needs
+// anyway.
+inline double log1p_by_log(double x, double u, double inverse_u) { return std::log(u) - ((u - 1.0) - x) * inverse_u; }
+
+bool all_zero(const std::vector<double>& v) {
+  return std::all_of(v.begin(), v.end(), [](double x) { return x == 0.0; });
+}
+
+}  // namespace
 
 ClosedFormReward::ClosedFormReward(RewardMode mode, std::function<double(const StackedMatrix&)> divergence,
                                    std::function<double(double)> scalar, Linearisation linearisation,
@@ -152,9 +201,84 @@ RewardEstimate ClosedFormReward::evaluate(const BeliefView& belief,
   return {v, 0.0};
 }
 
+void ClosedFormReward::gather(const BeliefView& belief) const {
+  KernelScratch& k = scratch;
+  k.components.clear();
+  for (const BeliefComponent& c : belief.components) {
+    if (c.weight > 0.0) k.components.push_back(&c);
+  }
+  const std::size_t n = k.components.size();
+  k.means.resize(n);
+  k.weight.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    k.means[i] = k.components[i]->mean;
+    k.weight[i] = k.components[i]->weight;
+  }
+  k.have_position = k.have_all = false;
+}
+
+double ClosedFormReward::scalar_kernel(const PlannedMeasurement& m) const {
+  KernelScratch& k = scratch;
+  const std::size_t n = k.means.size();
+  if (n == 0) return 0.0;
+  m.model->linearise_scalar(k.means, m.pose, m.setting, k.linearisations);
+  const ScalarLinearisations& l = k.linearisations;
+  const bool position_only = all_zero(l.jacobian[kVx]) && all_zero(l.jacobian[kVy]);
+  if (position_only && !k.have_position && !k.have_all) {
+    k.gather_covariance({0, 2, 7});
+    k.have_position = true;
+  } else if (!position_only && !k.have_all) {
+    k.gather_covariance({0, 1, 2, 3, 4, 5, 6, 7, 8, 9});
+    k.have_all = true;
+  }
+  using Map = Eigen::Map<const Eigen::ArrayXd>;
+  const auto col = [&](const std::vector<double>& v) { return Map(v.data(), static_cast<Eigen::Index>(n)); };
+  const auto p = [&](int e) { return col(k.covariance[static_cast<std::size_t>(e)]); };
+  const Map h0 = col(l.jacobian[kX]), h2 = col(l.jacobian[kY]);
+  // Psi = H P H' / R from the covariance's upper triangle (state order x,
+  // vx, y, vy); without velocity terms only the position block.
+  k.psi.resize(n);
+  Eigen::Map<Eigen::ArrayXd> psi(k.psi.data(), static_cast<Eigen::Index>(n));
+  if (position_only) {
+    psi = (h0 * h0 * p(0) + h2 * h2 * p(7) + 2.0 * (h0 * h2 * p(2))) / col(l.variance);
+  } else {
+    const Map h1 = col(l.jacobian[kVx]), h3 = col(l.jacobian[kVy]);
+    psi = (h0 * h0 * p(0) + h1 * h1 * p(4) + h2 * h2 * p(7) + h3 * h3 * p(9) +
+           2.0 * (h0 * (h1 * p(1) + h2 * p(2) + h3 * p(3)) + h1 * (h2 * p(5) + h3 * p(6)) + h2 * h3 * p(8))) /
+          col(l.variance);
+  }
+  // The divergence element by element: libm's log is faster here than
+  // Eigen's vectorised log on SSE2 (which doubles the kernel's time).
+  k.value.resize(n);
+  if (form_ && form_->kind == DivergenceForm::Kind::kRenyi) {
+    const double alpha = form_->alpha;
+    const double scale = 1.0 / (2.0 * (1.0 - alpha));
+    for (std::size_t i = 0; i < n; ++i) {
+      const double psi_i = k.psi[i], a = alpha * psi_i;
+      const double ua = 1.0 + a, up = 1.0 + psi_i, inverse_ua = 1.0 / ua, inverse_up = 1.0 / up;
+      k.value[i] = (log1p_by_log(a, ua, inverse_ua) - alpha * log1p_by_log(psi_i, up, inverse_up)) * scale +
+                   0.5 * (1.0 - inverse_ua);
+    }
+  } else if (form_ && form_->kind == DivergenceForm::Kind::kKullbackLeibler) {
+    for (std::size_t i = 0; i < n; ++i) {
+      const double u = 1.0 + k.psi[i];
+      k.value[i] = 0.5 * log1p_by_log(k.psi[i], u, 1.0 / u);
+    }
+  } else {
+    for (std::size_t i = 0; i < n; ++i) k.value[i] = scalar_(k.psi[i]);
+  }
+  return (col(k.weight) * col(l.detection) * col(k.value)).sum();
+}
+
 double ClosedFormReward::separable(const BeliefView& belief, std::span<const PlannedMeasurement> plan) const {
   double total = 0.0;
+  const bool arrays = linearisation_ == Linearisation::kJacobian && marginal_ == Marginal::kState;
+  if (arrays) gather(belief);
   for (const PlannedMeasurement& m : plan) {
+    if (arrays && m.model->measurement_dimension() == 1) {
+      total += scalar_kernel(m);
+      continue;
+    }
     double sensor_total = 0.0;
     for (const BeliefComponent& c : belief.components) {
       if (c.weight <= 0.0) continue;

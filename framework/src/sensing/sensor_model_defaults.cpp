@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <limits>
+#include <string>
 
 #include "infosched/errors.hpp"
 #include "infosched/math/angles.hpp"
@@ -74,6 +75,39 @@ MeasurementVector SensorModel::sample(const StateVector& x, const PlatformPose& 
   // z + (noisy - z), wrapped: angle components land in (-pi, pi].
   const MeasurementVector zero = MeasurementVector::Zero(z.size());
   return residual(noisy, zero);
+}
+
+void SensorModel::linearise_scalar(std::span<const StateVector> states, const PlatformPose& pose,
+                                   const SensorSetting& setting, ScalarLinearisations& out) const {
+  if (measurement_dimension() != 1) {
+    throw ParameterError("linearise_scalar: the sensor's measurement has " + std::to_string(measurement_dimension()) +
+                         " components, not 1");
+  }
+  out.resize(states.size());
+  for (std::size_t i = 0; i < states.size(); ++i) {
+    double pd = 0.0;
+    MeasurementJacobian h = MeasurementJacobian::Zero(1, kStateDim);
+    double variance = 1.0;
+    try {
+      pd = detection_probability(states[i], pose, setting);
+      if (pd > 0.0) {
+        h = jacobian(states[i], pose, setting);
+        variance = noise_covariance(states[i], pose, setting)(0, 0);
+      }
+    } catch (const DegenerateGeometryError&) {
+      pd = 0.0;
+      h.setZero();
+      variance = 1.0;
+    }
+    if (!(pd > 0.0)) {
+      pd = 0.0;
+      h.setZero();
+      variance = 1.0;
+    }
+    out.detection[i] = pd;
+    for (int k = 0; k < kStateDim; ++k) out.jacobian[static_cast<std::size_t>(k)][i] = h(0, k);
+    out.variance[i] = variance;
+  }
 }
 
 }  // namespace infosched

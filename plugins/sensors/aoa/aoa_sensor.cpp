@@ -68,6 +68,27 @@ class AoaSensor final : public SensorModel {
     return detection_.at_range(offset(x, pose).norm());
   }
 
+  // The reward kernel's input from one offset per state: P_D from its norm,
+  // H = [-dy, 0, dx, 0] / r^2, R = sigma^2 (the values of the methods above).
+  void linearise_scalar(std::span<const StateVector> states, const PlatformPose& pose, const SensorSetting&,
+                        ScalarLinearisations& out) const override {
+    out.resize(states.size());
+    const bool pose_finite = pose.position.allFinite();
+    const double variance = sigma_rad_ * sigma_rad_;
+    for (std::size_t i = 0; i < states.size(); ++i) {
+      const StateVector& x = states[i];
+      const double dx = x[kX] - pose.position.x(), dy = x[kY] - pose.position.y();
+      const double r2 = dx * dx + dy * dy, r = std::sqrt(r2);
+      const double pd = pose_finite && x.allFinite() && r >= kMinRangeM ? detection_.at_range(r) : 0.0;
+      const bool used = pd > 0.0;
+      out.detection[i] = used ? pd : 0.0;
+      out.jacobian[kX][i] = used ? -dy / r2 : 0.0;
+      out.jacobian[kVx][i] = 0.0;
+      out.jacobian[kY][i] = used ? dx / r2 : 0.0;
+      out.jacobian[kVy][i] = 0.0;
+      out.variance[i] = used ? variance : 1.0;
+    }
+  }
   // H = [-dy, 0, dx, 0] / r^2 with d = target - sensor, so moving the
   // sensor by e changes d by -e.
   bool position_derivatives(const StateVector& x, const PlatformPose& pose, const SensorSetting& setting,

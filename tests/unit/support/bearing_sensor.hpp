@@ -32,6 +32,7 @@ class BearingSensor final : public SensorModel {
   }
   MeasurementJacobian jacobian(const StateVector& x, const PlatformPose& pose, const SensorSetting&) const override {
     const double dx = x[kX] - pose.position.x(), dy = x[kY] - pose.position.y(), r2 = dx * dx + dy * dy;
+    if (std::hypot(dx, dy) < 1e-9) throw DegenerateGeometryError("at the sensor");
     MeasurementJacobian j = MeasurementJacobian::Zero(1, kStateDim);
     j(0, kX) = -dy / r2;
     j(0, kY) = dx / r2;

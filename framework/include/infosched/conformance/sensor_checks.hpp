@@ -58,6 +58,14 @@ CheckResult check_sensor_birth(const SensorModel& sensor, const SensorCheckOptio
 CheckResult check_sensor_degenerate_geometry(const SensorModel& sensor,
                                              const SensorCheckOptions& o = {});
 
+// For a scalar measurement, linearise_scalar() (the reward kernel's input)
+// agrees with the default built on detection_probability(), jacobian() and
+// noise_covariance(), on batches holding a random state, a state at the
+// sensor (degenerate: detection 0, zero Jacobian, variance 1) and a state
+// 100 m off: detection and variance to 1e-12, the Jacobian to 1e-9 of its
+// row's scale. Passes (saying so) for a measurement of two components.
+CheckResult check_sensor_scalar_linearisation(const SensorModel& sensor, const SensorCheckOptions& o = {});
+
 // All of the above.
 CheckReport check_sensor(const SensorModel& sensor, const SensorCheckOptions& o = {});
 

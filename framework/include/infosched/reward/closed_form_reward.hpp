@@ -68,6 +68,13 @@ class ClosedFormReward : public Reward {
 
  private:
   double separable(const BeliefView& belief, std::span<const PlannedMeasurement> plan) const;
+  // The separable reward's hot path, for a scalar measurement with the
+  // Jacobian linearisation of the whole state: the belief gathered once into
+  // arrays (gather), then each planned sensor's sum over the components from
+  // the sensor's linearise_scalar, vectorised (scalar_kernel). The loop over
+  // components in separable() stays as the reference it is tested against.
+  void gather(const BeliefView& belief) const;
+  double scalar_kernel(const PlannedMeasurement& m) const;
   double joint(const BeliefView& belief, std::span<const PlannedMeasurement> plan) const;
   // Psi of `plan` (stacked, P_D not applied) for one component by the
   // unscented transform; no blocks if no planned sensor can measure it.

@@ -21,6 +21,7 @@
 #include "infosched/sensing/birth_options.hpp"
 #include "infosched/sensing/measurement_space.hpp"
 #include "infosched/sensing/position_derivatives.hpp"
+#include "infosched/sensing/scalar_linearisation.hpp"
 #include "infosched/sensing/sensor_setting.hpp"
 
 namespace infosched {
@@ -104,6 +105,17 @@ class SensorModel {
   // the conformance suite checks a sensor's own against them.
   virtual bool position_derivatives(const StateVector& x, const PlatformPose& pose, const SensorSetting& setting,
                                     LinearisationAtPose& out) const;
+
+  // For a scalar measurement (measurement_dimension() == 1), the reward
+  // kernel's input: at each of `states`, the detection probability, the
+  // Jacobian row and the noise variance, into `out` (resized to
+  // states.size()); a state where the geometry is degenerate gets detection
+  // 0, a zero Jacobian and variance 1. Default: detection_probability,
+  // jacobian and noise_covariance per state. A sensor may override it to
+  // compute all three from one geometry computation per state; the
+  // conformance kit checks an override against the default.
+  virtual void linearise_scalar(std::span<const StateVector> states, const PlatformPose& pose,
+                                const SensorSetting& setting, ScalarLinearisations& out) const;
 
   // The pose and setting the defaults read the measurement space at: the
   // origin, at rest, and every setting at its declared default.

@@ -75,10 +75,13 @@ TYPED_TEST_P(SensorConformance, BirthDensityCoversTruth) {
 TYPED_TEST_P(SensorConformance, DegenerateGeometryIsReported) {
   INFOSCHED_EXPECT_CHECK(check_sensor_degenerate_geometry(*this->sensor_, this->options_));
 }
+TYPED_TEST_P(SensorConformance, ScalarLinearisationMatchesDefault) {
+  INFOSCHED_EXPECT_CHECK(check_sensor_scalar_linearisation(*this->sensor_, this->options_));
+}
 REGISTER_TYPED_TEST_SUITE_P(SensorConformance, JacobianMatchesFiniteDifferences,
                             PositionDerivativesMatchFiniteDifferences, ResidualWrapsAngles, NoiseIsSpdAndDetectionIsAProbability,
                             SamplingMatchesNoiseModel, BirthDensityCoversTruth,
-                            DegenerateGeometryIsReported);
+                            DegenerateGeometryIsReported, ScalarLinearisationMatchesDefault);
 
 template <typename Factory>
 class RewardConformance : public ::testing::Test {
