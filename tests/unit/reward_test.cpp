@@ -202,6 +202,70 @@ TEST(ClosedFormRewards, JointModeMatchesTheStackedStateSpaceComputation) {
   }
 }
 
+// The joint kernel of two scalar measurements (the 2 x 2 Psi in arrays, the
+// detection patterns in closed form) against the stacked state-space
+// computation component by component: bearings with and without velocity
+// terms, P_D below and at 1, one component at the bearing sensor (which then
+// cannot detect it), Renyi at two orders and KL.
+TEST(ClosedFormRewards, TheJointKernelOfTwoScalarSensorsMatchesTheStackedComputation) {
+  auto rng = make_keyed_generator(29);
+  const test::BearingSensor bearing(0.02, 0.8);
+  const MatrixSensor linear(random_h(1, rng), random_r(1, rng), 0.7), certain(random_h(1, rng), random_r(1, rng));
+  const auto aoa = conformance::load_sensor_plugin(kBuiltins / "infosched_sensor_aoa.so", "aoa",
+                                                   {{"sigma_deg", 1.5}, {"detection_probability", 0.9}});
+  BeliefView b;
+  b.hypothesis_probabilities = {1.0};
+  for (int i = 0; i < 29; ++i) {
+    StateVector mean;
+    mean << 3000.0 * uniform01(rng) - 1500.0, 10.0, 3000.0 * uniform01(rng) - 1500.0, -5.0;
+    if (i == 7) mean << 0.0, 3.0, 0.0, -1.0;  // at the sensors' position
+    b.components.push_back(BeliefComponent{0.5 * uniform01(rng) + 0.01, mean, random_covariance(rng), 0, i});
+  }
+  const auto value_of = [](const SensorModel& s, const BeliefComponent& c, Vector2 at, double& pd, Eigen::MatrixXd& h,
+                           Eigen::MatrixXd& r) {
+    PlatformPose pose;
+    pose.position = at;
+    try {
+      pd = s.detection_probability(c.mean, pose, {});
+      h = s.jacobian(c.mean, pose, {});
+      r = s.noise_covariance(c.mean, pose, {});
+    } catch (const DegenerateGeometryError&) {
+      pd = 0.0;
+    }
+  };
+  const Vector2 second_position(400.0, -300.0);
+  using Pair = std::pair<const SensorModel*, const SensorModel*>;
+  for (const auto& [name, alpha] : {std::pair{"renyi", 0.5}, std::pair{"renyi", 0.3}, std::pair{"kl", 1.0}}) {
+    std::map<std::string, ParameterValue> params{{"mode", std::string("joint")}};
+    if (alpha < 1.0) params["alpha"] = alpha;
+    const auto rw = reward(name, params);
+    for (const auto& [s1, s2] : {Pair{&bearing, &linear}, Pair{aoa.get(), aoa.get()}, Pair{&certain, &certain},
+                                  Pair{&linear, &bearing}}) {
+      double expected = 0.0;
+      for (const BeliefComponent& c : b.components) {
+        double p1 = 0.0, p2 = 0.0;
+        Eigen::MatrixXd h1, r1, h2, r2;
+        value_of(*s1, c, Vector2::Zero(), p1, h1, r1);
+        value_of(*s2, c, second_position, p2, h2, r2);
+        double e = 0.0;
+        if (p1 > 0.0) e += p1 * (1.0 - p2) * state_space_expected_divergence(c.covariance, h1, r1, alpha);
+        if (p2 > 0.0) e += (1.0 - p1) * p2 * state_space_expected_divergence(c.covariance, h2, r2, alpha);
+        if (p1 > 0.0 && p2 > 0.0) {
+          Eigen::MatrixXd h(2, 4), r = Eigen::MatrixXd::Zero(2, 2);
+          h << h1, h2;
+          r(0, 0) = r1(0, 0);
+          r(1, 1) = r2(0, 0);
+          e += p1 * p2 * state_space_expected_divergence(c.covariance, h, r, alpha);
+        }
+        expected += c.weight * e;
+      }
+      const std::vector<PlannedMeasurement> plan{planned(*s1), planned(*s2, second_position)};
+      const double got = rw->evaluate(b, plan, rng).value;
+      EXPECT_NEAR(got, expected, 1e-9 * std::abs(expected)) << name << " alpha " << alpha;
+    }
+  }
+}
+
 TEST(ClosedFormRewards, DetectionProbabilityIsTheExpectationOverWhichSensorsDetect) {
   // The reward contract (reward.hpp): a measurement arrives with its P_D and a
   // miss teaches nothing. Against the state-space computation per detection

@@ -26,8 +26,8 @@ struct KernelScratch {
   // Jacobian without velocity terms (bearings, time differences), else all.
   std::array<std::vector<double>, 10> covariance;
   bool have_position = false, have_all = false;
-  ScalarLinearisations linearisations;
-  std::vector<double> psi, value;
+  ScalarLinearisations linearisations, second;
+  std::vector<double> psi, value, cross, psi_second, value_second;
 
   void gather_covariance(std::initializer_list<std::size_t> entries);
 };
@@ -55,6 +55,91 @@ inline double log1p_by_log(double x, double u, double inverse_u) { return std::l
 
 bool all_zero(const std::vector<double>& v) {
   return std::all_of(v.begin(), v.end(), [](double x) { return x == 0.0; });
+}
+
+// The closed-form divergence of a scalar measurement at each psi.
+void scalar_divergences(const DivergenceForm& form, const std::vector<double>& psi, std::vector<double>& out) {
+  out.resize(psi.size());
+  if (form.kind == DivergenceForm::Kind::kRenyi) {
+    const double alpha = form.alpha, scale = 1.0 / (2.0 * (1.0 - alpha));
+    for (std::size_t i = 0; i < psi.size(); ++i) {
+      const double psi_i = psi[i], a = alpha * psi_i;
+      const double ua = 1.0 + a, up = 1.0 + psi_i, inverse_ua = 1.0 / ua, inverse_up = 1.0 / up;
+      out[i] = (log1p_by_log(a, ua, inverse_ua) - alpha * log1p_by_log(psi_i, up, inverse_up)) * scale +
+               0.5 * (1.0 - inverse_ua);
+    }
+  } else {
+    for (std::size_t i = 0; i < psi.size(); ++i) {
+      const double u = 1.0 + psi[i];
+      out[i] = 0.5 * log1p_by_log(psi[i], u, 1.0 / u);
+    }
+  }
+}
+
+// The same for two stacked scalar measurements, Psi = [a b; b c]: with
+// det(I + t Psi) - 1 = t (a + c) + t^2 (ac - b^2) taken directly (so small
+// Psi keeps its digits), Renyi: (log det(I + alpha Psi) - alpha log det(I +
+// Psi)) / (2 (1 - alpha)) + (2 - tr (I + alpha Psi)^-1) / 2; KL: log det(I +
+// Psi) / 2.
+double pair_divergence(const DivergenceForm& form, double a, double b, double c) {
+  const double trace = a + c, det = a * c - b * b;
+  const double db = trace + det, ub = 1.0 + db;
+  if (form.kind == DivergenceForm::Kind::kKullbackLeibler) return 0.5 * log1p_by_log(db, ub, 1.0 / ub);
+  const double alpha = form.alpha;
+  const double da = alpha * trace + alpha * alpha * det, ua = 1.0 + da, inverse_ua = 1.0 / ua;
+  const double inverse_trace = (2.0 + alpha * trace) * inverse_ua;
+  return (log1p_by_log(da, ua, inverse_ua) - alpha * log1p_by_log(db, ub, 1.0 / ub)) / (2.0 * (1.0 - alpha)) +
+         0.5 * (2.0 - inverse_trace);
+}
+
+bool position_only(const ScalarLinearisations& l) { return all_zero(l.jacobian[kVx]) && all_zero(l.jacobian[kVy]); }
+
+// Makes sure the covariance entries a bilinear form over these Jacobians
+// needs are gathered.
+void gather_for(KernelScratch& k, bool position_block_only) {
+  if (position_block_only && !k.have_position && !k.have_all) {
+    k.gather_covariance({0, 2, 7});
+    k.have_position = true;
+  } else if (!position_block_only && !k.have_all) {
+    k.gather_covariance({0, 1, 2, 3, 4, 5, 6, 7, 8, 9});
+    k.have_all = true;
+  }
+}
+
+// out_i = a_i' P_i b_i / sqrt(Ra_i Rb_i) for every gathered component: the
+// entry of the whitened Psi = W P W' between two scalar measurements (a = b:
+// the diagonal entry, H P H' / R).
+void whitened_form(KernelScratch& k, const ScalarLinearisations& a, const ScalarLinearisations& b,
+                   bool position_block_only, std::vector<double>& out) {
+  const auto n = static_cast<Eigen::Index>(k.components.size());
+  using Map = Eigen::Map<const Eigen::ArrayXd>;
+  const auto col = [&](const std::vector<double>& v) { return Map(v.data(), n); };
+  const auto p = [&](int e) { return col(k.covariance[static_cast<std::size_t>(e)]); };
+  out.resize(static_cast<std::size_t>(n));
+  Eigen::Map<Eigen::ArrayXd> result(out.data(), n);
+  const Map a0 = col(a.jacobian[kX]), a2 = col(a.jacobian[kY]), b0 = col(b.jacobian[kX]), b2 = col(b.jacobian[kY]);
+  const auto scale = (col(a.variance) * col(b.variance)).sqrt();
+  if (&a == &b) {
+    // H P H' / R, in the order the separable kernel has always summed it.
+    if (position_block_only) {
+      result = (a0 * a0 * p(0) + a2 * a2 * p(7) + 2.0 * (a0 * a2 * p(2))) / col(a.variance);
+    } else {
+      const Map a1 = col(a.jacobian[kVx]), a3 = col(a.jacobian[kVy]);
+      result = (a0 * a0 * p(0) + a1 * a1 * p(4) + a2 * a2 * p(7) + a3 * a3 * p(9) +
+                2.0 * (a0 * (a1 * p(1) + a2 * p(2) + a3 * p(3)) + a1 * (a2 * p(5) + a3 * p(6)) + a2 * a3 * p(8))) /
+               col(a.variance);
+    }
+    return;
+  }
+  if (position_block_only) {
+    result = (a0 * b0 * p(0) + a2 * b2 * p(7) + (a0 * b2 + a2 * b0) * p(2)) / scale;
+  } else {
+    const Map a1 = col(a.jacobian[kVx]), a3 = col(a.jacobian[kVy]), b1 = col(b.jacobian[kVx]), b3 = col(b.jacobian[kVy]);
+    result = (a0 * b0 * p(0) + a1 * b1 * p(4) + a2 * b2 * p(7) + a3 * b3 * p(9) + (a0 * b1 + a1 * b0) * p(1) +
+              (a0 * b2 + a2 * b0) * p(2) + (a0 * b3 + a3 * b0) * p(3) + (a1 * b2 + a2 * b1) * p(5) +
+              (a1 * b3 + a3 * b1) * p(6) + (a2 * b3 + a3 * b2) * p(8)) /
+             scale;
+  }
 }
 
 }  // namespace
@@ -223,50 +308,19 @@ double ClosedFormReward::scalar_kernel(const PlannedMeasurement& m) const {
   if (n == 0) return 0.0;
   m.model->linearise_scalar(k.means, m.pose, m.setting, k.linearisations);
   const ScalarLinearisations& l = k.linearisations;
-  const bool position_only = all_zero(l.jacobian[kVx]) && all_zero(l.jacobian[kVy]);
-  if (position_only && !k.have_position && !k.have_all) {
-    k.gather_covariance({0, 2, 7});
-    k.have_position = true;
-  } else if (!position_only && !k.have_all) {
-    k.gather_covariance({0, 1, 2, 3, 4, 5, 6, 7, 8, 9});
-    k.have_all = true;
+  const bool position_block_only = position_only(l);
+  gather_for(k, position_block_only);
+  whitened_form(k, l, l, position_block_only, k.psi);
+  // The divergence element by element: libm's log is faster here than
+  // Eigen's vectorised log on SSE2 (which doubles the kernel's time).
+  if (form_) {
+    scalar_divergences(*form_, k.psi, k.value);
+  } else {
+    k.value.resize(n);
+    for (std::size_t i = 0; i < n; ++i) k.value[i] = scalar_(k.psi[i]);
   }
   using Map = Eigen::Map<const Eigen::ArrayXd>;
   const auto col = [&](const std::vector<double>& v) { return Map(v.data(), static_cast<Eigen::Index>(n)); };
-  const auto p = [&](int e) { return col(k.covariance[static_cast<std::size_t>(e)]); };
-  const Map h0 = col(l.jacobian[kX]), h2 = col(l.jacobian[kY]);
-  // Psi = H P H' / R from the covariance's upper triangle (state order x,
-  // vx, y, vy); without velocity terms only the position block.
-  k.psi.resize(n);
-  Eigen::Map<Eigen::ArrayXd> psi(k.psi.data(), static_cast<Eigen::Index>(n));
-  if (position_only) {
-    psi = (h0 * h0 * p(0) + h2 * h2 * p(7) + 2.0 * (h0 * h2 * p(2))) / col(l.variance);
-  } else {
-    const Map h1 = col(l.jacobian[kVx]), h3 = col(l.jacobian[kVy]);
-    psi = (h0 * h0 * p(0) + h1 * h1 * p(4) + h2 * h2 * p(7) + h3 * h3 * p(9) +
-           2.0 * (h0 * (h1 * p(1) + h2 * p(2) + h3 * p(3)) + h1 * (h2 * p(5) + h3 * p(6)) + h2 * h3 * p(8))) /
-          col(l.variance);
-  }
-  // The divergence element by element: libm's log is faster here than
-  // Eigen's vectorised log on SSE2 (which doubles the kernel's time).
-  k.value.resize(n);
-  if (form_ && form_->kind == DivergenceForm::Kind::kRenyi) {
-    const double alpha = form_->alpha;
-    const double scale = 1.0 / (2.0 * (1.0 - alpha));
-    for (std::size_t i = 0; i < n; ++i) {
-      const double psi_i = k.psi[i], a = alpha * psi_i;
-      const double ua = 1.0 + a, up = 1.0 + psi_i, inverse_ua = 1.0 / ua, inverse_up = 1.0 / up;
-      k.value[i] = (log1p_by_log(a, ua, inverse_ua) - alpha * log1p_by_log(psi_i, up, inverse_up)) * scale +
-                   0.5 * (1.0 - inverse_ua);
-    }
-  } else if (form_ && form_->kind == DivergenceForm::Kind::kKullbackLeibler) {
-    for (std::size_t i = 0; i < n; ++i) {
-      const double u = 1.0 + k.psi[i];
-      k.value[i] = 0.5 * log1p_by_log(k.psi[i], u, 1.0 / u);
-    }
-  } else {
-    for (std::size_t i = 0; i < n; ++i) k.value[i] = scalar_(k.psi[i]);
-  }
   return (col(k.weight) * col(l.detection) * col(k.value)).sum();
 }
 
@@ -319,6 +373,36 @@ double ClosedFormReward::separable(const BeliefView& belief, std::span<const Pla
 }
 
 double ClosedFormReward::joint(const BeliefView& belief, std::span<const PlannedMeasurement> plan) const {
+  // Two scalar measurements (the common plan of two platforms) in arrays:
+  // the whitened 2 x 2 Psi of every component from the sensors'
+  // linearise_scalar, and the expectation over which of the two detect in
+  // closed form, P1 P2 f(Psi) + P1 (1 - P2) f(a) + (1 - P1) P2 f(c).
+  if (linearisation_ == Linearisation::kJacobian && marginal_ == Marginal::kState && form_ && plan.size() == 2 &&
+      plan[0].model->measurement_dimension() == 1 && plan[1].model->measurement_dimension() == 1) {
+    gather(belief);
+    KernelScratch& k = scratch;
+    const std::size_t n = k.means.size();
+    if (n == 0) return 0.0;
+    plan[0].model->linearise_scalar(k.means, plan[0].pose, plan[0].setting, k.linearisations);
+    plan[1].model->linearise_scalar(k.means, plan[1].pose, plan[1].setting, k.second);
+    const ScalarLinearisations &first = k.linearisations, &second = k.second;
+    const bool position_block_only = position_only(first) && position_only(second);
+    gather_for(k, position_block_only);
+    whitened_form(k, first, first, position_block_only, k.psi);
+    whitened_form(k, second, second, position_block_only, k.psi_second);
+    whitened_form(k, first, second, position_block_only, k.cross);
+    scalar_divergences(*form_, k.psi, k.value);
+    scalar_divergences(*form_, k.psi_second, k.value_second);
+    double total = 0.0;
+    for (std::size_t i = 0; i < n; ++i) {
+      const double p1 = first.detection[i], p2 = second.detection[i];
+      if (p1 <= 0.0 && p2 <= 0.0) continue;
+      double expected = p1 * (1.0 - p2) * k.value[i] + (1.0 - p1) * p2 * k.value_second[i];
+      if (p1 > 0.0 && p2 > 0.0) expected += p1 * p2 * pair_divergence(*form_, k.psi[i], k.cross[i], k.psi_second[i]);
+      total += k.weight[i] * expected;
+    }
+    return total;
+  }
   double total = 0.0;
   StackedJacobian hw(kMaxStackedDim, kStateDim);
   for (const BeliefComponent& c : belief.components) {
