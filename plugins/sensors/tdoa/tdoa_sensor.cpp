@@ -75,6 +75,38 @@ class TdoaSensor final : public SensorModel {
     return detection_.at_range(0.5 * (g.d1 + g.d2).norm());
   }
 
+  // The reward kernel's input from one geometry per state, with the
+  // sub-sensor positions found once per call (the values of the methods
+  // above, to the bit).
+  void linearise_scalar(std::span<const StateVector> states, const PlatformPose& pose, const SensorSetting& setting,
+                        ScalarLinearisations& out) const override {
+    out.resize(states.size());
+    const bool finite = pose.position.allFinite() && (setting.size() == 0 || std::isfinite(setting[0]));
+    const Vector2 axis = finite ? baseline_axis(setting) : Vector2::Zero();
+    const Vector2 first = pose.position + half_separation_m_ * axis, second = pose.position - half_separation_m_ * axis;
+    const double variance = sigma_s_ * sigma_s_;
+    for (std::size_t i = 0; i < states.size(); ++i) {
+      const StateVector& x = states[i];
+      double pd = 0.0;
+      Vector2 grad = Vector2::Zero();
+      if (finite && x.allFinite()) {
+        const Vector2 p = position_of(x);
+        const Vector2 d1 = p - first, d2 = p - second;
+        if (d1.norm() >= kMinRangeM && d2.norm() >= kMinRangeM) {
+          pd = detection_.at_range(0.5 * (d1 + d2).norm());
+          grad = (d1 / d1.norm() - d2 / d2.norm()) / speed_of_light_mps_;
+        }
+      }
+      const bool used = pd > 0.0;
+      out.detection[i] = used ? pd : 0.0;
+      out.jacobian[kX][i] = used ? grad.x() : 0.0;
+      out.jacobian[kVx][i] = 0.0;
+      out.jacobian[kY][i] = used ? grad.y() : 0.0;
+      out.jacobian[kVy][i] = 0.0;
+      out.variance[i] = used ? variance : 1.0;
+    }
+  }
+
   // H's position part is (u1 - u2) / c with u = d / |d| the unit vectors
   // from the sub-sensors; moving the platform by e moves both sub-sensors by
   // e, and du/de = -(I - u u') / |d|.
