@@ -87,6 +87,48 @@ class RangeRateWithBirth final : public RangeRate {
   }
 };
 
+// A position fix: a measurement of two components.
+class PositionFix final : public SensorModel {
+ public:
+  MeasurementSpace measurement_space(const PlatformPose&, const SensorSetting&) const override {
+    MeasurementSpace s;
+    s.dimension = 2;
+    s.components[0] = s.components[1] = {false, -1e5, 1e5};
+    return s;
+  }
+  MeasurementVector measure(const StateVector& x, const PlatformPose&, const SensorSetting&) const override {
+    return position_of(x);
+  }
+  MeasurementMatrix noise_covariance(const StateVector&, const PlatformPose&, const SensorSetting&) const override {
+    return MeasurementMatrix::Identity(2, 2);
+  }
+};
+
+TEST(SensorDefaults, TheScalarLinearisationIsDetectionJacobianAndNoisePerState) {
+  const MinimalBearing sensor;
+  StateVector away, at_sensor = StateVector::Zero();
+  away << 300.0, 1.0, -400.0, 2.0;
+  const std::vector<StateVector> states{away, at_sensor};
+  ScalarLinearisations out;
+  sensor.linearise_scalar(states, PlatformPose{}, SensorSetting{}, out);
+  ASSERT_EQ(out.size(), 2u);
+  const MeasurementJacobian h = sensor.jacobian(away, PlatformPose{}, SensorSetting{});
+  EXPECT_EQ(out.detection[0], 1.0);
+  for (int k = 0; k < kStateDim; ++k) EXPECT_EQ(out.jacobian[static_cast<std::size_t>(k)][0], h(0, k));
+  EXPECT_EQ(out.variance[0], sensor.sigma_ * sensor.sigma_);
+  // At the sensor the bearing is undefined: it contributes nothing.
+  EXPECT_EQ(out.detection[1], 0.0);
+  for (int k = 0; k < kStateDim; ++k) EXPECT_EQ(out.jacobian[static_cast<std::size_t>(k)][1], 0.0);
+  EXPECT_EQ(out.variance[1], 1.0);
+  // Only a scalar measurement has one.
+  try {
+    PositionFix().linearise_scalar(states, PlatformPose{}, SensorSetting{}, out);
+    FAIL() << "a 2-D sensor was linearised as a scalar one";
+  } catch (const ParameterError& e) {
+    EXPECT_NE(std::string(e.what()).find("has 2 components, not 1"), std::string::npos) << e.what();
+  }
+}
+
 TEST(SensorDefaults, AMinimalSensorPassesTheConformanceKit) {
   const MinimalBearing sensor;
   EXPECT_EQ(sensor.measurement_dimension(), 1);

@@ -46,11 +46,11 @@ void KernelScratch::gather_covariance(std::initializer_list<std::size_t> entries
   }
 }
 
-// log(1 + x) for x > -1 from libm's log, which is about twice as fast as its
-// log1p: log(u) - ((u - 1) - x) / u with u = 1 + x, the first-order
-// correction for the rounding of u (within a few ulps of log1p, and x itself
-// where u rounds to 1). `inverse_u` is 1 / u, which the caller often needs
-// anyway.
+// log(1 + x) for x > -1 from libm's log: log(u) - ((u - 1) - x) / u with
+// u = 1 + x, the first-order correction for the rounding of u (within a few
+// ulps of log1p, and x itself where u rounds to 1). `inverse_u` is 1 / u,
+// which the Renyi divergence needs anyway: with it shared, the kernel
+// measured faster than with log1p and a separate division.
 inline double log1p_by_log(double x, double u, double inverse_u) { return std::log(u) - ((u - 1.0) - x) * inverse_u; }
 
 bool all_zero(const std::vector<double>& v) {
@@ -120,7 +120,7 @@ void whitened_form(KernelScratch& k, const ScalarLinearisations& a, const Scalar
   const Map a0 = col(a.jacobian[kX]), a2 = col(a.jacobian[kY]), b0 = col(b.jacobian[kX]), b2 = col(b.jacobian[kY]);
   const auto scale = (col(a.variance) * col(b.variance)).sqrt();
   if (&a == &b) {
-    // H P H' / R, in the order the separable kernel has always summed it.
+    // The diagonal, H P H' / R: no square root of R^2 on the hot path.
     if (position_block_only) {
       result = (a0 * a0 * p(0) + a2 * a2 * p(7) + 2.0 * (a0 * a2 * p(2))) / col(a.variance);
     } else {

@@ -96,10 +96,8 @@ void SensorModel::linearise_scalar(std::span<const StateVector> states, const Pl
       }
     } catch (const DegenerateGeometryError&) {
       pd = 0.0;
-      h.setZero();
-      variance = 1.0;
     }
-    if (!(pd > 0.0)) {
+    if (!(pd > 0.0)) {  // degenerate, undetectable or NaN: contributes nothing
       pd = 0.0;
       h.setZero();
       variance = 1.0;

@@ -92,9 +92,10 @@ class TdoaSensor final : public SensorModel {
       if (finite && x.allFinite()) {
         const Vector2 p = position_of(x);
         const Vector2 d1 = p - first, d2 = p - second;
-        if (d1.norm() >= kMinRangeM && d2.norm() >= kMinRangeM) {
+        const double n1 = d1.norm(), n2 = d2.norm();
+        if (n1 >= kMinRangeM && n2 >= kMinRangeM) {
           pd = detection_.at_range(0.5 * (d1 + d2).norm());
-          grad = (d1 / d1.norm() - d2 / d2.norm()) / speed_of_light_mps_;
+          grad = (d1 / n1 - d2 / n2) / speed_of_light_mps_;
         }
       }
       const bool used = pd > 0.0;

@@ -72,7 +72,8 @@ class ClosedFormReward : public Reward {
   // Jacobian linearisation of the whole state: the belief gathered once into
   // arrays (gather), then each planned sensor's sum over the components from
   // the sensor's linearise_scalar, vectorised (scalar_kernel). The loop over
-  // components in separable() stays as the reference it is tested against.
+  // components in separable() remains for 2-D measurements, the unscented
+  // linearisation and the marginals.
   void gather(const BeliefView& belief) const;
   double scalar_kernel(const PlannedMeasurement& m) const;
   double joint(const BeliefView& belief, std::span<const PlannedMeasurement> plan) const;
