@@ -3,8 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <map>
-#include <set>
 #include <unordered_map>
 
 #include "infosched/errors.hpp"
@@ -14,7 +12,6 @@
 #include "infosched/tracking/association_gate.hpp"
 #include "infosched/tracking/belief_reduction.hpp"
 #include "infosched/tracking/component_split.hpp"
-#include "infosched/tracking/same_target.hpp"
 #include "infosched/tracking/silent_interval.hpp"
 #include "infosched/tracking/ukf_update.hpp"
 
@@ -24,12 +21,18 @@ namespace {
 
 constexpr double kMinusInfinity = -std::numeric_limits<double>::infinity();
 
+TrackerOptions validated(TrackerOptions options) {
+  const std::string problem = options.validate();
+  if (!problem.empty()) throw ParameterError("tracker: " + problem);
+  return options;
+}
+
 }  // namespace
 
 MhtTracker::MhtTracker(TrackerOptions options)
-    : options_(std::move(options)), ut_(options_.unscented) {
-  const std::string problem = options_.validate();
-  if (!problem.empty()) throw ParameterError("tracker: " + problem);
+    : options_(validated(std::move(options))),
+      ut_(options_.unscented),
+      report_(options_.existence_report_threshold) {
   Hypothesis start{0.0, {}};
   for (const auto& mixture : options_.initial_tracks) {
     auto t = std::make_shared<Track>();
@@ -317,10 +320,8 @@ BeliefView MhtTracker::belief(double t) const {
 }
 
 std::vector<TrackEstimate> MhtTracker::estimates(double t) const {
-  std::vector<TrackEstimate> out;
-  if (hypotheses_.empty()) return out;
+  if (hypotheses_.empty()) return {};
   // The silent interval to t may reorder the hypotheses.
-  std::size_t best = 0;
   std::vector<double> log_weights(hypotheses_.size());
   std::vector<std::vector<TrackPtr>> advanced(hypotheses_.size());
   std::unordered_map<const Track*, Advanced> cache;
@@ -333,75 +334,8 @@ std::vector<TrackEstimate> MhtTracker::estimates(double t) const {
       advanced[h].push_back(it->second.track);
     }
     log_weights[h] = log_w;
-    if (log_w > log_weights[best]) best = h;
   }
-  // A track's existence marginalised over the hypotheses: a track that only
-  // the best hypothesis holds, narrowly, is not reported as certain. The same
-  // target can be held under different ids (born from different
-  // measurements in different hypotheses), so in each hypothesis a reported
-  // track's counterpart is the track with its id, else the nearest track
-  // statistically indistinguishable from it, each used once
-  // (same_target_counterparts). Counting by id alone splits such a target's
-  // existence between its ids, and neither is reported.
-  // The reported mean is the best hypothesis' (the mean of the hypotheses
-  // that hold the track is pulled off by the few that gave it another
-  // target's measurement), but its covariance is that mean's expected squared
-  // error under all of them: sum_h w_h (P_h + (m_h - m)(m_h - m)') / sum_h w_h
-  // with w_h = P(h) x existence. Under clutter the best hypothesis alone is
-  // confident about an association history that may be wrong.
-  const double log_total = log_sum_exp(log_weights);
-  const std::vector<TrackPtr>& reported = advanced[best];
-  std::vector<double> existence(reported.size(), 0.0);
-  std::vector<StateMatrix> spread(reported.size(), StateMatrix::Zero());
-  std::vector<StateVector> means;
-  for (const auto& r : reported) means.push_back(r->density.mean());
-  std::vector<std::map<int, double>> id_weights(reported.size());  // counterparts' ids and their weights
-  for (std::size_t h = 0; h < hypotheses_.size(); ++h) {
-    const double probability = std::exp(log_weights[h] - log_total);
-    const std::vector<int> counterpart = same_target_counterparts(reported, advanced[h]);
-    for (std::size_t r = 0; r < reported.size(); ++r) {
-      if (counterpart[r] < 0) continue;
-      const Track& track = *advanced[h][static_cast<std::size_t>(counterpart[r])];
-      const double w = probability * track.existence;
-      const StateVector offset = track.density.mean() - means[r];
-      spread[r] += w * (track.density.covariance() + offset * offset.transpose());
-      existence[r] += w;
-      id_weights[r][track.id] += w;
-    }
-  }
-  // The label: the one the target was last reported under, if an id that
-  // holds at least a tenth of its weight carries it and no other reported
-  // track has taken it; else the oldest such id that is free (and not
-  // another reported track's own); else its own id (or, taken too, a label
-  // of its own beyond every id). So the best hypothesis flipping between two
-  // ids of one target does not switch its label.
-  std::set<int> own_ids, taken;
-  for (const auto& r : reported) own_ids.insert(r->id);
-  for (std::size_t r = 0; r < reported.size(); ++r) {
-    if (existence[r] < options_.existence_report_threshold) continue;
-    const int own = reported[r]->id;
-    std::vector<int> holders;  // ascending ids
-    for (const auto& [id, w] : id_weights[r]) {
-      if (w >= 0.1 * existence[r]) holders.push_back(id);
-    }
-    int label = -1;
-    for (const int id : holders) {
-      const auto it = reported_label_.find(id);
-      if (it != reported_label_.end() && taken.count(it->second) == 0) {
-        label = it->second;
-        break;
-      }
-    }
-    for (std::size_t k = 0; label < 0 && k < holders.size(); ++k) {
-      const int id = holders[k];
-      if (taken.count(id) == 0 && (id == own || own_ids.count(id) == 0)) label = id;
-    }
-    if (label < 0) label = taken.count(own) == 0 ? own : (1 << 30) + own;
-    taken.insert(label);
-    for (const int id : holders) reported_label_[id] = label;
-    out.push_back(TrackEstimate{label, means[r], symmetrised(StateMatrix(spread[r] / existence[r])), existence[r]});
-  }
-  return out;
+  return report_.report(log_weights, advanced);
 }
 
 double MhtTracker::best_probability() const {

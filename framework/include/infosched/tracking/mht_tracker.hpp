@@ -23,21 +23,14 @@
 // gives the same belief as the closed loop that recorded it.
 
 #include <cstdint>
-#include <map>
 #include <vector>
 
 #include "infosched/tracking/estimator.hpp"
 #include "infosched/tracking/track.hpp"
+#include "infosched/tracking/track_report.hpp"
 #include "infosched/tracking/tracker_options.hpp"
 
 namespace infosched {
-
-struct TrackEstimate {
-  int id = 0;
-  StateVector mean;
-  StateMatrix covariance;
-  double existence = 1.0;  // marginalised over the hypotheses
-};
 
 class MhtTracker final : public Estimator {
  public:
@@ -53,7 +46,7 @@ class MhtTracker final : public Estimator {
   // interval to t) whose existence, marginalised over the hypotheses, reaches
   // the report threshold, as mixture moments predicted to t. A target keeps
   // the label (TrackEstimate::id) it was last reported under while a track
-  // id that held it then still holds a tenth of its weight.
+  // id that held it then still holds a tenth of its weight (track_report.hpp).
   std::vector<TrackEstimate> estimates(double t) const;
   // Probability of the most probable hypothesis.
   double best_probability() const;
@@ -93,9 +86,9 @@ class MhtTracker final : public Estimator {
   int next_id_ = 0;
   std::int64_t rejected_updates_ = 0;
   std::int64_t gated_updates_ = 0;
-  // The label each track id was last reported under. Mutable: naming what
-  // estimates() reports does not change the belief.
-  mutable std::map<int, int> reported_label_;
+  // Remembers the labels reported. Mutable: naming what estimates() reports
+  // does not change the belief.
+  mutable TrackReport report_;
 };
 
 }  // namespace infosched

@@ -1,0 +1,53 @@
+#pragma once
+// What the tracker reports of its hypotheses: the tracks of the most
+// probable one whose existence, marginalised over all of them, reaches a
+// threshold, each under a label that stays with the target.
+//
+// The same target can be held under different ids (born from different
+// measurements in different hypotheses), so in each hypothesis a reported
+// track's counterpart is the track with its id, else the nearest
+// statistically indistinguishable one (same_target_counterparts). Counting
+// by id alone splits such a target's existence between its ids, and neither
+// is reported.
+
+#include <map>
+#include <vector>
+
+#include "infosched/tracking/track.hpp"
+
+namespace infosched {
+
+struct TrackEstimate {
+  int id = 0;  // the label
+  StateVector mean;
+  StateMatrix covariance;
+  double existence = 1.0;  // marginalised over the hypotheses
+};
+
+class TrackReport {
+ public:
+  // Throws ParameterError unless 0 < existence_threshold <= 1.
+  explicit TrackReport(double existence_threshold);
+
+  // The estimates from hypotheses given as log weights (any common offset)
+  // and their tracks, all at one time. Each estimate's mean is the best
+  // hypothesis' track's; its covariance is that mean's expected squared
+  // error under every hypothesis that holds a counterpart,
+  //   sum_h w_h (P_h + (m_h - m)(m_h - m)') / sum_h w_h,  w_h = P(h) r_h,
+  // and its existence sum_h w_h.
+  //
+  // The label is the one the target was last reported under, if an id that
+  // holds at least a tenth of its existence carries it and no other
+  // estimate has taken it; else the oldest such id that is free (and not
+  // another reported track's own); else its own id (or, taken too, a label
+  // of its own beyond every id). So the best hypothesis flipping between two
+  // ids of one target does not switch its label. Remembers the labels given.
+  std::vector<TrackEstimate> report(const std::vector<double>& log_weights,
+                                    const std::vector<std::vector<TrackPtr>>& tracks);
+
+ private:
+  double existence_threshold_;
+  std::map<int, int> label_of_id_;  // the label each track id was last reported under
+};
+
+}  // namespace infosched
