@@ -22,13 +22,13 @@ def tables(out_dir):
     ref = s["policies"][0]["name"]
     out = [f"**{s['config']}** — {s['runs']} realisations, seed {s['seed']}, {s['threads']} threads, "
            f"{s['wall_s']:.0f} s wall; time averages from t = {s['averages_from_s']:g} s", "",
-           "| policy | RMS (m) | final RMS (m) | PCRLB (m) | RMS / PCRLB (paired) | mean NEES | "
+           "| policy | RMS (m) | final RMS (m) | PCRLB (m) | RMS / PCRLB (paired, 95%) | mean NEES | "
            "cardinality right at end | decision µs (median / p99) |",
            "|---|---|---|---|---|---|---|---|"]
     for p in s["policies"]:
         d = p["decision_time_us"]
         out.append(f"| {p['name']} | {fmt(p['rms_position_m'])} | {fmt(p['rms_position_final_m'])} | "
-                   f"{fmt(p['pcrlb_position_m'])} | {fmt(p['rms_over_pcrlb_paired'], 2)} | {fmt(p['nees_mean'], 2)} | "
+                   f"{fmt(p['pcrlb_position_m'])} | {stress_table.ratio(p)} | {fmt(p['nees_mean'], 2)} | "
                    f"{100 * p['final_cardinality_correct']:.1f}% | {fmt(d['median'], 0)} / {fmt(d['p99'], 0)} |")
     windows = list(s["policies"][0][f"paired_vs_{ref}"].keys())
     out += ["", f"Paired against {ref} (MSE difference, m², 95% interval, and as a share of {ref}'s MSE; RMS over the window, m):", "",

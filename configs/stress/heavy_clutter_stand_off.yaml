@@ -9,7 +9,11 @@
 description: "Stress: heavy clutter, scheduled platforms kept 150 m off the targets"
 experiment:
   name: stress_heavy_clutter_stand_off
-  realisations: 100
+  # 400, not 100: the scheduled policies' RMS/PCRLB is heavy-tailed over
+  # realisations (a few with a false alarm taken near a target carry much of
+  # the squared error). At 100 realisations its 95% interval was 1.04-1.54
+  # around 1.31, too wide to say whether it meets 1.3.
+  realisations: 400
   seed: 7
   threads: 2
 scenario:

@@ -191,6 +191,7 @@ nlohmann::json tracking_figures(const PolicySummary& s) {
           {"pcrlb_position_m", number(s.pcrlb_position_m)},
           {"rms_over_pcrlb", number(s.rms_position_m / s.pcrlb_position_m)},
           {"rms_over_pcrlb_paired", number(s.rms_over_pcrlb_paired)},
+          {"rms_over_pcrlb_paired_ci95", {number(s.rms_over_pcrlb_paired_low95), number(s.rms_over_pcrlb_paired_high95)}},
           {"ospa_m", number(s.ospa_m)},
           {"cardinality_error", number(s.cardinality_error)},
           {"final_cardinality_correct", number(s.final_cardinality_correct)},

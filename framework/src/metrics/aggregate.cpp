@@ -121,9 +121,14 @@ PolicyAccumulator::PolicyAccumulator(std::string name, std::vector<double> times
       bins_(times_.size()) {}
 
 void PolicyAccumulator::add(const PolicyEvaluation& run) {
+  double paired_sq = 0.0, paired_bound = 0.0;
   for (std::size_t k = 0; k < times_.size(); ++k) {
     const BinMetrics& b = run.bins[k];
     BinTotals& t = bins_[k];
+    if (times_[k] >= from_s_) {
+      paired_sq += b.paired_squared_error_m2;
+      paired_bound += b.paired_bound_m2;
+    }
     t.sq += b.squared_error_m2;
     t.assigned += b.assigned;
     t.bound += b.bound_m2;
@@ -141,6 +146,7 @@ void PolicyAccumulator::add(const PolicyEvaluation& run) {
     t.paired_sq += b.paired_squared_error_m2;
     t.paired_bound += b.paired_bound_m2;
   }
+  paired_ratio_.add(paired_sq, paired_bound);
   for (const double us : run.decision_us) latencies_.add(us);
   cpu_s_ += run.cpu_s;
   final_correct_ += run.final_cardinality == run.final_true_cardinality;
@@ -187,6 +193,7 @@ PolicySummary PolicyAccumulator::summary() const {
   s.rms_position_final_m = s.series.rms_position_m.empty() ? kNaN : s.series.rms_position_m.back();
   s.pcrlb_position_m = time_average(times_, s.series.pcrlb_position_m, from_s_);
   s.rms_over_pcrlb_paired = paired_bound > 0.0 ? std::sqrt(paired_sq / paired_bound) : kNaN;
+  std::tie(s.rms_over_pcrlb_paired_low95, s.rms_over_pcrlb_paired_high95) = paired_ratio_.sqrt_ci95();
   s.ospa_m = time_average(times_, s.series.ospa_m, from_s_);
   s.cardinality_error = time_average(times_, s.series.cardinality_error, from_s_);
   s.nees_mean = time_average(times_, s.series.nees_mean, from_s_);

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "infosched/metrics/latency_histogram.hpp"
+#include "infosched/metrics/ratio_of_totals.hpp"
 
 #include "infosched/metrics/policy_evaluation.hpp"
 
@@ -76,6 +77,10 @@ struct PolicySummary {
   // estimate and a bound. Below 1 means the tracker beats the bound (which a
   // valid lower bound forbids, up to sampling error).
   double rms_over_pcrlb_paired = 0.0;
+  // Its 95% interval over realisations (ratio_of_totals.hpp): the Monte
+  // Carlo error of the figure, not the spread of single realisations.
+  double rms_over_pcrlb_paired_low95 = 0.0;
+  double rms_over_pcrlb_paired_high95 = 0.0;
   double ospa_m = 0.0;
   double cardinality_error = 0.0;
   double nees_mean = 0.0;
@@ -138,6 +143,7 @@ class PolicyAccumulator {
   double from_s_, order_;
   std::vector<BinTotals> bins_;
   LatencyHistogram latencies_;
+  RatioOfTotals paired_ratio_;  // realisations' paired squared error over bound
   double cpu_s_ = 0.0, track_breaks_ = 0.0, label_switches_ = 0.0;
   int final_correct_ = 0;
   std::size_t added_ = 0;
