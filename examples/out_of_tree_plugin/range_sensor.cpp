@@ -19,12 +19,14 @@ double range(const StateVector& x, const PlatformPose& pose) {
   return r > 1e-3 ? r : throw DegenerateGeometryError("example_range: target at the sensor, or NaN");
 }
 
+const Parameter<double> kSigmaM = Parameter<double>("sigma_m", "m", "range noise std").defaults_to(10.0).greater_than(0.0);
+
 class RangeSensor final : public SensorModel {
   double sigma_m_;
   RangeDetectionModel detection_;
 
  public:
-  explicit RangeSensor(const ParameterSet& p) : sigma_m_(p.real("sigma_m")), detection_(p) {}
+  explicit RangeSensor(const ParameterSet& p) : sigma_m_(p[kSigmaM]), detection_(p) {}
 
   MeasurementSpace measurement_space(const PlatformPose&, const SensorSetting&) const override {
     return MeasurementSpace{1, {{{false, 0.0, 50000.0}}}};  // bounded: its volume gives the clutter density
@@ -55,7 +57,7 @@ class RangeSensor final : public SensorModel {
 };
 
 std::vector<PluginDescriptor> plugins() {
-  ParameterSchema schema{ParameterSpec::real("sigma_m", "m", "range noise std").defaults_to(10.0).greater_than(0.0)};
+  ParameterSchema schema{kSigmaM};
   for (auto& p : RangeDetectionModel::parameters()) schema.push_back(std::move(p));
   return {sensor_plugin<RangeSensor>("example_range", "0.2.0", "Example: range-only sensor", std::move(schema))};
 }

@@ -74,9 +74,13 @@ constexpr const char* kSearch = R"TEMPLATE(// Search plugin `@NAME@`, from `info
 namespace {
 using namespace infosched;
 
+// Declared once: the schema entry and the key the constructor reads it with.
+const Parameter<std::int64_t> kPasses =
+    Parameter<std::int64_t>("passes", "", "coordinate passes per decision").defaults_to(2).at_least(1).at_most(20);
+
 class @CLASS@ final : public ActionSearch {
  public:
-  explicit @CLASS@(const ParameterSet& p) : passes_(static_cast<int>(p.integer("passes"))) {}
+  explicit @CLASS@(const ParameterSet& p) : passes_(static_cast<int>(p[kPasses])) {}
 
   SearchCapabilities capabilities() const override {
     return {.optimises = true, .exhaustive = false, .continuous_velocity = false};
@@ -97,10 +101,7 @@ class @CLASS@ final : public ActionSearch {
 
 std::vector<PluginDescriptor> plugins() {
   return {search_plugin<@CLASS@>("@NAME@", "0.1.0", "coordinate passes over discrete actions (from the template)",
-                                 {ParameterSpec::integer("passes", "", "coordinate passes per decision")
-                                      .defaults_to(std::int64_t{2})
-                                      .at_least(1)
-                                      .at_most(20)})};
+                                 {kPasses})};
 }
 }  // namespace
 

@@ -6,27 +6,31 @@
 
 namespace infosched {
 
+namespace {
+const Parameter<double> kDetectionProbability =
+    Parameter<double>("detection_probability", "", "P_D of a pulse at close range").defaults_to(1.0).at_least(0.0).at_most(1.0);
+const Parameter<double> kHalfRangeM =
+    Parameter<double>("detection_half_range_m", "m", "range at which P_D has halved (P_D * 2^-(r/r_half)^2); 0: constant")
+        .defaults_to(0.0)
+        .at_least(0.0);
+
+// A value given directly (not through a ParameterSet) meets its declaration.
+void require_allowed(const Parameter<double>& parameter, double value) {
+  const std::string problem = parameter.spec().check(value);
+  if (!problem.empty()) throw ParameterError(parameter.name() + " " + problem);
+}
+}  // namespace
+
 RangeDetectionModel::RangeDetectionModel(double detection_probability, double half_range_m)
     : detection_probability_(detection_probability), half_range_m_(half_range_m) {
-  if (!(detection_probability_ >= 0.0 && detection_probability_ <= 1.0)) {
-    throw ParameterError("detection_probability must be in [0, 1]");
-  }
-  if (!(half_range_m_ >= 0.0)) throw ParameterError("detection_half_range_m must be >= 0");
+  require_allowed(kDetectionProbability, detection_probability_);
+  require_allowed(kHalfRangeM, half_range_m_);
 }
 
 RangeDetectionModel::RangeDetectionModel(const ParameterSet& p)
-    : RangeDetectionModel(p.real("detection_probability"), p.real("detection_half_range_m")) {}
+    : RangeDetectionModel(p[kDetectionProbability], p[kHalfRangeM]) {}
 
-ParameterSchema RangeDetectionModel::parameters() {
-  return {ParameterSpec::real("detection_probability", "", "P_D of a pulse at close range")
-              .defaults_to(1.0)
-              .at_least(0.0)
-              .at_most(1.0),
-          ParameterSpec::real("detection_half_range_m", "m",
-                              "range at which P_D has halved (P_D * 2^-(r/r_half)^2); 0: constant")
-              .defaults_to(0.0)
-              .at_least(0.0)};
-}
+ParameterSchema RangeDetectionModel::parameters() { return {kDetectionProbability, kHalfRangeM}; }
 
 double RangeDetectionModel::at_range(double range_m) const {
   if (half_range_m_ <= 0.0) return detection_probability_;

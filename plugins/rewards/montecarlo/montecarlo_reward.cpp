@@ -78,13 +78,20 @@ const GaussianComponent& pick(const GaussianMixture& m, RandomGenerator& rng) {
   return m.components().back();
 }
 
+const Parameter<double> kAlpha =
+    Parameter<double>("alpha", "", "order of the divergence").defaults_to(0.5).greater_than(0.0).less_than(1.0);
+const Parameter<std::int64_t> kSamples =
+    Parameter<std::int64_t>("samples", "", "outer draws of (target, state, measurement)").defaults_to(400).at_least(2);
+const Parameter<std::int64_t> kInnerSamples =
+    Parameter<std::int64_t>("inner_samples", "", "importance samples per divergence").defaults_to(200).at_least(2);
+
 class MonteCarloReward final : public Reward {
  public:
   explicit MonteCarloReward(const ParameterSet& p)
-      : alpha_(p.real("alpha")),
+      : alpha_(p[kAlpha]),
         mode_(reward_mode(p)),
-        samples_(static_cast<int>(p.integer("samples"))),
-        inner_samples_(static_cast<int>(p.integer("inner_samples"))) {}
+        samples_(static_cast<int>(p[kSamples])),
+        inner_samples_(static_cast<int>(p[kInnerSamples])) {}
 
   RewardProperties properties() const override {
     return {.separable = mode_ == RewardMode::kSeparable, .deterministic = false};
@@ -271,14 +278,7 @@ class MonteCarloReward final : public Reward {
 std::vector<PluginDescriptor> plugins() {
   return {reward_plugin<MonteCarloReward>(
       "montecarlo", "1.0.0", "Monte Carlo reference: expected Renyi divergence by sampling and the UKF update",
-      {ParameterSpec::real("alpha", "", "order of the divergence").defaults_to(0.5).greater_than(0.0).less_than(1.0),
-       reward_mode_parameter(),
-       ParameterSpec::integer("samples", "", "outer draws of (target, state, measurement)")
-           .defaults_to(std::int64_t{400})
-           .at_least(2),
-       ParameterSpec::integer("inner_samples", "", "importance samples per divergence")
-           .defaults_to(std::int64_t{200})
-           .at_least(2)})};
+      {kAlpha, reward_mode_parameter(), kSamples, kInnerSamples})};
 }
 
 }  // namespace

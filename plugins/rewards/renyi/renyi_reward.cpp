@@ -9,21 +9,23 @@ namespace {
 
 using namespace infosched;
 
+const Parameter<double> kAlpha =
+    Parameter<double>("alpha", "", "order of the divergence").defaults_to(0.5).greater_than(0.0).less_than(1.0);
+
 class RenyiReward final : public ClosedFormReward {
  public:
   explicit RenyiReward(const ParameterSet& p)
       : ClosedFormReward(
-            reward_mode(p), [alpha = p.real("alpha")](const StackedMatrix& psi) { return expected_renyi(psi, alpha); },
-            [alpha = p.real("alpha")](double psi) { return expected_renyi(psi, alpha); },
-            linearisation(p), DivergenceForm{.kind = DivergenceForm::Kind::kRenyi, .alpha = p.real("alpha")},
+            reward_mode(p), [alpha = p[kAlpha]](const StackedMatrix& psi) { return expected_renyi(psi, alpha); },
+            [alpha = p[kAlpha]](double psi) { return expected_renyi(psi, alpha); },
+            linearisation(p), DivergenceForm{.kind = DivergenceForm::Kind::kRenyi, .alpha = p[kAlpha]},
             marginal(p)) {}
 };
 
 std::vector<PluginDescriptor> plugins() {
   return {reward_plugin<RenyiReward>(
       "renyi", "1.0.0", "Expected Renyi divergence (closed form per Gaussian component)",
-      {ParameterSpec::real("alpha", "", "order of the divergence").defaults_to(0.5).greater_than(0.0).less_than(1.0),
-       reward_mode_parameter(), linearisation_parameter(), marginal_parameter()})};
+      {kAlpha, reward_mode_parameter(), linearisation_parameter(), marginal_parameter()})};
 }
 
 }  // namespace

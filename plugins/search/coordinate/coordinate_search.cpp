@@ -13,9 +13,12 @@ namespace {
 
 using namespace infosched;
 
+// Declared without a default: `coordinate` and `grid` give their own.
+const Parameter<std::int64_t> kPasses = Parameter<std::int64_t>("passes", "", "maximum passes over the platforms").at_least(1);
+
 class CoordinateSearch final : public ActionSearch {
  public:
-  explicit CoordinateSearch(const ParameterSet& p) : passes_(static_cast<int>(p.integer("passes"))) {}
+  explicit CoordinateSearch(const ParameterSet& p) : passes_(static_cast<int>(p[kPasses])) {}
   SearchCapabilities capabilities() const override {
     return {.optimises = true, .exhaustive = false, .continuous_velocity = false};
   }
@@ -35,11 +38,7 @@ class CoordinateSearch final : public ActionSearch {
   int passes_;
 };
 
-ParameterSpec passes(std::int64_t default_passes) {
-  return ParameterSpec::integer("passes", "", "maximum passes over the platforms")
-      .defaults_to(default_passes)
-      .at_least(1);
-}
+Parameter<std::int64_t> passes(std::int64_t default_passes) { return Parameter(kPasses).defaults_to(default_passes); }
 
 std::vector<PluginDescriptor> plugins() {
   return {search_plugin<CoordinateSearch>("coordinate", "1.0.0",

@@ -12,12 +12,17 @@ namespace {
 
 using namespace infosched;
 
+const Parameter<std::int64_t> kSensorChoice =
+    Parameter<std::int64_t>("sensor_choice", "", "index into the platform's sensor choices").defaults_to(0).at_least(0);
+const Parameter<std::int64_t> kSettingChoice =
+    Parameter<std::int64_t>("setting_choice", "", "index into that sensor's settings").defaults_to(0).at_least(0);
+const Parameter<std::int64_t> kVelocityChoice =
+    Parameter<std::int64_t>("velocity_choice", "", "index into the platform's velocities").defaults_to(0).at_least(0);
+
 class FixedSearch final : public ActionSearch {
  public:
   explicit FixedSearch(const ParameterSet& p)
-      : sensor_choice_(p.integer("sensor_choice")),
-        setting_choice_(p.integer("setting_choice")),
-        velocity_choice_(p.integer("velocity_choice")) {}
+      : sensor_choice_(p[kSensorChoice]), setting_choice_(p[kSettingChoice]), velocity_choice_(p[kVelocityChoice]) {}
 
   SearchCapabilities capabilities() const override {
     return {.optimises = false, .exhaustive = false, .continuous_velocity = false};
@@ -52,15 +57,7 @@ class FixedSearch final : public ActionSearch {
 std::vector<PluginDescriptor> plugins() {
   return {search_plugin<FixedSearch>(
       "fixed", "1.0.0", "Always the same action: fixed indices into each platform's action space",
-      {ParameterSpec::integer("sensor_choice", "", "index into the platform's sensor choices")
-           .defaults_to(std::int64_t{0})
-           .at_least(0),
-       ParameterSpec::integer("setting_choice", "", "index into that sensor's settings")
-           .defaults_to(std::int64_t{0})
-           .at_least(0),
-       ParameterSpec::integer("velocity_choice", "", "index into the platform's velocities")
-           .defaults_to(std::int64_t{0})
-           .at_least(0)})};
+      {kSensorChoice, kSettingChoice, kVelocityChoice})};
 }
 
 }  // namespace

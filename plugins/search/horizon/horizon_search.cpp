@@ -26,6 +26,23 @@ namespace {
 
 using namespace infosched;
 
+const Parameter<std::int64_t> kSteps =
+    Parameter<std::int64_t>("steps", "", "h: decision intervals planned ahead").defaults_to(3).at_least(1).at_most(kMaxPlanSteps);
+const Parameter<std::int64_t> kMaxIterations =
+    Parameter<std::int64_t>("max_iterations", "", "L-BFGS iterations per start").defaults_to(10).at_least(1);
+const Parameter<std::int64_t> kRandomStarts =
+    Parameter<std::int64_t>("random_starts", "", "random plans tried besides the grid's and the previous plan")
+        .defaults_to(0)
+        .at_least(0);
+const Parameter<double> kStandOffWeight =
+    Parameter<double>("stand_off_weight", "", "penalty of a planned position at a target (stand-off on)")
+        .defaults_to(10.0)
+        .greater_than(0.0);
+const Parameter<std::int64_t> kMaxComponents =
+    Parameter<std::int64_t>("max_components", "", "plan on at most this many belief components, merged per target (0: all)")
+        .defaults_to(16)
+        .at_least(0);
+
 // -J and its gradient for L-BFGS (which minimises).
 class PlanCost final : public ceres::FirstOrderFunction {
  public:
@@ -93,10 +110,9 @@ class OneStepCost final : public ceres::FirstOrderFunction {
 class HorizonSearch final : public ActionSearch {
  public:
   explicit HorizonSearch(const ParameterSet& p)
-      : options_{static_cast<int>(p.integer("steps")), p.real("stand_off_weight"),
-                 static_cast<int>(p.integer("max_components"))},
-        max_iterations_(static_cast<int>(p.integer("max_iterations"))),
-        random_starts_(static_cast<int>(p.integer("random_starts"))) {}
+      : options_{static_cast<int>(p[kSteps]), p[kStandOffWeight], static_cast<int>(p[kMaxComponents])},
+        max_iterations_(static_cast<int>(p[kMaxIterations])),
+        random_starts_(static_cast<int>(p[kRandomStarts])) {}
 
   SearchCapabilities capabilities() const override {
     return {.optimises = true, .exhaustive = false, .continuous_velocity = true, .plans_ahead = true};
@@ -199,21 +215,7 @@ class HorizonSearch final : public ActionSearch {
 std::vector<PluginDescriptor> plugins() {
   return {search_plugin<HorizonSearch>(
       "horizon", "1.0.0", "Velocity plan h steps ahead by Ceres L-BFGS with automatic differentiation; flies the first step",
-      {ParameterSpec::integer("steps", "", "h: decision intervals planned ahead")
-           .defaults_to(std::int64_t{3})
-           .at_least(1)
-           .at_most(kMaxPlanSteps),
-       ParameterSpec::integer("max_iterations", "", "L-BFGS iterations per start").defaults_to(std::int64_t{10}).at_least(1),
-       ParameterSpec::integer("random_starts", "", "random plans tried besides the grid's and the previous plan")
-           .defaults_to(std::int64_t{0})
-           .at_least(0),
-       ParameterSpec::real("stand_off_weight", "", "penalty of a planned position at a target (stand-off on)")
-           .defaults_to(10.0)
-           .greater_than(0.0),
-       ParameterSpec::integer("max_components", "",
-                              "plan on at most this many belief components, merged per target (0: all)")
-           .defaults_to(std::int64_t{16})
-           .at_least(0)})};
+      {kSteps, kMaxIterations, kRandomStarts, kStandOffWeight, kMaxComponents})};
 }
 
 }  // namespace

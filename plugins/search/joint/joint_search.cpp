@@ -10,9 +10,12 @@ namespace {
 
 using namespace infosched;
 
+const Parameter<std::int64_t> kMaxJointActions =
+    Parameter<std::int64_t>("max_joint_actions", "", "refuse product sets larger than this").defaults_to(100000).at_least(1);
+
 class JointSearch final : public ActionSearch {
  public:
-  explicit JointSearch(const ParameterSet& p) : max_(static_cast<std::size_t>(p.integer("max_joint_actions"))) {}
+  explicit JointSearch(const ParameterSet& p) : max_(static_cast<std::size_t>(p[kMaxJointActions])) {}
   SearchCapabilities capabilities() const override {
     return {.optimises = true, .exhaustive = true, .continuous_velocity = false};
   }
@@ -53,9 +56,7 @@ class JointSearch final : public ActionSearch {
 std::vector<PluginDescriptor> plugins() {
   return {search_plugin<JointSearch>(
       "joint", "1.0.0", "Exhaustive over the product of all platforms' actions (small teams only)",
-      {ParameterSpec::integer("max_joint_actions", "", "refuse product sets larger than this")
-           .defaults_to(std::int64_t{100000})
-           .at_least(1)})};
+      {kMaxJointActions})};
 }
 
 }  // namespace

@@ -40,6 +40,17 @@ std::vector<std::string> algorithm_names() {
   return names;
 }
 
+const Parameter<std::string>& algorithm_parameter() {
+  static const Parameter<std::string> algorithm = Parameter<std::string>("algorithm", "derivative-free NLopt algorithm")
+                                                      .defaults_to("LN_BOBYQA")
+                                                      .one_of(algorithm_names());
+  return algorithm;
+}
+const Parameter<double> kXtolRel =
+    Parameter<double>("xtol_rel", "", "relative tolerance on (speed, heading)").defaults_to(1e-3).greater_than(0.0);
+const Parameter<std::int64_t> kMaxEvaluations =
+    Parameter<std::int64_t>("max_evaluations", "", "objective evaluations per platform").defaults_to(60).at_least(1);
+
 struct PlatformProblem {
   const Objective* objective;
   JointAction* joint;
@@ -71,9 +82,9 @@ double polar_objective(unsigned, const double* x, double*, void* data) {
 class NloptSearch final : public ActionSearch {
  public:
   explicit NloptSearch(const ParameterSet& p)
-      : algorithm_(algorithms().at(p.string("algorithm"))),
-        xtol_rel_(p.real("xtol_rel")),
-        max_evaluations_(static_cast<int>(p.integer("max_evaluations"))) {}
+      : algorithm_(algorithms().at(p[algorithm_parameter()])),
+        xtol_rel_(p[kXtolRel]),
+        max_evaluations_(static_cast<int>(p[kMaxEvaluations])) {}
 
   SearchCapabilities capabilities() const override {
     return {.optimises = true, .exhaustive = false, .continuous_velocity = true};
@@ -160,9 +171,7 @@ class NloptSearch final : public ActionSearch {
 std::vector<PluginDescriptor> plugins() {
   return {search_plugin<NloptSearch>(
       "nlopt", "1.0.0", "Continuous velocity in |v| <= v_max by NLopt, from the best grid action",
-      {ParameterSpec::string("algorithm", "derivative-free NLopt algorithm").defaults_to(std::string("LN_BOBYQA")).one_of(algorithm_names()),
-       ParameterSpec::real("xtol_rel", "", "relative tolerance on (speed, heading)").defaults_to(1e-3).greater_than(0.0),
-       ParameterSpec::integer("max_evaluations", "", "objective evaluations per platform").defaults_to(std::int64_t{60}).at_least(1)})};
+      {algorithm_parameter(), kXtolRel, kMaxEvaluations})};
 }
 
 }  // namespace

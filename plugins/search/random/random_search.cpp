@@ -13,9 +13,14 @@ namespace {
 
 using namespace infosched;
 
+const Parameter<bool> kContinuous =
+    Parameter<bool>("continuous",
+                    "draw velocities uniformly over the disk |v| <= v_max where the action space allows continuous velocities")
+        .defaults_to(false);
+
 class RandomSearch final : public ActionSearch {
  public:
-  explicit RandomSearch(const ParameterSet& p) : continuous_(p.boolean("continuous")) {}
+  explicit RandomSearch(const ParameterSet& p) : continuous_(p[kContinuous]) {}
 
   SearchCapabilities capabilities() const override {
     return {.optimises = false, .exhaustive = false, .continuous_velocity = continuous_};
@@ -45,10 +50,7 @@ class RandomSearch final : public ActionSearch {
 std::vector<PluginDescriptor> plugins() {
   return {search_plugin<RandomSearch>(
       "random", "1.0.0", "Uniformly random action per platform (baseline)",
-      {ParameterSpec::boolean("continuous",
-                              "draw velocities uniformly over the disk |v| <= v_max where the "
-                              "action space allows continuous velocities")
-           .defaults_to(false)})};
+      {kContinuous})};
 }
 
 }  // namespace

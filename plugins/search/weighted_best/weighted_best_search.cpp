@@ -16,9 +16,12 @@ namespace {
 
 using namespace infosched;
 
+const Parameter<std::int64_t> kBlended =
+    Parameter<std::int64_t>("k", "", "how many of the best velocities to blend").defaults_to(3).at_least(1);
+
 class WeightedBestSearch final : public ActionSearch {
  public:
-  explicit WeightedBestSearch(const ParameterSet& p) : k_(static_cast<std::size_t>(p.integer("k"))) {}
+  explicit WeightedBestSearch(const ParameterSet& p) : k_(static_cast<std::size_t>(p[kBlended])) {}
   SearchCapabilities capabilities() const override {
     return {.optimises = true, .exhaustive = false, .continuous_velocity = true};
   }
@@ -60,7 +63,7 @@ class WeightedBestSearch final : public ActionSearch {
 std::vector<PluginDescriptor> plugins() {
   return {search_plugin<WeightedBestSearch>(
       "weighted_best", "1.0.0", "Blend of the best k discrete velocities, weighted by reward",
-      {ParameterSpec::integer("k", "", "how many of the best velocities to blend").defaults_to(std::int64_t{3}).at_least(1)})};
+      {kBlended})};
 }
 
 }  // namespace

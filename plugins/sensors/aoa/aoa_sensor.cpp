@@ -18,10 +18,13 @@ using namespace infosched;
 // Closer than this to the sensor a bearing is meaningless.
 constexpr double kMinRangeM = 1e-3;
 
+const Parameter<double> kSigmaDeg =
+    Parameter<double>("sigma_deg", "deg", "bearing noise standard deviation").defaults_to(3.0).greater_than(0.0).less_than(180.0);
+
 class AoaSensor final : public SensorModel {
  public:
   explicit AoaSensor(const ParameterSet& p)
-      : sigma_rad_(deg_to_rad(p.real("sigma_deg"))),
+      : sigma_rad_(deg_to_rad(p[kSigmaDeg])),
         detection_(p) {}
 
   int measurement_dimension() const override { return 1; }
@@ -153,10 +156,7 @@ class AoaSensor final : public SensorModel {
 };
 
 std::vector<PluginDescriptor> plugins() {
-  ParameterSchema schema{ParameterSpec::real("sigma_deg", "deg", "bearing noise standard deviation")
-                             .defaults_to(3.0)
-                             .greater_than(0.0)
-                             .less_than(180.0)};
+  ParameterSchema schema{kSigmaDeg};
   for (auto& p : RangeDetectionModel::parameters()) schema.push_back(std::move(p));
   return {sensor_plugin<AoaSensor>("aoa", "1.0.0", "Passive bearings (angle-of-arrival) receiver",
                                    std::move(schema))};

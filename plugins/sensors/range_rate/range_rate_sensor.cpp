@@ -16,10 +16,17 @@ namespace {
 
 using namespace infosched;
 
+const Parameter<double> kSigmaMps =
+    Parameter<double>("sigma_mps", "m/s", "range-rate noise std").defaults_to(0.5).greater_than(0.0);
+const Parameter<double> kMaxRateMps =
+    Parameter<double>("max_rate_mps", "m/s", "largest range rate measured (bounds the clutter density)")
+        .defaults_to(400.0)
+        .greater_than(0.0);
+
 class RangeRateSensor final : public SensorModel {
  public:
   explicit RangeRateSensor(const ParameterSet& p)
-      : sigma_mps_(p.real("sigma_mps")), max_rate_mps_(p.real("max_rate_mps")), detection_(p) {}
+      : sigma_mps_(p[kSigmaMps]), max_rate_mps_(p[kMaxRateMps]), detection_(p) {}
 
   bool initiates_tracks() const override { return false; }
 
@@ -72,11 +79,7 @@ class RangeRateSensor final : public SensorModel {
 };
 
 std::vector<PluginDescriptor> plugins() {
-  ParameterSchema schema{
-      ParameterSpec::real("sigma_mps", "m/s", "range-rate noise std").defaults_to(0.5).greater_than(0.0),
-      ParameterSpec::real("max_rate_mps", "m/s", "largest range rate measured (bounds the clutter density)")
-          .defaults_to(400.0)
-          .greater_than(0.0)};
+  ParameterSchema schema{kSigmaMps, kMaxRateMps};
   for (auto& p : RangeDetectionModel::parameters()) schema.push_back(std::move(p));
   return {sensor_plugin<RangeRateSensor>("range_rate", "1.0.0",
                                          "Range rate (Doppler/FDOA); updates tracks, does not start them",

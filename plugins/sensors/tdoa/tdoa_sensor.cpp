@@ -21,12 +21,19 @@ using namespace infosched;
 
 constexpr double kMinRangeM = 1e-3;
 
+const Parameter<double> kSigmaNs =
+    Parameter<double>("sigma_ns", "ns", "time-difference noise standard deviation").defaults_to(6.0).greater_than(0.0);
+const Parameter<double> kHalfSeparationM =
+    Parameter<double>("r_m", "m", "half-separation r of the two sub-sensors").defaults_to(50.0).greater_than(0.0);
+const Parameter<double> kSpeedOfLightMps =
+    Parameter<double>("speed_of_light_mps", "m/s", "propagation speed c").defaults_to(299792458.0).greater_than(0.0);
+
 class TdoaSensor final : public SensorModel {
  public:
   explicit TdoaSensor(const ParameterSet& p)
-      : sigma_s_(p.real("sigma_ns") * 1e-9),
-        half_separation_m_(p.real("r_m")),
-        speed_of_light_mps_(p.real("speed_of_light_mps")),
+      : sigma_s_(p[kSigmaNs] * 1e-9),
+        half_separation_m_(p[kHalfSeparationM]),
+        speed_of_light_mps_(p[kSpeedOfLightMps]),
         detection_(p) {
     settings_[0] = SettingSpec{"orientation_deg", "deg", 0.0, 180.0, 0.0,
                                "baseline orientation phi, counter-clockwise from the x axis"};
@@ -230,16 +237,7 @@ class TdoaSensor final : public SensorModel {
 };
 
 std::vector<PluginDescriptor> plugins() {
-  ParameterSchema schema{
-      ParameterSpec::real("sigma_ns", "ns", "time-difference noise standard deviation")
-          .defaults_to(6.0)
-          .greater_than(0.0),
-      ParameterSpec::real("r_m", "m", "half-separation r of the two sub-sensors")
-          .defaults_to(50.0)
-          .greater_than(0.0),
-      ParameterSpec::real("speed_of_light_mps", "m/s", "propagation speed c")
-          .defaults_to(299792458.0)
-          .greater_than(0.0)};
+  ParameterSchema schema{kSigmaNs, kHalfSeparationM, kSpeedOfLightMps};
   for (auto& p : RangeDetectionModel::parameters()) schema.push_back(std::move(p));
   return {sensor_plugin<TdoaSensor>("tdoa", "1.0.0",
                                     "Compound TDOA receiver: two sub-sensors, settable orientation",

@@ -1,12 +1,15 @@
 #pragma once
 // Plugin parameters, declared once: the declaration gives the config schema,
-// the validation, the defaults and the documentation (`plugins describe`).
+// the validation, the defaults and the documentation (`plugins describe`),
+// and, as a typed handle (Parameter<T> below), the value the constructor
+// reads, so a parameter's name is written in one place.
 
 #include <cstdint>
 #include <map>
 #include <optional>
 #include <string>
 #include <string_view>
+#include <type_traits>
 #include <variant>
 #include <vector>
 
@@ -71,6 +74,61 @@ std::string format_value(const ParameterValue& value);
 // later, by ParameterSet::resolve.
 ParameterValue parse_value(const ParameterSpec& spec, const std::string& text);
 
+// One declared parameter as a typed handle: name, unit, doc, default and
+// range in one declaration, which is both the schema entry and the key its
+// value is read with, so the name is never written twice and the value
+// comes back with the declared type:
+//   const auto kSigma = Parameter<double>("sigma_deg", "deg", "bearing noise std").defaults_to(3.0).greater_than(0.0);
+//   ParameterSchema schema{kSigma};        // declares it
+//   double sigma = params[kSigma];         // reads it
+// T is double, std::int64_t, bool, std::string or std::vector<double>.
+template <typename T>
+class Parameter {
+  static constexpr bool kNumber = std::is_same_v<T, double> || std::is_same_v<T, std::int64_t>;
+  static constexpr bool kList = std::is_same_v<T, std::vector<double>>;
+  static_assert(kNumber || kList || std::is_same_v<T, bool> || std::is_same_v<T, std::string>,
+                "Parameter<T>: T must be double, std::int64_t, bool, std::string or std::vector<double>");
+
+ public:
+  // A number or list of numbers, with its unit ("" for none).
+  Parameter(std::string name, std::string unit, std::string doc)
+    requires(kNumber || kList)
+      : spec_(declare(std::move(name), std::move(unit), std::move(doc))) {}
+  // A boolean or string.
+  Parameter(std::string name, std::string doc)
+    requires(!kNumber && !kList)
+      : spec_(declare(std::move(name), "", std::move(doc))) {}
+
+  Parameter& defaults_to(T value) {
+    spec_.defaults_to(ParameterValue(std::move(value)));
+    return *this;
+  }
+  Parameter& at_least(double bound) requires(kNumber || kList) { spec_.at_least(bound); return *this; }
+  Parameter& greater_than(double bound) requires(kNumber || kList) { spec_.greater_than(bound); return *this; }
+  Parameter& at_most(double bound) requires(kNumber || kList) { spec_.at_most(bound); return *this; }
+  Parameter& less_than(double bound) requires(kNumber || kList) { spec_.less_than(bound); return *this; }
+  Parameter& one_of(std::vector<std::string> allowed) requires std::is_same_v<T, std::string> {
+    spec_.one_of(std::move(allowed));
+    return *this;
+  }
+
+  const std::string& name() const { return spec_.name; }
+  const ParameterSpec& spec() const { return spec_; }
+  operator const ParameterSpec&() const { return spec_; }  // a schema entry
+
+ private:
+  static ParameterSpec declare(std::string name, std::string unit, std::string doc) {
+    if constexpr (std::is_same_v<T, double>) return ParameterSpec::real(std::move(name), std::move(unit), std::move(doc));
+    if constexpr (std::is_same_v<T, std::int64_t>) {
+      return ParameterSpec::integer(std::move(name), std::move(unit), std::move(doc));
+    }
+    if constexpr (kList) return ParameterSpec::real_list(std::move(name), std::move(unit), std::move(doc));
+    if constexpr (std::is_same_v<T, bool>) return ParameterSpec::boolean(std::move(name), std::move(doc));
+    if constexpr (std::is_same_v<T, std::string>) return ParameterSpec::string(std::move(name), std::move(doc));
+  }
+  ParameterSpec spec_;
+};
+
 // Validated parameter values handed to a plugin's factory: every declared
 // parameter is present (defaults filled in) with its declared type.
 class ParameterSet {
@@ -90,6 +148,18 @@ class ParameterSet {
   bool boolean(std::string_view name) const;
   const std::string& string(std::string_view name) const;
   const std::vector<double>& real_list(std::string_view name) const;
+
+  // The value of a declared parameter, read with its typed handle (see
+  // Parameter<T>); throws UndeclaredParameterError if the plugin did not
+  // declare it, like the reads by name.
+  template <typename T>
+  decltype(auto) operator[](const Parameter<T>& p) const {
+    if constexpr (std::is_same_v<T, double>) return real(p.name());
+    if constexpr (std::is_same_v<T, std::int64_t>) return integer(p.name());
+    if constexpr (std::is_same_v<T, bool>) return boolean(p.name());
+    if constexpr (std::is_same_v<T, std::string>) return string(p.name());
+    if constexpr (std::is_same_v<T, std::vector<double>>) return real_list(p.name());
+  }
 
   const std::map<std::string, ParameterValue, std::less<>>& values() const { return values_; }
   void set(std::string name, ParameterValue value) { values_[std::move(name)] = std::move(value); }

@@ -1,48 +1,55 @@
 #pragma once
 // The parameters the closed-form divergence rewards share: the mode
 // (separable or joint), the linearisation (Jacobian or unscented) and the
-// marginal scored (whole state, position or velocity).
+// marginal scored (whole state, position or velocity). Each is a typed
+// handle, put in the schema as it is and read back with the function below it.
 
 #include "infosched/plugin/parameter.hpp"
 #include "infosched/reward/closed_form_reward.hpp"
 
 namespace infosched {
 
-inline ParameterSpec reward_mode_parameter() {
-  return ParameterSpec::string("mode",
-                               "separable: the paper's sum over sensors; joint: stacked measurements of all "
-                               "planned sensors per component")
-      .defaults_to(std::string("separable"))
-      .one_of({"separable", "joint"});
-}
-
-inline ParameterSpec linearisation_parameter() {
-  return ParameterSpec::string("linearisation",
-                               "jacobian: Psi from the Jacobian at the component mean (the paper); unscented: "
-                               "from the unscented transform of the component (bounded at short range)")
-      .defaults_to(std::string("jacobian"))
-      .one_of({"jacobian", "unscented"});
-}
-
-inline Linearisation linearisation(const ParameterSet& p) {
-  return p.string("linearisation") == "unscented" ? Linearisation::kUnscented : Linearisation::kJacobian;
-}
-
-inline ParameterSpec marginal_parameter() {
-  return ParameterSpec::string("marginal",
-                               "state: the divergence of the whole state (the paper); position or velocity: of "
-                               "that marginal only (needs linearisation jacobian; not for the horizon planner)")
-      .defaults_to(std::string("state"))
-      .one_of({"state", "position", "velocity"});
-}
-
-inline Marginal marginal(const ParameterSet& p) {
-  const std::string& m = p.string("marginal");
-  return m == "position" ? Marginal::kPosition : m == "velocity" ? Marginal::kVelocity : Marginal::kState;
+inline const Parameter<std::string>& reward_mode_parameter() {
+  static const Parameter<std::string> mode =
+      Parameter<std::string>("mode",
+                             "separable: the paper's sum over sensors; joint: stacked measurements of all "
+                             "planned sensors per component")
+          .defaults_to("separable")
+          .one_of({"separable", "joint"});
+  return mode;
 }
 
 inline RewardMode reward_mode(const ParameterSet& p) {
-  return p.string("mode") == "joint" ? RewardMode::kJoint : RewardMode::kSeparable;
+  return p[reward_mode_parameter()] == "joint" ? RewardMode::kJoint : RewardMode::kSeparable;
+}
+
+inline const Parameter<std::string>& linearisation_parameter() {
+  static const Parameter<std::string> linearisation =
+      Parameter<std::string>("linearisation",
+                             "jacobian: Psi from the Jacobian at the component mean (the paper); unscented: "
+                             "from the unscented transform of the component (bounded at short range)")
+          .defaults_to("jacobian")
+          .one_of({"jacobian", "unscented"});
+  return linearisation;
+}
+
+inline Linearisation linearisation(const ParameterSet& p) {
+  return p[linearisation_parameter()] == "unscented" ? Linearisation::kUnscented : Linearisation::kJacobian;
+}
+
+inline const Parameter<std::string>& marginal_parameter() {
+  static const Parameter<std::string> marginal =
+      Parameter<std::string>("marginal",
+                             "state: the divergence of the whole state (the paper); position or velocity: of "
+                             "that marginal only (needs linearisation jacobian; not for the horizon planner)")
+          .defaults_to("state")
+          .one_of({"state", "position", "velocity"});
+  return marginal;
+}
+
+inline Marginal marginal(const ParameterSet& p) {
+  const std::string& m = p[marginal_parameter()];
+  return m == "position" ? Marginal::kPosition : m == "velocity" ? Marginal::kVelocity : Marginal::kState;
 }
 
 }  // namespace infosched
