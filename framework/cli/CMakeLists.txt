@@ -1,4 +1,4 @@
-add_executable(infosched main.cpp plugin_commands.cpp validate_command.cpp simulate_command.cpp
+add_executable(infosched main.cpp plugin_commands.cpp validate_command.cpp reference_command.cpp simulate_command.cpp
   run_command.cpp reward_command.cpp track_command.cpp cli_support.cpp plot_script.cpp plugin_templates.cpp
   sweep_command.cpp distributed_run.cpp process_group_common.cpp)
 # MPI (issue 15): `mpirun -n K infosched run` spreads realisations over the

@@ -252,7 +252,7 @@ TEST(TrackerOptions, ExistenceAndBeliefSettingsAreValidated) {
             std::string::npos);
   EXPECT_NE(problem([](TrackerOptions& o) { o.existence_report_threshold = 1e-4; }).find("existence_report_threshold"),
             std::string::npos);
-  EXPECT_NE(problem([](TrackerOptions& o) { o.belief_max_components = 0; }).find("belief_max_components"),
+  EXPECT_NE(problem([](TrackerOptions& o) { o.belief_max_components = 0; }).find("belief.max_components"),
             std::string::npos);
   EXPECT_NE(problem([](TrackerOptions& o) { o.receiver_pulse_rate_hz = {{0.5, -1.0}}; }).find("receiver_pulse_rate_hz"),
             std::string::npos);

@@ -77,8 +77,11 @@ static std::string child_path(const std::string& parent, std::string_view key) {
 }
 
 void ConfigNode::allow_keys(std::initializer_list<std::string_view> allowed) const {
+  allow_keys(std::vector<std::string>(allowed.begin(), allowed.end()));
+}
+
+void ConfigNode::allow_keys(const std::vector<std::string>& names) const {
   expect_map();
-  std::vector<std::string> names(allowed.begin(), allowed.end());
   std::set<std::string> seen;
   for (const auto& kv : node_) {
     const std::string key = kv.first.as<std::string>();
@@ -224,6 +227,24 @@ std::string ConfigNode::string(std::string_view key, std::string fallback) const
   return child ? child->as_string() : fallback;
 }
 
+ParameterValue value_from_yaml(const ConfigNode& value, const ParameterSpec& spec) {
+  ParameterValue v;
+  try {
+    switch (spec.type) {
+      case ParameterType::kReal: v = value.as_real(); break;
+      case ParameterType::kInteger: v = value.as_integer(); break;
+      case ParameterType::kBoolean: v = value.as_bool(); break;
+      case ParameterType::kString: v = value.as_string(); break;
+      case ParameterType::kRealList: v = value.as_real_list(); break;
+    }
+  } catch (const ConfigError& e) {
+    value.fail("expected " + spec.allowed() + "; " + e.problem());
+  }
+  const std::string problem = spec.check(v);
+  if (!problem.empty()) value.fail(problem);
+  return v;
+}
+
 ParameterSet parameters_from_yaml(const ParameterSchema& schema,
                                   const std::optional<ConfigNode>& params,
                                   const ConfigNode& owner, const std::string& plugin_label) {
@@ -242,22 +263,7 @@ ParameterSet parameters_from_yaml(const ParameterSchema& schema,
         value.fail("unknown parameter '" + key + "' for " + plugin_label +
                    (hint.empty() ? "" : " (did you mean '" + hint + "'?)") + "; " + known);
       }
-      ParameterValue v;
-      const std::string expected = "expected " + spec->allowed();
-      try {
-        switch (spec->type) {
-          case ParameterType::kReal: v = value.as_real(); break;
-          case ParameterType::kInteger: v = value.as_integer(); break;
-          case ParameterType::kBoolean: v = value.as_bool(); break;
-          case ParameterType::kString: v = value.as_string(); break;
-          case ParameterType::kRealList: v = value.as_real_list(); break;
-        }
-      } catch (const ConfigError& e) {
-        value.fail(expected + "; " + e.problem());
-      }
-      const std::string problem = spec->check(v);
-      if (!problem.empty()) value.fail(problem);
-      out.set(key, std::move(v));
+      out.set(key, value_from_yaml(value, *spec));
     }
   }
   for (const auto& spec : schema) {

@@ -17,6 +17,7 @@
 
 #include "infosched/errors.hpp"
 #include "infosched/plugin/parameter.hpp"
+#include "infosched/util/option_keys.hpp"
 
 namespace infosched::config {
 
@@ -45,6 +46,7 @@ class ConfigNode {
   // Fails on a key not in `allowed` (with "did you mean" and the allowed list)
   // and on a key given twice.
   void allow_keys(std::initializer_list<std::string_view> allowed) const;
+  void allow_keys(const std::vector<std::string>& allowed) const;
   std::optional<ConfigNode> get(std::string_view key) const;
   ConfigNode require(std::string_view key) const;
   std::vector<std::pair<std::string, ConfigNode>> entries() const;
@@ -76,6 +78,30 @@ class ConfigNode {
   std::shared_ptr<const std::string> file_;
   std::string key_path_;
 };
+
+// `value` read as the type `spec` declares and checked against its range;
+// fails at the value's location with what is allowed.
+ParameterValue value_from_yaml(const ConfigNode& value, const ParameterSpec& spec);
+
+// The options of one section of a core-config block (util/option_keys.hpp)
+// given in the mapping `node`, set into `options`; keys not given keep their
+// value. `others` are the other keys the mapping may hold (its sub-sections
+// and what is read elsewhere); any other key fails, with "did you mean".
+template <typename Options>
+void read_options(const ConfigNode& node, const std::vector<OptionKey<Options>>& keys, const std::string& section,
+                  Options& options, const std::vector<std::string>& others = {}) {
+  node.expect_map();
+  std::vector<std::string> allowed;
+  for (const auto& key : keys) {
+    if (key.section == section) allowed.push_back(key.spec.name);
+  }
+  allowed.insert(allowed.end(), others.begin(), others.end());
+  node.allow_keys(allowed);
+  for (const auto& key : keys) {
+    if (key.section != section) continue;
+    if (auto value = node.get(key.spec.name)) key.set(options, value_from_yaml(*value, key.spec));
+  }
+}
 
 // The parameters of a plugin from its `params:` mapping (may be absent),
 // validated against the plugin's schema: unknown, missing, mistyped and

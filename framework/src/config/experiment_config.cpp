@@ -11,6 +11,8 @@
 #include "infosched/reward/reward.hpp"
 #include "infosched/search/action_search.hpp"
 #include "infosched/sensing/sensor_model.hpp"
+#include "infosched/metrics/metric_option_keys.hpp"
+#include "infosched/tracking/tracker_option_keys.hpp"
 #include "infosched/math/spd.hpp"
 #include "infosched/util/suggest.hpp"
 
@@ -134,58 +136,28 @@ TrackerOptions read_tracker(const std::optional<ConfigNode>& node, double scan_p
   TrackerOptions t;
   t.pulse_rate_hz = 1.0 / scan_period_s;
   if (!node) return t;
-  node->expect_map();
-  node->allow_keys({"process_noise_q", "birth", "max_hypotheses", "hypothesis_ratio",
-                    "component_prune_weight", "component_merge_distance", "max_components",
-                    "death_after_s", "unscented", "initial_tracks", "target_lifetime_s",
-                    "existence_report_threshold", "existence_prune_threshold", "belief", "split",
-                    "gate_margin"});
-  t.process_noise_q = node->real("process_noise_q", t.process_noise_q, 0.0);
-  if (auto b = node->get("birth")) {
-    b->expect_map();
-    b->allow_keys({"components", "min_range_m", "max_range_m", "velocity_std_mps", "rate_hz"});
-    t.birth.components = static_cast<int>(b->integer("components", t.birth.components, 1, 1000));
-    t.birth.min_range_m = b->real("min_range_m", t.birth.min_range_m, 1e-3);
-    t.birth.max_range_m = b->real("max_range_m", t.birth.max_range_m, 1e-3);
-    if (t.birth.max_range_m <= t.birth.min_range_m) b->require("max_range_m").fail("must be greater than min_range_m");
-    t.birth.velocity_std_mps = b->real("velocity_std_mps", t.birth.velocity_std_mps, 1e-6);
-    t.birth_rate_hz = b->real("rate_hz", t.birth_rate_hz, 0.0);
+  // Every scalar option from its one declaration (tracker_option_keys);
+  // what relates two options, and the initial tracks, here.
+  const auto& keys = tracker_option_keys();
+  const std::vector<std::string> sections{"birth", "split", "belief", "unscented"};
+  std::vector<std::string> others = sections;
+  others.push_back("initial_tracks");
+  read_options(*node, keys, "", t, others);
+  for (const auto& section : sections) {
+    if (auto s = node->get(section)) read_options(*s, keys, section, t);
   }
-  t.max_hypotheses = static_cast<int>(node->integer("max_hypotheses", t.max_hypotheses, 1, 100000));
-  t.hypothesis_ratio = node->real("hypothesis_ratio", t.hypothesis_ratio, 0.0, 0.999999);
-  t.component_prune_weight = node->real("component_prune_weight", t.component_prune_weight, 0.0, 0.999999);
-  t.component_merge_distance = node->real("component_merge_distance", t.component_merge_distance, 0.0);
-  t.max_components = static_cast<int>(node->integer("max_components", t.max_components, 1, 100000));
-  t.death_after_s = node->real("death_after_s", t.death_after_s, 1e-6);
-  t.target_lifetime_s = node->real("target_lifetime_s", t.target_lifetime_s, 1e-6);
-  t.existence_prune_threshold =
-      node->real("existence_prune_threshold", t.existence_prune_threshold, 1e-12, 0.5);
-  t.existence_report_threshold =
-      node->real("existence_report_threshold", t.existence_report_threshold, t.existence_prune_threshold, 1.0);
-  t.gate_margin = node->real("gate_margin", t.gate_margin, 0.0, 1.0);
-  if (auto sp = node->get("split")) {
-    sp->expect_map();
-    sp->allow_keys({"nonlinearity_threshold", "max_pieces", "pieces_by_weight"});
-    t.split.nonlinearity_threshold = sp->real("nonlinearity_threshold", t.split.nonlinearity_threshold, 0.0, 1e6);
-    t.split.max_pieces = static_cast<int>(sp->integer("max_pieces", t.split.max_pieces, 1, 1000));
-    if (auto by_weight = sp->get("pieces_by_weight")) t.split.pieces_by_weight = by_weight->as_bool();
+  if (t.birth.max_range_m <= t.birth.min_range_m) {  // only a given birth can do this
+    const ConfigNode birth = node->require("birth");
+    birth.get("max_range_m").value_or(birth.get("min_range_m").value_or(birth)).fail("must be greater than min_range_m");
   }
-  if (auto b = node->get("belief")) {
-    b->expect_map();
-    b->allow_keys({"max_components", "min_weight", "min_existence"});
-    t.belief_max_components = static_cast<int>(b->integer("max_components", t.belief_max_components, 1, 1000000));
-    t.belief_min_existence = b->real("min_existence", t.belief_min_existence, 0.0, 0.999999);
-    t.belief_min_weight = b->real("min_weight", t.belief_min_weight, 0.0, 0.999999);
+  if (t.existence_report_threshold < t.existence_prune_threshold) {
+    node->get("existence_report_threshold")
+        .value_or(node->get("existence_prune_threshold").value_or(*node))
+        .fail("existence_report_threshold must be at least existence_prune_threshold (" +
+              std::to_string(t.existence_prune_threshold) + ")");
   }
   if (auto tracks = node->get("initial_tracks")) {
     for (const auto& track : tracks->items()) t.initial_tracks.push_back(read_mixture(track));
-  }
-  if (auto u = node->get("unscented")) {
-    u->expect_map();
-    u->allow_keys({"alpha", "beta", "kappa"});
-    t.unscented.alpha = u->real("alpha", t.unscented.alpha, 1e-6);
-    t.unscented.beta = u->real("beta", t.unscented.beta);
-    t.unscented.kappa = u->real("kappa", t.unscented.kappa, -3.999);
   }
   return t;
 }
@@ -193,12 +165,7 @@ TrackerOptions read_tracker(const std::optional<ConfigNode>& node, double scan_p
 MetricOptions read_metrics(const std::optional<ConfigNode>& node) {
   MetricOptions m;
   if (!node) return m;
-  node->expect_map();
-  node->allow_keys({"time_step_s", "ospa_cutoff_m", "ospa_order", "average_from_s", "windows"});
-  m.time_step_s = node->real("time_step_s", m.time_step_s, 1e-6);
-  m.ospa_cutoff_m = node->real("ospa_cutoff_m", m.ospa_cutoff_m, 1e-6);
-  m.ospa_order = node->real("ospa_order", m.ospa_order, 1.0);
-  m.average_from_s = node->real("average_from_s", m.average_from_s, 0.0);
+  read_options(*node, metric_option_keys(), "", m, {"windows"});
   if (auto windows = node->get("windows")) {
     std::set<std::string> names{"all"};
     for (const auto& w : windows->items()) {

@@ -2,15 +2,11 @@
 
 #include <cmath>
 
+#include "infosched/metrics/metric_option_keys.hpp"
+
 namespace infosched {
 
-std::string MetricOptions::validate() const {
-  if (!(time_step_s > 0.0)) return "time_step_s must be > 0";
-  if (!(ospa_cutoff_m > 0.0)) return "ospa_cutoff_m must be > 0";
-  if (!(ospa_order >= 1.0)) return "ospa_order must be >= 1";
-  if (!(average_from_s >= 0.0)) return "average_from_s must be >= 0";
-  return {};
-}
+std::string MetricOptions::validate() const { return check_options(metric_option_keys(), *this); }
 
 std::vector<double> MetricOptions::times(double duration_s) const {
   std::vector<double> out;

@@ -19,14 +19,6 @@ constexpr double kSideMean = 1.0575154615;
 constexpr double kSplitVariance = 1.0 - 2.0 * kSideWeight * kSideMean * kSideMean;
 }  // namespace
 
-std::string SplitOptions::validate() const {
-  if (!(nonlinearity_threshold >= 0.0) || !std::isfinite(nonlinearity_threshold)) {
-    return "split.nonlinearity_threshold must be finite and >= 0";
-  }
-  if (max_pieces < 1 || max_pieces > 1000) return "split.max_pieces must be in [1, 1000]";
-  return "";
-}
-
 SplitOptions split_for_weight(const SplitOptions& options, double share) {
   SplitOptions out = options;
   if (!options.pieces_by_weight) return out;

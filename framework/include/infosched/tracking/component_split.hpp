@@ -33,9 +33,7 @@ struct SplitOptions {
   // A component gets max_pieces times its share of its track's weight, at
   // least 3 (one split): split_for_weight. false: max_pieces for every one.
   bool pieces_by_weight = true;
-
-  // Empty if valid, else a message naming the field and the constraint.
-  std::string validate() const;
+  // Ranges: tracker_option_keys.hpp (the split section).
 };
 
 // The options for a component holding `share` of its track's weight: with

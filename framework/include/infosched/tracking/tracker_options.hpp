@@ -67,7 +67,8 @@ struct TrackerOptions {
   // The pulse rate the tracker assumes at receiver (platform, sensor).
   double pulse_rate_at(int platform, int sensor) const;
 
-  // Empty if valid, else a message naming the field and the constraint.
+  // Empty if valid, else a message naming the option (as the config spells
+  // it, e.g. "belief.max_components") and what it allows.
   std::string validate() const;
 };
 

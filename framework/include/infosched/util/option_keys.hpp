@@ -1,0 +1,86 @@
+#pragma once
+// The options of the core config (tracker, metrics), declared once with the
+// machinery of plugin parameters: each key's section, name, type, unit,
+// range, default and doc, bound to the field of the options struct it sets.
+// The config reader, the struct's validate() and the reference tables of
+// docs/config.md (`infosched reference`) all come from that one declaration.
+
+#include <functional>
+#include <string>
+#include <type_traits>
+#include <utility>
+#include <vector>
+
+#include "infosched/plugin/parameter.hpp"
+
+namespace infosched {
+
+template <typename Options>
+struct OptionKey {
+  std::string section;  // the mapping it sits in under the block ("" for the block itself)
+  ParameterSpec spec;   // its default is the field's value in Options{}
+  std::function<ParameterValue(const Options&)> get;
+  std::function<void(Options&, const ParameterValue&)> set;
+
+  // "split.max_pieces", or "max_hypotheses" at the top of the block.
+  std::string path() const { return section.empty() ? spec.name : section + "." + spec.name; }
+};
+
+// A key bound to a field. `field` takes the options (const or not) and
+// returns a reference to the field, e.g.
+//   [](auto& o) -> auto& { return o.birth.min_range_m; }
+// The declaration's default is the field's value in Options{}, so it is
+// written once, in the struct.
+template <typename Options, typename T, typename Field>
+OptionKey<Options> bind_option(std::string section, Parameter<T> parameter, Field field) {
+  using Stored = std::remove_cvref_t<decltype(field(std::declval<Options&>()))>;
+  const Options defaults{};
+  parameter.defaults_to(static_cast<T>(field(defaults)));
+  OptionKey<Options> key{std::move(section), parameter.spec(), {}, {}};
+  key.get = [field](const Options& o) { return ParameterValue(static_cast<T>(field(o))); };
+  key.set = [field](Options& o, const ParameterValue& v) {
+    if constexpr (std::is_same_v<T, double>) {
+      // An integer given for a real.
+      field(o) = static_cast<Stored>(std::holds_alternative<std::int64_t>(v) ? static_cast<double>(std::get<std::int64_t>(v))
+                                                                             : std::get<double>(v));
+    } else {
+      field(o) = static_cast<Stored>(std::get<T>(v));
+    }
+  };
+  return key;
+}
+
+// The first key of `options` outside its declaration, as
+// "split.max_pieces must be an integer in [1, 1000], got 0"; empty if none.
+template <typename Options>
+std::string check_options(const std::vector<OptionKey<Options>>& keys, const Options& options) {
+  for (const auto& key : keys) {
+    const std::string problem = key.spec.check(key.get(options));
+    if (!problem.empty()) return key.path() + " " + problem;
+  }
+  return {};
+}
+
+// The declarations of one section, as a schema.
+template <typename Options>
+ParameterSchema section_schema(const std::vector<OptionKey<Options>>& keys, const std::string& section) {
+  ParameterSchema schema;
+  for (const auto& key : keys) {
+    if (key.section == section) schema.push_back(key.spec);
+  }
+  return schema;
+}
+
+// The table of option_table from (key path, declaration) rows.
+std::string option_table_rows(const std::vector<std::pair<std::string, ParameterSpec>>& rows);
+
+// A markdown reference table of a block's keys: | key | default | allowed | meaning |,
+// each key written as block.section.name.
+template <typename Options>
+std::string option_table(const std::string& block, const std::vector<OptionKey<Options>>& keys) {
+  std::vector<std::pair<std::string, ParameterSpec>> rows;
+  for (const auto& key : keys) rows.emplace_back(block + "." + key.path(), key.spec);
+  return option_table_rows(rows);
+}
+
+}  // namespace infosched

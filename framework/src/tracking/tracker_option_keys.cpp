@@ -1,0 +1,110 @@
+#include "infosched/tracking/tracker_option_keys.hpp"
+
+namespace infosched {
+
+namespace {
+
+using Key = OptionKey<TrackerOptions>;
+using Real = Parameter<double>;
+using Integer = Parameter<std::int64_t>;
+
+template <typename T, typename Field>
+Key key(std::string section, Parameter<T> parameter, Field field) {
+  return bind_option<TrackerOptions>(std::move(section), std::move(parameter), field);
+}
+
+std::vector<Key> declare() {
+  return {
+      key("", Real("process_noise_q", "m^2/s^3", "q of the constant-velocity model").at_least(0.0),
+          [](auto& o) -> auto& { return o.process_noise_q; }),
+      key("birth", Integer("components", "", "N_r: components of the range-parameterised birth (SPEC 2)").at_least(1).at_most(1000),
+          [](auto& o) -> auto& { return o.birth.components; }),
+      key("birth", Real("min_range_m", "m", "r_min of the birth").greater_than(0.0),
+          [](auto& o) -> auto& { return o.birth.min_range_m; }),
+      key("birth", Real("max_range_m", "m", "r_max of the birth; greater than min_range_m").greater_than(0.0),
+          [](auto& o) -> auto& { return o.birth.max_range_m; }),
+      key("birth", Real("velocity_std_mps", "m/s", "velocity std per axis of a new track").greater_than(0.0),
+          [](auto& o) -> auto& { return o.birth.velocity_std_mps; }),
+      key("birth",
+          Real("rate_hz", "1/s",
+               "prior rate of measurements from untracked targets, per receiver; a new track starts with existence "
+               "rate_hz / (rate_hz + false-alarm rate); 0: no birth")
+              .at_least(0.0),
+          [](auto& o) -> auto& { return o.birth_rate_hz; }),
+      key("", Integer("max_hypotheses", "", "K: hypotheses kept").at_least(1).at_most(100000),
+          [](auto& o) -> auto& { return o.max_hypotheses; }),
+      key("", Real("hypothesis_ratio", "", "drop hypotheses below this ratio of the best").at_least(0.0).less_than(1.0),
+          [](auto& o) -> auto& { return o.hypothesis_ratio; }),
+      key("", Real("component_prune_weight", "", "drop components lighter than this").at_least(0.0).less_than(1.0),
+          [](auto& o) -> auto& { return o.component_prune_weight; }),
+      key("",
+          Real("component_merge_distance", "",
+               "merge components this close after each update (squared Mahalanobis distance in the heavier one's "
+               "covariance); 0: no merging")
+              .at_least(0.0),
+          [](auto& o) -> auto& { return o.component_merge_distance; }),
+      key("", Integer("max_components", "", "components per track").at_least(1).at_most(100000),
+          [](auto& o) -> auto& { return o.max_components; }),
+      key("", Real("death_after_s", "s", "a track unobserved this long is removed whatever its existence").greater_than(0.0),
+          [](auto& o) -> auto& { return o.death_after_s; }),
+      key("",
+          Real("target_lifetime_s", "s", "mean target lifetime: survival over tau is exp(-tau / lifetime)")
+              .greater_than(0.0),
+          [](auto& o) -> auto& { return o.target_lifetime_s; }),
+      key("",
+          Real("existence_report_threshold", "",
+               "report tracks whose existence (marginalised over hypotheses) reaches this; at least "
+               "existence_prune_threshold")
+              .greater_than(0.0)
+              .at_most(1.0),
+          [](auto& o) -> auto& { return o.existence_report_threshold; }),
+      key("",
+          Real("existence_prune_threshold", "", "remove tracks whose existence falls below this")
+              .greater_than(0.0)
+              .at_most(0.5),
+          [](auto& o) -> auto& { return o.existence_prune_threshold; }),
+      key("",
+          Real("gate_margin", "",
+               "skip updating a track whose first-order likelihood puts its child below gate_margin x "
+               "hypothesis_ratio of the unexplained one; 0: update every track")
+              .at_least(0.0)
+              .at_most(1.0),
+          [](auto& o) -> auto& { return o.gate_margin; }),
+      key("split",
+          Real("nonlinearity_threshold", "",
+               "split a component before an update where the measurement's second-order term exceeds this many "
+               "noise std (largest over directions); 0: never split")
+              .at_least(0.0)
+              .at_most(1e6),
+          [](auto& o) -> auto& { return o.split.nonlinearity_threshold; }),
+      key("split", Integer("max_pieces", "", "at most this many pieces per component (3 per split)").at_least(1).at_most(1000),
+          [](auto& o) -> auto& { return o.split.max_pieces; }),
+      key("split",
+          Parameter<bool>("pieces_by_weight", "a component gets max_pieces x its share of the track's weight, at least 3"),
+          [](auto& o) -> auto& { return o.split.pieces_by_weight; }),
+      key("belief",
+          Integer("max_components", "", "the rewards see about this many components: each target merged down to its share")
+              .at_least(1)
+              .at_most(1000000),
+          [](auto& o) -> auto& { return o.belief_max_components; }),
+      key("belief", Real("min_weight", "", "and none lighter than this (weights sum to 1)").at_least(0.0).less_than(1.0),
+          [](auto& o) -> auto& { return o.belief_min_weight; }),
+      key("belief", Real("min_existence", "", "tracks below this existence are left out").at_least(0.0).less_than(1.0),
+          [](auto& o) -> auto& { return o.belief_min_existence; }),
+      key("unscented", Real("alpha", "", "spread of the sigma points").greater_than(0.0),
+          [](auto& o) -> auto& { return o.unscented.alpha; }),
+      key("unscented", Real("beta", "", "prior knowledge of the distribution (2 is optimal for Gaussians)"),
+          [](auto& o) -> auto& { return o.unscented.beta; }),
+      key("unscented", Real("kappa", "", "secondary scaling; n + kappa must be > 0 (n = 4)").greater_than(-4.0),
+          [](auto& o) -> auto& { return o.unscented.kappa; }),
+  };
+}
+
+}  // namespace
+
+const std::vector<OptionKey<TrackerOptions>>& tracker_option_keys() {
+  static const std::vector<OptionKey<TrackerOptions>> keys = declare();
+  return keys;
+}
+
+}  // namespace infosched
