@@ -13,6 +13,7 @@ endif()
 
 option(INFOSCHED_BUILD_TESTS "Build the test suite" ON)
 option(INFOSCHED_BUILD_BENCHMARKS "Build the Google Benchmark kernels" ON)
+option(INFOSCHED_BUILD_PYTHON "Build the Python module when pybind11 is found" ON)
 
 include(GNUInstallDirs)
 
@@ -23,6 +24,12 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/${CMAKE_INSTALL_BINDIR}
 set(INFOSCHED_PLUGIN_SUBDIR infosched/plugins)
 set(INFOSCHED_PLUGIN_OUTPUT_DIR ${PROJECT_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}/${INFOSCHED_PLUGIN_SUBDIR})
 set(INFOSCHED_PLUGIN_INSTALL_DIR ${CMAKE_INSTALL_LIBDIR}/${INFOSCHED_PLUGIN_SUBDIR})
+
+# Debian's interpreter (numpy, matplotlib, pytest and pybind11 come from
+# Debian), not one a user's PATH puts first.
+if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python3_EXECUTABLE /usr/bin/python3)
+endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(Boost 1.74 REQUIRED COMPONENTS filesystem)
@@ -43,6 +50,9 @@ if(INFOSCHED_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
   add_subdirectory(tests)
+endif()
+if(INFOSCHED_BUILD_PYTHON)
+  add_subdirectory(python)
 endif()
 if(INFOSCHED_BUILD_BENCHMARKS)
   find_package(benchmark QUIET)

@@ -1,6 +1,9 @@
-add_executable(infosched main.cpp plugin_commands.cpp validate_command.cpp reference_command.cpp simulate_command.cpp
-  run_command.cpp reward_command.cpp track_command.cpp cli_support.cpp plot_script.cpp plugin_templates.cpp
-  sweep_command.cpp distributed_run.cpp process_group_common.cpp)
+# The commands as a library, so the program and the Python module (python/)
+# run the same code; the process group (MPI or single) is each one's own.
+add_library(infosched_commands STATIC plugin_commands.cpp validate_command.cpp reference_command.cpp
+  simulate_command.cpp run_command.cpp reward_command.cpp track_command.cpp cli_support.cpp plot_script.cpp
+  plugin_templates.cpp sweep_command.cpp distributed_run.cpp process_group_common.cpp)
+add_executable(infosched main.cpp)
 # MPI (issue 15): `mpirun -n K infosched run` spreads realisations over the
 # ranks. On when Open MPI is found; a build without it runs as one process.
 option(INFOSCHED_WITH_MPI "Build `infosched run` with MPI when an MPI library is found" ON)
@@ -30,11 +33,13 @@ if(NOT extracted EQUAL 0)
 endif()
 file(READ ${CMAKE_CURRENT_BINARY_DIR}/guide/my_sensor.cpp GUIDE_SENSOR)
 configure_file(guide_sensor.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/guide_sensor.hpp @ONLY)
-target_include_directories(infosched PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
-target_compile_definitions(infosched PRIVATE INFOSCHED_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-target_link_libraries(infosched PRIVATE infosched::internal CLI11::CLI11 nlohmann_json::nlohmann_json
-                                        Boost::filesystem
-                                        infosched_warnings)
+target_include_directories(infosched_commands PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
+target_include_directories(infosched_commands PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(infosched_commands PRIVATE INFOSCHED_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(infosched_commands PUBLIC infosched::internal CLI11::CLI11 nlohmann_json::nlohmann_json
+                                                Boost::filesystem
+                                         PRIVATE infosched_warnings)
+target_link_libraries(infosched PRIVATE infosched_commands infosched_warnings)
 # Find libinfosched_core next to the program in the build tree and once installed.
 set_target_properties(infosched PROPERTIES
   BUILD_RPATH "${PROJECT_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}"

@@ -4,11 +4,13 @@
 // (e.g. a conformance check failed), 2 bad usage or bad input (config, plugin).
 
 #include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
 #include <functional>
 #include <string>
 #include <vector>
 
 #include "infosched/config/experiment_config.hpp"
+#include "infosched/errors.hpp"
 #include "infosched/plugin/plugin_registry.hpp"
 #include "infosched/policy/policy.hpp"
 #include "infosched/sim/scenario.hpp"
@@ -49,8 +51,20 @@ struct RunOptions {
   std::vector<std::string> policies;  // empty: all
   bool plot = true;
   bool resume = false;
+  bool quiet = false;  // no progress, no table on stdout (the Python module)
+  // Asked before each realisation starts, from any thread; true stops the run
+  // with RunInterrupted once the realisations under way have finished (their
+  // records are written, so --resume carries on from there).
+  std::function<bool()> stop_requested;
+};
+struct RunInterrupted : Error {
+  using Error::Error;
 };
 int run_experiment(const RunOptions& options);
+
+// Every loadable plugin with its parameter schema, as `plugins list --json`
+// prints it.
+nlohmann::json plugins_json();
 
 void add_plugin_commands(CLI::App& app, Command& selected);
 void add_sweep_command(CLI::App& app, Command& selected);

@@ -51,14 +51,12 @@ std::string unoptimised_warning(const PluginLibrary& lib) {
 }
 
 int list(bool json) {
-  PluginRegistry registry = default_registry();
-  const auto plugins = registry.plugins();
   if (json) {
-    nlohmann::json out = nlohmann::json::array();
-    for (const auto& p : plugins) out.push_back(plugin_json(p));
-    std::cout << out.dump(2) << "\n";
+    std::cout << plugins_json().dump(2) << "\n";
     return 0;
   }
+  PluginRegistry registry = default_registry();
+  const auto plugins = registry.plugins();
   if (plugins.empty()) std::cout << "no plugins found\n";
   std::set<const PluginLibrary*> warned;
   for (const auto& p : plugins) {
@@ -201,6 +199,13 @@ int new_plugin(const std::string& kind, const std::string& name, const std::stri
 }
 
 }  // namespace
+
+nlohmann::json plugins_json() {
+  PluginRegistry registry = default_registry();
+  nlohmann::json out = nlohmann::json::array();
+  for (const auto& p : registry.plugins()) out.push_back(plugin_json(p));
+  return out;
+}
 
 void add_plugin_commands(CLI::App& app, Command& selected) {
   auto* plugins = app.add_subcommand("plugins", "list, describe and check plugins");

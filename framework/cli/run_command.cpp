@@ -150,11 +150,12 @@ int run_experiment(const RunOptions& o) {
   RunsCsv runs_csv(out / "runs.csv", names, times, config.metrics.average_from_s);
   PathsCsv paths_csv(out / "paths.csv", scenario, names, times, seed);
 
-  Progress progress(runs, !group.distributed());
+  Progress progress(runs, !group.distributed() && !o.quiet);
   std::mutex resumed_mutex;
   run_realisations_in_order<std::vector<PolicyEvaluation>>(
       runs, threads,
       [&](std::size_t r) {
+        if (o.stop_requested && o.stop_requested()) throw RunInterrupted("run interrupted before realisation " + std::to_string(r));
         if (o.resume || group.distributed()) {
           if (auto record = read_record(out, r, print)) {
             if (record->policies.size() == policies.size()) {
@@ -206,14 +207,16 @@ int run_experiment(const RunOptions& o) {
   write_file_atomically(out / "actions.csv", actions.csv());
   paths_csv.commit();
 
-  std::printf("%-16s %10s %10s %10s %8s %9s %12s\n", "policy", "RMS (m)", "final (m)", "PCRLB (m)", "RMS/CRB",
-              "card.err", "decision us");
-  for (const auto& s : summaries) {
-    std::printf("%-16s %10.2f %10.2f %10.2f %8.2f %9.3f %12.1f\n", s.name.c_str(), s.rms_position_m,
-                s.rms_position_final_m, s.pcrlb_position_m, s.rms_position_m / s.pcrlb_position_m,
-                s.cardinality_error, s.decision_time_median_us);
+  if (!o.quiet) {
+    std::printf("%-16s %10s %10s %10s %8s %9s %12s\n", "policy", "RMS (m)", "final (m)", "PCRLB (m)", "RMS/CRB",
+                "card.err", "decision us");
+    for (const auto& s : summaries) {
+      std::printf("%-16s %10.2f %10.2f %10.2f %8.2f %9.3f %12.1f\n", s.name.c_str(), s.rms_position_m,
+                  s.rms_position_final_m, s.pcrlb_position_m, s.rms_position_m / s.pcrlb_position_m,
+                  s.cardinality_error, s.decision_time_median_us);
+    }
+    std::printf("%zu realisations in %.1f s; results in %s\n", runs, wall_s, out.string().c_str());
   }
-  std::printf("%zu realisations in %.1f s; results in %s\n", runs, wall_s, out.string().c_str());
   // Measurements that did not reach the tracker whole are reported, once per run.
   for (const auto& s : summaries) {
     if (s.rejected_updates > 0 || s.degenerate_pulses > 0) {

@@ -1,0 +1,36 @@
+# The Python module `infosched` (issue 16), built when pybind11 is found
+# (Debian: pybind11-dev, python3-pybind11). In the build tree it sits in
+# <build>/python, importable with PYTHONPATH=<build>/python; the tests there
+# run under ctest with pytest (python3-pytest).
+find_package(Python3 COMPONENTS Interpreter Development.Module)
+find_package(pybind11 CONFIG QUIET)
+if(NOT pybind11_FOUND OR NOT Python3_Development.Module_FOUND)
+  message(STATUS "infosched: Python module off (pybind11 or the Python headers not found)")
+  return()
+endif()
+message(STATUS "infosched: Python module on (pybind11 ${pybind11_VERSION})")
+# One process: the single-process group of a build without MPI.
+pybind11_add_module(infosched_python MODULE infosched_module.cpp evaluation_bindings.cpp
+                    ${PROJECT_SOURCE_DIR}/framework/cli/process_group_single.cpp)
+set_target_properties(infosched_python PROPERTIES
+  OUTPUT_NAME infosched
+  LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/python
+  BUILD_RPATH "${PROJECT_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}"
+  INSTALL_RPATH "$ORIGIN/../../..")
+target_link_libraries(infosched_python PRIVATE infosched_commands infosched_warnings)
+# Installed next to the interpreter's other packages under the prefix.
+set(INFOSCHED_PYTHON_INSTALL_DIR ${CMAKE_INSTALL_LIBDIR}/python3/dist-packages)
+install(TARGETS infosched_python LIBRARY DESTINATION ${INFOSCHED_PYTHON_INSTALL_DIR})
+
+if(INFOSCHED_BUILD_TESTS)
+  execute_process(COMMAND ${Python3_EXECUTABLE} -c "import pytest, numpy" RESULT_VARIABLE no_pytest OUTPUT_QUIET ERROR_QUIET)
+  if(no_pytest EQUAL 0)
+    add_test(NAME python.pytest
+             COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/tests)
+    set_tests_properties(python.pytest PROPERTIES
+      ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;INFOSCHED_BIN=${PROJECT_BINARY_DIR}/${CMAKE_INSTALL_BINDIR}/infosched;INFOSCHED_SOURCE_DIR=${PROJECT_SOURCE_DIR}"
+      TIMEOUT 300)
+  else()
+    message(STATUS "infosched: Python tests off (python3-pytest or numpy not found)")
+  endif()
+endif()

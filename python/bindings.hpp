@@ -1,0 +1,11 @@
+#pragma once
+// The parts of the Python module, each registering its functions.
+
+#include <pybind11/pybind11.h>
+
+namespace infosched::python {
+
+// Reward, Sensor, Platform, Belief, rewards(), best().
+void bind_evaluation(pybind11::module_& m);
+
+}  // namespace infosched::python

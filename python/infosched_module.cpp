@@ -1,0 +1,186 @@
+// The Python module `infosched` (pybind11): the program's commands as
+// functions, for notebooks and scripts. Each calls the same code as the CLI
+// (the infosched_commands library), so a config error reads the same and a
+// run's summary is the CLI's to the last digit.
+
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <atomic>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <thread>
+
+#include "bindings.hpp"
+#include "commands.hpp"
+#include "infosched/config/reward_case.hpp"
+#include "infosched/errors.hpp"
+#include "infosched/math/random.hpp"
+#include "infosched/version.hpp"
+
+namespace py = pybind11;
+namespace fs = std::filesystem;
+
+namespace infosched::python {
+
+namespace {
+
+py::object json_loads(const std::string& text) { return py::module_::import("json").attr("loads")(text); }
+
+std::string read_text(const fs::path& file) {
+  std::ifstream in(file);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// A CSV the run wrote, as a numpy structured array (one field per column).
+py::object read_table(const fs::path& file) {
+  return py::module_::import("numpy").attr("genfromtxt")(file.string(), py::arg("delimiter") = ",",
+                                                         py::arg("names") = true, py::arg("dtype") = py::none(),
+                                                         py::arg("encoding") = "utf-8");
+}
+
+py::dict validate(const std::string& path) {
+  PluginRegistry registry = cli::default_registry();
+  const ExperimentConfig config = load_experiment_config(path, registry);
+  instantiate_plugins(config);
+  py::list policies;
+  for (const auto& p : config.policies) policies.append(p.name);
+  py::dict out;
+  out["config"] = path;
+  out["platforms"] = config.platforms.size();
+  out["policies"] = policies;
+  out["realisations"] = config.experiment.realisations;
+  out["seed"] = config.experiment.seed;
+  return out;
+}
+
+py::dict run(const std::string& config, int runs, int threads, long long seed, const std::string& out,
+             const std::vector<std::string>& policies, bool resume) {
+  cli::RunOptions o;
+  o.config = config;
+  o.runs = runs;
+  o.threads = threads;
+  o.seed = seed;
+  o.policies = policies;
+  o.resume = resume;
+  o.plot = false;
+  o.quiet = true;
+  o.out = out;
+  if (o.out.empty()) {
+    // The config's output_dir, as the CLI; resolved here to read back.
+    PluginRegistry registry = cli::default_registry();
+    o.out = load_experiment_config(config, registry).experiment.output_dir.string();
+  }
+  // Ctrl-C: Python's handler only sets a flag; the thread that called run()
+  // (which runs realisations too) takes the GIL between realisations to
+  // ask whether a signal arrived, and every thread then stops starting new
+  // ones. The records written so far stay, for resume=True.
+  const std::thread::id caller = std::this_thread::get_id();
+  std::atomic<bool> interrupted{false};
+  o.stop_requested = [&] {
+    if (!interrupted && std::this_thread::get_id() == caller) {
+      py::gil_scoped_acquire gil;
+      if (PyErr_CheckSignals() != 0) interrupted = true;
+    }
+    return interrupted.load();
+  };
+  try {
+    py::gil_scoped_release released;
+    cli::run_experiment(o);
+  } catch (const cli::RunInterrupted&) {
+    throw py::error_already_set();  // the KeyboardInterrupt PyErr_CheckSignals raised
+  }
+  const fs::path dir(o.out);
+  py::dict result;
+  result["out"] = dir.string();
+  result["summary"] = json_loads(read_text(dir / "summary.json"));
+  result["timeseries"] = read_table(dir / "timeseries.csv");
+  result["runs"] = read_table(dir / "runs.csv");
+  return result;
+}
+
+py::object plugins() { return json_loads(cli::plugins_json().dump()); }
+
+py::list describe(const std::string& name) {
+  py::list matches;
+  for (const auto& p : plugins()) {
+    if (p["name"].cast<std::string>() == name) matches.append(p);
+  }
+  if (matches.empty()) {
+    throw py::key_error("no plugin named '" + name + "' (infosched.plugins() lists them)");
+  }
+  return matches;
+}
+
+py::dict reward_case(const std::string& path) {
+  PluginRegistry registry = cli::default_registry();
+  const RewardCase c = load_reward_case(path, registry);
+  auto rng = make_keyed_generator(c.seed);
+  py::list rewards, errors;
+  for (const auto& plan : c.actions) {
+    const RewardEstimate e = c.reward->evaluate(c.belief, plan, rng);
+    rewards.append(e.value);
+    errors.append(e.std_error);
+  }
+  py::dict out;
+  out["rewards"] = rewards;
+  out["std_errors"] = errors;
+  return out;
+}
+
+}  // namespace
+
+}  // namespace infosched::python
+
+PYBIND11_MODULE(infosched, m) {
+  using namespace infosched;
+  using namespace infosched::python;
+  m.doc() = "infosched: information-driven scheduling and control of passive sensors";
+  m.attr("__version__") = library_version();
+
+  // Errors: ConfigError carries where the problem is (file, line, column,
+  // key_path) and what (problem); the others are infosched.Error.
+  static py::exception<Error> error(m, "Error");
+  static py::exception<ConfigError> config_error(m, "ConfigError", error.ptr());
+  static py::exception<PluginError> plugin_error(m, "PluginError", error.ptr());
+  py::register_exception_translator([](std::exception_ptr p) {
+    try {
+      if (p) std::rethrow_exception(p);
+    } catch (const ConfigError& e) {
+      PyObject* type = config_error.ptr();
+      py::object value = py::reinterpret_borrow<py::object>(type)(e.what());
+      value.attr("file") = e.where().file;
+      value.attr("line") = e.where().line;
+      value.attr("column") = e.where().column;
+      value.attr("key_path") = e.where().key_path;
+      value.attr("problem") = e.problem();
+      PyErr_SetObject(type, value.ptr());
+    } catch (const PluginError& e) {
+      plugin_error(e.what());
+    } catch (const Error& e) {
+      error(e.what());
+    }
+  });
+
+  m.def("validate", &validate, py::arg("path"),
+        "Check an experiment config without running it, as `infosched validate`.\n\n"
+        "Returns {config, platforms, policies, realisations, seed}; raises infosched.ConfigError\n"
+        "(with .file, .line, .column, .key_path, .problem) on a bad config.");
+  m.def("run", &run, py::arg("config"), py::arg("runs") = 0, py::arg("threads") = 0, py::arg("seed") = -1,
+        py::arg("out") = "", py::arg("policies") = std::vector<std::string>{}, py::arg("resume") = false,
+        "Run every policy of a config over Monte Carlo realisations, as `infosched run --no-plot`.\n\n"
+        "runs, threads, seed: 0 / 0 / -1 take the config's. out: the output directory (default:\n"
+        "the config's output_dir), which holds the same files as the CLI's. Returns\n"
+        "{out, summary (summary.json as a dict), timeseries and runs (numpy structured arrays of\n"
+        "timeseries.csv and runs.csv)}. The GIL is released while it runs; Ctrl-C stops it after the\n"
+        "realisations under way (KeyboardInterrupt), and resume=True carries on from their records.");
+  m.def("plugins", &plugins, "Every loadable plugin with its parameters, as `infosched plugins list --json`.");
+  m.def("describe", &describe, py::arg("name"),
+        "The plugins named `name` (one per kind), with their parameters, as `infosched plugins describe`.");
+  m.def("reward_case", &reward_case, py::arg("path"),
+        "Evaluate a reward case file, as `infosched reward CASE.json`: {rewards, std_errors}.");
+  bind_evaluation(m);
+}
