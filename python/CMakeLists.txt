@@ -16,7 +16,7 @@ set_target_properties(infosched_python PROPERTIES
   OUTPUT_NAME infosched
   LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/python
   BUILD_RPATH "${PROJECT_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}"
-  INSTALL_RPATH "$ORIGIN/../../..")
+  INSTALL_RPATH "$ORIGIN/../..")
 target_link_libraries(infosched_python PRIVATE infosched_commands infosched_warnings)
 # Installed next to the interpreter's other packages under the prefix.
 set(INFOSCHED_PYTHON_INSTALL_DIR ${CMAKE_INSTALL_LIBDIR}/python3/dist-packages)
