@@ -115,20 +115,9 @@ py::list describe(const std::string& name) {
   return matches;
 }
 
-py::dict reward_case(const std::string& path) {
+py::object reward_case(const std::string& path) {
   PluginRegistry registry = cli::default_registry();
-  const RewardCase c = load_reward_case(path, registry);
-  auto rng = make_keyed_generator(c.seed);
-  py::list rewards, errors;
-  for (const auto& plan : c.actions) {
-    const RewardEstimate e = c.reward->evaluate(c.belief, plan, rng);
-    rewards.append(e.value);
-    errors.append(e.std_error);
-  }
-  py::dict out;
-  out["rewards"] = rewards;
-  out["std_errors"] = errors;
-  return out;
+  return json_loads(cli::evaluate_reward_case(load_reward_case(path, registry)).dump());
 }
 
 }  // namespace
@@ -181,6 +170,7 @@ PYBIND11_MODULE(infosched, m) {
   m.def("describe", &describe, py::arg("name"),
         "The plugins named `name` (one per kind), with their parameters, as `infosched plugins describe`.");
   m.def("reward_case", &reward_case, py::arg("path"),
-        "Evaluate a reward case file, as `infosched reward CASE.json`: {rewards, std_errors}.");
+        "Evaluate a reward case file, as `infosched reward CASE.json`: {rewards, std_errors}, and\n"
+        "with top_k in the case the best joint actions (top).");
   bind_evaluation(m);
 }

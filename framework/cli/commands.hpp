@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "infosched/config/experiment_config.hpp"
+#include "infosched/config/reward_case.hpp"
 #include "infosched/errors.hpp"
 #include "infosched/plugin/plugin_registry.hpp"
 #include "infosched/policy/policy.hpp"
@@ -61,6 +62,10 @@ struct RunInterrupted : Error {
   using Error::Error;
 };
 int run_experiment(const RunOptions& options);
+
+// `infosched reward`'s output for a case: {rewards, std_errors} in the order
+// of its joint actions, and with top_k the best ones (index, reward, action).
+nlohmann::json evaluate_reward_case(const RewardCase& c);
 
 // Every loadable plugin with its parameter schema, as `plugins list --json`
 // prints it.

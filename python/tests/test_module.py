@@ -133,3 +133,20 @@ def test_ctrl_c_stops_a_run_cleanly_and_it_resumes(tmp_path):
     done = len(os.listdir(records))
     assert 4 <= done < 2000
     assert not os.path.exists(os.path.join(out, "summary.json"))
+
+
+def test_reward_case_with_action_spaces_and_top_k_equals_the_cli(tmp_path):
+    case = {
+        "reward": {"plugin": "kl"}, "lookahead_s": 2,
+        "belief": {"hypotheses": [{"probability": 1, "targets": [
+            {"components": [{"mean": [2000, 10, 1500, -5], "std": [30, 5, 30, 5]}]}]}]},
+        "platforms": [{"position": [0, 0], "max_speed_mps": 30, "sensors": [{"plugin": "aoa"}]},
+                      {"position": [500, -300], "max_speed_mps": 30, "sensors": [{"plugin": "aoa"}]}],
+        "action_spaces": [{"velocities": {"directions": 8, "speeds": 3}}] * 2,
+        "top_k": 4,
+    }
+    path = write(tmp_path, "spaces.json", json.dumps(case))
+    py = infosched.reward_case(path)
+    cli = json.loads(subprocess.run([BIN, "reward", path], check=True, capture_output=True, text=True).stdout)
+    assert py == cli
+    assert len(py["rewards"]) == 625 and len(py["top"]) == 4

@@ -191,6 +191,11 @@ cli_test(reward_misspelt_key 2 "lookahead_typo\\.json:[0-9]+:[0-9]+: lookahead_s
 add_test(NAME cli.reward_case_mutations
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/reward_case_mutations.py $<TARGET_FILE:infosched>
           ${CASES}/bearing_case.json ${CMAKE_CURRENT_BINARY_DIR}/reward_mutations)
+# Per-platform action spaces, top_k, silent platforms and covariance
+# shorthands against the same case written out in full.
+add_test(NAME cli.reward_case_spaces
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/reward_case_spaces.py $<TARGET_FILE:infosched>
+          ${CMAKE_CURRENT_BINARY_DIR}/reward_spaces)
 cli_test(reward_missing_file 2 "nowhere\\.json: no such file" ARGS reward ${CASES}/nowhere.json)
 
 # Interrupting a run and resuming it gives the uninterrupted run's figures.

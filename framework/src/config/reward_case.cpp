@@ -1,10 +1,12 @@
 #include "infosched/config/reward_case.hpp"
 
 #include <cmath>
+#include <optional>
 #include <string>
 
 #include "config/config_node.hpp"
 #include "config/shared_readers.hpp"
+#include "infosched/policy/policy.hpp"
 #include "infosched/tracking/ukf_update.hpp"
 
 namespace infosched {
@@ -16,6 +18,8 @@ namespace {
 // Tolerance on probabilities and weights that must sum to one: rounding in a
 // file written with a few digits, not a different belief.
 constexpr double kSumTolerance = 1e-6;
+// Joint actions an action_spaces product may hold (memory, not a model limit).
+constexpr std::size_t kMaxJointActions = 10'000'000;
 
 void read_belief(const ConfigNode& root, RewardCase& out) {
   const ConfigNode belief = root.require("belief");
@@ -75,17 +79,19 @@ void read_platforms(const ConfigNode& root, PluginRegistry& registry, const std:
   if (nodes.empty()) platforms.fail("give at least one platform");
   for (const auto& node : nodes) {
     node.expect_map();
-    node.allow_keys({"position", "sensors"});
+    node.allow_keys({"position", "max_speed_mps", "sensors"});
     const ConfigNode position = node.require("position");
     const auto xy = position.as_real_list();
     if (xy.size() != 2) position.fail("expected [x, y] in metres");
     RewardCase::Platform platform;
     platform.position = {xy[0], xy[1]};
+    platform.max_speed_mps = node.real("max_speed_mps", 0.0, 0.0, 1e6);
     const ConfigNode sensors = node.require("sensors");
     for (const auto& s : sensors.items()) {
       const PluginReference ref = config::read_plugin_reference(s, PluginKind::kSensor, registry, base);
       try {
         platform.sensors.push_back(PluginRegistry::create_sensor(ref.plugin, ref.parameters));
+        platform.sensor_names.push_back(ref.plugin.descriptor->name);
       } catch (const PluginError& e) {
         s.fail(e.what());
       }
@@ -95,20 +101,31 @@ void read_platforms(const ConfigNode& root, PluginRegistry& registry, const std:
   }
 }
 
+// A platform's measurement at the end of the look-ahead: sensor `sensor`
+// with `setting`, the platform moved at `velocity`.
+PlannedMeasurement planned(const RewardCase& c, std::size_t j, int sensor, SensorSetting setting, Vector2 velocity) {
+  PlannedMeasurement m;
+  m.platform = static_cast<int>(j);
+  m.sensor = sensor;
+  m.model = c.platforms[j].sensors[static_cast<std::size_t>(sensor)].get();
+  m.setting = setting;
+  m.pose.velocity = velocity;
+  m.pose.position = c.platforms[j].position + velocity * c.lookahead_s;
+  m.pose.time_s = c.lookahead_s;
+  return m;
+}
+
 PlannedMeasurement read_platform_action(const ConfigNode& a, const RewardCase& c, std::size_t j) {
   a.expect_map();
   a.allow_keys({"sensor", "setting", "velocity"});
   const RewardCase::Platform& platform = c.platforms[j];
-  PlannedMeasurement m;
-  m.platform = static_cast<int>(j);
-  m.sensor = static_cast<int>(a.integer("sensor", 0, 0, static_cast<std::int64_t>(platform.sensors.size()) - 1));
-  m.model = platform.sensors[static_cast<std::size_t>(m.sensor)].get();
-  const auto specs = m.model->settings();
+  const int sensor = static_cast<int>(a.integer("sensor", 0, 0, static_cast<std::int64_t>(platform.sensors.size()) - 1));
+  const auto specs = platform.sensors[static_cast<std::size_t>(sensor)]->settings();
   const auto setting = a.get("setting");
-  if (setting) config::check_setting_names(*setting, specs, "sensor " + std::to_string(m.sensor));
+  if (setting) config::check_setting_names(*setting, specs, "sensor " + std::to_string(sensor));
+  SensorSetting values;
   for (const auto& spec : specs) {
-    m.setting.push_back(setting ? setting->real(spec.name, spec.default_value, spec.min, spec.max)
-                                : spec.default_value);
+    values.push_back(setting ? setting->real(spec.name, spec.default_value, spec.min, spec.max) : spec.default_value);
   }
   Vector2 velocity = Vector2::Zero();
   if (const auto v = a.get("velocity")) {
@@ -116,17 +133,113 @@ PlannedMeasurement read_platform_action(const ConfigNode& a, const RewardCase& c
     if (xy.size() != 2) v->fail("expected [vx, vy] in m/s");
     velocity = {xy[0], xy[1]};
   }
-  m.pose.velocity = velocity;
-  m.pose.position = platform.position + velocity * c.lookahead_s;
-  m.pose.time_s = c.lookahead_s;
-  return m;
+  return planned(c, j, sensor, values, velocity);
+}
+
+// The values of one setting in an action space: a list, or {count: n} for n
+// evenly spaced values over [min, max) (as in the experiment config).
+std::vector<double> read_space_values(const ConfigNode& node, const SettingSpec& spec) {
+  std::vector<double> values;
+  if (node.is_map()) {
+    node.allow_keys({"count"});
+    const auto count = node.integer("count", 1, 1, 10000);
+    for (std::int64_t i = 0; i < count; ++i) {
+      values.push_back(spec.min + (spec.max - spec.min) * static_cast<double>(i) / static_cast<double>(count));
+    }
+    return values;
+  }
+  values = node.as_real_list();
+  if (values.empty()) node.fail("give at least one value");
+  for (const double v : values) {
+    if (v < spec.min || v > spec.max) {
+      node.fail(spec.name + " = " + std::to_string(v) + " is outside [" + std::to_string(spec.min) + ", " +
+                std::to_string(spec.max) + "] (" + spec.unit + ")");
+    }
+  }
+  return values;
+}
+
+// One platform's choices: null (it takes no measurement), or {sensors: [i],
+// settings: {plugin: {setting: values}}, velocities: [[vx, vy], ...] or
+// {directions, speeds} (needs the platform's max_speed_mps)}; the product of
+// sensor settings and velocities. nullopt stands for no measurement.
+std::vector<std::optional<PlannedMeasurement>> read_platform_space(const ConfigNode& s, const RewardCase& c,
+                                                                    std::size_t j) {
+  if (s.is_null()) return {std::nullopt};
+  s.expect_map();
+  s.allow_keys({"sensors", "settings", "velocities"});
+  const RewardCase::Platform& platform = c.platforms[j];
+  std::vector<std::int64_t> sensors{0};
+  if (auto list = s.get("sensors")) {
+    sensors.clear();
+    for (const auto& item : list->items()) {
+      const auto i = item.as_integer();
+      if (i < 0 || i >= static_cast<std::int64_t>(platform.sensors.size())) {
+        item.fail("platform " + std::to_string(j) + " has sensors 0 to " + std::to_string(platform.sensors.size() - 1));
+      }
+      sensors.push_back(i);
+    }
+    if (sensors.empty()) list->fail("give at least one sensor index (or null for a platform that takes no measurement)");
+  }
+  const auto settings = s.get("settings");
+  if (settings) {
+    settings->expect_map();
+    std::vector<std::string> allowed = platform.sensor_names;
+    settings->allow_keys(allowed);
+  }
+  std::vector<Vector2> velocities{Vector2::Zero()};
+  if (auto v = s.get("velocities")) {
+    if (v->is_map()) {
+      v->allow_keys({"directions", "speeds"});
+      if (!(platform.max_speed_mps > 0.0)) v->fail("a velocity grid needs the platform's max_speed_mps");
+      velocities = velocity_grid(static_cast<int>(v->integer("directions", 8, 1, 1000)),
+                                 static_cast<int>(v->integer("speeds", 1, 1, 1000)), platform.max_speed_mps);
+      velocities.insert(velocities.begin(), Vector2::Zero());  // standing still is a choice too
+    } else {
+      velocities.clear();
+      for (const auto& item : v->items()) {
+        const auto xy = item.as_real_list();
+        if (xy.size() != 2) item.fail("expected [vx, vy] in m/s");
+        velocities.emplace_back(xy[0], xy[1]);
+      }
+      if (velocities.empty()) v->fail("give at least one velocity");
+    }
+  }
+  std::vector<std::optional<PlannedMeasurement>> out;
+  for (const auto sensor : sensors) {
+    const auto specs = platform.sensors[static_cast<std::size_t>(sensor)]->settings();
+    const std::optional<ConfigNode> own =
+        settings ? settings->get(platform.sensor_names[static_cast<std::size_t>(sensor)]) : std::nullopt;
+    if (own) config::check_setting_names(*own, specs, "sensor '" + platform.sensor_names[static_cast<std::size_t>(sensor)] + "'");
+    std::vector<SensorSetting> combos{SensorSetting{}};
+    for (const auto& spec : specs) {
+      std::vector<double> values{spec.default_value};
+      if (own) {
+        if (auto v = own->get(spec.name)) values = read_space_values(*v, spec);
+      }
+      std::vector<SensorSetting> next;
+      for (const auto& base : combos) {
+        for (const double v : values) {
+          SensorSetting with = base;
+          with.push_back(v);
+          next.push_back(with);
+        }
+      }
+      combos = std::move(next);
+    }
+    for (const auto& setting : combos) {
+      for (const auto& velocity : velocities) out.emplace_back(planned(c, j, static_cast<int>(sensor), setting, velocity));
+    }
+  }
+  return out;
 }
 
 }  // namespace
 
 RewardCase load_reward_case(const std::filesystem::path& file, PluginRegistry& registry) {
   const ConfigNode root = ConfigNode::load_file(file);
-  root.allow_keys({"reward", "lookahead_s", "process_noise", "belief", "platforms", "actions", "seed"});
+  root.allow_keys({"reward", "lookahead_s", "process_noise", "belief", "platforms", "actions", "action_spaces",
+                   "top_k", "seed"});
   const std::filesystem::path base = file.parent_path();
   RewardCase out;
   const PluginReference reward = config::read_plugin_reference(root.require("reward"), PluginKind::kReward,
@@ -141,19 +254,59 @@ RewardCase load_reward_case(const std::filesystem::path& file, PluginRegistry& r
   out.seed = static_cast<std::uint64_t>(root.integer("seed", 1, 0));
   read_belief(root, out);
   read_platforms(root, registry, base, out);
-  const ConfigNode actions = root.require("actions");
-  const auto joint_actions = actions.items();
-  if (joint_actions.empty()) actions.fail("give at least one joint action");
-  for (const auto& joint : joint_actions) {
-    const auto per_platform = joint.items();
-    if (per_platform.size() != out.platforms.size()) {
-      joint.fail("expected one entry per platform (" + std::to_string(out.platforms.size()) + "), got " +
-                 std::to_string(per_platform.size()));
-    }
-    std::vector<PlannedMeasurement> plan;
-    for (std::size_t j = 0; j < per_platform.size(); ++j) plan.push_back(read_platform_action(per_platform[j], out, j));
-    out.actions.push_back(std::move(plan));
+  const auto actions = root.get("actions"), spaces = root.get("action_spaces");
+  if (actions && spaces) spaces->fail("give actions or action_spaces, not both");
+  if (!actions && !spaces) {
+    SourceLocation where = root.where();
+    where.key_path = "actions";
+    throw ConfigError(where, "missing required key 'actions' (a list of joint actions), or give action_spaces (one "
+                             "per platform; every joint action of their product is scored)");
   }
+  if (actions) {
+    const auto joint_actions = actions->items();
+    if (joint_actions.empty()) actions->fail("give at least one joint action");
+    for (const auto& joint : joint_actions) {
+      const auto per_platform = joint.items();
+      if (per_platform.size() != out.platforms.size()) {
+        joint.fail("expected one entry per platform (" + std::to_string(out.platforms.size()) + "), got " +
+                   std::to_string(per_platform.size()));
+      }
+      std::vector<PlannedMeasurement> plan;
+      for (std::size_t j = 0; j < per_platform.size(); ++j) {
+        if (per_platform[j].is_null()) continue;  // it takes no measurement
+        plan.push_back(read_platform_action(per_platform[j], out, j));
+      }
+      out.actions.push_back(std::move(plan));
+    }
+  } else {
+    const auto per_platform = spaces->items();
+    if (per_platform.size() != out.platforms.size()) {
+      spaces->fail("expected one action space per platform (" + std::to_string(out.platforms.size()) + "), got " +
+                   std::to_string(per_platform.size()));
+    }
+    std::vector<std::vector<std::optional<PlannedMeasurement>>> choices;
+    std::size_t total = 1;
+    for (std::size_t j = 0; j < per_platform.size(); ++j) {
+      choices.push_back(read_platform_space(per_platform[j], out, j));
+      total *= choices.back().size();
+      if (total > kMaxJointActions) {
+        spaces->fail("the product of the action spaces has more than " + std::to_string(kMaxJointActions) +
+                     " joint actions");
+      }
+    }
+    for (std::size_t a = 0; a < total; ++a) {
+      std::vector<PlannedMeasurement> plan;
+      std::size_t rest = a, stride = total;
+      for (std::size_t j = 0; j < choices.size(); ++j) {  // the last platform varies fastest
+        stride /= choices[j].size();
+        const auto& choice = choices[j][rest / stride];
+        rest %= stride;
+        if (choice) plan.push_back(*choice);
+      }
+      out.actions.push_back(std::move(plan));
+    }
+  }
+  out.top_k = static_cast<std::size_t>(root.integer("top_k", 0, 0, 1000000));
   return out;
 }
 

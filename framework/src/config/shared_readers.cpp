@@ -1,6 +1,7 @@
 #include "config/shared_readers.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 #include "infosched/math/spd.hpp"
 #include "infosched/util/suggest.hpp"
@@ -49,15 +50,33 @@ GaussianComponent read_gaussian(const ConfigNode& c, double weight) {
   const auto mean = c.require("mean").as_real_list();
   if (mean.size() != 4) c.require("mean").fail("expected [x, vx, y, vy]");
   g.mean << mean[0], mean[1], mean[2], mean[3];
-  const ConfigNode cov = c.require("covariance");
-  const auto rows = cov.items();
-  if (rows.size() != 4) cov.fail("expected a 4x4 matrix (a list of 4 rows)");
-  for (int i = 0; i < 4; ++i) {
-    const auto row = rows[static_cast<std::size_t>(i)].as_real_list();
-    if (row.size() != 4) rows[static_cast<std::size_t>(i)].fail("expected 4 numbers");
-    for (int j = 0; j < 4; ++j) g.covariance(i, j) = row[static_cast<std::size_t>(j)];
+  // The covariance in full, or its diagonal as standard deviations or
+  // variances (uncorrelated coordinates).
+  const auto cov_node = c.get("covariance"), std_node = c.get("std"), var_node = c.get("variance");
+  if ((cov_node ? 1 : 0) + (std_node ? 1 : 0) + (var_node ? 1 : 0) != 1) {
+    c.fail("give exactly one of covariance (4x4), std ([x, vx, y, vy] standard deviations) or variance (the diagonal)");
   }
-  if (!is_symmetric_positive_definite(g.covariance)) cov.fail("must be symmetric positive definite");
+  if (cov_node) {
+    const ConfigNode& cov = *cov_node;
+    const auto rows = cov.items();
+    if (rows.size() != 4) cov.fail("expected a 4x4 matrix (a list of 4 rows)");
+    for (int i = 0; i < 4; ++i) {
+      const auto row = rows[static_cast<std::size_t>(i)].as_real_list();
+      if (row.size() != 4) rows[static_cast<std::size_t>(i)].fail("expected 4 numbers");
+      for (int j = 0; j < 4; ++j) g.covariance(i, j) = row[static_cast<std::size_t>(j)];
+    }
+    if (!is_symmetric_positive_definite(g.covariance)) cov.fail("must be symmetric positive definite");
+  } else {
+    const ConfigNode& diagonal = std_node ? *std_node : *var_node;
+    const auto d = diagonal.as_real_list();
+    if (d.size() != 4) diagonal.fail("expected 4 numbers [x, vx, y, vy]");
+    g.covariance.setZero();
+    for (int i = 0; i < 4; ++i) {
+      const double v = d[static_cast<std::size_t>(i)];
+      if (!(v > 0.0) || !std::isfinite(v)) diagonal.fail("every entry must be finite and > 0");
+      g.covariance(i, i) = std_node ? v * v : v;
+    }
+  }
   return g;
 }
 
@@ -65,7 +84,7 @@ std::vector<GaussianComponent> read_components(const ConfigNode& components) {
   std::vector<GaussianComponent> out;
   for (const auto& c : components.items()) {
     c.expect_map();
-    c.allow_keys({"weight", "mean", "covariance"});
+    c.allow_keys({"weight", "mean", "covariance", "std", "variance"});
     out.push_back(read_gaussian(c, c.real("weight", 1.0, 0.0)));
   }
   if (out.empty()) components.fail("give at least one component");
@@ -78,7 +97,7 @@ GaussianMixture read_mixture(const ConfigNode& node) {
     node.allow_keys({"components"});
     return GaussianMixture(read_components(*components));
   }
-  node.allow_keys({"mean", "covariance"});
+  node.allow_keys({"mean", "covariance", "std", "variance"});
   return GaussianMixture({read_gaussian(node, 1.0)});
 }
 

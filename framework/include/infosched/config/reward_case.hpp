@@ -22,6 +22,8 @@ namespace infosched {
 struct RewardCase {
   struct Platform {
     Vector2 position = Vector2::Zero();
+    double max_speed_mps = 0.0;  // for a velocity grid in action_spaces; 0: none given
+    std::vector<std::string> sensor_names;  // the plugins' names
     std::vector<std::shared_ptr<const SensorModel>> sensors;
   };
   std::shared_ptr<Reward> reward;
@@ -30,9 +32,13 @@ struct RewardCase {
   // Predicted to lookahead_s; weights P(theta) w e / sum(e) (belief_view.hpp).
   BeliefView belief;
   std::vector<Platform> platforms;
-  // One plan per joint action; the models point into `platforms`.
+  // One plan per joint action, from `actions` or the product of
+  // `action_spaces` (the last platform varying fastest); a platform that
+  // takes no measurement in a joint action has no entry in its plan. The
+  // models point into `platforms`.
   std::vector<std::vector<PlannedMeasurement>> actions;
   std::uint64_t seed = 1;
+  std::size_t top_k = 0;  // 0: no ranking in the output
 };
 
 // Plugins are resolved in `registry` (library paths relative to the file).
