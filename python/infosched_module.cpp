@@ -17,6 +17,8 @@
 #include "infosched/config/reward_case.hpp"
 #include "infosched/errors.hpp"
 #include "infosched/math/random.hpp"
+#include "infosched/metrics/metric_option_keys.hpp"
+#include "infosched/tracking/tracker_option_keys.hpp"
 #include "infosched/version.hpp"
 
 namespace py = pybind11;
@@ -54,6 +56,51 @@ py::dict validate(const std::string& path) {
   out["policies"] = policies;
   out["realisations"] = config.experiment.realisations;
   out["seed"] = config.experiment.seed;
+  return out;
+}
+
+py::object value_object(const ParameterValue& v) {
+  return std::visit([](const auto& x) -> py::object { return py::cast(x); }, v);
+}
+
+// The config as read and validated: what a run would use, defaults filled in.
+py::dict load_config(const std::string& path) {
+  PluginRegistry registry = cli::default_registry();
+  const ExperimentConfig config = load_experiment_config(path, registry);
+  instantiate_plugins(config);
+  const auto plugin = [](const PluginReference& r) {
+    py::dict params;
+    for (const auto& [name, value] : r.parameters.values()) params[py::str(name)] = value_object(value);
+    return py::dict(py::arg("plugin") = r.plugin.descriptor->name, py::arg("params") = params);
+  };
+  py::dict experiment(py::arg("name") = config.experiment.name, py::arg("realisations") = config.experiment.realisations,
+                      py::arg("seed") = config.experiment.seed, py::arg("threads") = config.experiment.threads,
+                      py::arg("output_dir") = config.experiment.output_dir.string());
+  py::list platforms;
+  for (const auto& p : config.platforms) {
+    py::list sensors;
+    for (const auto& s : p.sensors) {
+      py::dict sensor = plugin(s.model);
+      sensor["name"] = s.name;
+      sensor["false_alarm_rate_hz"] = s.false_alarm_rate_hz;
+      sensors.append(sensor);
+    }
+    platforms.append(py::dict(py::arg("name") = p.name, py::arg("sensors") = sensors));
+  }
+  py::list policies;
+  for (const auto& p : config.policies) {
+    py::dict policy(py::arg("name") = p.name, py::arg("search") = plugin(p.search),
+                    py::arg("lookahead_s") = p.lookahead_s, py::arg("stand_off_m") = p.stand_off_m);
+    policy["reward"] = p.reward ? py::object(plugin(*p.reward)) : py::object(py::none());
+    policies.append(policy);
+  }
+  // Every declared tracker and metrics option, by its config path.
+  py::dict tracker, metrics;
+  for (const auto& key : tracker_option_keys()) tracker[py::str(key.path())] = value_object(key.get(config.tracker));
+  for (const auto& key : metric_option_keys()) metrics[py::str(key.path())] = value_object(key.get(config.metrics));
+  py::dict out(py::arg("config") = path, py::arg("description") = config.description, py::arg("experiment") = experiment,
+               py::arg("platforms") = platforms, py::arg("policies") = policies, py::arg("tracker") = tracker,
+               py::arg("metrics") = metrics);
   return out;
 }
 
@@ -158,6 +205,10 @@ PYBIND11_MODULE(infosched, m) {
         "Check an experiment config without running it, as `infosched validate`.\n\n"
         "Returns {config, platforms, policies, realisations, seed}; raises infosched.ConfigError\n"
         "(with .file, .line, .column, .key_path, .problem) on a bad config.");
+  m.def("load_config", &load_config, py::arg("path"),
+        "Read and validate an experiment config as a run would: {config, description, experiment,\n"
+        "platforms, policies (plugins with their parameters, defaults filled in), tracker and\n"
+        "metrics (every option by its config path)}. Raises infosched.ConfigError like validate().");
   m.def("run", &run, py::arg("config"), py::arg("runs") = 0, py::arg("threads") = 0, py::arg("seed") = -1,
         py::arg("out") = "", py::arg("policies") = std::vector<std::string>{}, py::arg("resume") = false,
         "Run every policy of a config over Monte Carlo realisations, as `infosched run --no-plot`.\n\n"

@@ -150,3 +150,14 @@ def test_reward_case_with_action_spaces_and_top_k_equals_the_cli(tmp_path):
     cli = json.loads(subprocess.run([BIN, "reward", path], check=True, capture_output=True, text=True).stdout)
     assert py == cli
     assert len(py["rewards"]) == 625 and len(py["top"]) == 4
+
+
+def test_load_config_gives_what_a_run_uses_with_defaults_filled_in():
+    config = infosched.load_config(PAPER_A)
+    assert config["experiment"]["realisations"] == 200
+    assert [p["name"] for p in config["policies"]] == ["baseline", "S1", "S2", "random"]
+    s1 = config["platforms"][0]
+    assert s1["sensors"][0]["plugin"] == "aoa" and s1["sensors"][0]["params"]["sigma_deg"] == 3
+    assert s1["sensors"][0]["params"]["detection_probability"] == 1.0   # a default, filled in
+    assert config["tracker"]["split.max_pieces"] == 9
+    assert config["metrics"]["average_from_s"] == 10
