@@ -1,7 +1,9 @@
 # The Python module `infosched` (issue 16), built when pybind11 is found
 # (Debian: pybind11-dev, python3-pybind11). In the build tree it sits in
 # <build>/python, importable with PYTHONPATH=<build>/python; the tests there
-# run under ctest with pytest (python3-pytest).
+# run under ctest with pytest (python3-pytest). The asan preset leaves it out:
+# a sanitized extension cannot load into an interpreter built without the
+# sanitizer runtime.
 find_package(Python3 COMPONENTS Interpreter Development.Module)
 find_package(pybind11 CONFIG QUIET)
 if(NOT pybind11_FOUND OR NOT Python3_Development.Module_FOUND)
