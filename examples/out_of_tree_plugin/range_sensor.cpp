@@ -57,8 +57,7 @@ class RangeSensor final : public SensorModel {
 };
 
 std::vector<PluginDescriptor> plugins() {
-  ParameterSchema schema{kSigmaM};
-  for (auto& p : RangeDetectionModel::parameters()) schema.push_back(std::move(p));
+  ParameterSchema schema = RangeDetectionModel::parameters({kSigmaM});
   return {sensor_plugin<RangeSensor>("example_range", "0.2.0", "Example: range-only sensor", std::move(schema))};
 }
 }  // namespace

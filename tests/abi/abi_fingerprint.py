@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """The plugin ABI must change its number whenever what crosses the plugin
 boundary changes. Hashes every public header a plugin can reach from the
-plugin-facing entry headers (following #include "infosched/..."), with
+plugin-facing entry headers and the SDK list (following #include "infosched/..."), with
 comments and whitespace removed, and compares it with the hash recorded for
 the current INFOSCHED_PLUGIN_ABI_VERSION in tests/abi/fingerprint.txt.
 
@@ -29,8 +29,17 @@ def normalised(text):
     return " ".join(text.split())
 
 
+def sdk_headers(include_dir):
+    """Every header of the SDK list next to the include directory
+    (framework/sdk_headers.txt): a plugin may include any of them."""
+    listed = os.path.join(include_dir, os.pardir, "sdk_headers.txt")
+    if not os.path.exists(listed):
+        return []
+    return [line.strip() for line in open(listed) if line.strip() and not line.startswith("#")]
+
+
 def reachable(include_dir):
-    seen, todo = set(), list(ENTRY)
+    seen, todo = set(), list(ENTRY) + sdk_headers(include_dir)
     while todo:
         header = todo.pop()
         if header in seen:

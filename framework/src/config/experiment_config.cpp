@@ -182,29 +182,6 @@ MetricOptions read_metrics(const std::optional<ConfigNode>& node) {
   return m;
 }
 
-// The values of one setting: a list, or {count: n} for n evenly spaced values
-// over [min, max) of the setting's declared interval (e.g. q_phi orientations).
-std::vector<double> read_setting_values(const ConfigNode& node, const SettingSpec& spec) {
-  std::vector<double> values;
-  if (node.is_map()) {
-    node.allow_keys({"count"});
-    const auto count = node.integer("count", 1, 1, 10000);
-    for (std::int64_t i = 0; i < count; ++i) {
-      values.push_back(spec.min + (spec.max - spec.min) * static_cast<double>(i) / static_cast<double>(count));
-    }
-  } else {
-    values = node.as_real_list();
-    if (values.empty()) node.fail("give at least one value");
-  }
-  for (const double v : values) {
-    if (v < spec.min || v > spec.max) {
-      node.fail("value " + std::to_string(v) + " is outside " + spec.name + "'s range [" +
-                std::to_string(spec.min) + ", " + std::to_string(spec.max) + "] (" + spec.unit + ")");
-    }
-  }
-  return values;
-}
-
 PlatformChoices read_choices(const std::optional<ConfigNode>& node, const PlatformConfig& platform) {
   PlatformChoices choices;
   std::vector<std::string> sensor_names;
@@ -241,26 +218,9 @@ PlatformChoices read_choices(const std::optional<ConfigNode>& node, const Platfo
   }
   for (const int index : chosen) {
     const SensorConfig& sensor = platform.sensors[static_cast<std::size_t>(index)];
-    const auto specs = sensor.object->settings();
-    // Cartesian product of each declared setting's allowed values.
-    std::vector<SensorSetting> combos{SensorSetting{}};
     const std::optional<ConfigNode> own = settings ? settings->get(sensor.name) : std::nullopt;
-    if (own) config::check_setting_names(*own, specs, "sensor '" + sensor.name + "'");
-    for (const auto& spec : specs) {
-      std::vector<double> values{spec.default_value};
-      if (own) {
-        if (auto v = own->get(spec.name)) values = read_setting_values(*v, spec);
-      }
-      std::vector<SensorSetting> next;
-      for (const auto& base : combos) {
-        for (double v : values) {
-          SensorSetting s = base;
-          s.push_back(v);
-          next.push_back(s);
-        }
-      }
-      combos = std::move(next);
-    }
+    std::vector<SensorSetting> combos =
+        config::setting_combinations(own, sensor.object->settings(), "sensor '" + sensor.name + "'");
     choices.sensors.push_back(SensorChoice{index, std::move(combos)});
   }
   if (node) {

@@ -136,29 +136,6 @@ PlannedMeasurement read_platform_action(const ConfigNode& a, const RewardCase& c
   return planned(c, j, sensor, values, velocity);
 }
 
-// The values of one setting in an action space: a list, or {count: n} for n
-// evenly spaced values over [min, max) (as in the experiment config).
-std::vector<double> read_space_values(const ConfigNode& node, const SettingSpec& spec) {
-  std::vector<double> values;
-  if (node.is_map()) {
-    node.allow_keys({"count"});
-    const auto count = node.integer("count", 1, 1, 10000);
-    for (std::int64_t i = 0; i < count; ++i) {
-      values.push_back(spec.min + (spec.max - spec.min) * static_cast<double>(i) / static_cast<double>(count));
-    }
-    return values;
-  }
-  values = node.as_real_list();
-  if (values.empty()) node.fail("give at least one value");
-  for (const double v : values) {
-    if (v < spec.min || v > spec.max) {
-      node.fail(spec.name + " = " + std::to_string(v) + " is outside [" + std::to_string(spec.min) + ", " +
-                std::to_string(spec.max) + "] (" + spec.unit + ")");
-    }
-  }
-  return values;
-}
-
 // One platform's choices: null (it takes no measurement), or {sensors: [i],
 // settings: {plugin: {setting: values}}, velocities: [[vx, vy], ...] or
 // {directions, speeds} (needs the platform's max_speed_mps)}; the product of
@@ -207,26 +184,10 @@ std::vector<std::optional<PlannedMeasurement>> read_platform_space(const ConfigN
   }
   std::vector<std::optional<PlannedMeasurement>> out;
   for (const auto sensor : sensors) {
-    const auto specs = platform.sensors[static_cast<std::size_t>(sensor)]->settings();
-    const std::optional<ConfigNode> own =
-        settings ? settings->get(platform.sensor_names[static_cast<std::size_t>(sensor)]) : std::nullopt;
-    if (own) config::check_setting_names(*own, specs, "sensor '" + platform.sensor_names[static_cast<std::size_t>(sensor)] + "'");
-    std::vector<SensorSetting> combos{SensorSetting{}};
-    for (const auto& spec : specs) {
-      std::vector<double> values{spec.default_value};
-      if (own) {
-        if (auto v = own->get(spec.name)) values = read_space_values(*v, spec);
-      }
-      std::vector<SensorSetting> next;
-      for (const auto& base : combos) {
-        for (const double v : values) {
-          SensorSetting with = base;
-          with.push_back(v);
-          next.push_back(with);
-        }
-      }
-      combos = std::move(next);
-    }
+    const std::string& name = platform.sensor_names[static_cast<std::size_t>(sensor)];
+    const std::optional<ConfigNode> own = settings ? settings->get(name) : std::nullopt;
+    const std::vector<SensorSetting> combos = config::setting_combinations(
+        own, platform.sensors[static_cast<std::size_t>(sensor)]->settings(), "sensor '" + name + "'");
     for (const auto& setting : combos) {
       for (const auto& velocity : velocities) out.emplace_back(planned(c, j, static_cast<int>(sensor), setting, velocity));
     }

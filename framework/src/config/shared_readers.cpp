@@ -44,6 +44,55 @@ void check_setting_names(const ConfigNode& settings, std::span<const SettingSpec
   }
 }
 
+// The values of one setting: a list, or {count: n} for n evenly spaced values
+// over [min, max) of the setting's declared interval (e.g. q_phi orientations).
+namespace {
+
+std::vector<double> read_setting_values(const ConfigNode& node, const SettingSpec& spec) {
+  std::vector<double> values;
+  if (node.is_map()) {
+    node.allow_keys({"count"});
+    const auto count = node.integer("count", 1, 1, 10000);
+    for (std::int64_t i = 0; i < count; ++i) {
+      values.push_back(spec.min + (spec.max - spec.min) * static_cast<double>(i) / static_cast<double>(count));
+    }
+  } else {
+    values = node.as_real_list();
+    if (values.empty()) node.fail("give at least one value");
+  }
+  for (const double v : values) {
+    if (v < spec.min || v > spec.max) {
+      node.fail("value " + std::to_string(v) + " is outside " + spec.name + "'s range [" +
+                std::to_string(spec.min) + ", " + std::to_string(spec.max) + "] (" + spec.unit + ")");
+    }
+  }
+  return values;
+}
+
+}  // namespace
+
+std::vector<SensorSetting> setting_combinations(const std::optional<ConfigNode>& own,
+                                                std::span<const SettingSpec> specs, const std::string& sensor_label) {
+  if (own) check_setting_names(*own, specs, sensor_label);
+  std::vector<SensorSetting> combos{SensorSetting{}};
+  for (const auto& spec : specs) {
+    std::vector<double> values{spec.default_value};
+    if (own) {
+      if (auto v = own->get(spec.name)) values = read_setting_values(*v, spec);
+    }
+    std::vector<SensorSetting> next;
+    for (const auto& base : combos) {
+      for (const double v : values) {
+        SensorSetting with = base;
+        with.push_back(v);
+        next.push_back(with);
+      }
+    }
+    combos = std::move(next);
+  }
+  return combos;
+}
+
 GaussianComponent read_gaussian(const ConfigNode& c, double weight) {
   GaussianComponent g;
   g.weight = weight;

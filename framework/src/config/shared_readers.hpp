@@ -5,6 +5,7 @@
 
 #include <filesystem>
 #include <initializer_list>
+#include <optional>
 #include <span>
 #include <string_view>
 
@@ -28,8 +29,16 @@ PluginReference read_plugin_reference(const ConfigNode& node, PluginKind kind, P
 void check_setting_names(const ConfigNode& settings, std::span<const SettingSpec> specs,
                          const std::string& sensor_label);
 
-// `{mean: [x, vx, y, vy], covariance: 4x4}` with the given weight; the
-// covariance symmetric positive definite.
+// The settings of a sensor an action space offers: the Cartesian product of
+// each declared setting's values from `own` ({setting: [values] or {count: n}
+// for n evenly spaced over [min, max)}), its default where `own` (may be
+// absent) does not name it. Names are checked; values outside the declared
+// range fail.
+std::vector<SensorSetting> setting_combinations(const std::optional<ConfigNode>& own,
+                                                std::span<const SettingSpec> specs, const std::string& sensor_label);
+
+// `{mean: [x, vx, y, vy], covariance: 4x4}` (or `std` / `variance`, its
+// diagonal) with the given weight; the covariance symmetric positive definite.
 GaussianComponent read_gaussian(const ConfigNode& node, double weight);
 // A list of `{weight (default 1, >= 0), mean, covariance}`, at least one.
 std::vector<GaussianComponent> read_components(const ConfigNode& components);

@@ -32,6 +32,11 @@ RangeDetectionModel::RangeDetectionModel(const ParameterSet& p)
 
 ParameterSchema RangeDetectionModel::parameters() { return {kDetectionProbability, kHalfRangeM}; }
 
+ParameterSchema RangeDetectionModel::parameters(ParameterSchema own) {
+  for (auto& p : parameters()) own.push_back(std::move(p));
+  return own;
+}
+
 double RangeDetectionModel::at_range(double range_m) const {
   if (half_range_m_ <= 0.0) return detection_probability_;
   const double ratio = range_m / half_range_m_;

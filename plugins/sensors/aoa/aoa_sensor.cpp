@@ -156,8 +156,7 @@ class AoaSensor final : public SensorModel {
 };
 
 std::vector<PluginDescriptor> plugins() {
-  ParameterSchema schema{kSigmaDeg};
-  for (auto& p : RangeDetectionModel::parameters()) schema.push_back(std::move(p));
+  ParameterSchema schema = RangeDetectionModel::parameters({kSigmaDeg});
   return {sensor_plugin<AoaSensor>("aoa", "1.0.0", "Passive bearings (angle-of-arrival) receiver",
                                    std::move(schema))};
 }

@@ -79,8 +79,7 @@ class RangeRateSensor final : public SensorModel {
 };
 
 std::vector<PluginDescriptor> plugins() {
-  ParameterSchema schema{kSigmaMps, kMaxRateMps};
-  for (auto& p : RangeDetectionModel::parameters()) schema.push_back(std::move(p));
+  ParameterSchema schema = RangeDetectionModel::parameters({kSigmaMps, kMaxRateMps});
   return {sensor_plugin<RangeRateSensor>("range_rate", "1.0.0",
                                          "Range rate (Doppler/FDOA); updates tracks, does not start them",
                                          std::move(schema))};

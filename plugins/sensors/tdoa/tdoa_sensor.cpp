@@ -237,8 +237,7 @@ class TdoaSensor final : public SensorModel {
 };
 
 std::vector<PluginDescriptor> plugins() {
-  ParameterSchema schema{kSigmaNs, kHalfSeparationM, kSpeedOfLightMps};
-  for (auto& p : RangeDetectionModel::parameters()) schema.push_back(std::move(p));
+  ParameterSchema schema = RangeDetectionModel::parameters({kSigmaNs, kHalfSeparationM, kSpeedOfLightMps});
   return {sensor_plugin<TdoaSensor>("tdoa", "1.0.0",
                                     "Compound TDOA receiver: two sub-sensors, settable orientation",
                                     std::move(schema))};

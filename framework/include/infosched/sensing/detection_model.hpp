@@ -17,6 +17,8 @@ class RangeDetectionModel {
 
   // detection_probability and detection_half_range_m.
   static ParameterSchema parameters();
+  // A sensor's own parameters followed by those two: its whole schema.
+  static ParameterSchema parameters(ParameterSchema own);
 
   double at_range(double range_m) const;
   // d at_range / d range_m.
