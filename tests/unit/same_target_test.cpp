@@ -4,20 +4,13 @@
 #include <gtest/gtest.h>
 
 #include "infosched/tracking/same_target.hpp"
+#include "support/gaussian_track.hpp"
 
 namespace infosched {
 namespace {
 
-TrackPtr track(int id, double x, double y, double position_std) {
-  auto t = std::make_shared<Track>();
-  t->id = id;
-  GaussianComponent c;
-  c.weight = 1.0;
-  c.mean << x, 0.0, y, 0.0;
-  c.covariance = StateMatrix::Identity();
-  c.covariance(kX, kX) = c.covariance(kY, kY) = position_std * position_std;
-  t->density = GaussianMixture({c});
-  return t;
+TrackPtr track(int id, double x, double y, double position_std = 10.0, double existence = 1.0) {
+  return test_support::gaussian_track(id, x, y, position_std, existence);
 }
 
 TEST(SameTarget, MatchesByIdWhereverTheTrackIs) {

@@ -9,21 +9,13 @@
 
 #include "infosched/errors.hpp"
 #include "infosched/tracking/track_report.hpp"
+#include "support/gaussian_track.hpp"
 
 namespace infosched {
 namespace {
 
 TrackPtr track(int id, double x, double y, double position_std = 10.0, double existence = 1.0) {
-  auto t = std::make_shared<Track>();
-  t->id = id;
-  t->existence = existence;
-  GaussianComponent c;
-  c.weight = 1.0;
-  c.mean << x, 0.0, y, 0.0;
-  c.covariance = StateMatrix::Identity();
-  c.covariance(kX, kX) = c.covariance(kY, kY) = position_std * position_std;
-  t->density = GaussianMixture({c});
-  return t;
+  return test_support::gaussian_track(id, x, y, position_std, existence);
 }
 
 std::vector<int> labels(const std::vector<TrackEstimate>& estimates) {
