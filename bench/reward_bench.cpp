@@ -77,7 +77,7 @@ std::unique_ptr<Decision> decision_at(const char* config_name, const char* polic
   auto d = std::make_unique<Decision>();
   PluginRegistry registry = PluginRegistry::with_default_paths();
   d->config = load_experiment_config(std::string(INFOSCHED_SOURCE_DIR) + "/configs/" + config_name, registry);
-  d->scenario = build_scenario(d->config);
+  d->scenario = d->config.scenario;
   d->policies = build_policies(d->config);
   const Policy* p = nullptr;
   for (const auto& candidate : d->policies)

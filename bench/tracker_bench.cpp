@@ -15,7 +15,7 @@ void BM_TrackerUpdates(benchmark::State& state, const char* config_name) {
   PluginRegistry registry = PluginRegistry::with_default_paths();
   const ExperimentConfig config = load_experiment_config(
       std::string(INFOSCHED_SOURCE_DIR) + "/configs/paper/" + config_name, registry);
-  const Scenario scenario = build_scenario(config);
+  const Scenario scenario = config.scenario;
   const auto policies = build_policies(config);
   const Truth truth(scenario, 1, 0);
   const RunRecord record = run_policy(scenario, truth, policies.front(), nullptr);

@@ -21,7 +21,10 @@
 #include "infosched/math/random.hpp"
 #include "infosched/reward/belief_view.hpp"
 #include "infosched/reward/planned_measurement.hpp"
+#include "infosched/policy/reward_objective.hpp"
 #include "infosched/reward/reward.hpp"
+#include "infosched/search/action_search.hpp"
+#include "infosched/search/action_space.hpp"
 #include "infosched/sensing/sensor_model.hpp"
 #include "infosched/tracking/ukf_update.hpp"
 
@@ -93,6 +96,11 @@ struct PyPlatform {
 struct PyReward {
   std::string name;
   std::shared_ptr<Reward> reward;
+};
+
+struct PySearch {
+  std::string name;
+  std::shared_ptr<ActionSearch> search;
 };
 
 // A belief in the form the rewards see it, from flat component arrays.
@@ -376,6 +384,97 @@ py::dict best(const PyReward& reward, const PyBelief& belief, const std::vector<
   return out;
 }
 
+// One platform's space for a search plugin: {sensors: [i] (default [0]),
+// settings: {i: [[v, ...], ...]} (each a value per declared setting; default
+// the sensor's defaults), velocities (m, 2) (default standing still),
+// max_speed_mps (> 0: also the whole disk, for continuous searches)}.
+PlatformActionSpace search_space(const py::dict& s, const PyPlatform& platform, std::size_t j) {
+  const std::string where = "action space " + std::to_string(j) + ": ";
+  std::vector<long long> sensors{0};
+  if (s.contains("sensors")) sensors = s["sensors"].cast<std::vector<long long>>();
+  if (sensors.empty()) bad(where + "give at least one sensor index");
+  const py::dict settings = s.contains("settings") ? s["settings"].cast<py::dict>() : py::dict();
+  std::vector<SensorChoice> choices;
+  for (const long long i : sensors) {
+    if (i < 0 || i >= static_cast<long long>(platform.sensors.size())) bad(where + "no sensor " + std::to_string(i));
+    const auto specs = platform.sensors[static_cast<std::size_t>(i)].model->settings();
+    SensorChoice choice{static_cast<int>(i), {}};
+    if (settings.contains(py::int_(i))) {
+      for (const auto& values : settings[py::int_(i)].cast<std::vector<std::vector<double>>>()) {
+        if (values.size() != specs.size()) {
+          bad(where + "sensor " + std::to_string(i) + " has " + std::to_string(specs.size()) + " settings, got " +
+              std::to_string(values.size()) + " values");
+        }
+        SensorSetting setting;
+        for (std::size_t k = 0; k < values.size(); ++k) {
+          if (values[k] < specs[k].min || values[k] > specs[k].max) bad(where + specs[k].name + " out of its range");
+          setting.push_back(values[k]);
+        }
+        choice.settings.push_back(setting);
+      }
+    } else {
+      SensorSetting defaults;
+      for (const auto& spec : specs) defaults.push_back(spec.default_value);
+      choice.settings.push_back(defaults);
+    }
+    if (choice.settings.empty()) bad(where + "give at least one setting of sensor " + std::to_string(i));
+    choices.push_back(std::move(choice));
+  }
+  std::vector<Vector2> velocities{Vector2::Zero()};
+  if (s.contains("velocities")) {
+    const Array v = s["velocities"].cast<Array>();
+    if (v.ndim() != 2 || v.shape(1) != 2 || v.shape(0) == 0) bad(where + "velocities must have shape (m, 2), m >= 1");
+    velocities.clear();
+    for (py::ssize_t k = 0; k < v.shape(0); ++k) velocities.emplace_back(v.at(k, 0), v.at(k, 1));
+  }
+  const double max_speed = s.contains("max_speed_mps") ? s["max_speed_mps"].cast<double>() : 0.0;
+  try {
+    return PlatformActionSpace(std::move(choices), std::move(velocities), max_speed);
+  } catch (const ParameterError& e) {
+    bad(where + e.what());
+  }
+}
+
+py::dict run_search(const PySearch& search, const PyReward& reward, const PyBelief& belief,
+                    const std::vector<PyPlatform>& platforms, const std::vector<py::dict>& action_spaces,
+                    double lookahead_s, double process_noise, std::uint64_t seed) {
+  if (action_spaces.size() != platforms.size()) bad("give one action space per platform");
+  const BeliefView view = predicted(belief, lookahead_s, process_noise);
+  std::vector<PlatformActionSpace> spaces;
+  std::vector<PlatformAtDecision> at(platforms.size());
+  for (std::size_t j = 0; j < platforms.size(); ++j) {
+    spaces.push_back(search_space(action_spaces[j], platforms[j], j));
+    at[j].now.position = platforms[j].position;
+    at[j].controlled = true;
+    at[j].scripted_future = at[j].now;
+    for (const auto& sensor : platforms[j].sensors) at[j].sensors.push_back(sensor.model.get());
+  }
+  const ActionSpace space(std::move(spaces));
+  DecisionContext context;
+  context.belief = &view;
+  context.reward = reward.reward.get();
+  context.platforms = at;
+  context.step_s = lookahead_s;
+  SearchResult result;
+  double value = 0.0;
+  {
+    py::gil_scoped_release released;
+    auto reward_rng = make_keyed_generator(seed, 1);
+    auto search_rng = make_keyed_generator(seed, 2);
+    const RewardObjective objective(*reward.reward, view, at, lookahead_s, reward_rng, &context);
+    result = search.search->search(objective, space, {}, search_rng);
+    value = result.reward ? *result.reward : objective.evaluate(result.action);
+  }
+  py::list actions;
+  for (const auto& a : result.action) {
+    std::vector<double> setting;
+    for (int k = 0; k < a.setting.size(); ++k) setting.push_back(a.setting[k]);
+    actions.append(py::dict(py::arg("sensor") = a.sensor, py::arg("setting") = setting,
+                            py::arg("velocity") = std::vector<double>{a.velocity.x(), a.velocity.y()}));
+  }
+  return py::dict(py::arg("actions") = actions, py::arg("reward") = value, py::arg("evaluations") = result.evaluations);
+}
+
 }  // namespace
 
 void bind_evaluation(py::module_& m) {
@@ -411,6 +510,14 @@ void bind_evaluation(py::module_& m) {
            }),
            py::arg("plugin"))
       .def_readonly("plugin", &PyReward::name);
+  py::class_<PySearch>(m, "Search", "A search plugin with its parameters, e.g. Search('coordinate', passes=3).")
+      .def(py::init([](const std::string& plugin, const py::kwargs& params) {
+             return make_plugin(PluginKind::kSearch, plugin, params, [&](const PluginInfo& info, const ParameterSet& p) {
+               return PySearch{plugin, PluginRegistry::create_search(info, p)};
+             });
+           }),
+           py::arg("plugin"))
+      .def_readonly("plugin", &PySearch::name);
   py::class_<PyBelief>(m, "Belief",
                        "A belief from component arrays: weights (n,), means (n, 4) [x, vx, y, vy], covariances\n"
                        "(n, 4, 4) SPD; target (n,) and hypothesis (n,) indices (default 0), hypothesis_probabilities\n"
@@ -434,6 +541,13 @@ void bind_evaluation(py::module_& m) {
         "default). The belief is predicted over lookahead_s with process_noise q and each platform\n"
         "placed at position + velocity * lookahead_s, as `infosched reward`. Normalisation: the\n"
         "reward's own (a separable reward is the mean over the planned sensors). Returns (N,).");
+  m.def("search", &run_search, py::arg("search"), py::arg("reward"), py::arg("belief"), py::arg("platforms"),
+        py::arg("action_spaces"), py::arg("lookahead_s") = 0.0, py::arg("process_noise") = 0.0, py::arg("seed") = 1,
+        "The joint action a search plugin chooses, as in a run's decision: each action space is\n"
+        "{sensors: [i] (default [0]), settings: {i: [[value per setting], ...]} (default the\n"
+        "sensor's), velocities (m, 2) (default standing still), max_speed_mps (> 0 also offers the\n"
+        "disk |v| <= max_speed_mps to continuous searches such as nlopt)}. Returns {actions: per\n"
+        "platform {sensor, setting, velocity}, reward, evaluations}.");
   m.def("best", &best, py::arg("reward"), py::arg("belief"), py::arg("platforms"), py::arg("action_spaces"),
         py::arg("k") = 1, py::arg("lookahead_s") = 0.0, py::arg("process_noise") = 0.0, py::arg("seed") = 1,
         "The k best joint actions of the product of per-platform action spaces, each a dict\n"

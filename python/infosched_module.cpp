@@ -52,7 +52,7 @@ py::dict validate(const std::string& path) {
   for (const auto& p : config.policies) policies.append(p.name);
   py::dict out;
   out["config"] = path;
-  out["platforms"] = config.platforms.size();
+  out["platforms"] = config.scenario.platforms.size();
   out["policies"] = policies;
   out["realisations"] = config.experiment.realisations;
   out["seed"] = config.experiment.seed;
@@ -77,10 +77,12 @@ py::dict load_config(const std::string& path) {
                       py::arg("seed") = config.experiment.seed, py::arg("threads") = config.experiment.threads,
                       py::arg("output_dir") = config.experiment.output_dir.string());
   py::list platforms;
-  for (const auto& p : config.platforms) {
+  for (std::size_t i = 0; i < config.scenario.platforms.size(); ++i) {
+    const PlatformSpec& p = config.scenario.platforms[i];
     py::list sensors;
-    for (const auto& s : p.sensors) {
-      py::dict sensor = plugin(s.model);
+    for (std::size_t k = 0; k < p.sensors.size(); ++k) {
+      const SensorInstance& s = p.sensors[k];
+      py::dict sensor = plugin(config.sensor_plugins[i][k]);
       sensor["name"] = s.name;
       sensor["false_alarm_rate_hz"] = s.false_alarm_rate_hz;
       sensors.append(sensor);

@@ -28,7 +28,7 @@ const Policy& find_policy(const std::vector<Policy>& policies, const std::string
 LoadedExperiment::LoadedExperiment(const std::string& config_file)
     : registry(default_registry()),
       config(load_experiment_config(config_file, registry)),
-      scenario(build_scenario(config)),
+      scenario(config.scenario),
       policies(build_policies(config)) {}
 
 }  // namespace infosched::cli

@@ -108,8 +108,8 @@ int run_experiment(const RunOptions& o) {
     return "\nplugin=" + std::string(to_string(r.plugin.descriptor->kind)) + ":" + r.plugin.descriptor->name + "@" +
            r.plugin.descriptor->version;
   };
-  for (const auto& platform : config.platforms)
-    for (const auto& sensor : platform.sensors) key += plugin_line(sensor.model);
+  for (const auto& platform : config.sensor_plugins)
+    for (const auto& sensor : platform) key += plugin_line(sensor);
   for (const auto& policy : config.policies) {
     if (policy.reward) key += plugin_line(*policy.reward);
     key += plugin_line(policy.search);

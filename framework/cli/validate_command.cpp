@@ -16,7 +16,7 @@ void add_validate_command(CLI::App& app, Command& selected) {
       PluginRegistry registry = default_registry();
       const ExperimentConfig config = load_experiment_config(*file, registry);
       instantiate_plugins(config);
-      std::cout << *file << ": OK (" << config.platforms.size() << " platform(s), "
+      std::cout << *file << ": OK (" << config.scenario.platforms.size() << " platform(s), "
                 << config.policies.size() << " polic" << (config.policies.size() == 1 ? "y" : "ies")
                 << ", " << config.experiment.realisations << " realisation(s))\n";
       return 0;

@@ -107,3 +107,32 @@ def test_bad_actions_and_parameters_give_a_clear_error():
         infosched.Sensor("aoa", sigma_deg=-1)
     with pytest.raises(infosched.Error, match="did you mean"):
         infosched.Reward("renyii")
+
+
+def test_a_search_plugin_chooses_as_in_a_run():
+    _, belief, platforms, v = two_target_case()
+    reward = infosched.Reward("kl")
+    spaces = [{"velocities": v} for _ in platforms]
+    exhaustive = infosched.search(infosched.Search("joint"), reward, belief, platforms, spaces, lookahead_s=2,
+                                  process_noise=1)
+    top = infosched.best(reward, belief, platforms, [{"sensor": np.zeros(len(v), dtype=int), "velocity": v}] * 2,
+                         k=1, lookahead_s=2, process_noise=1)
+    # The search scores through the run's objective (a separable reward's
+    # terms summed per platform), the same value to rounding.
+    assert exhaustive["reward"] == pytest.approx(top["rewards"][0], rel=1e-12)
+    chosen = [a["velocity"] for a in exhaustive["actions"]]
+    assert chosen == [v[i].tolist() for i in top["choice"][0]]
+    # A coordinate search is no better than the exhaustive one, and what it
+    # reports is the reward of what it chose.
+    coordinate = infosched.search(infosched.Search("coordinate"), reward, belief, platforms, spaces,
+                                  lookahead_s=2, process_noise=1)
+    assert coordinate["reward"] <= exhaustive["reward"]
+    velocity = np.array([[a["velocity"] for a in coordinate["actions"]]])
+    again = infosched.rewards(reward, belief, platforms, np.zeros((1, 2), dtype=int), velocity, lookahead_s=2,
+                              process_noise=1)
+    assert again[0] == pytest.approx(coordinate["reward"], rel=1e-12)
+    # A continuous search may leave the grid, inside the speed limit.
+    nlopt = infosched.search(infosched.Search("nlopt"), reward, belief, platforms,
+                             [{"velocities": v, "max_speed_mps": 30.0}] * 2, lookahead_s=2, process_noise=1)
+    assert all(np.hypot(*a["velocity"]) <= 30.0 + 1e-9 for a in nlopt["actions"])
+    assert nlopt["reward"] > 0

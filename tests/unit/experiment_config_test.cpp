@@ -144,9 +144,9 @@ TEST(ExperimentConfig, ReadsAGoodConfig) {
   EXPECT_EQ(cfg.experiment.seed, 9u);
   EXPECT_EQ(cfg.experiment.threads, 1);
   EXPECT_EQ(cfg.experiment.output_dir, std::filesystem::path("results/demo"));
-  ASSERT_EQ(cfg.platforms.size(), 2u);
-  EXPECT_DOUBLE_EQ(cfg.platforms[0].sensors[0].model.parameters.real("sigma_deg"), 2.5);
-  EXPECT_DOUBLE_EQ(cfg.platforms[1].sensors[0].model.parameters.real("sigma_deg"), 3.0);
+  ASSERT_EQ(cfg.scenario.platforms.size(), 2u);
+  EXPECT_DOUBLE_EQ(cfg.sensor_plugins[0][0].parameters.real("sigma_deg"), 2.5);
+  EXPECT_DOUBLE_EQ(cfg.sensor_plugins[1][0].parameters.real("sigma_deg"), 3.0);
   ASSERT_EQ(cfg.policies.size(), 2u);
   const auto& demo = cfg.policies[1].search.parameters;
   EXPECT_DOUBLE_EQ(demo.real("gain"), 2.0);

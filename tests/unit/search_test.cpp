@@ -56,7 +56,7 @@ struct ScenarioB {
   PluginRegistry registry = PluginRegistry::with_default_paths();
   ExperimentConfig config =
       load_experiment_config(std::filesystem::path(INFOSCHED_SOURCE_DIR) / "configs/paper/trajectory.yaml", registry);
-  Scenario scenario = build_scenario(config);
+  Scenario scenario = config.scenario;
   std::vector<Policy> policies = build_policies(config);
   Policy policy(const std::string& name) const {
     for (const auto& p : policies)

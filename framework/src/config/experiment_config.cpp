@@ -71,21 +71,23 @@ PlatformMotion read_motion(const ConfigNode& node) {
                  "; allowed: static, waypoints, controlled");
 }
 
-ScenarioConfig read_scenario(const ConfigNode& node, const std::filesystem::path& base) {
+// The scenario's duration, truth step and targets (its platforms are read
+// beside it), and the targets' default scan period.
+Scenario read_scenario(const ConfigNode& node, const std::filesystem::path& base, double& scan_period_s) {
   node.expect_map();
   node.allow_keys({"duration_s", "truth_step_s", "scan_period_s", "targets"});
-  ScenarioConfig sc;
+  Scenario sc;
   sc.duration_s = node.required_real("duration_s", 1e-6, 1e7);
   sc.truth_step_s = node.real("truth_step_s", 0.5, 1e-6, 1e4);
   const double scan = node.real("scan_period_s", 2.0, 1e-6, 1e6);
-  sc.scan_period_s = scan;
+  scan_period_s = scan;
   std::set<std::string> names;
   const ConfigNode targets = node.require("targets");
   for (const auto& t : targets.items()) {
     t.expect_map();
     t.allow_keys({"name", "initial_state", "trajectory_file", "appear_s", "disappear_s", "process_noise_q",
                   "scan_period_s"});
-    TargetConfig tc;
+    TargetInstance tc;
     tc.name = unique_name(t, names, "target");
     double appear = 0.0, disappear = std::numeric_limits<double>::infinity();
     if (auto file = t.get("trajectory_file")) {
@@ -182,7 +184,7 @@ MetricOptions read_metrics(const std::optional<ConfigNode>& node) {
   return m;
 }
 
-PlatformChoices read_choices(const std::optional<ConfigNode>& node, const PlatformConfig& platform) {
+PlatformChoices read_choices(const std::optional<ConfigNode>& node, const PlatformSpec& platform) {
   PlatformChoices choices;
   std::vector<std::string> sensor_names;
   for (const auto& s : platform.sensors) sensor_names.push_back(s.name);
@@ -217,10 +219,10 @@ PlatformChoices read_choices(const std::optional<ConfigNode>& node, const Platfo
     }
   }
   for (const int index : chosen) {
-    const SensorConfig& sensor = platform.sensors[static_cast<std::size_t>(index)];
+    const SensorInstance& sensor = platform.sensors[static_cast<std::size_t>(index)];
     const std::optional<ConfigNode> own = settings ? settings->get(sensor.name) : std::nullopt;
     std::vector<SensorSetting> combos =
-        config::setting_combinations(own, sensor.object->settings(), "sensor '" + sensor.name + "'");
+        config::setting_combinations(own, sensor.model->settings(), "sensor '" + sensor.name + "'");
     choices.sensors.push_back(SensorChoice{index, std::move(combos)});
   }
   if (node) {
@@ -239,7 +241,7 @@ PlatformChoices read_choices(const std::optional<ConfigNode>& node, const Platfo
 }
 
 PolicyConfig read_policy(const ConfigNode& p, std::set<std::string>& names,
-                         const std::vector<PlatformConfig>& platforms, PluginRegistry& registry,
+                         const std::vector<PlatformSpec>& platforms, PluginRegistry& registry,
                          const std::filesystem::path& base) {
   p.expect_map();
   p.allow_keys({"name", "reward", "search", "lookahead_s", "stand_off_m", "actions"});
@@ -323,8 +325,8 @@ ExperimentConfig read(const ConfigNode& root, const std::filesystem::path& file,
     }
   }
 
-  cfg.scenario = read_scenario(root.require("scenario"), base);
-  cfg.tracker = read_tracker(root.get("tracker"), cfg.scenario.scan_period_s);
+  cfg.scenario = read_scenario(root.require("scenario"), base, cfg.scan_period_s);
+  cfg.tracker = read_tracker(root.get("tracker"), cfg.scan_period_s);
   cfg.metrics = read_metrics(root.get("metrics"));
 
   const ConfigNode platforms = root.require("platforms");
@@ -334,7 +336,8 @@ ExperimentConfig read(const ConfigNode& root, const std::filesystem::path& file,
   for (const auto& p : platform_items) {
     p.expect_map();
     p.allow_keys({"name", "motion", "sensors"});
-    PlatformConfig platform;
+    PlatformSpec platform;
+    std::vector<PluginReference> plugins;
     platform.name = unique_name(p, platform_names, "platform");
     platform.motion = read_motion(p.require("motion"));
     const ConfigNode sensors = p.require("sensors");
@@ -344,11 +347,11 @@ ExperimentConfig read(const ConfigNode& root, const std::filesystem::path& file,
     for (const auto& s : sensor_items) {
       s.expect_map();
       s.allow_keys({"name", "plugin", "params", "false_alarm_rate_hz", "arrival"});
-      SensorConfig sc;
-      sc.model = read_plugin_reference(s, PluginKind::kSensor, registry, base,
-                                       {"name", "false_alarm_rate_hz", "arrival"});
+      SensorInstance sc;
+      const PluginReference plugin =
+          read_plugin_reference(s, PluginKind::kSensor, registry, base, {"name", "false_alarm_rate_hz", "arrival"});
       if (auto arrival = s.get("arrival")) sc.arrival = read_arrival(*arrival);
-      sc.name = s.get("name") ? s.require("name").as_string() : sc.model.plugin.descriptor->name;
+      sc.name = s.get("name") ? s.require("name").as_string() : plugin.plugin.descriptor->name;
       if (!sensor_names.insert(sc.name).second) {
         (s.get("name") ? s.require("name") : s.require("plugin"))
             .fail("platform '" + platform.name + "' already has a sensor named '" + sc.name +
@@ -356,30 +359,32 @@ ExperimentConfig read(const ConfigNode& root, const std::filesystem::path& file,
       }
       sc.false_alarm_rate_hz = s.real("false_alarm_rate_hz", 0.0, 0.0, 1e6);
       try {
-        sc.object = PluginRegistry::create_sensor(sc.model.plugin, sc.model.parameters);
+        sc.model = PluginRegistry::create_sensor(plugin.plugin, plugin.parameters);
       } catch (const PluginError& e) {
-        throw ConfigError(sc.model.where, e.what());
+        throw ConfigError(plugin.where, e.what());
       }
       if (sc.false_alarm_rate_hz > 0.0) {
         // False alarms are uniform over the sensor's measurement space: the
         // tracker's clutter density is 1 / its volume, which must exist.
         SensorSetting defaults;
-        for (const auto& spec : sc.object->settings()) defaults.push_back(spec.default_value);
-        const double volume = sc.object->measurement_space(platform.motion.pose(0.0), defaults).volume();
+        for (const auto& spec : sc.model->settings()) defaults.push_back(spec.default_value);
+        const double volume = sc.model->measurement_space(platform.motion.pose(0.0), defaults).volume();
         if (!(std::isfinite(volume) && volume > 0.0)) {
           s.require("false_alarm_rate_hz")
-              .fail("sensor plugin '" + sc.model.plugin.descriptor->name + "' declares a measurement space of volume " +
+              .fail("sensor plugin '" + plugin.plugin.descriptor->name + "' declares a measurement space of volume " +
                     std::to_string(volume) +
                     "; false alarms are drawn uniformly over it, so they need a finite, positive volume (use 0 "
                     "false alarms for this sensor, or fix its measurement_space())");
         }
       }
       platform.sensors.push_back(std::move(sc));
+      plugins.push_back(plugin);
     }
-    cfg.platforms.push_back(std::move(platform));
+    cfg.scenario.platforms.push_back(std::move(platform));
+    cfg.sensor_plugins.push_back(std::move(plugins));
   }
   // A fixed-rate receiver sees each target once per period.
-  for (const auto& platform : cfg.platforms) {
+  for (const auto& platform : cfg.scenario.platforms) {
     std::vector<double> rates;
     for (const auto& sensor : platform.sensors) rates.push_back(sensor.arrival.fixed_rate ? 1.0 / sensor.arrival.period_s : 0.0);
     cfg.tracker.receiver_pulse_rate_hz.push_back(std::move(rates));
@@ -392,17 +397,17 @@ ExperimentConfig read(const ConfigNode& root, const std::filesystem::path& file,
   // The span of the scenario (platforms' and targets' starting points), for
   // a stand-off no platform could keep.
   Eigen::AlignedBox2d span;
-  for (const auto& platform : cfg.platforms) span.extend(platform.motion.pose(0.0).position);
+  for (const auto& platform : cfg.scenario.platforms) span.extend(platform.motion.pose(0.0).position);
   for (const auto& target : cfg.scenario.targets) {
     span.extend(Vector2(target.spec.initial_state[kX], target.spec.initial_state[kY]));
   }
   for (const auto& p : policy_items) {
-    cfg.policies.push_back(read_policy(p, policy_names, cfg.platforms, registry, base));
+    cfg.policies.push_back(read_policy(p, policy_names, cfg.scenario.platforms, registry, base));
     const PolicyConfig& policy = cfg.policies.back();
     if (policy.stand_off_m <= 0.0) continue;
     bool steers = false;
-    for (std::size_t i = 0; i < cfg.platforms.size(); ++i) {
-      steers = steers || (cfg.platforms[i].motion.controllable() && policy.platforms[i].directions > 0);
+    for (std::size_t i = 0; i < cfg.scenario.platforms.size(); ++i) {
+      steers = steers || (cfg.scenario.platforms[i].motion.controllable() && policy.platforms[i].directions > 0);
     }
     if (!steers) {
       p.require("stand_off_m").fail("this policy steers no platform (give a controlled platform `velocities` "
@@ -456,21 +461,6 @@ ExperimentConfig load_experiment_config_from_string(const std::string& text,
 
 void instantiate_plugins(const ExperimentConfig& config) { build_policies(config); }
 
-Scenario build_scenario(const ExperimentConfig& config) {
-  Scenario s;
-  s.duration_s = config.scenario.duration_s;
-  s.truth_step_s = config.scenario.truth_step_s;
-  for (const auto& t : config.scenario.targets) s.targets.push_back(TargetInstance{t.name, t.spec});
-  for (const auto& p : config.platforms) {
-    PlatformSpec spec{p.name, p.motion, {}};
-    for (const auto& sensor : p.sensors) {
-      spec.sensors.push_back(SensorInstance{sensor.name, sensor.object, sensor.false_alarm_rate_hz, sensor.arrival});
-    }
-    s.platforms.push_back(std::move(spec));
-  }
-  return s;
-}
-
 namespace {
 
 // A search that plans ahead differentiates the reward's closed form along the
@@ -492,8 +482,8 @@ void check_planning_policy(const ExperimentConfig& config, const PolicyConfig& p
                                            "' is in mode joint (use mode: separable)");
   }
   bool steers = false;
-  for (std::size_t i = 0; i < config.platforms.size(); ++i) {
-    steers = steers || (config.platforms[i].motion.controllable() && pc.platforms[i].continuous_velocity);
+  for (std::size_t i = 0; i < config.scenario.platforms.size(); ++i) {
+    steers = steers || (config.scenario.platforms[i].motion.controllable() && pc.platforms[i].continuous_velocity);
   }
   if (!steers) {
     throw ConfigError(pc.search.where, search + " for velocity-controlled platforms with continuous velocities; "

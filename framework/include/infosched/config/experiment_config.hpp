@@ -37,32 +37,6 @@ struct ExperimentSettings {
   std::filesystem::path output_dir;  // default: results/<name>
 };
 
-struct SensorConfig {
-  std::string name;  // unique on its platform; defaults to the plugin name
-  PluginReference model;
-  std::shared_ptr<const SensorModel> object;  // created while reading (its settings are needed)
-  double false_alarm_rate_hz = 0.0;
-  ArrivalModel arrival;
-};
-
-struct PlatformConfig {
-  std::string name;
-  PlatformMotion motion;
-  std::vector<SensorConfig> sensors;
-};
-
-struct TargetConfig {
-  std::string name;
-  TargetSpec spec;
-};
-
-struct ScenarioConfig {
-  double duration_s = 60.0;
-  double scan_period_s = 2.0;
-  double truth_step_s = 0.5;
-  std::vector<TargetConfig> targets;
-};
-
 struct PolicyConfig {
   std::string name;
   std::optional<PluginReference> reward;  // baselines need none
@@ -77,10 +51,15 @@ struct ExperimentConfig {
   std::string description;
   ExperimentSettings experiment;
   std::vector<std::filesystem::path> plugin_paths;  // absolute
-  ScenarioConfig scenario;
+  // The world as it is simulated: targets, and platforms with their sensor
+  // objects (created while reading: their settings are needed). No mirror
+  // of it: the config reader fills the simulation's own structs.
+  Scenario scenario;
+  double scan_period_s = 2.0;  // the targets' default pulse period
+  // [platform][sensor]: the plugin each of scenario's sensors was made from.
+  std::vector<std::vector<PluginReference>> sensor_plugins;
   TrackerOptions tracker;  // pulse_rate_hz from the scenario's scan period
   MetricOptions metrics;
-  std::vector<PlatformConfig> platforms;
   std::vector<PolicyConfig> policies;
 };
 
@@ -103,8 +82,6 @@ ExperimentConfig load_experiment_config_from_string(const std::string& text,
 // reading.)
 void instantiate_plugins(const ExperimentConfig& config);
 
-// The simulation objects the config describes.
-Scenario build_scenario(const ExperimentConfig& config);
 // Creates each policy's reward and search; throws ConfigError like
 // instantiate_plugins.
 std::vector<Policy> build_policies(const ExperimentConfig& config);
