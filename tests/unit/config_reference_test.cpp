@@ -9,6 +9,7 @@
 #include <string>
 
 #include "infosched/config/config_reference.hpp"
+#include "infosched/config/experiment_option_keys.hpp"
 #include "infosched/metrics/metric_option_keys.hpp"
 #include "infosched/tracking/tracker_option_keys.hpp"
 
@@ -38,6 +39,10 @@ TEST(ConfigReference, EveryDeclaredDefaultIsAllowedAndIsTheStructsDefault) {
   }
   for (const auto& key : metric_option_keys()) {
     EXPECT_EQ(key.spec.check(*key.spec.default_value), "") << "metrics." << key.path();
+  }
+  for (const auto& key : experiment_option_keys()) {
+    if (key.spec.required()) continue;  // scenario.duration_s: a config must give it
+    EXPECT_EQ(key.spec.check(*key.spec.default_value), "") << key.path();
   }
   EXPECT_EQ(TrackerOptions{}.validate(), "");
   EXPECT_EQ(MetricOptions{}.validate(), "");

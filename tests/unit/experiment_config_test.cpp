@@ -157,13 +157,20 @@ TEST(ExperimentConfig, ReadsAGoodConfig) {
   EXPECT_NO_THROW(instantiate_plugins(cfg));
 }
 
+TEST(ExperimentConfig, ARequiredScenarioKeyLeftOutIsNamedWhereItBelongs) {
+  // scenario.duration_s is declared required (experiment_option_keys).
+  const auto e = error_of(good_with("  duration_s: 30\n", ""));
+  EXPECT_EQ(e.where().key_path, "scenario.duration_s");
+  EXPECT_NE(e.problem().find("missing required key 'duration_s'"), std::string::npos) << e.problem();
+}
+
 TEST(ExperimentConfig, UnknownKeyHasLocationPathAndSuggestion) {
   const auto e = error_of(good_with("  seed: 9", "  sed: 9"));
   EXPECT_EQ(e.where().line, 4);
   EXPECT_EQ(e.where().column, 3);
   EXPECT_EQ(e.where().key_path, "experiment.sed");
   EXPECT_NE(e.problem().find("unknown key 'sed' (did you mean 'seed'?)"), std::string::npos);
-  EXPECT_NE(e.problem().find("allowed keys: name, realisations, seed, threads, output_dir"), std::string::npos);
+  EXPECT_NE(e.problem().find("allowed keys: realisations, seed, threads, name, output_dir"), std::string::npos);
   EXPECT_NE(std::string(e.what()).find("bad.yaml:4:3: experiment.sed: "), std::string::npos) << e.what();
 }
 

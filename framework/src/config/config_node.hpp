@@ -85,7 +85,7 @@ ParameterValue value_from_yaml(const ConfigNode& value, const ParameterSpec& spe
 
 // The options of one section of a core-config block (util/option_keys.hpp)
 // given in the mapping `node`, set into `options`; keys not given keep their
-// value. `others` are the other keys the mapping may hold (its sub-sections
+// value, and a required key missing fails. `others` are the other keys the mapping may hold (its sub-sections
 // and what is read elsewhere); any other key fails, with "did you mean".
 template <typename Options>
 void read_options(const ConfigNode& node, const std::vector<OptionKey<Options>>& keys, const std::string& section,
@@ -99,7 +99,11 @@ void read_options(const ConfigNode& node, const std::vector<OptionKey<Options>>&
   node.allow_keys(allowed);
   for (const auto& key : keys) {
     if (key.section != section) continue;
-    if (auto value = node.get(key.spec.name)) key.set(options, value_from_yaml(*value, key.spec));
+    if (auto value = node.get(key.spec.name)) {
+      key.set(options, value_from_yaml(*value, key.spec));
+    } else if (key.spec.required()) {
+      node.require(key.spec.name);  // fails: "missing required key"
+    }
   }
 }
 

@@ -11,6 +11,7 @@
 #include "infosched/reward/reward.hpp"
 #include "infosched/search/action_search.hpp"
 #include "infosched/sensing/sensor_model.hpp"
+#include "infosched/config/experiment_option_keys.hpp"
 #include "infosched/metrics/metric_option_keys.hpp"
 #include "infosched/tracking/tracker_option_keys.hpp"
 #include "infosched/math/spd.hpp"
@@ -71,16 +72,12 @@ PlatformMotion read_motion(const ConfigNode& node) {
                  "; allowed: static, waypoints, controlled");
 }
 
-// The scenario's duration, truth step and targets (its platforms are read
-// beside it), and the targets' default scan period.
-Scenario read_scenario(const ConfigNode& node, const std::filesystem::path& base, double& scan_period_s) {
-  node.expect_map();
-  node.allow_keys({"duration_s", "truth_step_s", "scan_period_s", "targets"});
-  Scenario sc;
-  sc.duration_s = node.required_real("duration_s", 1e-6, 1e7);
-  sc.truth_step_s = node.real("truth_step_s", 0.5, 1e-6, 1e4);
-  const double scan = node.real("scan_period_s", 2.0, 1e-6, 1e6);
-  scan_period_s = scan;
+// The scenario's scalars (experiment_option_keys) and targets; its
+// platforms are read beside it.
+void read_scenario(const ConfigNode& node, const std::filesystem::path& base, ExperimentConfig& cfg) {
+  read_options(node, experiment_option_keys(), "scenario", cfg, {"targets"});
+  Scenario& sc = cfg.scenario;
+  const double scan = cfg.scan_period_s;
   std::set<std::string> names;
   const ConfigNode targets = node.require("targets");
   for (const auto& t : targets.items()) {
@@ -112,7 +109,6 @@ Scenario read_scenario(const ConfigNode& node, const std::filesystem::path& base
     tc.spec.scan_period_s = t.real("scan_period_s", scan, 1e-6, 1e6);
     sc.targets.push_back(std::move(tc));
   }
-  return sc;
 }
 
 ArrivalModel read_arrival(const ConfigNode& node) {
@@ -290,16 +286,12 @@ ExperimentConfig read(const ConfigNode& root, const std::filesystem::path& file,
   cfg.description = root.string("description", "");
 
   const ConfigNode exp = root.require("experiment");
-  exp.expect_map();
-  exp.allow_keys({"name", "realisations", "seed", "threads", "output_dir"});
+  read_options(exp, experiment_option_keys(), "experiment", cfg, {"name", "output_dir"});
   cfg.experiment.name = exp.require("name").as_string();
   if (cfg.experiment.name.empty() ||
       cfg.experiment.name.find_first_of("/\\ ") != std::string::npos) {
     exp.require("name").fail("must be a non-empty name without '/', '\\' or spaces");
   }
-  cfg.experiment.realisations = exp.integer("realisations", 1, 1, 1000000);
-  cfg.experiment.seed = static_cast<std::uint64_t>(exp.integer("seed", 1, 0));
-  cfg.experiment.threads = exp.integer("threads", 1, 1, 256);
   cfg.experiment.output_dir =
       exp.get("output_dir") ? std::filesystem::path(exp.require("output_dir").as_string())
                             : std::filesystem::path("results") / cfg.experiment.name;
@@ -325,7 +317,7 @@ ExperimentConfig read(const ConfigNode& root, const std::filesystem::path& file,
     }
   }
 
-  cfg.scenario = read_scenario(root.require("scenario"), base, cfg.scan_period_s);
+  read_scenario(root.require("scenario"), base, cfg);
   cfg.tracker = read_tracker(root.get("tracker"), cfg.scan_period_s);
   cfg.metrics = read_metrics(root.get("metrics"));
 

@@ -30,12 +30,13 @@ struct OptionKey {
 // returns a reference to the field, e.g.
 //   [](auto& o) -> auto& { return o.birth.min_range_m; }
 // The declaration's default is the field's value in Options{}, so it is
-// written once, in the struct.
+// written once, in the struct; a `required` key has none (a config must
+// give it).
 template <typename Options, typename T, typename Field>
-OptionKey<Options> bind_option(std::string section, Parameter<T> parameter, Field field) {
+OptionKey<Options> bind_option(std::string section, Parameter<T> parameter, Field field, bool required = false) {
   using Stored = std::remove_cvref_t<decltype(field(std::declval<Options&>()))>;
   const Options defaults{};
-  parameter.defaults_to(static_cast<T>(field(defaults)));
+  if (!required) parameter.defaults_to(static_cast<T>(field(defaults)));
   OptionKey<Options> key{std::move(section), parameter.spec(), {}, {}};
   key.get = [field](const Options& o) { return ParameterValue(static_cast<T>(field(o))); };
   key.set = [field](Options& o, const ParameterValue& v) {
@@ -75,11 +76,11 @@ ParameterSchema section_schema(const std::vector<OptionKey<Options>>& keys, cons
 std::string option_table_rows(const std::vector<std::pair<std::string, ParameterSpec>>& rows);
 
 // A markdown reference table of a block's keys: | key | default | allowed | meaning |,
-// each key written as block.section.name.
+// each key written as block.section.name (section.name for an empty block).
 template <typename Options>
 std::string option_table(const std::string& block, const std::vector<OptionKey<Options>>& keys) {
   std::vector<std::pair<std::string, ParameterSpec>> rows;
-  for (const auto& key : keys) rows.emplace_back(block + "." + key.path(), key.spec);
+  for (const auto& key : keys) rows.emplace_back(block.empty() ? key.path() : block + "." + key.path(), key.spec);
   return option_table_rows(rows);
 }
 
