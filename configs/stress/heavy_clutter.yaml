@@ -4,7 +4,10 @@
 description: "Stress: mixed scenario, 0.5 false alarms per second per receiver"
 experiment:
   name: stress_heavy_clutter
-  realisations: 100
+  # 400, not 100: RMS/PCRLB is heavy-tailed over realisations here (a few in
+  # which a false alarm near a target is taken for it carry much of the
+  # squared error); at 100 its 95% interval is about +-0.2.
+  realisations: 400
   seed: 7
   threads: 2
 scenario:
