@@ -298,6 +298,7 @@ py::array_t<double> rewards(const PyReward& reward, const PyBelief& belief, cons
 struct Product {
   IntArray sensor;
   Array velocity, settings;
+  std::vector<std::size_t> sizes;  // each platform's number of actions
 };
 
 Product product(const std::vector<py::dict>& spaces) {
@@ -326,7 +327,8 @@ Product product(const std::vector<py::dict>& spaces) {
   }
   const auto p = static_cast<py::ssize_t>(spaces.size()), n = static_cast<py::ssize_t>(total),
              w = static_cast<py::ssize_t>(width);
-  Product out{IntArray({n, p}), Array({n, p, py::ssize_t{2}}), Array({n, p, w})};
+  Product out{IntArray({n, p}), Array({n, p, py::ssize_t{2}}), Array({n, p, w}), {}};
+  for (const auto& sensor : sensors) out.sizes.push_back(static_cast<std::size_t>(sensor.shape(0)));
   auto so = out.sensor.mutable_unchecked<2>();
   auto vo = out.velocity.mutable_unchecked<3>();
   auto to = out.settings.mutable_unchecked<3>();
@@ -371,7 +373,7 @@ py::dict best(const PyReward& reward, const PyBelief& belief, const std::vector<
     // The index into each platform's space.
     std::size_t rest = order[i];
     for (py::ssize_t j = p - 1; j >= 0; --j) {
-      const auto m = static_cast<std::size_t>(action_spaces[static_cast<std::size_t>(j)]["sensor"].cast<IntArray>().shape(0));
+      const std::size_t m = joint.sizes[static_cast<std::size_t>(j)];
       choice.mutable_at(static_cast<py::ssize_t>(i), j) = static_cast<long long>(rest % m);
       rest /= m;
     }

@@ -136,3 +136,16 @@ def test_a_search_plugin_chooses_as_in_a_run():
                              [{"velocities": v, "max_speed_mps": 30.0}] * 2, lookahead_s=2, process_noise=1)
     assert all(np.hypot(*a["velocity"]) <= 30.0 + 1e-9 for a in nlopt["actions"])
     assert nlopt["reward"] > 0
+
+
+def test_a_bad_search_space_gives_a_clear_error():
+    _, belief, platforms, v = two_target_case()
+    reward, search = infosched.Reward("kl"), infosched.Search("coordinate")
+    with pytest.raises(ValueError, match="action space 1: no sensor 3"):
+        infosched.search(search, reward, belief, platforms, [{}, {"sensors": [3]}])
+    with pytest.raises(ValueError, match="has 0 settings, got 1 values"):
+        infosched.search(search, reward, belief, platforms, [{"settings": {0: [[5.0]]}}, {}])
+    with pytest.raises(ValueError, match="velocities must have shape"):
+        infosched.search(search, reward, belief, platforms, [{"velocities": np.zeros((2, 3))}, {}])
+    with pytest.raises(ValueError, match="one action space per platform"):
+        infosched.search(search, reward, belief, platforms, [{}])
