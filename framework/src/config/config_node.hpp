@@ -101,7 +101,7 @@ void read_options(const ConfigNode& node, const std::vector<OptionKey<Options>>&
     if (key.section != section) continue;
     if (auto value = node.get(key.spec.name)) {
       key.set(options, value_from_yaml(*value, key.spec));
-    } else if (key.spec.required()) {
+    } else if (key.required()) {
       node.require(key.spec.name);  // fails: "missing required key"
     }
   }

@@ -11,6 +11,7 @@
 #include "infosched/reward/reward.hpp"
 #include "infosched/search/action_search.hpp"
 #include "infosched/sensing/sensor_model.hpp"
+#include "infosched/config/entry_option_keys.hpp"
 #include "infosched/config/experiment_option_keys.hpp"
 #include "infosched/metrics/metric_option_keys.hpp"
 #include "infosched/tracking/tracker_option_keys.hpp"
@@ -49,18 +50,18 @@ PlatformMotion read_motion(const ConfigNode& node) {
       node.allow_keys({"type", "position"});
       return PlatformMotion::fixed_at(read_point(node.require("position")));
     }
+    MotionEntry entry;
     if (type == "waypoints") {
-      node.allow_keys({"type", "waypoints", "speed_mps"});
+      read_options(node, waypoints_motion_keys(), "", entry, {"type", "waypoints"});
       std::vector<Vector2> points;
       const ConfigNode list = node.require("waypoints");
       for (const auto& item : list.items()) points.push_back(read_point(item));
       if (points.size() < 2) list.fail("a scripted path needs at least two waypoints");
-      return PlatformMotion::waypoints(std::move(points), node.required_real("speed_mps", 1e-6));
+      return PlatformMotion::waypoints(std::move(points), entry.speed_mps);
     }
     if (type == "controlled") {
-      node.allow_keys({"type", "position", "max_speed_mps"});
-      return PlatformMotion::controlled(read_point(node.require("position")),
-                                        node.required_real("max_speed_mps", 1e-6));
+      read_options(node, controlled_motion_keys(), "", entry, {"type", "position"});
+      return PlatformMotion::controlled(read_point(node.require("position")), entry.max_speed_mps);
     }
   } catch (const ParameterError& e) {
     node.fail(e.what());
@@ -82,11 +83,8 @@ void read_scenario(const ConfigNode& node, const std::filesystem::path& base, Ex
   const ConfigNode targets = node.require("targets");
   for (const auto& t : targets.items()) {
     t.expect_map();
-    t.allow_keys({"name", "initial_state", "trajectory_file", "appear_s", "disappear_s", "process_noise_q",
-                  "scan_period_s"});
     TargetInstance tc;
-    tc.name = unique_name(t, names, "target");
-    double appear = 0.0, disappear = std::numeric_limits<double>::infinity();
+    tc.spec.scan_period_s = scan;
     if (auto file = t.get("trajectory_file")) {
       if (t.get("process_noise_q")) t.require("process_noise_q").fail("a target from a trajectory file has no process noise");
       if (t.get("initial_state")) t.require("initial_state").fail("give initial_state or trajectory_file, not both");
@@ -94,19 +92,17 @@ void read_scenario(const ConfigNode& node, const std::filesystem::path& base, Ex
       if (path.is_relative()) path = base / path;
       tc.spec.table = std::make_shared<const TabulatedTrajectory>(TabulatedTrajectory::read_csv(path));
       tc.spec.initial_state = tc.spec.table->state(tc.spec.table->start_s());
-      appear = tc.spec.table->start_s();
-      disappear = tc.spec.table->end_s();
+      tc.spec.appear_s = tc.spec.table->start_s();
+      tc.spec.disappear_s = tc.spec.table->end_s();
     } else {
       const ConfigNode state = t.require("initial_state");
       const auto v = state.as_real_list();
       if (v.size() != 4) state.fail("expected [x, vx, y, vy] (m, m/s), got " + std::to_string(v.size()) + " numbers");
       tc.spec.initial_state << v[0], v[1], v[2], v[3];
     }
-    tc.spec.appear_s = t.real("appear_s", appear, 0.0);
-    tc.spec.disappear_s = t.real("disappear_s", disappear, 0.0);
+    read_options(t, target_option_keys(), "", tc.spec, {"name", "initial_state", "trajectory_file"});
+    tc.name = unique_name(t, names, "target");
     if (tc.spec.disappear_s <= tc.spec.appear_s) t.require("disappear_s").fail("must be later than appear_s");
-    tc.spec.process_noise_q = t.real("process_noise_q", 0.0, 0.0);
-    tc.spec.scan_period_s = t.real("scan_period_s", scan, 1e-6, 1e6);
     sc.targets.push_back(std::move(tc));
   }
 }
@@ -120,11 +116,8 @@ ArrivalModel read_arrival(const ConfigNode& node) {
     return a;
   }
   if (type != "fixed_rate") node.require("type").fail("unknown arrival type '" + type + "'; allowed: scan, fixed_rate");
-  node.allow_keys({"type", "period_s", "phase_s", "jitter_s"});
+  read_options(node, fixed_rate_arrival_keys(), "", a, {"type"});
   a.fixed_rate = true;
-  a.period_s = node.required_real("period_s", 1e-6);
-  a.phase_s = node.real("phase_s", 0.0, 0.0);
-  a.jitter_s = node.real("jitter_s", 0.0, 0.0);
   if (a.jitter_s >= 0.5 * a.period_s) node.require("jitter_s").fail("must be less than half of period_s");
   return a;
 }
@@ -167,12 +160,9 @@ MetricOptions read_metrics(const std::optional<ConfigNode>& node) {
   if (auto windows = node->get("windows")) {
     std::set<std::string> names{"all"};
     for (const auto& w : windows->items()) {
-      w.expect_map();
-      w.allow_keys({"name", "from_s", "to_s"});
       ComparisonWindow cw;
+      read_options(w, window_option_keys(), "", cw, {"name"});
       cw.name = unique_name(w, names, "window");
-      cw.from_s = w.required_real("from_s", 0.0);
-      cw.to_s = w.required_real("to_s", 0.0);
       if (cw.to_s <= cw.from_s) w.require("to_s").fail("must be later than from_s");
       m.windows.push_back(cw);
     }
@@ -223,14 +213,14 @@ PlatformChoices read_choices(const std::optional<ConfigNode>& node, const Platfo
   }
   if (node) {
     if (auto v = node->get("velocities")) {
-      v->expect_map();
-      v->allow_keys({"directions", "speeds", "continuous"});
+      VelocityGridEntry grid;
+      read_options(*v, velocity_grid_keys(), "", grid);
       if (!platform.motion.controllable()) {
         v->fail("platform '" + platform.name + "' is not velocity-controlled (motion type 'controlled')");
       }
-      choices.directions = static_cast<int>(v->integer("directions", 8, 1, 1000));
-      choices.speeds = static_cast<int>(v->integer("speeds", 1, 1, 1000));
-      if (auto c = v->get("continuous")) choices.continuous_velocity = c->as_bool();
+      choices.directions = static_cast<int>(grid.directions);
+      choices.speeds = static_cast<int>(grid.speeds);
+      choices.continuous_velocity = grid.continuous;
     }
   }
   return choices;
@@ -239,16 +229,13 @@ PlatformChoices read_choices(const std::optional<ConfigNode>& node, const Platfo
 PolicyConfig read_policy(const ConfigNode& p, std::set<std::string>& names,
                          const std::vector<PlatformSpec>& platforms, PluginRegistry& registry,
                          const std::filesystem::path& base) {
-  p.expect_map();
-  p.allow_keys({"name", "reward", "search", "lookahead_s", "stand_off_m", "actions"});
   PolicyConfig policy;
+  read_options(p, policy_option_keys(), "", policy, {"name", "reward", "search", "actions"});
   policy.name = unique_name(p, names, "policy");
   if (auto reward = p.get("reward")) {
     policy.reward = read_plugin_reference(*reward, PluginKind::kReward, registry, base);
   }
   policy.search = read_plugin_reference(p.require("search"), PluginKind::kSearch, registry, base);
-  policy.lookahead_s = p.real("lookahead_s", 2.0, 0.0, 1e6);
-  policy.stand_off_m = p.real("stand_off_m", 0.0, 0.0, 1e7);
   std::vector<std::optional<ConfigNode>> per_platform(platforms.size());
   if (auto actions = p.get("actions")) {
     for (const auto& a : actions->items()) {
@@ -337,11 +324,9 @@ ExperimentConfig read(const ConfigNode& root, const std::filesystem::path& file,
     if (sensor_items.empty()) sensors.fail("a platform needs at least one sensor");
     std::set<std::string> sensor_names;
     for (const auto& s : sensor_items) {
-      s.expect_map();
-      s.allow_keys({"name", "plugin", "params", "false_alarm_rate_hz", "arrival"});
       SensorInstance sc;
-      const PluginReference plugin =
-          read_plugin_reference(s, PluginKind::kSensor, registry, base, {"name", "false_alarm_rate_hz", "arrival"});
+      read_options(s, sensor_entry_keys(), "", sc, {"name", "plugin", "params", "arrival"});
+      const PluginReference plugin = read_plugin_reference(s, PluginKind::kSensor, registry, base, true);
       if (auto arrival = s.get("arrival")) sc.arrival = read_arrival(*arrival);
       sc.name = s.get("name") ? s.require("name").as_string() : plugin.plugin.descriptor->name;
       if (!sensor_names.insert(sc.name).second) {
@@ -349,7 +334,6 @@ ExperimentConfig read(const ConfigNode& root, const std::filesystem::path& file,
             .fail("platform '" + platform.name + "' already has a sensor named '" + sc.name +
                   "'; give each a distinct `name`");
       }
-      sc.false_alarm_rate_hz = s.real("false_alarm_rate_hz", 0.0, 0.0, 1e6);
       try {
         sc.model = PluginRegistry::create_sensor(plugin.plugin, plugin.parameters);
       } catch (const PluginError& e) {

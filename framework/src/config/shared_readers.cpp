@@ -11,9 +11,9 @@ namespace infosched::config {
 PluginReference read_plugin_reference(const ConfigNode& node, PluginKind kind,
                                       PluginRegistry& registry,
                                       const std::filesystem::path& base_directory,
-                                      std::initializer_list<std::string_view> extra_keys) {
+                                      bool caller_checks_keys) {
   node.expect_map();
-  if (extra_keys.size() == 0) node.allow_keys({"plugin", "params"});
+  if (!caller_checks_keys) node.allow_keys({"plugin", "params"});
   const ConfigNode plugin_node = node.require("plugin");
   PluginReference ref;
   ref.reference = plugin_node.as_string();

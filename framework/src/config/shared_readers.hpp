@@ -18,11 +18,11 @@
 namespace infosched::config {
 
 // `{plugin: NAME, params: {...}}`, resolved in `registry` (a library path
-// relative to `base_directory`) and its parameters validated. `extra_keys`:
-// keys the caller reads from the same mapping (and checks).
+// relative to `base_directory`) and its parameters validated. With
+// `caller_checks_keys` the mapping holds keys of the caller's too, which the
+// caller checks; otherwise only plugin and params are allowed.
 PluginReference read_plugin_reference(const ConfigNode& node, PluginKind kind, PluginRegistry& registry,
-                                      const std::filesystem::path& base_directory,
-                                      std::initializer_list<std::string_view> extra_keys = {});
+                                      const std::filesystem::path& base_directory, bool caller_checks_keys = false);
 
 // A mapping of setting names to values: fails on a name `specs` does not
 // declare, with "did you mean" and the declared names.

@@ -21,6 +21,11 @@ struct OptionKey {
   ParameterSpec spec;   // its default is the field's value in Options{}
   std::function<ParameterValue(const Options&)> get;
   std::function<void(Options&, const ParameterValue&)> set;
+  // Where the reader takes the default from when it is not the
+  // declaration's own (defaulting_to): shown in the docs' default column.
+  std::string default_note;
+
+  bool required() const { return spec.required() && default_note.empty(); }
 
   // "split.max_pieces", or "max_hypotheses" at the top of the block.
   std::string path() const { return section.empty() ? spec.name : section + "." + spec.name; }
@@ -37,7 +42,7 @@ OptionKey<Options> bind_option(std::string section, Parameter<T> parameter, Fiel
   using Stored = std::remove_cvref_t<decltype(field(std::declval<Options&>()))>;
   const Options defaults{};
   if (!required) parameter.defaults_to(static_cast<T>(field(defaults)));
-  OptionKey<Options> key{std::move(section), parameter.spec(), {}, {}};
+  OptionKey<Options> key{std::move(section), parameter.spec(), {}, {}, {}};
   key.get = [field](const Options& o) { return ParameterValue(static_cast<T>(field(o))); };
   key.set = [field](Options& o, const ParameterValue& v) {
     if constexpr (std::is_same_v<T, double>) {
@@ -72,15 +77,31 @@ ParameterSchema section_schema(const std::vector<OptionKey<Options>>& keys, cons
   return schema;
 }
 
-// The table of option_table from (key path, declaration) rows.
-std::string option_table_rows(const std::vector<std::pair<std::string, ParameterSpec>>& rows);
+// A key whose default the reader takes from elsewhere (the scenario's, a
+// trajectory file's), documented as `note`: it has no default value of its
+// own, and it may be left out.
+template <typename Options>
+OptionKey<Options> defaulting_to(OptionKey<Options> key, std::string note) {
+  key.spec.default_value.reset();
+  key.default_note = std::move(note);
+  return key;
+}
+
+// One row of option_table: the key's path, its declaration, its default_note.
+struct OptionRow {
+  std::string path;
+  ParameterSpec spec;
+  std::string default_note;
+};
+
+std::string option_table_rows(const std::vector<OptionRow>& rows);
 
 // A markdown reference table of a block's keys: | key | default | allowed | meaning |,
 // each key written as block.section.name (section.name for an empty block).
 template <typename Options>
 std::string option_table(const std::string& block, const std::vector<OptionKey<Options>>& keys) {
-  std::vector<std::pair<std::string, ParameterSpec>> rows;
-  for (const auto& key : keys) rows.emplace_back(block.empty() ? key.path() : block + "." + key.path(), key.spec);
+  std::vector<OptionRow> rows;
+  for (const auto& key : keys) rows.push_back({block.empty() ? key.path() : block + "." + key.path(), key.spec, key.default_note});
   return option_table_rows(rows);
 }
 
