@@ -10,7 +10,7 @@ namespace infosched::cli {
 
 void add_reference_command(CLI::App& app, Command& selected) {
   auto* cmd = app.add_subcommand("config-reference",
-                                 "print the tracker and metrics option tables (markdown) from their declarations");
+                                 "print the core config's option tables (markdown: experiment, scenario, list entries, tracker, metrics) from their declarations");
   cmd->callback([&selected] {
     selected = [] {
       std::cout << core_config_reference();

@@ -181,6 +181,51 @@ TEST(ClosedFormRewards, TheSeparableKernelMatchesTheSumOverComponents) {
   }
 }
 
+// The kernel's scalar Renyi divergence against the formula in long double
+// with its trace term as a / (1 + a), over psi from a measurement that
+// barely informs to one that pins the state: relative error within 1e-14.
+// The same for the joint kernel of two scalar measurements and for one 2-D
+// measurement (the matrix form). Taking the trace
+// term as 1 - 1 / (1 + a) loses digits at small psi (4% at 1e-14) and fails
+// here.
+TEST(ClosedFormRewards, TheScalarRenyiKernelKeepsItsDigitsAtEveryScale) {
+  auto rng = make_keyed_generator(29);
+  Eigen::MatrixXd h = Eigen::MatrixXd::Zero(1, 4), r = Eigen::MatrixXd::Identity(1, 1);
+  h(0, 0) = 1.0;
+  const MatrixSensor sensor(h, r);
+  const std::vector<PlannedMeasurement> plan{planned(sensor)};
+  Eigen::MatrixXd hy = Eigen::MatrixXd::Zero(1, 4);
+  hy(0, 2) = 1.0;
+  const MatrixSensor sensor_y(hy, r);
+  const std::vector<PlannedMeasurement> pair{planned(sensor), planned(sensor_y)};
+  Eigen::MatrixXd hxy = Eigen::MatrixXd::Zero(2, 4);
+  hxy(0, 0) = hxy(1, 2) = 1.0;
+  const MatrixSensor sensor_xy(hxy, Eigen::MatrixXd::Identity(2, 2));
+  const std::vector<PlannedMeasurement> plan_2d{planned(sensor_xy)};
+  for (const double alpha : {0.5, 0.3}) {
+    const auto renyi = reward("renyi", {{"alpha", alpha}});
+    const auto joint = reward("renyi", {{"alpha", alpha}, {"mode", std::string("joint")}});
+    for (const double psi : {1e-14, 1e-10, 3e-7, 1e-4, 0.03, 0.5, 1.0, 7.0, 1e3, 1e6, 1e12}) {
+      StateMatrix p = StateMatrix::Identity();
+      p(0, 0) = psi;  // psi = h P h' / r
+      const long double u = psi, a = alpha * u, al = alpha;
+      const long double expected = (std::log1p(a) - al * std::log1p(u)) / (2 * (1 - al)) + a / (1 + a) / 2;
+      const double got = renyi->evaluate(single_component(p), plan, rng).value;
+      EXPECT_NEAR(got, static_cast<double>(expected), 1e-14 * static_cast<double>(expected))
+          << "alpha = " << alpha << ", psi = " << psi;
+      // Joint, two sensors on independent coordinates (Psi = psi I): twice that.
+      p(2, 2) = psi;
+      const double both = joint->evaluate(single_component(p), pair, rng).value;
+      EXPECT_NEAR(both, 2.0 * static_cast<double>(expected), 2e-14 * static_cast<double>(expected))
+          << "joint, alpha = " << alpha << ", psi = " << psi;
+      // One 2-D measurement of the same (the matrix form, over Psi's eigenvalues).
+      const double stacked = renyi->evaluate(single_component(p), plan_2d, rng).value;
+      EXPECT_NEAR(stacked, 2.0 * static_cast<double>(expected), 2e-14 * static_cast<double>(expected))
+          << "2-D, alpha = " << alpha << ", psi = " << psi;
+    }
+  }
+}
+
 TEST(ClosedFormRewards, JointModeMatchesTheStackedStateSpaceComputation) {
   auto rng = make_keyed_generator(19);
   const auto renyi = reward("renyi", {{"alpha", 0.5}, {"mode", std::string("joint")}});

@@ -65,8 +65,9 @@ void scalar_divergences(const DivergenceForm& form, const std::vector<double>& p
     for (std::size_t i = 0; i < psi.size(); ++i) {
       const double psi_i = psi[i], a = alpha * psi_i;
       const double ua = 1.0 + a, up = 1.0 + psi_i, inverse_ua = 1.0 / ua, inverse_up = 1.0 / up;
+      // (1 - 1 / ua) / 2 as a / (2 ua), which keeps its digits at small psi.
       out[i] = (log1p_by_log(a, ua, inverse_ua) - alpha * log1p_by_log(psi_i, up, inverse_up)) * scale +
-               0.5 * (1.0 - inverse_ua);
+               0.5 * a * inverse_ua;
     }
   } else {
     for (std::size_t i = 0; i < psi.size(); ++i) {
@@ -87,9 +88,9 @@ double pair_divergence(const DivergenceForm& form, double a, double b, double c)
   if (form.kind == DivergenceForm::Kind::kKullbackLeibler) return 0.5 * log1p_by_log(db, ub, 1.0 / ub);
   const double alpha = form.alpha;
   const double da = alpha * trace + alpha * alpha * det, ua = 1.0 + da, inverse_ua = 1.0 / ua;
-  const double inverse_trace = (2.0 + alpha * trace) * inverse_ua;
+  // (2 - tr (I + alpha Psi)^-1) / 2 = alpha (tr + 2 alpha det) / (2 ua), free of cancellation.
   return (log1p_by_log(da, ua, inverse_ua) - alpha * log1p_by_log(db, ub, 1.0 / ub)) / (2.0 * (1.0 - alpha)) +
-         0.5 * (2.0 - inverse_trace);
+         0.5 * alpha * (trace + 2.0 * alpha * det) * inverse_ua;
 }
 
 bool position_only(const ScalarLinearisations& l) { return all_zero(l.jacobian[kVx]) && all_zero(l.jacobian[kVy]); }

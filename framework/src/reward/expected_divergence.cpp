@@ -1,6 +1,6 @@
 #include "infosched/reward/expected_divergence.hpp"
 
-#include <Eigen/Cholesky>
+#include <Eigen/Eigenvalues>
 #include <cmath>
 
 #include "infosched/errors.hpp"
@@ -13,28 +13,39 @@ StackedMatrix psi_from_whitened(const StackedJacobian& hw, const StateMatrix& p)
   return symmetrised(psi);
 }
 
-double expected_renyi(const StackedMatrix& psi, double alpha) {
-  const int d = static_cast<int>(psi.rows());
-  const StackedMatrix a = alpha * psi + StackedMatrix::Identity(d, d);
-  const StackedMatrix b = psi + StackedMatrix::Identity(d, d);
-  const Eigen::LLT<StackedMatrix> la(a), lb(b);
-  if (la.info() != Eigen::Success || lb.info() != Eigen::Success) {
+namespace {
+
+// Psi's eigenvalues, each > -1 (I + Psi positive definite). I + alpha Psi
+// and I + Psi share Psi's eigenvectors, so both divergences are sums of their
+// scalar forms over the eigenvalues, where log1p keeps the digits of a small
+// Psi (the log of a Cholesky factor's diagonal near 1 loses them).
+Eigen::VectorXd information_eigenvalues(const StackedMatrix& psi) {
+  if (psi.rows() == 0) return {};
+  const Eigen::VectorXd lambda = psi.selfadjointView<Eigen::Lower>().eigenvalues();
+  if (!lambda.allFinite() || !(lambda.minCoeff() > -1.0)) {
     throw NotPositiveDefiniteError("expected divergence: I + Psi is not positive definite");
   }
-  const double log_det_a = 2.0 * la.matrixLLT().diagonal().array().log().sum();
-  const double log_det_b = 2.0 * lb.matrixLLT().diagonal().array().log().sum();
-  const StackedMatrix a_inv = la.solve(StackedMatrix::Identity(d, d));
-  return (log_det_a - alpha * log_det_b) / (2.0 * (1.0 - alpha)) + 0.5 * (d - a_inv.trace());
+  return lambda;
+}
+
+}  // namespace
+
+double expected_renyi(const StackedMatrix& psi, double alpha) {
+  double total = 0.0;
+  for (const double lambda : information_eigenvalues(psi)) total += expected_renyi(lambda, alpha);
+  return total;
 }
 
 double expected_kl(const StackedMatrix& psi) {
-  const int d = static_cast<int>(psi.rows());
-  const Eigen::LLT<StackedMatrix> l(psi + StackedMatrix::Identity(d, d));
-  if (l.info() != Eigen::Success) throw NotPositiveDefiniteError("expected divergence: I + Psi is not positive definite");
-  return l.matrixLLT().diagonal().array().log().sum();
+  double total = 0.0;
+  for (const double lambda : information_eigenvalues(psi)) total += expected_kl(lambda);
+  return total;
 }
 
-double expected_renyi(double psi, double alpha) { return expected_renyi_of(psi, alpha); }
+double expected_renyi(double psi, double alpha) {
+  const double a = alpha * psi;
+  return (std::log1p(a) - alpha * std::log1p(psi)) / (2.0 * (1.0 - alpha)) + 0.5 * a / (1.0 + a);
+}
 
 double expected_kl(double psi) { return expected_kl_of(psi); }
 

@@ -31,7 +31,10 @@ double expected_renyi(const StackedMatrix& psi, double alpha);
 // Expected Kullback-Leibler divergence (mutual information).
 double expected_kl(const StackedMatrix& psi);
 
-// Scalar measurement forms (psi >= 0).
+// Scalar measurement forms (psi >= 0). expected_renyi takes the trace term
+// of expected_renyi_of below as alpha psi / (2 (1 + alpha psi)), which keeps
+// its digits at small psi; expected_renyi_of's form is kept for the planners
+// built against it (a change to it would change the plugin ABI).
 double expected_renyi(double psi, double alpha);
 double expected_kl(double psi);
 
