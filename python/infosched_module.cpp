@@ -117,12 +117,8 @@ py::dict run(const std::string& config, int runs, int threads, long long seed, c
   o.resume = resume;
   o.plot = false;
   o.quiet = true;
-  o.out = out;
-  if (o.out.empty()) {
-    // The config's output_dir, as the CLI; resolved here to read back.
-    PluginRegistry registry = cli::default_registry();
-    o.out = load_experiment_config(config, registry).experiment.output_dir.string();
-  }
+  o.out = out;  // empty: the config's output_dir, as the CLI
+  fs::path dir;
   // Ctrl-C: Python's handler only sets a flag; the thread that called run()
   // (which runs realisations too) takes the GIL between realisations to
   // ask whether a signal arrived, and every thread then stops starting new
@@ -138,11 +134,10 @@ py::dict run(const std::string& config, int runs, int threads, long long seed, c
   };
   try {
     py::gil_scoped_release released;
-    cli::run_experiment(o);
+    cli::run_experiment(o, &dir);
   } catch (const cli::RunInterrupted&) {
     throw py::error_already_set();  // the KeyboardInterrupt PyErr_CheckSignals raised
   }
-  const fs::path dir(o.out);
   py::dict result;
   result["out"] = dir.string();
   result["summary"] = json_loads(read_text(dir / "summary.json"));

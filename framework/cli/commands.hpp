@@ -5,6 +5,7 @@
 
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
+#include <filesystem>
 #include <functional>
 #include <string>
 #include <vector>
@@ -61,7 +62,9 @@ struct RunOptions {
 struct RunInterrupted : Error {
   using Error::Error;
 };
-int run_experiment(const RunOptions& options);
+// Runs it; `written_to`, if given, receives the output directory the run
+// wrote (--out, or the config's output_dir).
+int run_experiment(const RunOptions& options, std::filesystem::path* written_to = nullptr);
 
 // `infosched reward`'s output for a case: {rewards, std_errors} in the order
 // of its joint actions, and with top_k the best ones (index, reward, action).

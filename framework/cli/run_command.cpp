@@ -80,7 +80,7 @@ double peak_memory_mb() {
 
 }  // namespace
 
-int run_experiment(const RunOptions& o) {
+int run_experiment(const RunOptions& o, std::filesystem::path* written_to) {
   const auto wall_start = std::chrono::steady_clock::now();
   LoadedExperiment loaded(o.config);
   const ExperimentConfig& config = loaded.config;
@@ -95,6 +95,7 @@ int run_experiment(const RunOptions& o) {
   const int threads = o.threads > 0 ? o.threads : static_cast<int>(config.experiment.threads);
   const std::uint64_t seed = o.seed >= 0 ? static_cast<std::uint64_t>(o.seed) : config.experiment.seed;
   const std::filesystem::path out = o.out.empty() ? config.experiment.output_dir : std::filesystem::path(o.out);
+  if (written_to) *written_to = out;
   const std::vector<double> times = config.metrics.times(scenario.duration_s);
 
   // Records depend on the config text, the seed and the policies run.

@@ -75,6 +75,17 @@ def test_a_runs_summary_equals_the_clis_for_the_same_seed(tmp_path):
     assert "time_s" in series.dtype.names
 
 
+def test_a_run_without_out_writes_and_reads_the_configs_output_dir(tmp_path):
+    with open(PAPER_A) as f:
+        text = f.read()
+    own = tmp_path / "own"
+    config = write(str(tmp_path), "a.yaml", text.replace("experiment:\n", f"experiment:\n  output_dir: {own}\n", 1))
+    result = infosched.run(config, runs=2, threads=1)
+    assert result["out"] == str(own)
+    assert (own / "summary.json").exists()
+    assert len(result["runs"]) == 2 * 4
+
+
 def test_plugins_and_describe_match_the_cli():
     cli = json.loads(subprocess.run([BIN, "plugins", "list", "--json"], check=True, capture_output=True,
                                     text=True).stdout)
