@@ -3,9 +3,11 @@
 # (Renyi and KL): the suite's 400 leave RMS/PCRLB's 95% interval too wide to
 # decide "<= 1.3" (its tail is a few realisations in which a false alarm
 # near a target is taken for it), and NEES is as heavy-tailed. Writes
-# docs/data/heavy_clutter_long.md: the stress table of that run, and the
+# docs/data/<config>_long.md: the stress table of that run, and the
 # per-realisation NEES spread (median, the largest, the mean without them).
 # About 35 minutes on 2 idle cores.
+#   CONFIG=path   (default configs/stress/heavy_clutter.yaml; also
+#                 configs/stress/heavy_clutter_stand_off.yaml)
 #   RUNS=N   realisations (default 1600)
 #   BIN=path/to/infosched   (default: build it and use the build tree's)
 set -euo pipefail
@@ -14,15 +16,17 @@ if [ -z "${BIN:-}" ]; then
   cmake --preset default > /dev/null && cmake --build --preset default -j2 > /dev/null
 fi
 bin=${BIN:-build/default/bin/infosched}
-out=${OUT:-results/heavy_clutter_long}
+config=${CONFIG:-configs/stress/heavy_clutter.yaml}
+name=$(basename "$config" .yaml)
+out=${OUT:-results/${name}_long}
 runs=${RUNS:-1600}
-"$bin" run configs/stress/heavy_clutter.yaml --runs "$runs" --policy renyi --policy kl --out "$out" --no-plot > /dev/null
+"$bin" run "$config" --runs "$runs" --policy renyi --policy kl --out "$out" --no-plot > /dev/null
 mkdir -p docs/data
 {
-  echo "# heavy_clutter at $runs realisations (scripts/run_heavy_clutter_long.sh)"
+  echo "# $name at $runs realisations (scripts/run_heavy_clutter_long.sh)"
   echo
   /usr/bin/python3 scripts/stress_table.py "$out"
   echo
   /usr/bin/python3 scripts/nees_spread.py "$out/runs.csv"
-} > docs/data/heavy_clutter_long.md
-echo "tables in docs/data/heavy_clutter_long.md"
+} > "docs/data/${name}_long.md"
+echo "tables in docs/data/${name}_long.md"
