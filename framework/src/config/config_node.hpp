@@ -85,8 +85,9 @@ ParameterValue value_from_yaml(const ConfigNode& value, const ParameterSpec& spe
 
 // The options of one section of a core-config block (util/option_keys.hpp)
 // given in the mapping `node`, set into `options`; keys not given keep their
-// value, and a required key missing fails. `others` are the other keys the mapping may hold (its sub-sections
-// and what is read elsewhere); any other key fails, with "did you mean".
+// value, and a required key missing fails. `others` are the other keys the
+// mapping may hold (its sub-sections and what is read elsewhere); any other
+// key fails, with "did you mean".
 template <typename Options>
 void read_options(const ConfigNode& node, const std::vector<OptionKey<Options>>& keys, const std::string& section,
                   Options& options, const std::vector<std::string>& others = {}) {

@@ -13,13 +13,6 @@ OptionKey<Options> key(Parameter<T> parameter, Field field, bool required = fals
   return bind_option<Options>("", std::move(parameter), field, required);
 }
 
-// Each list built once, on first use (one static per declare function).
-template <auto declare>
-const auto& once() {
-  static const auto keys = declare();
-  return keys;
-}
-
 std::vector<OptionKey<TargetSpec>> declare_target() {
   return {
       defaulting_to(key<TargetSpec>(Real("appear_s", "s", "the target exists from this time").at_least(0.0),
@@ -100,13 +93,13 @@ std::vector<OptionKey<ComparisonWindow>> declare_window() {
 
 }  // namespace
 
-const std::vector<OptionKey<TargetSpec>>& target_option_keys() { return once<&declare_target>(); }
-const std::vector<OptionKey<MotionEntry>>& waypoints_motion_keys() { return once<&declare_waypoints>(); }
-const std::vector<OptionKey<MotionEntry>>& controlled_motion_keys() { return once<&declare_controlled>(); }
-const std::vector<OptionKey<SensorInstance>>& sensor_entry_keys() { return once<&declare_sensor_entry>(); }
-const std::vector<OptionKey<ArrivalModel>>& fixed_rate_arrival_keys() { return once<&declare_fixed_rate>(); }
-const std::vector<OptionKey<PolicyConfig>>& policy_option_keys() { return once<&declare_policy>(); }
-const std::vector<OptionKey<VelocityGridEntry>>& velocity_grid_keys() { return once<&declare_velocity_grid>(); }
-const std::vector<OptionKey<ComparisonWindow>>& window_option_keys() { return once<&declare_window>(); }
+const std::vector<OptionKey<TargetSpec>>& target_option_keys() { return declared_once<&declare_target>(); }
+const std::vector<OptionKey<MotionEntry>>& waypoints_motion_keys() { return declared_once<&declare_waypoints>(); }
+const std::vector<OptionKey<MotionEntry>>& controlled_motion_keys() { return declared_once<&declare_controlled>(); }
+const std::vector<OptionKey<SensorInstance>>& sensor_entry_keys() { return declared_once<&declare_sensor_entry>(); }
+const std::vector<OptionKey<ArrivalModel>>& fixed_rate_arrival_keys() { return declared_once<&declare_fixed_rate>(); }
+const std::vector<OptionKey<PolicyConfig>>& policy_option_keys() { return declared_once<&declare_policy>(); }
+const std::vector<OptionKey<VelocityGridEntry>>& velocity_grid_keys() { return declared_once<&declare_velocity_grid>(); }
+const std::vector<OptionKey<ComparisonWindow>>& window_option_keys() { return declared_once<&declare_window>(); }
 
 }  // namespace infosched

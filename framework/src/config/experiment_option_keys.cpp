@@ -33,9 +33,6 @@ std::vector<OptionKey<ExperimentConfig>> declare() {
 
 }  // namespace
 
-const std::vector<OptionKey<ExperimentConfig>>& experiment_option_keys() {
-  static const std::vector<OptionKey<ExperimentConfig>> keys = declare();
-  return keys;
-}
+const std::vector<OptionKey<ExperimentConfig>>& experiment_option_keys() { return declared_once<&declare>(); }
 
 }  // namespace infosched

@@ -26,9 +26,6 @@ std::vector<OptionKey<MetricOptions>> declare() {
 
 }  // namespace
 
-const std::vector<OptionKey<MetricOptions>>& metric_option_keys() {
-  static const std::vector<OptionKey<MetricOptions>> keys = declare();
-  return keys;
-}
+const std::vector<OptionKey<MetricOptions>>& metric_option_keys() { return declared_once<&declare>(); }
 
 }  // namespace infosched

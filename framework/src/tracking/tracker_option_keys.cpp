@@ -102,9 +102,6 @@ std::vector<Key> declare() {
 
 }  // namespace
 
-const std::vector<OptionKey<TrackerOptions>>& tracker_option_keys() {
-  static const std::vector<OptionKey<TrackerOptions>> keys = declare();
-  return keys;
-}
+const std::vector<OptionKey<TrackerOptions>>& tracker_option_keys() { return declared_once<&declare>(); }
 
 }  // namespace infosched

@@ -56,6 +56,14 @@ OptionKey<Options> bind_option(std::string section, Parameter<T> parameter, Fiel
   return key;
 }
 
+// The keys a declare function returns, built once on first use (one list
+// per declare function): `return declared_once<&declare>();`.
+template <auto declare>
+const auto& declared_once() {
+  static const auto keys = declare();
+  return keys;
+}
+
 // The first key of `options` outside its declaration, as
 // "split.max_pieces must be an integer in [1, 1000], got 0"; empty if none.
 template <typename Options>
