@@ -2,7 +2,7 @@
 # scheduled platform flew onto a target; the target went and the platform's
 # own bearings, all directions alike from inside the track's uncertainty,
 # kept a track alive next to it for 20 s, which the metrics paired with an
-# untracked target 470 m off). Here: one target that disappears at 35 s, a
+# untracked target 440-650 m off). Here: one target that disappears at 35 s, a
 # controlled AOA platform 800 m from it and free to close in, two static AOA
 # receivers, 0.5 false alarms per second per receiver. Without a stand-off the
 # Renyi policy flies onto the target: RMS/PCRLB far above 1 (the bound of a
