@@ -2,7 +2,9 @@
 // over a recorded measurement log (the measurements.csv format of
 // `infosched simulate`), writing its estimates at the config's metric times
 // to DIR/tracks.csv. On the output of `simulate --tracks` it reproduces that
-// run's tracks.csv exactly.
+// run's tracks.csv exactly. With --associations, DIR/associations.csv says
+// what the most probable hypothesis made of each measurement
+// (io/associations_csv.hpp).
 
 #include <cmath>
 #include <cstdio>
@@ -10,6 +12,7 @@
 
 #include "commands.hpp"
 #include "infosched/config/experiment_config.hpp"
+#include "infosched/io/associations_csv.hpp"
 #include "infosched/io/atomic_file.hpp"
 #include "infosched/io/run_outputs.hpp"
 #include "infosched/io/measurement_log.hpp"
@@ -28,6 +31,7 @@ struct TrackOptions {
   std::string measurements;
   std::string out;
   bool score = false;
+  bool associations = false;
 };
 
 int track(const TrackOptions& o) {
@@ -38,6 +42,7 @@ int track(const TrackOptions& o) {
   const std::vector<double> times = config.metrics.times(scenario.duration_s);
   std::vector<TrackSnapshot> snapshots;
   std::vector<PolicyEvaluation> scored;
+  std::vector<AssociationRecord> associations;
   std::size_t count = 0;
   for (const auto& [realisation, measurements] : log) {
     MhtTracker tracker(config.tracker);
@@ -50,7 +55,14 @@ int track(const TrackOptions& o) {
         const Measurement& m = measurements[next];
         const SensorInstance& sensor =
             scenario.platforms[static_cast<std::size_t>(m.platform)].sensors[static_cast<std::size_t>(m.sensor)];
+        if (!o.associations) {
+          tracker.update(m, *sensor.model, sensor.false_alarm_rate_hz);
+          continue;
+        }
+        const AssociationProbe probe(tracker);
         tracker.update(m, *sensor.model, sensor.false_alarm_rate_hz);
+        associations.push_back(
+            {realisation, m, probe.after(tracker, m.time_s), tracker.best_probability(), tracker.hypotheses().size()});
       }
       snapshots.push_back({realisation, t, tracker.estimates(t), tracker.best_probability()});
       if (o.score) evaluation.bins.push_back(score_estimates(truth, t, snapshots.back().estimates, config.metrics));
@@ -73,6 +85,7 @@ int track(const TrackOptions& o) {
   }
   const std::filesystem::path out = o.out;
   write_file_atomically(out / "tracks.csv", tracks_csv(snapshots));
+  if (o.associations) write_file_atomically(out / "associations.csv", associations_csv(associations, scenario));
   if (o.score) {
     std::vector<const PolicyEvaluation*> column;
     for (const auto& e : scored) column.push_back(&e);
@@ -98,6 +111,9 @@ void add_track_command(CLI::App& app, Command& selected) {
   cmd->add_flag("--score", o->score,
                 "score the tracks against the config's truth (same seed and realisations; as after simulate): "
                 "summary.json with RMS, bound, OSPA, NEES");
+  cmd->add_flag("--associations", o->associations,
+                "write associations.csv: for each measurement, the track the most probable hypothesis gave it to "
+                "or the track it started");
   cmd->callback([&selected, o] { selected = [o] { return track(*o); }; });
 }
 

@@ -1,0 +1,40 @@
+#!/usr/bin/python3
+"""Which measurements one track took, from `infosched track --associations`:
+a table of receiver x origin counts over a time window, then the list.
+docs/results.md's account of heavy_clutter's worst realisation comes from
+
+    infosched simulate configs/stress/heavy_clutter.yaml --policy renyi \\
+        --runs 327 --tracks --no-plot --out OUT
+    (keep realisation 326's rows of OUT/measurements.csv in LOG)
+    infosched track configs/stress/heavy_clutter.yaml --measurements LOG \\
+        --associations --out REPLAY
+    association_summary.py REPLAY 326 3 60 81
+
+    association_summary.py REPLAY_DIR REALISATION TRACK [FROM_S TO_S]
+"""
+import collections
+import csv
+import math
+import sys
+
+
+def main(replay, realisation, track, from_s=-math.inf, to_s=math.inf):
+    from_s, to_s = float(from_s), float(to_s)
+    rows = [r for r in csv.DictReader(open(f"{replay}/associations.csv"))
+            if r["realisation"] == realisation and from_s <= float(r["time_s"]) <= to_s]
+    taken = [r for r in rows if r["track"] == track or r["started"] == track]
+    counts = collections.Counter((r["receiver"], r["origin"] or "false alarm") for r in taken)
+    print(f"track {track}, realisation {realisation}, {from_s:g}-{to_s:g} s: took {len(taken)} of "
+          f"{len(rows)} measurements")
+    print("| receiver | origin | measurements |")
+    print("|---|---|---|")
+    for (receiver, origin), n in sorted(counts.items()):
+        print(f"| {receiver} | {origin} | {n} |")
+    print()
+    for r in taken:
+        how = "started by" if r["started"] == track else "took"
+        print(f"{float(r['time_s']):8.2f} s  {how} {r['receiver']} {r['sensor']} ({r['origin'] or 'false alarm'})")
+
+
+if __name__ == "__main__":
+    main(*sys.argv[1:])
