@@ -1,8 +1,9 @@
-# Stress case kept from heavy_clutter's worst realisations (there, a
-# scheduled platform flew onto a target; the target went and the platform's
-# own bearings, all directions alike from inside the track's uncertainty,
-# kept a track alive next to it for 20 s, which the metrics paired with an
-# untracked target 440-650 m off). Here: one target that disappears at 35 s, a
+# Stress case kept from heavy_clutter's worst realisation (there, a
+# scheduled platform flew onto a target; the target went and a track stayed
+# next to the platform for 20 s, which the metrics paired with an untracked
+# target 440-650 m off; `infosched track --associations` later showed that
+# track living mostly on that untracked target's bearings: docs/results.md).
+# This case keeps the platform over a vanishing target. Here: one target that disappears at 35 s, a
 # controlled AOA platform 800 m from it and free to close in, two static AOA
 # receivers, 0.5 false alarms per second per receiver. Without a stand-off the
 # Renyi policy flies onto the target: RMS/PCRLB far above 1 (the bound of a
