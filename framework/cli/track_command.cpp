@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstdio>
 #include <iostream>
+#include <optional>
 
 #include "commands.hpp"
 #include "infosched/config/experiment_config.hpp"
@@ -55,14 +56,13 @@ int track(const TrackOptions& o) {
         const Measurement& m = measurements[next];
         const SensorInstance& sensor =
             scenario.platforms[static_cast<std::size_t>(m.platform)].sensors[static_cast<std::size_t>(m.sensor)];
-        if (!o.associations) {
-          tracker.update(m, *sensor.model, sensor.false_alarm_rate_hz);
-          continue;
-        }
-        const AssociationProbe probe(tracker);
+        std::optional<AssociationProbe> probe;
+        if (o.associations) probe.emplace(tracker);
         tracker.update(m, *sensor.model, sensor.false_alarm_rate_hz);
-        associations.push_back(
-            {realisation, m, probe.after(tracker, m.time_s), tracker.best_probability(), tracker.hypotheses().size()});
+        if (probe) {
+          associations.push_back({realisation, m, probe->after(tracker, m.time_s), tracker.best_probability(),
+                                  tracker.hypotheses().size()});
+        }
       }
       snapshots.push_back({realisation, t, tracker.estimates(t), tracker.best_probability()});
       if (o.score) evaluation.bins.push_back(score_estimates(truth, t, snapshots.back().estimates, config.metrics));

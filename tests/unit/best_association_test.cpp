@@ -50,9 +50,9 @@ TEST(AssociationProbe, NamesTheTrackThatTookTheMeasurementOrTheOneItStarted) {
   ASSERT_TRUE(same_time.track);
   EXPECT_EQ(*same_time.track, a);
   EXPECT_FALSE(same_time.started);
-  // Far from both, with heavy clutter and a tiny birth rate: in the most
-  // probable hypothesis a false alarm that starts nothing reportable; its
-  // tentative track is below the prune threshold, so it starts none.
+  // A new tracker, heavy clutter and a tiny birth rate: the measurement is a
+  // false alarm, and the track it would start (existence 1e-7) is below the
+  // prune threshold, so it starts none.
   MhtTracker cluttered([] {
     TrackerOptions c;
     c.birth_rate_hz = 1e-6;

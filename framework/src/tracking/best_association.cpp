@@ -12,7 +12,9 @@ AssociationProbe::AssociationProbe(const MhtTracker& before) {
       first_new_id_ = std::max(first_new_id_, t->id + 1);
     }
   }
+  // Hypotheses share most of their tracks: each once.
   std::sort(held_.begin(), held_.end(), std::less<>{});
+  held_.erase(std::unique(held_.begin(), held_.end()), held_.end());
 }
 
 BestAssociation AssociationProbe::after(const MhtTracker& tracker, double time_s) const {
