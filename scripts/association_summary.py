@@ -9,8 +9,12 @@ docs/results.md's account of heavy_clutter's worst realisation comes from
     infosched track configs/stress/heavy_clutter.yaml --measurements LOG \\
         --associations --out REPLAY
     association_summary.py REPLAY 326 3 60 81
+    association_summary.py REPLAY 326 origin=T2 25 60
 
-    association_summary.py REPLAY_DIR REALISATION TRACK [FROM_S TO_S]
+    association_summary.py REPLAY_DIR REALISATION (TRACK | origin=TARGET) [FROM_S TO_S]
+
+With origin=TARGET: what became of that target's measurements, by receiver
+(taken by an existing track, starting a track, or taken for a false alarm).
 """
 import collections
 import csv
@@ -18,10 +22,25 @@ import math
 import sys
 
 
+def fates(rows, target, realisation, from_s, to_s):
+    own = [r for r in rows if r["origin"] == target]
+    fate = lambda r: "taken by a track" if r["track"] else "started a track" if r["started"] else "false alarm"
+    counts = collections.Counter((r["receiver"], fate(r)) for r in own)
+    print(f"{target}'s {len(own)} measurements, realisation {realisation}, {from_s:g}-{to_s:g} s: "
+          + ", ".join(f"{n} {f}" for f, n in sorted(collections.Counter(fate(r) for r in own).items())))
+    print("| receiver | in the most probable hypothesis | measurements |")
+    print("|---|---|---|")
+    for (receiver, f), n in sorted(counts.items()):
+        print(f"| {receiver} | {f} | {n} |")
+
+
 def main(replay, realisation, track, from_s=-math.inf, to_s=math.inf):
     from_s, to_s = float(from_s), float(to_s)
     rows = [r for r in csv.DictReader(open(f"{replay}/associations.csv"))
             if r["realisation"] == realisation and from_s <= float(r["time_s"]) <= to_s]
+    if track.startswith("origin="):
+        fates(rows, track.removeprefix("origin="), realisation, from_s, to_s)
+        return
     taken = [r for r in rows if r["track"] == track or r["started"] == track]
     counts = collections.Counter((r["receiver"], r["origin"] or "false alarm") for r in taken)
     print(f"track {track}, realisation {realisation}, {from_s:g}-{to_s:g} s: took {len(taken)} of "
