@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
+#include <utility>
 #include <unordered_map>
 
 #include "infosched/errors.hpp"
@@ -32,6 +34,7 @@ TrackerOptions validated(TrackerOptions options) {
 MhtTracker::MhtTracker(TrackerOptions options)
     : options_(validated(std::move(options))),
       ut_(options_.unscented),
+      marginal_tentative_(options_.tentative_update == "marginal"),
       report_(options_.existence_report_threshold) {
   Hypothesis start{0.0, {}};
   for (const auto& mixture : options_.initial_tracks) {
@@ -77,6 +80,15 @@ MhtTracker::Advanced MhtTracker::advance(const TrackPtr& track, double t) const 
   return {out, silent.log_likelihood};
 }
 
+void MhtTracker::tidy(GaussianMixture& density) const {
+  density.normalise();
+  density.prune(options_.component_prune_weight);
+  if (options_.component_merge_distance > 0.0) density.merge(options_.component_merge_distance);
+  density.reduce(static_cast<std::size_t>(options_.max_components));
+}
+
+bool MhtTracker::is_tentative(const Track& track) const { return marginal_tentative_ && !track.confirmed; }
+
 void MhtTracker::remember_receiver(const Measurement& m, const SensorModel& sensor) {
   if (m.platform < 0) return;
   const auto p = static_cast<std::size_t>(m.platform);
@@ -100,30 +112,36 @@ void MhtTracker::update(const Measurement& m, const SensorModel& sensor, double 
   const double pulse_rate = options_.pulse_rate_at(m.platform, m.sensor);
 
   // A measurement not from a tracked target starts a track whose existence is
-  // the odds of a new target against a false alarm.
+  // the odds of a new target against a false alarm (and against the
+  // tentative tracks that may have produced it).
   // A sensor that does not initiate tracks only updates existing ones: what no
   // track explains is a false alarm.
-  TrackPtr birth;
+  std::optional<GaussianMixture> birth_density;
+  int birth_id = -1;
   const bool may_start = options_.birth_rate_hz > 0.0 && sensor.initiates_tracks();
   const double unexplained_rate = (may_start ? options_.birth_rate_hz : 0.0) + false_alarm_rate_hz;
-  if (may_start) {
-    const double existence = options_.birth_rate_hz / unexplained_rate;
-    if (existence >= options_.existence_prune_threshold) {
-      try {
-        auto t = std::make_shared<Track>();
-        t->id = next_id_++;
-        t->existence = existence;
-        t->density = sensor.birth_density(m.value, m.pose, m.setting, options_.birth);
-        t->time_s = t->last_update_s = m.time_s;
-        birth = t;
-      } catch (const DegenerateGeometryError&) {
-        // The measurement cannot start a target (e.g. beyond a TDOA limit).
-      }
+  if (may_start && options_.birth_rate_hz / unexplained_rate >= options_.existence_prune_threshold) {
+    birth_id = next_id_++;
+    try {
+      birth_density = sensor.birth_density(m.value, m.pose, m.setting, options_.birth);
+    } catch (const DegenerateGeometryError&) {
+      // The measurement cannot start a target (e.g. beyond a TDOA limit).
     }
   }
-  const bool unexplained_possible = birth != nullptr || false_alarm_rate_hz > 0.0;
-  const double log_unexplained =
-      std::log(birth != nullptr ? unexplained_rate : false_alarm_rate_hz) + log_uniform;
+  // Rate (per second, per receiver) of the explanations other than a
+  // confirmed track: a new target or a false alarm.
+  const double base_rate = birth_density ? unexplained_rate : false_alarm_rate_hz;
+  const double log_unexplained = std::log(base_rate) + log_uniform;
+  // The measurement's new track: the same density and id wherever it is held.
+  const auto new_track = [&](double existence) {
+    auto t = std::make_shared<Track>();
+    t->id = birth_id;
+    t->existence = existence;
+    t->density = *birth_density;
+    t->time_s = t->last_update_s = m.time_s;
+    t->confirmed = existence >= options_.existence_report_threshold;
+    return TrackPtr(std::move(t));
+  };
 
   // Hypotheses share tracks: each distinct track is advanced and updated once.
   std::unordered_map<const Track*, Advanced> advanced;
@@ -141,7 +159,7 @@ void MhtTracker::update(const Measurement& m, const SensorModel& sensor, double 
   // unexplained sibling (the parent's weight cancels in that ratio) is not
   // updated at all.
   const double log_gate = options_.hypothesis_ratio > 0.0 ? std::log(options_.hypothesis_ratio) : kMinusInfinity;
-  const bool gating = unexplained_possible && options_.gate_margin > 0.0 && std::isfinite(log_gate);
+  const bool gating = base_rate > 0.0 && options_.gate_margin > 0.0 && std::isfinite(log_gate);
   const double log_gated_below = log_unexplained + log_gate + std::log(options_.gate_margin);
   const auto detect_once = [&](const TrackPtr& t) -> const Detected& {
     auto it = detected.find(t.get());
@@ -182,19 +200,60 @@ void MhtTracker::update(const Measurement& m, const SensorModel& sensor, double 
       for (auto& c : posterior) c.weight = std::exp(c.weight - log_detect);
       auto updated = std::make_shared<Track>(*t);
       updated->density = GaussianMixture(std::move(posterior));
-      updated->density.normalise();
-      updated->density.prune(options_.component_prune_weight);
-      if (options_.component_merge_distance > 0.0) updated->density.merge(options_.component_merge_distance);
-      updated->density.reduce(static_cast<std::size_t>(options_.max_components));
+      tidy(updated->density);
       updated->existence = 1.0;
+      updated->confirmed = true;
       updated->last_update_s = m.time_s;
       d.track = std::move(updated);
       d.log_likelihood = log_detect;
     }
     return detected.emplace(t.get(), std::move(d)).first->second;
   };
+  // A tentative track that produced the measurement with probability p: one
+  // Bernoulli, the mixture of its update (weight p) and of itself had the
+  // measurement come from elsewhere.
+  const auto absorb = [&](const TrackPtr& prior, const Track& updated, double p) -> TrackPtr {
+    const double existence = p + (1.0 - p) * prior->existence;
+    const double updated_share = p / existence;
+    // The update's components would be pruned, and the existence moves by
+    // less than that share of itself.
+    if (!(updated_share >= options_.component_prune_weight)) return prior;
+    std::vector<GaussianComponent> mixture;
+    mixture.reserve(updated.density.size() + prior->density.size());
+    for (auto c : updated.density.components()) {
+      c.weight *= updated_share;
+      mixture.push_back(std::move(c));
+    }
+    for (auto c : prior->density.components()) {
+      c.weight *= 1.0 - updated_share;
+      mixture.push_back(std::move(c));
+    }
+    auto out = std::make_shared<Track>(*prior);
+    out->density = GaussianMixture(std::move(mixture));
+    tidy(out->density);
+    out->existence = existence;
+    out->confirmed = existence >= options_.existence_report_threshold;
+    // The measurement is its last update if it more likely came from it than not.
+    if (p >= 0.5) out->last_update_s = m.time_s;
+    return out;
+  };
 
+  // Tentative tracks are the same objects in every hypothesis: a multi-
+  // Bernoulli all hypotheses share, updated once below. So their rates, and
+  // the total rate of the explanations other than a confirmed track, are the
+  // same for every parent; they are read from the first.
+  struct Tentative {
+    TrackPtr prior;
+    const Track* updated;
+    double rate;  // r * pulse rate * likelihood, relative to the uniform density
+  };
+  std::vector<Tentative> tentative;
+  double unexplained_total = base_rate;
+  bool first_parent = true;
+  TrackPtr branching_birth;      // a new track confirmed from the start: held by the unexplained children
+  bool tentative_birth = false;  // a tentative new track: shared, added below
   std::vector<Hypothesis> children;
+  std::vector<bool> unexplained_children;
   for (const Hypothesis& parent : hypotheses_) {
     // The silent interval since the last measurement, and the tracks that end.
     double log_parent = parent.log_weight;
@@ -207,8 +266,21 @@ void MhtTracker::update(const Measurement& m, const SensorModel& sensor, double 
       if (m.time_s - a.track->last_update_s > options_.death_after_s) continue;
       tracks.push_back(a.track);
     }
-    const double log_unexplained_child = log_parent + log_unexplained;
+    if (first_parent) {
+      first_parent = false;
+      for (const auto& t : tracks) {
+        if (!is_tentative(*t)) continue;
+        const Detected& d = detect_once(t);
+        if (!d.track) continue;
+        const double rate = std::exp(std::log(t->existence) + std::log(pulse_rate) + d.log_likelihood - log_uniform);
+        tentative.push_back({t, d.track.get(), rate});
+        unexplained_total += rate;
+      }
+    }
+    const bool unexplained_possible = unexplained_total > 0.0;
+    const double log_unexplained_child = log_parent + (std::log(unexplained_total) + log_uniform);
     for (std::size_t i = 0; i < tracks.size(); ++i) {
+      if (is_tentative(*tracks[i])) continue;
       const Detected& d = detect_once(tracks[i]);
       if (!d.track) continue;
       const double log_child = log_parent + std::log(tracks[i]->existence) + std::log(pulse_rate) + d.log_likelihood;
@@ -217,11 +289,48 @@ void MhtTracker::update(const Measurement& m, const SensorModel& sensor, double 
       Hypothesis h{log_child, tracks};
       h.tracks[i] = d.track;
       children.push_back(std::move(h));
+      unexplained_children.push_back(false);
     }
     if (unexplained_possible) {
       Hypothesis h{log_unexplained_child, std::move(tracks)};
-      if (birth) h.tracks.push_back(birth);
+      if (birth_density) {
+        // The new track's existence in this child: a new target against
+        // every other explanation but a confirmed track.
+        const double existence = options_.birth_rate_hz / unexplained_total;
+        if (!marginal_tentative_ || existence >= options_.existence_report_threshold) {
+          if (!branching_birth && existence >= options_.existence_prune_threshold) branching_birth = new_track(existence);
+          if (branching_birth) h.tracks.push_back(branching_birth);
+        } else {
+          tentative_birth = true;
+        }
+      }
       children.push_back(std::move(h));
+      unexplained_children.push_back(true);
+    }
+  }
+  if (!tentative.empty() || tentative_birth) {
+    // The shared tentative tracks take the measurement with its probability
+    // over all hypotheses: P(no confirmed track produced it) x their share
+    // of the rest (the track-oriented multi-Bernoulli approximation).
+    std::vector<double> all, unexplained;
+    for (std::size_t c = 0; c < children.size(); ++c) {
+      all.push_back(children[c].log_weight);
+      if (unexplained_children[c]) unexplained.push_back(children[c].log_weight);
+    }
+    const double p_unexplained = std::exp(log_sum_exp(unexplained) - log_sum_exp(all));
+    std::unordered_map<const Track*, TrackPtr> absorbed;
+    for (const Tentative& t : tentative) {
+      TrackPtr now = absorb(t.prior, *t.updated, p_unexplained * t.rate / unexplained_total);
+      if (now != t.prior) absorbed.emplace(t.prior.get(), std::move(now));
+    }
+    const double birth_existence = p_unexplained * options_.birth_rate_hz / unexplained_total;
+    const TrackPtr birth =
+        tentative_birth && birth_existence >= options_.existence_prune_threshold ? new_track(birth_existence) : nullptr;
+    for (Hypothesis& h : children) {
+      for (TrackPtr& t : h.tracks) {
+        if (const auto it = absorbed.find(t.get()); it != absorbed.end()) t = it->second;
+      }
+      if (birth) h.tracks.push_back(birth);
     }
   }
   remember_receiver(m, sensor);

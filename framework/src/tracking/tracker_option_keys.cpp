@@ -59,6 +59,13 @@ std::vector<Key> declare() {
               .at_most(1.0),
           [](auto& o) -> auto& { return o.existence_report_threshold; }),
       key("",
+          Parameter<std::string>("tentative_update",
+                                 "how a measurement updates tracks whose existence has never reached "
+                                 "existence_report_threshold: marginal (one Bernoulli per track absorbs the chance the "
+                                 "measurement came from it; no hypotheses) or branch (a hypothesis per association)")
+              .one_of({"marginal", "branch"}),
+          [](auto& o) -> auto& { return o.tentative_update; }),
+      key("",
           Real("existence_prune_threshold", "", "remove tracks whose existence falls below this")
               .greater_than(0.0)
               .at_most(0.5),

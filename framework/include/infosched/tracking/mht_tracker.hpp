@@ -9,11 +9,19 @@
 // it at any known receiver): survival and missed detections lower its
 // existence and weight its hypothesis (silent_interval.hpp). For a
 // measurement of receiver j and each parent hypothesis the children are:
-//  - it came from track i: weight r_i * pulse_rate_j * sum_a w_a P_D,a N(z; ...),
+//  - it came from confirmed track i: weight r_i * pulse_rate_j * sum_a w_a P_D,a N(z; ...),
 //    the track then exists (r = 1) with the updated density;
-//  - it did not come from a tracked target: weight (birth_rate + fa_j) / V_j,
-//    and it starts a new track with existence birth_rate / (birth_rate + fa_j)
-//    (a false alarm or a new target, in one child).
+//  - it did not come from a confirmed track: weight (birth_rate + fa_j) / V_j
+//    plus the tentative tracks' rates r_i * pulse_rate_j * likelihood_i.
+// Tentative tracks (existence never yet at the report threshold) are one
+// multi-Bernoulli shared by every hypothesis: once per measurement each takes
+// it with probability P(no confirmed track) x its share of that rate
+// (existence p + (1 - p) r, density the mixture of its update and itself), and
+// the measurement's new track, existence P(no confirmed track) x birth_rate
+// over that rate, joins every hypothesis (a false alarm or a new target, in
+// one track). A new track confirmed from the start (no clutter) joins the
+// "not from a confirmed track" children instead. With tentative_update
+// "branch" every track branches as a confirmed one does.
 // The best K hypotheses are kept and those below a ratio of the best dropped;
 // tracks whose existence falls below a threshold are removed.
 //
@@ -76,10 +84,14 @@ class MhtTracker final : public Estimator {
   // The track predicted to t through a silent interval of the known receivers.
   Advanced advance(const TrackPtr& track, double t) const;
   void prune_hypotheses();
+  // Normalised, pruned, merged and reduced as after every update.
+  void tidy(GaussianMixture& density) const;
+  bool is_tentative(const Track& track) const;
   void remember_receiver(const Measurement& m, const SensorModel& sensor);
 
   TrackerOptions options_;
   UnscentedTransform ut_;
+  bool marginal_tentative_ = true;  // TrackerOptions::tentative_update
   std::vector<Hypothesis> hypotheses_;
   std::vector<Receiver> receivers_;
   double time_s_ = 0.0;

@@ -15,6 +15,10 @@ struct Track {
   GaussianMixture density;     // weights normalised; given that it exists
   double time_s = 0.0;         // the time existence and density refer to
   double last_update_s = 0.0;  // last measurement assigned to it
+  // Its existence has reached the report threshold once. Confirmed tracks
+  // branch hypotheses on every association; tentative ones are shared by
+  // every hypothesis (TrackerOptions::tentative_update).
+  bool confirmed = true;
 };
 
 // Hypotheses share tracks they did not change.

@@ -29,8 +29,16 @@ struct TrackerOptions {
   // Mean lifetime of a target (s): it survives an interval tau with
   // probability exp(-tau / target_lifetime_s).
   double target_lifetime_s = 300.0;
-  // Tracks with an existence probability at least this are reported.
+  // Tracks with an existence probability at least this are reported. A track
+  // whose existence has never reached it is tentative.
   double existence_report_threshold = 0.5;
+  // How a measurement updates tentative tracks. "marginal": they are one
+  // multi-Bernoulli every hypothesis shares, each track taking a measurement
+  // with its probability over all hypotheses (no hypothesis per tentative
+  // association, as in the track-oriented multi-Bernoulli filter), so false
+  // alarms' tracks do not fill the hypothesis budget. "branch": a hypothesis
+  // per association, as for confirmed tracks.
+  std::string tentative_update = "marginal";
   // Tracks whose existence falls below this are removed.
   double existence_prune_threshold = 1e-3;
   int max_hypotheses = 10;          // K

@@ -1,0 +1,173 @@
+// Tentative tracks (TrackerOptions::tentative_update "marginal"): a track
+// whose existence has never reached the report threshold absorbs a
+// measurement as one Bernoulli instead of branching a hypothesis. Against a
+// hand computation, and on a hand case of the failure it exists for: weak
+// evidence for a new target lost among hypotheses that clutter fills.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "infosched/conformance/linear_position_sensor.hpp"
+#include "infosched/math/gaussian.hpp"
+#include "infosched/tracking/mht_tracker.hpp"
+
+namespace infosched {
+namespace {
+
+using conformance::LinearPositionSensor;
+
+Measurement at(double t, double x, double y) {
+  Measurement m;
+  m.time_s = t;
+  m.value = MeasurementVector::Zero(2);
+  m.value << x, y;
+  return m;
+}
+
+TEST(TentativeTrack, AbsorbsAMeasurementAsOneBernoulliAsComputedByHand) {
+  // The case of MhtTracker.HypothesisProbabilitiesAndExistenceMatchAHand-
+  // Computation, with the second measurement 64 m off, where it is about as
+  // likely from the first track as not: branching gives two hypotheses,
+  // marginal one.
+  const double sigma = 10.0, beta = 0.01, lambda = 0.2, pulse_rate = 0.5;
+  const LinearPositionSensor sensor(sigma);
+  TrackerOptions o;
+  o.birth_rate_hz = beta;
+  o.pulse_rate_hz = pulse_rate;
+  o.hypothesis_ratio = 0.0;
+  o.component_prune_weight = 0.0;
+  o.component_merge_distance = 0.0;  // keeps the mixture's two parts apart to check them
+  MhtTracker tracker(o);
+  tracker.update(at(0.0, 0.0, 0.0), sensor, lambda);
+  const double r1 = beta / (beta + lambda);
+  ASSERT_EQ(tracker.hypotheses().size(), 1u);
+  ASSERT_FALSE(tracker.hypotheses()[0].tracks[0]->confirmed);
+
+  tracker.update(at(0.0, 64.0, 0.0), sensor, lambda);
+  const double volume = sensor.measurement_space(PlatformPose{}, SensorSetting{}).volume();
+  const Matrix2 s = Matrix2::Identity() * 2.0 * sigma * sigma;
+  const double from_track = r1 * pulse_rate * std::exp(log_normal_density(Vector2(64.0, 0.0), s));
+  const double unexplained = (beta + lambda) / volume;
+  const double p = from_track / (from_track + unexplained);
+  ASSERT_EQ(tracker.hypotheses().size(), 1u);
+  const auto& tracks = tracker.hypotheses()[0].tracks;
+  ASSERT_EQ(tracks.size(), 2u);
+  // The first track: existence p + (1 - p) r1; density its update (mean
+  // halfway, the Kalman filter with equal variances) with weight p over
+  // that, and its prior with the rest.
+  const double r = p + (1.0 - p) * r1;
+  EXPECT_NEAR(tracks[0]->existence, r, 1e-12);
+  EXPECT_EQ(tracks[0]->confirmed, r >= o.existence_report_threshold);
+  ASSERT_EQ(tracks[0]->density.size(), 2u);
+  const auto& updated = tracks[0]->density.components()[0];
+  const auto& prior = tracks[0]->density.components()[1];
+  EXPECT_NEAR(updated.weight, p / r, 1e-12);
+  EXPECT_NEAR(prior.weight, (1.0 - p) * r1 / r, 1e-12);
+  EXPECT_NEAR(updated.mean[kX], 32.0, 1e-9);
+  EXPECT_NEAR(prior.mean[kX], 0.0, 1e-12);
+  // The second starts with the odds of a new target against every other
+  // explanation, the first track's included.
+  EXPECT_NEAR(tracks[1]->existence, (beta / volume) / (from_track + unexplained), 1e-12);
+  ASSERT_GT(p, 0.2);  // the case is not a trivial one
+  ASSERT_LT(p, 0.8);
+}
+
+TEST(TentativeTrack, IsSharedByEveryHypothesisAndTakesTheMeasurementWithItsProbabilityOverThem) {
+  // A confirmed track A at the origin; a measurement 120 m off starts a
+  // tentative track T (A's child there is below the hypothesis ratio); a
+  // measurement halfway between may be A's (one child), or T's, a new
+  // target's or a false alarm (the other).
+  const double sigma = 10.0, beta = 0.01, lambda = 0.2, pulse_rate = 0.5;
+  const LinearPositionSensor sensor(sigma);
+  TrackerOptions o;
+  o.birth_rate_hz = beta;
+  o.pulse_rate_hz = pulse_rate;
+  o.component_prune_weight = 0.0;
+  o.component_merge_distance = 0.0;
+  o.existence_prune_threshold = 1e-9;
+  GaussianComponent a;
+  a.mean << 0.0, 0.0, 0.0, 0.0;
+  a.covariance = StateMatrix::Identity() * sigma * sigma;
+  o.initial_tracks = {GaussianMixture({a})};
+  MhtTracker tracker(o);
+  tracker.update(at(0.0, 120.0, 0.0), sensor, lambda);
+  ASSERT_EQ(tracker.hypotheses().size(), 1u);
+  const double r1 = beta / (beta + lambda);
+  ASSERT_NEAR(tracker.hypotheses()[0].tracks[1]->existence, r1, 1e-12);
+
+  tracker.update(at(0.0, 60.0, 0.0), sensor, lambda);
+  const double volume = sensor.measurement_space(PlatformPose{}, SensorSetting{}).volume();
+  const double likelihood = std::exp(log_normal_density(Vector2(60.0, 0.0), Matrix2::Identity() * 2.0 * sigma * sigma));
+  const double from_a = 1.0 * pulse_rate * likelihood;
+  const double from_t = r1 * pulse_rate * likelihood;
+  const double unexplained = (beta + lambda) / volume + from_t;
+  const double p_unexplained = unexplained / (unexplained + from_a);
+  const auto& hyps = tracker.hypotheses();
+  ASSERT_EQ(hyps.size(), 2u);
+  EXPECT_NEAR(std::exp(hyps[0].log_weight), 1.0 - p_unexplained, 1e-9);  // A took it
+  // Both hold the same T, which took it with probability P(unexplained) x
+  // its share of the unexplained child, and the same new track.
+  ASSERT_EQ(hyps[0].tracks.size(), 3u);
+  ASSERT_EQ(hyps[1].tracks.size(), 3u);
+  EXPECT_EQ(hyps[0].tracks[1], hyps[1].tracks[1]);
+  EXPECT_EQ(hyps[0].tracks[2], hyps[1].tracks[2]);
+  const double p = p_unexplained * from_t / unexplained;
+  EXPECT_NEAR(hyps[0].tracks[1]->existence, p + (1.0 - p) * r1, 1e-9);
+  EXPECT_NEAR(hyps[0].tracks[2]->existence, p_unexplained * (beta / volume) / unexplained, 1e-12);
+}
+
+// A hypothesis budget of 8, filled by four pairs of false alarms far apart,
+// each pair nearly as likely one target as two (0.8 : 1; 2^4 hypotheses of
+// comparable weight);
+// then three measurements of a new target, each about half as likely from
+// another one's track as from anything else. Every child that associates
+// them is lighter than its unexplained sibling, so a budget spent on the
+// clutter's combinations never keeps one: the target is not tracked. This is
+// how heavy clutter delays a track (docs/results.md, heavy clutter).
+std::vector<TrackEstimate> track_after_clutter(const std::string& tentative_update, int max_hypotheses) {
+  const LinearPositionSensor sensor(10.0);
+  TrackerOptions o;
+  o.birth_rate_hz = 0.01;
+  o.pulse_rate_hz = 0.5;
+  o.max_hypotheses = max_hypotheses;
+  o.tentative_update = tentative_update;
+  MhtTracker tracker(o);
+  const double lambda = 1.0;
+  // r pulse_rate N(d; 0, 2 sigma^2) = 0.8 (beta + lambda) / V at d = 55.1 m.
+  for (int pair = 0; pair < 4; ++pair) {
+    const double x = 5000.0 * (pair + 1);
+    tracker.update(at(0.0, x, 0.0), sensor, lambda);
+    tracker.update(at(0.0, x + 55.1, 0.0), sensor, lambda);
+  }
+  // Half as likely from the nearest earlier track at 56.7 m.
+  tracker.update(at(0.0, 0.0, 0.0), sensor, lambda);
+  tracker.update(at(0.0, 56.7, 0.0), sensor, lambda);
+  tracker.update(at(0.0, 28.35, 49.1), sensor, lambda);
+  return tracker.estimates(0.0);
+}
+
+TEST(TentativeTrack, WeakEvidenceForANewTargetOutlivesAHypothesisBudgetFilledByClutter) {
+  const auto marginal = track_after_clutter("marginal", 8);
+  // Branching loses it within the same budget...
+  EXPECT_TRUE(track_after_clutter("branch", 8).empty());
+  // ...and finds it with a budget that holds every combination (80
+  // hypotheses): the reference the marginal track is held to. Its error is
+  // the multi-Bernoulli approximation's (the measurements' exclusive origins
+  // forgotten), small next to the posterior's 6 m standard deviation.
+  const auto full = track_after_clutter("branch", 2000);
+  ASSERT_EQ(full.size(), 1u);
+  ASSERT_EQ(marginal.size(), 1u);
+  EXPECT_NEAR(marginal[0].existence, full[0].existence, 0.02);
+  EXPECT_NEAR(marginal[0].mean[kX], full[0].mean[kX], 1.5);
+  EXPECT_NEAR(marginal[0].mean[kY], full[0].mean[kY], 1.5);
+}
+
+TEST(TentativeTrack, TheOptionIsValidated) {
+  TrackerOptions o;
+  o.tentative_update = "greedy";
+  EXPECT_THROW(MhtTracker{o}, ParameterError);
+}
+
+}  // namespace
+}  // namespace infosched
