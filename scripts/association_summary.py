@@ -1,12 +1,14 @@
 #!/usr/bin/python3
 """Which measurements one track took, from `infosched track --associations`:
 a table of receiver x origin counts over a time window, then the list.
-docs/results.md's account of heavy_clutter's worst realisation comes from
+docs/results.md's account of heavy_clutter's worst realisation (from before
+tentative tracks were shared: CONFIG is configs/stress/heavy_clutter.yaml
+with `tentative_update: branch` added under `tracker:`) comes from
 
-    infosched simulate configs/stress/heavy_clutter.yaml --policy renyi \\
+    infosched simulate CONFIG --policy renyi \\
         --runs 327 --tracks --no-plot --out OUT
     (keep realisation 326's rows of OUT/measurements.csv in LOG)
-    infosched track configs/stress/heavy_clutter.yaml --measurements LOG \\
+    infosched track CONFIG --measurements LOG \\
         --associations --out REPLAY
     association_summary.py REPLAY 326 3 60 81
     association_summary.py REPLAY 326 origin=T2 25 60

@@ -7,10 +7,12 @@ replaying its logged measurements (LOG, as in association_summary.py) with
     infosched track CONFIG --measurements LOG --out REPLAY
     first_tracked.py OUT REPLAY 326 T2 100 25
 
-where OUT holds the simulate run's truth.csv and CONFIG is
-configs/stress/heavy_clutter.yaml (88 s), or that file with one line
-changed: `max_hypotheses: 2000` (58 s), or `rate_hz: 0.02` / `0.05` under
-`birth:` (37 s / 35 s).
+where OUT holds the simulate run's truth.csv (the simulate run of
+association_summary.py, with `tentative_update: branch`) and CONFIG is
+configs/stress/heavy_clutter.yaml (35 s: tentative tracks shared), or that
+file with `tentative_update: branch` added under `tracker:` (88 s), and with
+one line changed besides: `max_hypotheses: 2000` (58 s), or `rate_hz: 0.02`
+/ `0.05` under `birth:` (37 s / 35 s).
 
     first_tracked.py TRUTH_DIR TRACKS_DIR REALISATION TARGET [DIST_M [FROM_S]]
 """

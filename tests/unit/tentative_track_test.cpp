@@ -25,19 +25,29 @@ Measurement at(double t, double x, double y) {
   return m;
 }
 
+// The hand cases: a 10 m position sensor, birth 0.01 /s, false alarms 0.2 /s,
+// pulse rate 0.5 /s, every component kept and none merged (so the parts of a
+// mixture can be checked).
+constexpr double kSigma = 10.0, kBeta = 0.01, kLambda = 0.2, kPulseRate = 0.5;
+
+TrackerOptions hand_case_options() {
+  TrackerOptions o;
+  o.birth_rate_hz = kBeta;
+  o.pulse_rate_hz = kPulseRate;
+  o.component_prune_weight = 0.0;
+  o.component_merge_distance = 0.0;
+  return o;
+}
+
 TEST(TentativeTrack, AbsorbsAMeasurementAsOneBernoulliAsComputedByHand) {
   // The case of MhtTracker.HypothesisProbabilitiesAndExistenceMatchAHand-
   // Computation, with the second measurement 64 m off, where it is about as
   // likely from the first track as not: branching gives two hypotheses,
   // marginal one.
-  const double sigma = 10.0, beta = 0.01, lambda = 0.2, pulse_rate = 0.5;
+  const double sigma = kSigma, beta = kBeta, lambda = kLambda, pulse_rate = kPulseRate;
   const LinearPositionSensor sensor(sigma);
-  TrackerOptions o;
-  o.birth_rate_hz = beta;
-  o.pulse_rate_hz = pulse_rate;
+  TrackerOptions o = hand_case_options();
   o.hypothesis_ratio = 0.0;
-  o.component_prune_weight = 0.0;
-  o.component_merge_distance = 0.0;  // keeps the mixture's two parts apart to check them
   MhtTracker tracker(o);
   tracker.update(at(0.0, 0.0, 0.0), sensor, lambda);
   const double r1 = beta / (beta + lambda);
@@ -78,14 +88,10 @@ TEST(TentativeTrack, IsSharedByEveryHypothesisAndTakesTheMeasurementWithItsProba
   // tentative track T (A's child there is below the hypothesis ratio); a
   // measurement halfway between may be A's (one child), or T's, a new
   // target's or a false alarm (the other).
-  const double sigma = 10.0, beta = 0.01, lambda = 0.2, pulse_rate = 0.5;
+  const double sigma = kSigma, beta = kBeta, lambda = kLambda, pulse_rate = kPulseRate;
   const LinearPositionSensor sensor(sigma);
-  TrackerOptions o;
-  o.birth_rate_hz = beta;
-  o.pulse_rate_hz = pulse_rate;
-  o.component_prune_weight = 0.0;
-  o.component_merge_distance = 0.0;
-  o.existence_prune_threshold = 1e-9;
+  TrackerOptions o = hand_case_options();
+  o.existence_prune_threshold = 1e-9;  // keeps the new track, to check it
   GaussianComponent a;
   a.mean << 0.0, 0.0, 0.0, 0.0;
   a.covariance = StateMatrix::Identity() * sigma * sigma;
