@@ -41,14 +41,8 @@ tracker:
     max_range_m: 6000
     velocity_std_mps: 40
     rate_hz: 0.005
-  # Heavy clutter needs a large hypothesis budget: the weight spreads over
-  # many hypotheses that differ in the tentative tracks false alarms start
-  # (the best one holds about 1%), and with too few the right association
-  # history of a real target is pruned. Measured at 100 realisations: with 60
-  # a few realisations reach NEES 1000+ (mean NEES 24-29); with 200 Renyi's
-  # mean NEES is 10.3, one realisation (66: a platform within 10-25 m of T1
-  # takes a false alarm for it) at 426; with 400 it is 5.1 (that realisation
-  # 20) and KL's 5.2, at 1.4x the run time of 200.
+  # The budget of heavy_clutter.yaml, for the reasons given there (measured
+  # with tentative tracks still branching; they are shared now).
   max_hypotheses: 400
   hypothesis_ratio: 0.001
 metrics:
