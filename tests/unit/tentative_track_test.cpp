@@ -123,6 +123,36 @@ TEST(TentativeTrack, IsSharedByEveryHypothesisAndTakesTheMeasurementWithItsProba
   EXPECT_NEAR(hyps[0].tracks[2]->existence, p_unexplained * (beta / volume) / unexplained, 1e-12);
 }
 
+TEST(TentativeTrack, AMeasurementIsItsLastUpdateOnlyIfItMoreLikelyCameFromItThanNot) {
+  // The last update is what death_after_s counts from: a tentative track fed
+  // only by measurements that were probably not its own still dies. A track
+  // at the origin, then one measurement 5 s later at a range of distances;
+  // a report threshold of 0.99 keeps it tentative, and a pulse rate of 0.01
+  // and a long lifetime keep its existence before the update near r1, so
+  // the probability it took the measurement is (r' - r1) / (1 - r1).
+  const LinearPositionSensor sensor(kSigma);
+  bool saw_likely = false, saw_unlikely = false;
+  for (double d = 0.0; d <= 600.0; d += 20.0) {
+    TrackerOptions o = hand_case_options();
+    o.pulse_rate_hz = 0.01;
+    o.target_lifetime_s = 1e6;
+    o.existence_report_threshold = 0.99;
+    o.existence_prune_threshold = 1e-6;
+    MhtTracker tracker(o);
+    tracker.update(at(0.0, 0.0, 0.0), sensor, kLambda);
+    const double r1 = tracker.hypotheses()[0].tracks[0]->existence;
+    tracker.update(at(5.0, d, 0.0), sensor, kLambda);
+    const Track& t = *tracker.hypotheses()[0].tracks[0];
+    ASSERT_FALSE(t.confirmed);
+    const double p = (t.existence - r1) / (1.0 - r1);
+    if (std::abs(p - 0.5) < 0.05) continue;  // r before the update is only near r1
+    (p > 0.5 ? saw_likely : saw_unlikely) = true;
+    EXPECT_EQ(t.last_update_s, p > 0.5 ? 5.0 : 0.0) << "d = " << d << " m, p = " << p;
+  }
+  EXPECT_TRUE(saw_likely);
+  EXPECT_TRUE(saw_unlikely);
+}
+
 // A hypothesis budget of 8, filled by four pairs of false alarms far apart,
 // each pair nearly as likely one target as two (0.8 : 1; 2^4 hypotheses of
 // comparable weight);

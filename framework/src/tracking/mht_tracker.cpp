@@ -238,25 +238,11 @@ void MhtTracker::update(const Measurement& m, const SensorModel& sensor, double 
     return out;
   };
 
-  // Tentative tracks are the same objects in every hypothesis: a multi-
-  // Bernoulli all hypotheses share, updated once below. So their rates, and
-  // the total rate of the explanations other than a confirmed track, are the
-  // same for every parent; they are read from the first.
-  struct Tentative {
-    TrackPtr prior;
-    const Track* updated;
-    double rate;  // r * pulse rate * likelihood, relative to the uniform density
-  };
-  std::vector<Tentative> tentative;
-  double unexplained_total = base_rate;
-  bool first_parent = true;
-  TrackPtr branching_birth;      // a new track confirmed from the start: held by the unexplained children
-  bool tentative_birth = false;  // a tentative new track: shared, added below
-  std::vector<Hypothesis> children;
-  std::vector<bool> unexplained_children;
-  for (const Hypothesis& parent : hypotheses_) {
-    // The silent interval since the last measurement, and the tracks that end.
-    double log_parent = parent.log_weight;
+  // A parent's tracks after the silent interval since the last measurement,
+  // without those that end, and the parent's weight times that interval's
+  // likelihood.
+  const auto surviving = [&](const Hypothesis& parent, double& log_parent) {
+    log_parent = parent.log_weight;
     std::vector<TrackPtr> tracks;
     tracks.reserve(parent.tracks.size() + 1);
     for (const auto& t : parent.tracks) {
@@ -266,18 +252,47 @@ void MhtTracker::update(const Measurement& m, const SensorModel& sensor, double 
       if (m.time_s - a.track->last_update_s > options_.death_after_s) continue;
       tracks.push_back(a.track);
     }
-    if (first_parent) {
-      first_parent = false;
-      for (const auto& t : tracks) {
-        if (!is_tentative(*t)) continue;
-        const Detected& d = detect_once(t);
-        if (!d.track) continue;
-        const double rate = std::exp(std::log(t->existence) + std::log(pulse_rate) + d.log_likelihood - log_uniform);
-        tentative.push_back({t, d.track.get(), rate});
-        unexplained_total += rate;
-      }
-    }
-    const bool unexplained_possible = unexplained_total > 0.0;
+    return tracks;
+  };
+
+  // Tentative tracks are the same objects in every hypothesis: a multi-
+  // Bernoulli all hypotheses share, updated once below. So their rates, and
+  // the total rate of the explanations other than a confirmed track, are the
+  // same for every parent: they are read from the first.
+  struct Tentative {
+    TrackPtr prior;
+    const Track* updated;
+    double rate;  // r * pulse rate * likelihood, relative to the uniform density
+  };
+  std::vector<Tentative> tentative;
+  double unexplained_total = base_rate;
+  double log_first_parent = 0.0;
+  for (const auto& t : surviving(hypotheses_.front(), log_first_parent)) {
+    if (!is_tentative(*t)) continue;
+    const Detected& d = detect_once(t);
+    if (!d.track) continue;
+    const double rate = std::exp(std::log(t->existence) + std::log(pulse_rate) + d.log_likelihood - log_uniform);
+    tentative.push_back({t, d.track.get(), rate});
+    unexplained_total += rate;
+  }
+  const bool unexplained_possible = unexplained_total > 0.0;
+  // The new track's existence where the measurement came from no confirmed
+  // track: a new target against every other explanation. Confirmed from the
+  // start (no clutter), it is held by those children; tentative, it is shared
+  // by every hypothesis, added below.
+  const double birth_existence_unexplained = birth_density ? options_.birth_rate_hz / unexplained_total : 0.0;
+  const bool tentative_birth =
+      birth_density && marginal_tentative_ && birth_existence_unexplained < options_.existence_report_threshold;
+  const TrackPtr branching_birth =
+      birth_density && !tentative_birth && birth_existence_unexplained >= options_.existence_prune_threshold
+          ? new_track(birth_existence_unexplained)
+          : nullptr;
+
+  std::vector<Hypothesis> children;
+  std::vector<bool> unexplained_children;
+  for (const Hypothesis& parent : hypotheses_) {
+    double log_parent = 0.0;
+    std::vector<TrackPtr> tracks = surviving(parent, log_parent);
     const double log_unexplained_child = log_parent + (std::log(unexplained_total) + log_uniform);
     for (std::size_t i = 0; i < tracks.size(); ++i) {
       if (is_tentative(*tracks[i])) continue;
@@ -293,17 +308,7 @@ void MhtTracker::update(const Measurement& m, const SensorModel& sensor, double 
     }
     if (unexplained_possible) {
       Hypothesis h{log_unexplained_child, std::move(tracks)};
-      if (birth_density) {
-        // The new track's existence in this child: a new target against
-        // every other explanation but a confirmed track.
-        const double existence = options_.birth_rate_hz / unexplained_total;
-        if (!marginal_tentative_ || existence >= options_.existence_report_threshold) {
-          if (!branching_birth && existence >= options_.existence_prune_threshold) branching_birth = new_track(existence);
-          if (branching_birth) h.tracks.push_back(branching_birth);
-        } else {
-          tentative_birth = true;
-        }
-      }
+      if (branching_birth) h.tracks.push_back(branching_birth);
       children.push_back(std::move(h));
       unexplained_children.push_back(true);
     }
@@ -323,7 +328,7 @@ void MhtTracker::update(const Measurement& m, const SensorModel& sensor, double 
       TrackPtr now = absorb(t.prior, *t.updated, p_unexplained * t.rate / unexplained_total);
       if (now != t.prior) absorbed.emplace(t.prior.get(), std::move(now));
     }
-    const double birth_existence = p_unexplained * options_.birth_rate_hz / unexplained_total;
+    const double birth_existence = p_unexplained * birth_existence_unexplained;
     const TrackPtr birth =
         tentative_birth && birth_existence >= options_.existence_prune_threshold ? new_track(birth_existence) : nullptr;
     for (Hypothesis& h : children) {
