@@ -1,5 +1,6 @@
 // What the tracker reports: existence marginalised over the hypotheses,
-// counting a target held under another id, the spread covariance, and labels
+// counting a target held under another id, the mean over the hypotheses
+// inside the best track's gate and the spread over all of them, and labels
 // that stay with the target. Hypotheses are built by hand here, so each case
 // is computed on paper.
 
@@ -52,16 +53,39 @@ TEST(TrackReport, CountsATargetHeldUnderAnotherId) {
   EXPECT_TRUE(TrackReport(0.6).report(log_w, {{track(1, 0, 0)}, {track(2, 70, 0)}}).empty());
 }
 
-TEST(TrackReport, ReportsTheBestMeanWithTheSpreadOfAllHypothesesAsItsCovariance) {
-  // x variance: 0.55 * 100 + 0.45 * (100 + 40^2) = 820; nothing else spreads.
+TEST(TrackReport, ReportsTheMeanOverTheHypothesesWithTheSpreadAboutItAsItsCovariance) {
+  // 40 m apart with 10 m each: d^2 = 16 under the best track's own
+  // covariance, inside its gate, so both count for the mean.
+  // Weights P(h) r_h: 0.55 * 1 and 0.45 * 0.5 = 0.225, of 0.775. x mean:
+  // 0.225 * 40 / 0.775 = 11.61; x variance: 100 + (0.55 * 11.61^2 + 0.225 *
+  // (40 - 11.61)^2) / 0.775 = 429.7; nothing else spreads.
   const std::vector<double> log_w{std::log(0.55), std::log(0.45)};
-  const auto estimates = TrackReport(0.6).report(log_w, {{track(1, 0, 0)}, {track(2, 40, 0)}});
+  const auto estimates =
+      TrackReport(0.6).report(log_w, {{track(1, 0, 0)}, {track(2, 40, 0, 10.0, 0.5)}});
   ASSERT_EQ(estimates.size(), 1u);
-  EXPECT_DOUBLE_EQ(estimates[0].mean(kX), 0.0);
+  const double mean_x = 0.225 * 40.0 / 0.775;
+  EXPECT_NEAR(estimates[0].mean(kX), mean_x, 1e-12);
+  EXPECT_NEAR(estimates[0].mean(kY), 0.0, 1e-12);
   StateMatrix expected = StateMatrix::Identity();
-  expected(kX, kX) = 820.0;
+  expected(kX, kX) = 100.0 + (0.55 * mean_x * mean_x + 0.225 * (40.0 - mean_x) * (40.0 - mean_x)) / 0.775;
   expected(kY, kY) = 100.0;
+  EXPECT_NEAR(expected(kX, kX), 429.7, 0.05);  // the figure above
   EXPECT_LT((estimates[0].covariance - expected).cwiseAbs().maxCoeff(), 1e-9);
+}
+
+TEST(TrackReport, LeavesOutOfTheMeanACounterpartOutsideTheBestTracksOwnGate) {
+  // The other hypothesis (0.45) holds id 1 as a stale, wide track 500 m off:
+  // inside the summed covariances' gate, so it counts for existence and
+  // spread, but d^2 = 2500 under the best track's own 10 m, beyond
+  // chi-square(4)'s 99.9% point, so the mean is the best track's. x
+  // variance: 0.55 * 100 + 0.45 * (1000^2 + 500^2); y: 0.55 * 100 + 0.45 * 1000^2.
+  const std::vector<double> log_w{std::log(0.55), std::log(0.45)};
+  const auto estimates = TrackReport(0.6).report(log_w, {{track(1, 0, 0)}, {track(1, 500, 0, 1000.0)}});
+  ASSERT_EQ(estimates.size(), 1u);
+  EXPECT_NEAR(estimates[0].existence, 1.0, 1e-12);
+  EXPECT_NEAR(estimates[0].mean(kX), 0.0, 1e-12);
+  EXPECT_NEAR(estimates[0].covariance(kX, kX), 0.55 * 100.0 + 0.45 * (1e6 + 500.0 * 500.0), 1e-6);
+  EXPECT_NEAR(estimates[0].covariance(kY, kY), 0.55 * 100.0 + 0.45 * 1e6, 1e-6);
 }
 
 TEST(TrackReport, KeepsTheLabelWhenTheBestHypothesisFlipsIds) {

@@ -4,15 +4,6 @@
 
 namespace infosched {
 
-namespace {
-
-// Two tracks whose means differ by less than this squared Mahalanobis
-// distance under their summed covariances are taken for the same target: the
-// 99.9% point of chi-square with 4 degrees of freedom.
-constexpr double kSameTargetDistance2 = 18.47;
-
-}  // namespace
-
 std::vector<int> same_target_counterparts(const std::vector<TrackPtr>& reported, const std::vector<TrackPtr>& held) {
   std::vector<int> counterpart(reported.size(), -1);
   std::vector<bool> taken(held.size(), false);
@@ -29,7 +20,7 @@ std::vector<int> same_target_counterparts(const std::vector<TrackPtr>& reported,
     if (counterpart[r] >= 0) continue;
     const StateVector mean = reported[r]->density.mean();
     const StateMatrix covariance = reported[r]->density.covariance();
-    double nearest = kSameTargetDistance2;
+    double nearest = kChiSquare4Point999;
     for (std::size_t k = 0; k < held.size(); ++k) {
       if (taken[k]) continue;
       const StateVector e = held[k]->density.mean() - mean;

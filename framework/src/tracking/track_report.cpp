@@ -1,5 +1,7 @@
 #include "infosched/tracking/track_report.hpp"
 
+#include <Eigen/Cholesky>
+
 #include <cmath>
 #include <set>
 #include <string>
@@ -35,10 +37,14 @@ std::vector<TrackEstimate> TrackReport::report(const std::vector<double>& log_we
   }
   const double log_total = log_sum_exp(log_weights);
   const std::vector<TrackPtr>& reported = tracks[best];
+  // Each reported track's counterparts: weight P(h) r_h and moments.
+  struct Held {
+    double weight;
+    StateVector mean;
+    StateMatrix covariance;
+  };
+  std::vector<std::vector<Held>> held(reported.size());
   std::vector<double> existence(reported.size(), 0.0);
-  std::vector<StateMatrix> spread(reported.size(), StateMatrix::Zero());
-  std::vector<StateVector> means;
-  for (const auto& r : reported) means.push_back(r->density.mean());
   std::vector<std::map<int, double>> id_weights(reported.size());  // counterparts' ids and their weights
   for (std::size_t h = 0; h < log_weights.size(); ++h) {
     const double probability = std::exp(log_weights[h] - log_total);
@@ -47,10 +53,29 @@ std::vector<TrackEstimate> TrackReport::report(const std::vector<double>& log_we
       if (counterpart[r] < 0) continue;
       const Track& track = *tracks[h][static_cast<std::size_t>(counterpart[r])];
       const double w = probability * track.existence;
-      const StateVector offset = track.density.mean() - means[r];
-      spread[r] += w * (track.density.covariance() + offset * offset.transpose());
+      held[r].push_back({w, track.density.mean(), track.density.covariance()});
       existence[r] += w;
       id_weights[r][track.id] += w;
+    }
+  }
+  std::vector<StateVector> means(reported.size(), StateVector::Zero());
+  std::vector<StateMatrix> spread(reported.size(), StateMatrix::Zero());
+  for (std::size_t r = 0; r < reported.size(); ++r) {
+    // The mean over the counterparts inside the best track's own gate (the
+    // best track itself among them, so the weight is positive).
+    const StateVector best_mean = reported[r]->density.mean();
+    const Eigen::LDLT<StateMatrix> best_covariance(reported[r]->density.covariance());
+    double gated_weight = 0.0;
+    for (const Held& c : held[r]) {
+      const StateVector d = c.mean - best_mean;
+      if (!(d.dot(best_covariance.solve(d)) <= kChiSquare4Point999)) continue;
+      means[r] += c.weight * c.mean;
+      gated_weight += c.weight;
+    }
+    means[r] /= gated_weight;
+    for (const Held& c : held[r]) {
+      const StateVector offset = c.mean - means[r];
+      spread[r] += c.weight * (c.covariance + offset * offset.transpose());
     }
   }
   std::set<int> own_ids, taken;

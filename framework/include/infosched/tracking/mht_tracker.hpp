@@ -52,7 +52,8 @@ class MhtTracker final : public Estimator {
 
   // The tracks of the most probable hypothesis at t (after the silent
   // interval to t) whose existence, marginalised over the hypotheses, reaches
-  // the report threshold, as mixture moments predicted to t. A target keeps
+  // the report threshold, each at its mean over the hypotheses that agree
+  // with it and that mean's spread over all of them (track_report.hpp). A target keeps
   // the label (TrackEstimate::id) it was last reported under while a track
   // id that held it then still holds a tenth of its weight (track_report.hpp).
   std::vector<TrackEstimate> estimates(double t) const;

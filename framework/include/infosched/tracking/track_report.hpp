@@ -1,7 +1,8 @@
 #pragma once
 // What the tracker reports of its hypotheses: the tracks of the most
 // probable one whose existence, marginalised over all of them, reaches a
-// threshold, each under a label that stays with the target.
+// threshold, each under a label that stays with the target, at its mean over
+// the hypotheses.
 //
 // The same target can be held under different ids (born from different
 // measurements in different hypotheses), so in each hypothesis a reported
@@ -30,11 +31,19 @@ class TrackReport {
   explicit TrackReport(double existence_threshold);
 
   // The estimates from hypotheses given as log weights (any common offset)
-  // and their tracks, all at one time. Each estimate's mean is the best
-  // hypothesis' track's; its covariance is that mean's expected squared
-  // error under every hypothesis that holds a counterpart,
-  //   sum_h w_h (P_h + (m_h - m)(m_h - m)') / sum_h w_h,  w_h = P(h) r_h,
-  // and its existence sum_h w_h.
+  // and their tracks, all at one time. With w_h = P(h) r_h over the
+  // hypotheses that hold a counterpart, each estimate's existence is
+  // sum_h w_h; its mean is the w-weighted mean m of the counterparts whose
+  // means lie inside the best track's own gate (squared Mahalanobis distance
+  // under its covariance at most kChiSquare4Point999); its covariance is the
+  // expected squared error of m over all of them,
+  //   sum_h w_h (P_h + (m_h - m)(m_h - m)') / sum_h w_h.
+  // The best hypothesis decides which targets are reported; the mean over
+  // the association histories that agree with it says where: the best one
+  // alone commits to a history that under clutter is often wrong, and a
+  // counterpart outside its gate (a stale duplicate, a track still spread
+  // along a bearing) is another account of the target, which only widens
+  // the covariance.
   //
   // The label is the one the target was last reported under, if an id that
   // holds at least a tenth of its existence carries it and no other
