@@ -22,7 +22,8 @@ SIMULATE_DIR holds truth.csv and measurements.csv (and tracks.csv, if
 `simulate --tracks` wrote it: then the tracker's RMS over the same times is
 printed next to the filter's). RMS is over metric times (every
 metrics.time_step_s) in [from, to) at which the target is present, pooled
-over realisations, as `infosched run` pools it; the tracker's estimate at a
+over realisations and times (`infosched run` averages each time's RMS over
+time instead, so its figure differs a little); the tracker's estimate at a
 time is its track nearest the truth within metrics.ospa_cutoff_m.
 """
 import argparse
