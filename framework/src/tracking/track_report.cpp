@@ -5,6 +5,7 @@
 #include <cmath>
 #include <set>
 #include <string>
+#include <utility>
 
 #include "infosched/errors.hpp"
 #include "infosched/math/log_sum_exp.hpp"
@@ -17,6 +18,37 @@ namespace {
 
 // A label beyond every track id, for a target whose own id is taken.
 constexpr int kPrivateLabelBase = 1 << 30;
+
+// A reported track's counterpart in one hypothesis: weight P(h) r_h, moments.
+struct Held {
+  double weight;
+  StateVector mean;
+  StateMatrix covariance;
+};
+
+// The mean over the counterparts inside the best track's own gate (the best
+// track itself among them, so their weight is positive), and that mean's
+// expected squared error over all of them, with their total weight.
+std::pair<StateVector, StateMatrix> agreeing_moments(const Track& best, const std::vector<Held>& held,
+                                                     double total_weight) {
+  const StateVector best_mean = best.density.mean();
+  const Eigen::LDLT<StateMatrix> best_covariance(best.density.covariance());
+  StateVector mean = StateVector::Zero();
+  double gated_weight = 0.0;
+  for (const Held& c : held) {
+    const StateVector d = c.mean - best_mean;
+    if (!(d.dot(best_covariance.solve(d)) <= kChiSquare4Point999)) continue;
+    mean += c.weight * c.mean;
+    gated_weight += c.weight;
+  }
+  mean /= gated_weight;
+  StateMatrix spread = StateMatrix::Zero();
+  for (const Held& c : held) {
+    const StateVector offset = c.mean - mean;
+    spread += c.weight * (c.covariance + offset * offset.transpose());
+  }
+  return {mean, symmetrised(StateMatrix(spread / total_weight))};
+}
 
 }  // namespace
 
@@ -37,12 +69,6 @@ std::vector<TrackEstimate> TrackReport::report(const std::vector<double>& log_we
   }
   const double log_total = log_sum_exp(log_weights);
   const std::vector<TrackPtr>& reported = tracks[best];
-  // Each reported track's counterparts: weight P(h) r_h and moments.
-  struct Held {
-    double weight;
-    StateVector mean;
-    StateMatrix covariance;
-  };
   std::vector<std::vector<Held>> held(reported.size());
   std::vector<double> existence(reported.size(), 0.0);
   std::vector<std::map<int, double>> id_weights(reported.size());  // counterparts' ids and their weights
@@ -56,26 +82,6 @@ std::vector<TrackEstimate> TrackReport::report(const std::vector<double>& log_we
       held[r].push_back({w, track.density.mean(), track.density.covariance()});
       existence[r] += w;
       id_weights[r][track.id] += w;
-    }
-  }
-  std::vector<StateVector> means(reported.size(), StateVector::Zero());
-  std::vector<StateMatrix> spread(reported.size(), StateMatrix::Zero());
-  for (std::size_t r = 0; r < reported.size(); ++r) {
-    // The mean over the counterparts inside the best track's own gate (the
-    // best track itself among them, so the weight is positive).
-    const StateVector best_mean = reported[r]->density.mean();
-    const Eigen::LDLT<StateMatrix> best_covariance(reported[r]->density.covariance());
-    double gated_weight = 0.0;
-    for (const Held& c : held[r]) {
-      const StateVector d = c.mean - best_mean;
-      if (!(d.dot(best_covariance.solve(d)) <= kChiSquare4Point999)) continue;
-      means[r] += c.weight * c.mean;
-      gated_weight += c.weight;
-    }
-    means[r] /= gated_weight;
-    for (const Held& c : held[r]) {
-      const StateVector offset = c.mean - means[r];
-      spread[r] += c.weight * (c.covariance + offset * offset.transpose());
     }
   }
   std::set<int> own_ids, taken;
@@ -102,7 +108,8 @@ std::vector<TrackEstimate> TrackReport::report(const std::vector<double>& log_we
     if (label < 0) label = taken.count(own) == 0 ? own : kPrivateLabelBase + own;
     taken.insert(label);
     for (const int id : holders) label_of_id_[id] = label;
-    out.push_back(TrackEstimate{label, means[r], symmetrised(StateMatrix(spread[r] / existence[r])), existence[r]});
+    const auto [mean, covariance] = agreeing_moments(*reported[r], held[r], existence[r]);
+    out.push_back(TrackEstimate{label, mean, covariance, existence[r]});
   }
   return out;
 }

@@ -53,9 +53,9 @@ class MhtTracker final : public Estimator {
   // The tracks of the most probable hypothesis at t (after the silent
   // interval to t) whose existence, marginalised over the hypotheses, reaches
   // the report threshold, each at its mean over the hypotheses that agree
-  // with it and that mean's spread over all of them (track_report.hpp). A target keeps
-  // the label (TrackEstimate::id) it was last reported under while a track
-  // id that held it then still holds a tenth of its weight (track_report.hpp).
+  // with it and that mean's spread over all of them. A target keeps the
+  // label (TrackEstimate::id) it was last reported under while a track id
+  // that held it then still holds a tenth of its weight (track_report.hpp).
   std::vector<TrackEstimate> estimates(double t) const;
   // Probability of the most probable hypothesis.
   double best_probability() const;

@@ -16,8 +16,9 @@ inline constexpr double kChiSquare4Point999 = 18.47;
 
 // For each of `reported`, the index in `held` of its counterpart, or -1:
 // the track with the same id, else the nearest (squared Mahalanobis distance
-// of the means under the summed covariances) below kChiSquare4Point999. Each held track is used at most
-// once; ids are matched first, then the rest in the order of `reported`.
+// of the means under the summed covariances) below kChiSquare4Point999.
+// Each held track is used at most once; ids are matched first, then the
+// rest in the order of `reported`.
 std::vector<int> same_target_counterparts(const std::vector<TrackPtr>& reported, const std::vector<TrackPtr>& held);
 
 }  // namespace infosched

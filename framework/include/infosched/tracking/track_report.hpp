@@ -2,7 +2,7 @@
 // What the tracker reports of its hypotheses: the tracks of the most
 // probable one whose existence, marginalised over all of them, reaches a
 // threshold, each under a label that stays with the target, at its mean over
-// the hypotheses.
+// the hypotheses that agree with the best one.
 //
 // The same target can be held under different ids (born from different
 // measurements in different hypotheses), so in each hypothesis a reported
