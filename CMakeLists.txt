@@ -41,6 +41,12 @@ find_package(nlohmann_json 3 REQUIRED)
 add_library(infosched_warnings INTERFACE)
 target_compile_options(infosched_warnings INTERFACE -Wall -Wextra -Wpedantic)
 
+# The array kernels (the closed-form reward's, the sensors'
+# linearise_scalar) mark their loops `#pragma omp simd`. -fno-trapping-math
+# lets a select over a division or comparison vectorise, -fno-math-errno
+# lets sqrt: neither changes a value (no reassociation, no contraction).
+set(INFOSCHED_ARRAY_KERNEL_FLAGS -fopenmp-simd -fno-trapping-math -fno-math-errno)
+
 include(cmake/InfoschedPlugin.cmake)
 
 add_subdirectory(framework)

@@ -9,6 +9,7 @@ set_target_properties(infosched_core PROPERTIES
   VERSION ${PROJECT_VERSION}
   SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
 target_compile_features(infosched_core PUBLIC cxx_std_20)
+set_source_files_properties(src/reward/closed_form_reward.cpp PROPERTIES COMPILE_OPTIONS "${INFOSCHED_ARRAY_KERNEL_FLAGS}")
 # The SDK (sdk_headers.txt) is what infosched::core offers its users: in the
 # build tree a directory of links to exactly those headers, once installed the
 # headers themselves. The framework's own program, tests and benchmarks see

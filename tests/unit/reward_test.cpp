@@ -151,6 +151,8 @@ TEST(ClosedFormRewards, TheSeparableKernelMatchesTheSumOverComponents) {
   const MatrixSensor linear(random_h(1, rng), random_r(1, rng), 0.7);
   const auto aoa = conformance::load_sensor_plugin(kBuiltins / "infosched_sensor_aoa.so", "aoa",
                                                    {{"sigma_deg", 1.5}, {"detection_probability", 0.9}});
+  const auto fading_aoa = conformance::load_sensor_plugin(
+      kBuiltins / "infosched_sensor_aoa.so", "aoa", {{"detection_probability", 0.9}, {"detection_half_range_m", 1500.0}});
   BeliefView b;
   b.hypothesis_probabilities = {1.0};
   for (int i = 0; i < 37; ++i) {
@@ -163,7 +165,7 @@ TEST(ClosedFormRewards, TheSeparableKernelMatchesTheSumOverComponents) {
   for (const auto& [name, alpha] : {std::pair{"renyi", 0.5}, std::pair{"renyi", 0.3}, std::pair{"kl", 1.0}}) {
     const auto rw = name == std::string("kl") ? reward("kl") : reward("renyi", {{"alpha", alpha}});
     for (const SensorModel* sensor : {static_cast<const SensorModel*>(&bearing), static_cast<const SensorModel*>(&linear),
-                                      static_cast<const SensorModel*>(aoa.get())}) {
+                                      static_cast<const SensorModel*>(aoa.get()), static_cast<const SensorModel*>(fading_aoa.get())}) {
       double expected = 0.0;
       for (const BeliefComponent& c : b.components) {
         if (c.weight <= 0.0) continue;
@@ -258,6 +260,8 @@ TEST(ClosedFormRewards, TheJointKernelOfTwoScalarSensorsMatchesTheStackedComputa
   const MatrixSensor linear(random_h(1, rng), random_r(1, rng), 0.7), certain(random_h(1, rng), random_r(1, rng));
   const auto aoa = conformance::load_sensor_plugin(kBuiltins / "infosched_sensor_aoa.so", "aoa",
                                                    {{"sigma_deg", 1.5}, {"detection_probability", 0.9}});
+  const auto fading_aoa = conformance::load_sensor_plugin(
+      kBuiltins / "infosched_sensor_aoa.so", "aoa", {{"detection_probability", 0.9}, {"detection_half_range_m", 1500.0}});
   BeliefView b;
   b.hypothesis_probabilities = {1.0};
   for (int i = 0; i < 29; ++i) {

@@ -2,12 +2,15 @@
 // measure, noise_covariance and birth_density passes the whole conformance
 // kit, its default Jacobian matches the analytic one, and a sensor that does
 // not initiate tracks (a range rate) is checked for it and never starts one
-// in the tracker.
+// in the tracker; the built-in sensors' batch linearisation is their
+// per-state one.
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <filesystem>
+#include <limits>
+#include <map>
 
 #include "infosched/conformance/load_plugin.hpp"
 #include "infosched/conformance/sensor_checks.hpp"
@@ -84,6 +87,16 @@ class RangeRateWithBirth final : public RangeRate {
     GaussianMixture m;
     m.add(birth_component(1.0, pose.position, Matrix2::Identity() * 1e6, o.velocity_std_mps));
     return m;
+  }
+};
+
+// A range rate whose batch linearisation claims to be of position alone.
+class RangeRateClaimingPositionOnly final : public RangeRate {
+ public:
+  void linearise_scalar(std::span<const StateVector> states, const PlatformPose& pose, const SensorSetting& setting,
+                        ScalarLinearisations& out) const override {
+    SensorModel::linearise_scalar(states, pose, setting, out);
+    out.position_only = true;
   }
 };
 
@@ -190,6 +203,68 @@ TEST(SensorDefaults, TheNumericJacobianMatchesTheBuiltInSensorsAnalyticOnes) {
     }
     EXPECT_GT(compared, 150) << name;
   }
+}
+
+TEST(SensorDefaults, TheBuiltInSensorsBatchLinearisationIsTheirPerStateOne) {
+  // aoa's and tdoa's own linearise_scalar (the reward kernel's input, in
+  // vectorised passes) against SensorModel's default over their per-state
+  // methods, on a batch long enough for the vector loops' bodies and with
+  // the states the passes must leave out: at the sensor, within a millimetre
+  // of it, NaN, infinite velocity (for TDOA the platform's position is
+  // between its two receivers, not degenerate). With P_D constant and falling with range.
+  const std::filesystem::path dir = INFOSCHED_BUILTIN_PLUGIN_DIR;
+  auto rng = make_keyed_generator(13);
+  const std::vector<std::pair<std::string, std::map<std::string, ParameterValue>>> cases{
+      {"aoa", {}},
+      {"aoa", {{"detection_probability", 0.8}, {"detection_half_range_m", 3000.0}}},
+      {"tdoa", {}},
+      {"tdoa", {{"detection_probability", 0.8}, {"detection_half_range_m", 3000.0}}}};
+  for (const auto& [name, parameters] : cases) {
+    const auto sensor = conformance::load_sensor_plugin(dir / ("infosched_sensor_" + name + ".so"), name, parameters);
+    const SensorSetting setting = sensor->default_setting();
+    PlatformPose pose;
+    pose.position = Vector2(300.0, -200.0);
+    std::vector<StateVector> states;
+    for (int k = 0; k < 37; ++k) {
+      states.push_back(StateVector{8000.0 * uniform01(rng) - 4000.0, 20.0 * standard_normal(rng),
+                                   8000.0 * uniform01(rng) - 4000.0, 20.0 * standard_normal(rng)});
+    }
+    states[3][kX] = pose.position.x();
+    states[3][kY] = pose.position.y();                                  // at the platform
+    states[8] << pose.position.x() + 4e-4, 1.0, pose.position.y(), 0.0;  // within a millimetre
+    states[13][kX] = std::numeric_limits<double>::quiet_NaN();
+    states[21][kVy] = std::numeric_limits<double>::infinity();
+    ScalarLinearisations own, reference;
+    sensor->linearise_scalar(states, pose, setting, own);
+    sensor->SensorModel::linearise_scalar(states, pose, setting, reference);
+    ASSERT_EQ(own.size(), states.size()) << name;
+    int used = 0;
+    for (std::size_t i = 0; i < states.size(); ++i) {
+      EXPECT_NEAR(own.detection[i], reference.detection[i], 1e-15) << name << " state " << i;
+      EXPECT_NEAR(own.variance[i], reference.variance[i], 1e-15 * reference.variance[i]) << name << " state " << i;
+      for (std::size_t c = 0; c < kStateDim; ++c) {
+        const double expected = reference.jacobian[c][i];
+        EXPECT_NEAR(own.jacobian[c][i], expected, 1e-14 * std::abs(expected)) << name << " state " << i << " column " << c;
+      }
+      used += reference.detection[i] > 0.0;
+    }
+    for (const std::size_t left_out : {13, 21}) EXPECT_EQ(own.detection[left_out], 0.0) << name << " state " << left_out;
+    if (name == "aoa") {
+      EXPECT_EQ(own.detection[3], 0.0);  // a bearing from the sensor itself (TDOA: between its two)
+    }
+    EXPECT_GT(used, 30) << name;
+  }
+}
+
+TEST(SensorDefaults, ABatchLinearisationThatWronglyClaimsPositionOnlyFailsTheKit) {
+  // The kernel reads only the position block of a covariance for such a
+  // sensor, so the claim must hold: the kit looks at the velocity columns.
+  const conformance::CheckResult honest = conformance::check_sensor_scalar_linearisation(RangeRate(), {});
+  EXPECT_TRUE(honest.passed) << honest.detail;
+  const conformance::CheckResult r =
+      conformance::check_sensor_scalar_linearisation(RangeRateClaimingPositionOnly(), {});
+  EXPECT_FALSE(r.passed);
+  EXPECT_NE(r.detail.find("position_only"), std::string::npos) << r.detail;
 }
 
 TEST(SensorDefaults, ResidualAndSampleWrapAngles) {

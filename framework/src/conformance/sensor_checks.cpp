@@ -473,10 +473,16 @@ CheckResult check_sensor_scalar_linearisation(const SensorModel& sensor, const S
   ScalarLinearisations own, reference;
   for (int k = 0; k < o.geometries; ++k) {
     const Geometry g = random_geometry(sensor, rng, 200.0, 20000.0);
-    std::vector<StateVector> states(3, g.state);
+    // Eleven states, so that a vectorised override runs both its vector
+    // body and its remainder at any width up to 8: the geometry's, one at
+    // the sensor, and others around the first.
+    std::vector<StateVector> states(11, g.state);
     states[1][kX] = g.pose.position.x();
     states[1][kY] = g.pose.position.y();
-    states[2][kX] += 100.0;
+    for (std::size_t i = 2; i < states.size(); ++i) {
+      states[i][kX] += 400.0 * (uniform01(rng) - 0.5);
+      states[i][kY] += 400.0 * (uniform01(rng) - 0.5);
+    }
     try {
       sensor.linearise_scalar(states, g.pose, g.setting, own);
       sensor.SensorModel::linearise_scalar(states, g.pose, g.setting, reference);
@@ -486,6 +492,12 @@ CheckResult check_sensor_scalar_linearisation(const SensorModel& sensor, const S
     if (own.size() != states.size()) {
       return CheckResult::fail(name, "linearise_scalar gave " + std::to_string(own.size()) + " entries for " +
                                          std::to_string(states.size()) + " states");
+    }
+    for (std::size_t i = 0; own.position_only && i < states.size(); ++i) {
+      if (own.jacobian[kVx][i] != 0.0 || own.jacobian[kVy][i] != 0.0) {
+        return CheckResult::fail(name, "linearise_scalar says position_only but state " + std::to_string(i) +
+                                           " of the batch at " + describe(g) + " has velocity terms");
+      }
     }
     for (std::size_t i = 0; i < states.size(); ++i) {
       double scale = 0.0;
@@ -507,7 +519,7 @@ CheckResult check_sensor_scalar_linearisation(const SensorModel& sensor, const S
       }
     }
   }
-  return CheckResult::pass(name, std::to_string(o.geometries) + " batches of 3 states");
+  return CheckResult::pass(name, std::to_string(o.geometries) + " batches of 11 states");
 }
 
 CheckReport check_sensor(const SensorModel& sensor, const SensorCheckOptions& o) {

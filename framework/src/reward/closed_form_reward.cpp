@@ -1,9 +1,10 @@
 #include "infosched/reward/closed_form_reward.hpp"
 
 #include <Eigen/Core>
-#include <algorithm>
 #include <array>
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <initializer_list>
 #include <vector>
 
@@ -21,13 +22,15 @@ struct KernelScratch {
   std::vector<const BeliefComponent*> components;  // those of positive weight
   std::vector<StateVector> means;
   std::vector<double> weight;
-  // Covariance entries, upper triangle row by row (kUpper), gathered when a
-  // sensor first needs them: the position block (0, 0), (0, 2), (2, 2) for a
-  // Jacobian without velocity terms (bearings, time differences), else all.
+  // Covariance entries, upper triangle row by row (kUpper): the position
+  // block (0, 0), (0, 2), (2, 2) with the means (all a Jacobian without
+  // velocity terms needs: bearings, time differences), the rest when a
+  // sensor first needs them.
   std::array<std::vector<double>, 10> covariance;
   bool have_position = false, have_all = false;
   ScalarLinearisations linearisations, second;
   std::vector<double> psi, value, cross, psi_second, value_second;
+  std::vector<double> log_a, log_p;  // scalar_divergences' logs
 
   void gather_covariance(std::initializer_list<std::size_t> entries);
 };
@@ -50,29 +53,59 @@ void KernelScratch::gather_covariance(std::initializer_list<std::size_t> entries
 // u = 1 + x, the first-order correction for the rounding of u (within a few
 // ulps of log1p, and x itself where u rounds to 1). `inverse_u` is 1 / u,
 // which the Renyi divergence needs anyway: with it shared, the kernel
-// measured faster than with log1p and a separate division.
-inline double log1p_by_log(double x, double u, double inverse_u) { return std::log(u) - ((u - 1.0) - x) * inverse_u; }
-
-bool all_zero(const std::vector<double>& v) {
-  return std::all_of(v.begin(), v.end(), [](double x) { return x == 0.0; });
+// measured faster than with log1p and a separate division. `log_u` is
+// log(u), taken by the caller: the kernels take their logs in a pass of
+// their own, so the rest vectorises.
+inline double log1p_by_log(double log_u, double x, double u, double inverse_u) {
+  return log_u - ((u - 1.0) - x) * inverse_u;
 }
 
-// The closed-form divergence of a scalar measurement at each psi.
-void scalar_divergences(const DivergenceForm& form, const std::vector<double>& psi, std::vector<double>& out) {
-  out.resize(psi.size());
+// Whether every entry is +0 or -0 (not for a NaN): the OR of the bits but
+// the sign, which vectorises and, unlike a sum, is not held up by the
+// latency of each step.
+bool all_zero(const std::vector<double>& v) {
+  std::uint64_t bits = 0;
+#pragma omp simd reduction(| : bits)
+  for (std::size_t i = 0; i < v.size(); ++i) bits |= std::bit_cast<std::uint64_t>(v[i]) << 1;
+  return bits == 0;
+}
+
+// The closed-form divergence of a scalar measurement at each psi, in three
+// passes so that all but libm's scalar log vectorise: the log arguments,
+// their logs (into `log_a` and `log_p`), and the rest. Each element's
+// arithmetic is the one-loop form's, operation for operation.
+void scalar_divergences(const DivergenceForm& form, const std::vector<double>& psi, std::vector<double>& log_a,
+                        std::vector<double>& log_p, std::vector<double>& out) {
+  const std::size_t n = psi.size();
+  out.resize(n);
+  log_p.resize(n);
   if (form.kind == DivergenceForm::Kind::kRenyi) {
     const double alpha = form.alpha, scale = 1.0 / (2.0 * (1.0 - alpha));
-    for (std::size_t i = 0; i < psi.size(); ++i) {
+    log_a.resize(n);
+#pragma omp simd
+    for (std::size_t i = 0; i < n; ++i) {
+      log_a[i] = 1.0 + alpha * psi[i];
+      log_p[i] = 1.0 + psi[i];
+    }
+    for (std::size_t i = 0; i < n; ++i) {
+      log_a[i] = std::log(log_a[i]);
+      log_p[i] = std::log(log_p[i]);
+    }
+#pragma omp simd
+    for (std::size_t i = 0; i < n; ++i) {
       const double psi_i = psi[i], a = alpha * psi_i;
       const double ua = 1.0 + a, up = 1.0 + psi_i, inverse_ua = 1.0 / ua, inverse_up = 1.0 / up;
       // (1 - 1 / ua) / 2 as a / (2 ua), which keeps its digits at small psi.
-      out[i] = (log1p_by_log(a, ua, inverse_ua) - alpha * log1p_by_log(psi_i, up, inverse_up)) * scale +
+      out[i] = (log1p_by_log(log_a[i], a, ua, inverse_ua) - alpha * log1p_by_log(log_p[i], psi_i, up, inverse_up)) *
+                   scale +
                0.5 * a * inverse_ua;
     }
   } else {
-    for (std::size_t i = 0; i < psi.size(); ++i) {
+    for (std::size_t i = 0; i < n; ++i) log_p[i] = std::log(1.0 + psi[i]);
+#pragma omp simd
+    for (std::size_t i = 0; i < n; ++i) {
       const double u = 1.0 + psi[i];
-      out[i] = 0.5 * log1p_by_log(psi[i], u, 1.0 / u);
+      out[i] = 0.5 * log1p_by_log(log_p[i], psi[i], u, 1.0 / u);
     }
   }
 }
@@ -82,18 +115,32 @@ void scalar_divergences(const DivergenceForm& form, const std::vector<double>& p
 // Psi keeps its digits), Renyi: (log det(I + alpha Psi) - alpha log det(I +
 // Psi)) / (2 (1 - alpha)) + (2 - tr (I + alpha Psi)^-1) / 2; KL: log det(I +
 // Psi) / 2.
-double pair_divergence(const DivergenceForm& form, double a, double b, double c) {
+struct PairDeterminants {
+  double trace, det;
+  double db, da;  // det(I + Psi) - 1 and det(I + alpha Psi) - 1
+};
+inline PairDeterminants pair_determinants(double alpha, double a, double b, double c) {
   const double trace = a + c, det = a * c - b * b;
-  const double db = trace + det, ub = 1.0 + db;
-  if (form.kind == DivergenceForm::Kind::kKullbackLeibler) return 0.5 * log1p_by_log(db, ub, 1.0 / ub);
-  const double alpha = form.alpha;
-  const double da = alpha * trace + alpha * alpha * det, ua = 1.0 + da, inverse_ua = 1.0 / ua;
+  return {trace, det, trace + det, alpha * trace + alpha * alpha * det};
+}
+// The pair's divergences from `log_ub` = log(1 + db) and `log_ua` = log(1 +
+// da): one function each, so a loop over components has no branch.
+inline double pair_kullback_leibler(const PairDeterminants& d, double log_ub) {
+  const double ub = 1.0 + d.db;
+  return 0.5 * log1p_by_log(log_ub, d.db, ub, 1.0 / ub);
+}
+inline double pair_renyi(double alpha, const PairDeterminants& d, double log_ub, double log_ua) {
+  const double ub = 1.0 + d.db;
+  const double ua = 1.0 + d.da, inverse_ua = 1.0 / ua;
   // (2 - tr (I + alpha Psi)^-1) / 2 = alpha (tr + 2 alpha det) / (2 ua), free of cancellation.
-  return (log1p_by_log(da, ua, inverse_ua) - alpha * log1p_by_log(db, ub, 1.0 / ub)) / (2.0 * (1.0 - alpha)) +
-         0.5 * alpha * (trace + 2.0 * alpha * det) * inverse_ua;
+  return (log1p_by_log(log_ua, d.da, ua, inverse_ua) - alpha * log1p_by_log(log_ub, d.db, ub, 1.0 / ub)) /
+             (2.0 * (1.0 - alpha)) +
+         0.5 * alpha * (d.trace + 2.0 * alpha * d.det) * inverse_ua;
 }
 
-bool position_only(const ScalarLinearisations& l) { return all_zero(l.jacobian[kVx]) && all_zero(l.jacobian[kVy]); }
+bool position_only(const ScalarLinearisations& l) {
+  return l.position_only || (all_zero(l.jacobian[kVx]) && all_zero(l.jacobian[kVy]));
+}
 
 // Makes sure the covariance entries a bilinear form over these Jacobians
 // needs are gathered.
@@ -289,18 +336,36 @@ RewardEstimate ClosedFormReward::evaluate(const BeliefView& belief,
 
 void ClosedFormReward::gather(const BeliefView& belief) const {
   KernelScratch& k = scratch;
-  k.components.clear();
+  // Sized for every component, then cut to those of positive weight; the
+  // position block of the covariance in the same pass (every sensor needs
+  // at least it). Raw pointers: the compiler cannot tell that the stores
+  // leave the vectors' own pointers alone.
+  const std::size_t total = belief.components.size();
+  k.components.resize(total);
+  k.means.resize(total);
+  k.weight.resize(total);
+  for (const std::size_t e : {0, 2, 7}) k.covariance[e].resize(total);
+  const BeliefComponent** components = k.components.data();
+  StateVector* means = k.means.data();
+  double *weight = k.weight.data(), *pxx = k.covariance[0].data(), *pxy = k.covariance[2].data(),
+         *pyy = k.covariance[7].data();
+  std::size_t n = 0;
   for (const BeliefComponent& c : belief.components) {
-    if (c.weight > 0.0) k.components.push_back(&c);
+    if (!(c.weight > 0.0)) continue;
+    components[n] = &c;
+    means[n] = c.mean;
+    weight[n] = c.weight;
+    pxx[n] = c.covariance(kX, kX);
+    pxy[n] = c.covariance(kX, kY);
+    pyy[n] = c.covariance(kY, kY);
+    ++n;
   }
-  const std::size_t n = k.components.size();
+  k.components.resize(n);
   k.means.resize(n);
   k.weight.resize(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    k.means[i] = k.components[i]->mean;
-    k.weight[i] = k.components[i]->weight;
-  }
-  k.have_position = k.have_all = false;
+  for (const std::size_t e : {0, 2, 7}) k.covariance[e].resize(n);
+  k.have_position = true;
+  k.have_all = false;
 }
 
 double ClosedFormReward::scalar_kernel(const PlannedMeasurement& m) const {
@@ -315,7 +380,7 @@ double ClosedFormReward::scalar_kernel(const PlannedMeasurement& m) const {
   // The divergence element by element: libm's log is faster here than
   // Eigen's vectorised log on SSE2 (which doubles the kernel's time).
   if (form_) {
-    scalar_divergences(*form_, k.psi, k.value);
+    scalar_divergences(*form_, k.psi, k.log_a, k.log_p, k.value);
   } else {
     k.value.resize(n);
     for (std::size_t i = 0; i < n; ++i) k.value[i] = scalar_(k.psi[i]);
@@ -392,16 +457,46 @@ double ClosedFormReward::joint(const BeliefView& belief, std::span<const Planned
     whitened_form(k, first, first, position_block_only, k.psi);
     whitened_form(k, second, second, position_block_only, k.psi_second);
     whitened_form(k, first, second, position_block_only, k.cross);
-    scalar_divergences(*form_, k.psi, k.value);
-    scalar_divergences(*form_, k.psi_second, k.value_second);
-    double total = 0.0;
+    scalar_divergences(*form_, k.psi, k.log_a, k.log_p, k.value);
+    scalar_divergences(*form_, k.psi_second, k.log_a, k.log_p, k.value_second);
+    // The pair's divergence in passes too: its log arguments, their logs,
+    // and each component's weighted expectation (into `value`, which is
+    // read in the same iteration); then their sum in order.
+    const double alpha = form_->alpha;
+    const bool renyi = form_->kind == DivergenceForm::Kind::kRenyi;
+    k.log_a.resize(n);
+    k.log_p.resize(n);
+#pragma omp simd
     for (std::size_t i = 0; i < n; ++i) {
-      const double p1 = first.detection[i], p2 = second.detection[i];
-      if (p1 <= 0.0 && p2 <= 0.0) continue;
-      double expected = p1 * (1.0 - p2) * k.value[i] + (1.0 - p1) * p2 * k.value_second[i];
-      if (p1 > 0.0 && p2 > 0.0) expected += p1 * p2 * pair_divergence(*form_, k.psi[i], k.cross[i], k.psi_second[i]);
-      total += k.weight[i] * expected;
+      const PairDeterminants d = pair_determinants(alpha, k.psi[i], k.cross[i], k.psi_second[i]);
+      k.log_p[i] = 1.0 + d.db;
+      k.log_a[i] = 1.0 + d.da;
     }
+    for (std::size_t i = 0; i < n; ++i) k.log_p[i] = std::log(k.log_p[i]);
+    if (renyi) {
+      for (std::size_t i = 0; i < n; ++i) k.log_a[i] = std::log(k.log_a[i]);
+    }
+    // No branch on which sensors can detect: where a P_D is 0 so is that
+    // sensor's linearisation, its Psi entries and so its terms.
+    const auto expectations = [&](auto pair) {
+#pragma omp simd
+      for (std::size_t i = 0; i < n; ++i) {
+        const double p1 = first.detection[i], p2 = second.detection[i];
+        const PairDeterminants d = pair_determinants(alpha, k.psi[i], k.cross[i], k.psi_second[i]);
+        const double expected = p1 * (1.0 - p2) * k.value[i] + (1.0 - p1) * p2 * k.value_second[i] +
+                                p1 * p2 * pair(d, k.log_p[i], k.log_a[i]);
+        k.value[i] = k.weight[i] * expected;
+      }
+    };
+    if (renyi) {
+      expectations([alpha](const PairDeterminants& d, double log_ub, double log_ua) {
+        return pair_renyi(alpha, d, log_ub, log_ua);
+      });
+    } else {
+      expectations([](const PairDeterminants& d, double log_ub, double) { return pair_kullback_leibler(d, log_ub); });
+    }
+    double total = 0.0;
+    for (std::size_t i = 0; i < n; ++i) total += k.value[i];
     return total;
   }
   double total = 0.0;

@@ -1,5 +1,6 @@
 #include "infosched/sensing/detection_model.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "infosched/errors.hpp"
@@ -41,6 +42,15 @@ double RangeDetectionModel::at_range(double range_m) const {
   if (half_range_m_ <= 0.0) return detection_probability_;
   const double ratio = range_m / half_range_m_;
   return detection_probability_ * std::exp2(-ratio * ratio);
+}
+
+void RangeDetectionModel::at_ranges(std::span<const double> ranges_m, std::span<double> out) const {
+  if (ranges_m.size() != out.size()) throw ParameterError("at_ranges: ranges and output differ in size");
+  if (half_range_m_ <= 0.0) {
+    std::fill(out.begin(), out.end(), detection_probability_);
+    return;
+  }
+  for (std::size_t i = 0; i < out.size(); ++i) out[i] = at_range(ranges_m[i]);
 }
 
 double RangeDetectionModel::derivative_at_range(double range_m) const {

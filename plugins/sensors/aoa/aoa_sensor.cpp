@@ -2,7 +2,9 @@
 //   h(x) = atan2(y - zeta, x - xi),  noise std sigma_phi,
 // with range-parameterised birth along the bearing ray (SPEC sections 1-2).
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "infosched/errors.hpp"
 #include "infosched/math/angles.hpp"
@@ -17,6 +19,8 @@ using namespace infosched;
 
 // Closer than this to the sensor a bearing is meaningless.
 constexpr double kMinRangeM = 1e-3;
+constexpr double kLargest = std::numeric_limits<double>::max();
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 const Parameter<double> kSigmaDeg =
     Parameter<double>("sigma_deg", "deg", "bearing noise standard deviation").defaults_to(3.0).greater_than(0.0).less_than(180.0);
@@ -75,23 +79,47 @@ class AoaSensor final : public SensorModel {
   // H = [-dy, 0, dx, 0] / r^2, R = sigma^2 (the values of the methods above).
   void linearise_scalar(std::span<const StateVector> states, const PlatformPose& pose, const SensorSetting&,
                         ScalarLinearisations& out) const override {
-    out.resize(states.size());
+    const std::size_t n = states.size();
+    out.resize(n);
+    const double px = pose.position.x(), py = pose.position.y();
     const bool pose_finite = pose.position.allFinite();
     const double variance = sigma_rad_ * sigma_rad_;
-    for (std::size_t i = 0; i < states.size(); ++i) {
+    // Three passes, so that the first and the last vectorise: the ranges,
+    // P_D at them, and the rest. The first two write into the velocity
+    // columns of the Jacobian, which are zero for a bearing and are zeroed
+    // last. Selects, not branches: the same bits as one loop over the
+    // per-state methods.
+    double *range = out.jacobian[kVx].data(), *detection = out.jacobian[kVy].data();
+#pragma omp simd
+    for (std::size_t i = 0; i < n; ++i) {
       const StateVector& x = states[i];
-      const double dx = x[kX] - pose.position.x(), dy = x[kY] - pose.position.y();
-      const double r2 = dx * dx + dy * dy, r = std::sqrt(r2);
-      const double pd = pose_finite && x.allFinite() && r >= kMinRangeM ? detection_.at_range(r) : 0.0;
-      const bool used = pd > 0.0;
-      out.detection[i] = used ? pd : 0.0;
-      out.jacobian[kX][i] = used ? -dy / r2 : 0.0;
-      out.jacobian[kVx][i] = 0.0;
-      out.jacobian[kY][i] = used ? dx / r2 : 0.0;
-      out.jacobian[kVy][i] = 0.0;
-      out.variance[i] = used ? variance : 1.0;
+      const double dx = x[kX] - px, dy = x[kY] - py;
+      const bool finite = pose_finite & (std::abs(x[kX]) <= kLargest) & (std::abs(x[kVx]) <= kLargest) &
+                          (std::abs(x[kY]) <= kLargest) & (std::abs(x[kVy]) <= kLargest);
+      range[i] = finite ? std::sqrt(dx * dx + dy * dy) : kNaN;
     }
+    detection_.at_ranges({range, n}, {detection, n});
+    double *pd = out.detection.data(), *hx = out.jacobian[kX].data(), *hy = out.jacobian[kY].data(),
+           *r = out.variance.data();
+#pragma omp simd
+    for (std::size_t i = 0; i < n; ++i) {
+      const StateVector& x = states[i];
+      const double dx = x[kX] - px, dy = x[kY] - py, r2 = dx * dx + dy * dy;
+      const double h_x = -dy / r2, h_y = dx / r2;
+      // False for a NaN range. (r2 > 0 follows from the range; it is there
+      // so the loads above are needed whatever `used` is, and the compiler
+      // does not sink them behind a branch, which stops the vectorising.)
+      const bool used = (range[i] >= kMinRangeM) & (detection[i] > 0.0) & (r2 > 0.0);
+      pd[i] = used ? detection[i] : 0.0;
+      hx[i] = used ? h_x : 0.0;
+      hy[i] = used ? h_y : 0.0;
+      r[i] = used ? variance : 1.0;
+    }
+    std::fill_n(range, n, 0.0);
+    std::fill_n(detection, n, 0.0);
+    out.position_only = true;
   }
+
   // H = [-dy, 0, dx, 0] / r^2 with d = target - sensor, so moving the
   // sensor by e changes d by -e.
   bool position_derivatives(const StateVector& x, const PlatformPose& pose, const SensorSetting& setting,

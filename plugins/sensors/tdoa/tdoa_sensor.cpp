@@ -113,6 +113,7 @@ class TdoaSensor final : public SensorModel {
       out.jacobian[kVy][i] = 0.0;
       out.variance[i] = used ? variance : 1.0;
     }
+    out.position_only = true;
   }
 
   // H's position part is (u1 - u2) / c with u = d / |d| the unit vectors

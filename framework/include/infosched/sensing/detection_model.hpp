@@ -4,6 +4,8 @@
 // (halved at r_half). Declares its own plugin parameters so every sensor that
 // uses it spells them the same way.
 
+#include <span>
+
 #include "infosched/plugin/parameter.hpp"
 
 namespace infosched {
@@ -21,6 +23,9 @@ class RangeDetectionModel {
   static ParameterSchema parameters(ParameterSchema own);
 
   double at_range(double range_m) const;
+  // at_range of every range (the arrays are of one size), without a call
+  // per range where P_D is constant.
+  void at_ranges(std::span<const double> ranges_m, std::span<double> out) const;
   // d at_range / d range_m.
   double derivative_at_range(double range_m) const;
 
