@@ -4,7 +4,6 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <deque>
 #include <limits>
 
 #include "infosched/errors.hpp"
@@ -91,17 +90,21 @@ std::vector<GaussianComponent> split_for_update(const GaussianComponent& c, cons
                                                 const PlatformPose& pose, const SensorSetting& setting,
                                                 const SplitOptions& options) {
   if (options.nonlinearity_threshold <= 0.0 || options.max_pieces < 3) return {c};
+  // Most components need no split: decided before any queue is made.
+  if (linear_spread_sq(c, sensor, pose, setting) <= options.nonlinearity_threshold) return {c};
   std::vector<GaussianComponent> done;
-  std::deque<GaussianComponent> pending{c};
-  while (!pending.empty()) {
-    GaussianComponent piece = std::move(pending.front());
-    pending.pop_front();
+  std::vector<GaussianComponent> pending{c};  // a queue: pieces from `next` on wait
+  std::size_t next = 0;
+  while (next < pending.size()) {
+    const bool first = next == 0;  // c, whose spread was tested above
+    GaussianComponent piece = std::move(pending[next++]);
+    const std::size_t waiting = pending.size() - next;
     // Each split adds two pieces.
-    if (done.size() + pending.size() + 3 > static_cast<std::size_t>(options.max_pieces)) {
+    if (done.size() + waiting + 3 > static_cast<std::size_t>(options.max_pieces)) {
       done.push_back(std::move(piece));
       continue;
     }
-    if (linear_spread_sq(piece, sensor, pose, setting) <= options.nonlinearity_threshold) {
+    if (!first && linear_spread_sq(piece, sensor, pose, setting) <= options.nonlinearity_threshold) {
       done.push_back(std::move(piece));
       continue;
     }
