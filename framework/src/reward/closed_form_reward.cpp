@@ -27,7 +27,7 @@ struct KernelScratch {
   // velocity terms needs: bearings, time differences), the rest when a
   // sensor first needs them.
   std::array<std::vector<double>, 10> covariance;
-  bool have_position = false, have_all = false;
+  bool have_all = false;  // the entries beyond the position block too
   ScalarLinearisations linearisations, second;
   std::vector<double> psi, value, cross, psi_second, value_second;
   std::vector<double> log_a, log_p;  // scalar_divergences' logs
@@ -143,15 +143,12 @@ bool position_only(const ScalarLinearisations& l) {
 }
 
 // Makes sure the covariance entries a bilinear form over these Jacobians
-// needs are gathered.
+// needs are gathered: the position block always is (gather()), the rest
+// the first time a Jacobian with velocity terms needs it.
 void gather_for(KernelScratch& k, bool position_block_only) {
-  if (position_block_only && !k.have_position && !k.have_all) {
-    k.gather_covariance({0, 2, 7});
-    k.have_position = true;
-  } else if (!position_block_only && !k.have_all) {
-    k.gather_covariance({0, 1, 2, 3, 4, 5, 6, 7, 8, 9});
-    k.have_all = true;
-  }
+  if (position_block_only || k.have_all) return;
+  k.gather_covariance({1, 3, 4, 5, 6, 8, 9});
+  k.have_all = true;
 }
 
 // out_i = a_i' P_i b_i / sqrt(Ra_i Rb_i) for every gathered component: the
@@ -364,7 +361,6 @@ void ClosedFormReward::gather(const BeliefView& belief) const {
   k.means.resize(n);
   k.weight.resize(n);
   for (const std::size_t e : {0, 2, 7}) k.covariance[e].resize(n);
-  k.have_position = true;
   k.have_all = false;
 }
 
