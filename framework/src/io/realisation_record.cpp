@@ -4,6 +4,8 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
+#include <tuple>
+#include <type_traits>
 
 #include "infosched/errors.hpp"
 #include "infosched/io/atomic_file.hpp"
@@ -17,9 +19,8 @@ using nlohmann::json;
 json to_json(const PolicyEvaluation& e) {
   json bins = json::array();
   for (const auto& b : e.bins) {
-    bins.push_back({b.squared_error_m2, b.assigned, b.ospa_m, b.cardinality, b.true_cardinality, b.nees,
-                    b.nees_count, b.bound_m2, b.bound_count, b.gospa_m, b.gospa_localisation, b.gospa_missed,
-                    b.gospa_false, b.assigned_track, b.paired_squared_error_m2, b.paired_bound_m2, b.paired_count});
+    std::apply([&](const auto&... field) { bins.push_back(json::array({json(field)...})); },
+               BinMetrics::recorded_fields(b));
   }
   json platforms = json::array();
   for (const auto& bin : e.platforms) {
@@ -48,23 +49,9 @@ PolicyEvaluation from_json(const json& j) {
   PolicyEvaluation e;
   for (const auto& j_bin : j.at("bins")) {
     BinMetrics b;
-    b.squared_error_m2 = j_bin.at(0).get<double>();
-    b.assigned = j_bin.at(1).get<int>();
-    b.ospa_m = j_bin.at(2).get<double>();
-    b.cardinality = j_bin.at(3).get<double>();
-    b.true_cardinality = j_bin.at(4).get<double>();
-    b.nees = j_bin.at(5).get<double>();
-    b.nees_count = j_bin.at(6).get<int>();
-    b.bound_m2 = j_bin.at(7).get<double>();
-    b.bound_count = j_bin.at(8).get<int>();
-    b.gospa_m = j_bin.at(9).get<double>();
-    b.gospa_localisation = j_bin.at(10).get<double>();
-    b.gospa_missed = j_bin.at(11).get<int>();
-    b.gospa_false = j_bin.at(12).get<int>();
-    b.assigned_track = j_bin.at(13).get<std::vector<int>>();
-    b.paired_squared_error_m2 = j_bin.at(14).get<double>();
-    b.paired_bound_m2 = j_bin.at(15).get<double>();
-    b.paired_count = j_bin.at(16).get<int>();
+    std::size_t i = 0;
+    std::apply([&](auto&... field) { ((field = j_bin.at(i++).get<std::remove_cvref_t<decltype(field)>>()), ...); },
+               BinMetrics::recorded_fields(b));
     e.bins.push_back(std::move(b));
   }
   e.decision_us = j.at("decision_us").get<std::vector<double>>();

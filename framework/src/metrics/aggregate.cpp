@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <tuple>
+#include <type_traits>
 #include <utility>
 
 namespace infosched {
@@ -120,75 +121,69 @@ PolicyAccumulator::PolicyAccumulator(std::string name, std::vector<double> times
       order_(gospa_order),
       bins_(times_.size()) {}
 
+namespace {
+template <typename T>
+void add_if_number(T& total, const T& value) {
+  if constexpr (std::is_arithmetic_v<T>) total += value;
+}
+
+// Adds a bin's numbers to the total's (its per-target lists stay empty).
+void add_numbers(BinMetrics& total, const BinMetrics& b) {
+  std::apply([&](auto&... sum) { std::apply([&](const auto&... value) { (add_if_number(sum, value), ...); },
+                                            BinMetrics::recorded_fields(b)); },
+             BinMetrics::recorded_fields(total));
+}
+}  // namespace
+
 void PolicyAccumulator::add(const PolicyEvaluation& run) {
   double paired_sq = 0.0, paired_bound = 0.0;
   for (std::size_t k = 0; k < times_.size(); ++k) {
     const BinMetrics& b = run.bins[k];
-    BinTotals& t = bins_[k];
     if (times_[k] >= from_s_) {
       paired_sq += b.paired_squared_error_m2;
       paired_bound += b.paired_bound_m2;
     }
-    t.sq += b.squared_error_m2;
-    t.assigned += b.assigned;
-    t.bound += b.bound_m2;
-    t.bound_n += b.bound_count;
-    t.ospa += b.ospa_m;
-    t.card += b.cardinality;
-    t.card_err += std::abs(b.cardinality - b.true_cardinality);
-    t.nees += b.nees;
-    t.nees_n += b.nees_count;
-    t.gospa += b.gospa_m;
-    t.localisation += b.gospa_localisation;
-    t.missed += b.gospa_missed;
-    t.false_tracks += b.gospa_false;
-    t.present += b.true_cardinality;
-    t.paired_sq += b.paired_squared_error_m2;
-    t.paired_bound += b.paired_bound_m2;
+    add_numbers(bins_[k].sum, b);
+    bins_[k].cardinality_error += std::abs(b.cardinality - b.true_cardinality);
   }
   paired_ratio_.add(paired_sq, paired_bound);
   for (const double us : run.decision_us) latencies_.add(us);
-  cpu_s_ += run.cpu_s;
+  // The counters go straight into the summary's own fields.
+  totals_.cpu_s += run.cpu_s;
+  totals_.track_breaks += run.track_breaks / runs_;
+  totals_.label_switches += run.label_switches / runs_;
+  totals_.rejected_updates += run.rejected_updates;
+  totals_.degenerate_pulses += run.degenerate_pulses;
+  totals_.stand_off_corrections += run.stand_off_corrections;
   final_correct_ += run.final_cardinality == run.final_true_cardinality;
-  track_breaks_ += run.track_breaks / runs_;
-  label_switches_ += run.label_switches / runs_;
-  rejected_updates_ += run.rejected_updates;
-  degenerate_pulses_ += run.degenerate_pulses;
-  stand_off_corrections_ += run.stand_off_corrections;
   ++added_;
 }
 
 PolicySummary PolicyAccumulator::summary() const {
-  PolicySummary s;
+  PolicySummary s = totals_;
   s.name = name_;
   s.series.time_s = times_;
   const double r = runs_;
   double paired_sq = 0.0, paired_bound = 0.0;
   for (std::size_t k = 0; k < times_.size(); ++k) {
-    const BinTotals& t = bins_[k];
-    s.series.rms_position_m.push_back(t.assigned ? std::sqrt(t.sq / t.assigned) : kNaN);
-    s.series.pcrlb_position_m.push_back(t.bound_n ? std::sqrt(t.bound / t.bound_n) : kNaN);
-    s.series.ospa_m.push_back(t.ospa / r);
-    s.series.cardinality_mean.push_back(t.card / r);
-    s.series.true_cardinality_mean.push_back(t.present / r);
-    s.series.cardinality_error.push_back(t.card_err / r);
-    s.series.nees_mean.push_back(t.nees_n ? t.nees / t.nees_n : kNaN);
-    s.series.gospa_m.push_back(t.gospa / r);
-    s.series.gospa_localisation_m.push_back(std::pow(t.localisation / r, 1.0 / order_));
-    s.series.gospa_missed.push_back(t.missed / r);
-    s.series.gospa_false.push_back(t.false_tracks / r);
-    s.series.uncovered_share.push_back(t.present > 0 ? 1.0 - t.assigned / t.present : kNaN);
+    const BinMetrics& t = bins_[k].sum;
+    s.series.rms_position_m.push_back(t.assigned ? std::sqrt(t.squared_error_m2 / t.assigned) : kNaN);
+    s.series.pcrlb_position_m.push_back(t.bound_count ? std::sqrt(t.bound_m2 / t.bound_count) : kNaN);
+    s.series.ospa_m.push_back(t.ospa_m / r);
+    s.series.cardinality_mean.push_back(t.cardinality / r);
+    s.series.true_cardinality_mean.push_back(t.true_cardinality / r);
+    s.series.cardinality_error.push_back(bins_[k].cardinality_error / r);
+    s.series.nees_mean.push_back(t.nees_count ? t.nees / t.nees_count : kNaN);
+    s.series.gospa_m.push_back(t.gospa_m / r);
+    s.series.gospa_localisation_m.push_back(std::pow(t.gospa_localisation / r, 1.0 / order_));
+    s.series.gospa_missed.push_back(t.gospa_missed / r);
+    s.series.gospa_false.push_back(t.gospa_false / r);
+    s.series.uncovered_share.push_back(t.true_cardinality > 0 ? 1.0 - t.assigned / t.true_cardinality : kNaN);
     if (times_[k] >= from_s_) {
-      paired_sq += t.paired_sq;
-      paired_bound += t.paired_bound;
+      paired_sq += t.paired_squared_error_m2;
+      paired_bound += t.paired_bound_m2;
     }
   }
-  s.cpu_s = cpu_s_;
-  s.track_breaks = track_breaks_;
-  s.label_switches = label_switches_;
-  s.rejected_updates = rejected_updates_;
-  s.degenerate_pulses = degenerate_pulses_;
-  s.stand_off_corrections = stand_off_corrections_;
   s.rms_position_m = time_average(times_, s.series.rms_position_m, from_s_);
   s.rms_position_final_m = s.series.rms_position_m.empty() ? kNaN : s.series.rms_position_m.back();
   s.pcrlb_position_m = time_average(times_, s.series.pcrlb_position_m, from_s_);

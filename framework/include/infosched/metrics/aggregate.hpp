@@ -79,21 +79,17 @@ struct PolicySummary {
   double rms_over_pcrlb_paired = 0.0;
   // Its 95% interval over realisations (ratio_of_totals.hpp): the Monte
   // Carlo error of the figure, not the spread of single realisations.
-  double rms_over_pcrlb_paired_low95 = 0.0;
-  double rms_over_pcrlb_paired_high95 = 0.0;
+  double rms_over_pcrlb_paired_low95 = 0.0, rms_over_pcrlb_paired_high95 = 0.0;
   double ospa_m = 0.0;
   double cardinality_error = 0.0;
   double nees_mean = 0.0;
-  double gospa_m = 0.0;
-  double gospa_localisation_m = 0.0;
-  double gospa_missed = 0.0;
-  double gospa_false = 0.0;
+  // GOSPA and its parts: localisation (m), missed and false (mean numbers).
+  double gospa_m = 0.0, gospa_localisation_m = 0.0, gospa_missed = 0.0, gospa_false = 0.0;
   double uncovered_share = 0.0;
-  double track_breaks = 0.0;    // mean per realisation
-  double label_switches = 0.0;  // mean per realisation
-  std::int64_t rejected_updates = 0;  // over all realisations
-  std::int64_t degenerate_pulses = 0;  // over all realisations
-  std::int64_t stand_off_corrections = 0;  // over all realisations
+  double track_breaks = 0.0, label_switches = 0.0;  // means per realisation
+  // Over all realisations: component updates refused, pulses not measured
+  // (degenerate geometry), search results moved to keep the stand-off.
+  std::int64_t rejected_updates = 0, degenerate_pulses = 0, stand_off_corrections = 0;
   double final_cardinality_correct = 0.0;  // share of realisations
   double decision_time_median_us = 0.0;
   double decision_time_p99_us = 0.0;
@@ -132,10 +128,8 @@ class PolicyAccumulator {
 
  private:
   struct BinTotals {
-    double sq = 0, bound = 0, ospa = 0, card = 0, card_err = 0, nees = 0;
-    double gospa = 0, localisation = 0, missed = 0, false_tracks = 0, present = 0;
-    double paired_sq = 0, paired_bound = 0;
-    int assigned = 0, bound_n = 0, nees_n = 0;
+    BinMetrics sum;                  // the bin's numbers summed over realisations
+    double cardinality_error = 0.0;  // sum of |estimated - true|
   };
   std::string name_;
   std::vector<double> times_;
@@ -144,10 +138,9 @@ class PolicyAccumulator {
   std::vector<BinTotals> bins_;
   LatencyHistogram latencies_;
   RatioOfTotals paired_ratio_;  // realisations' paired squared error over bound
-  double cpu_s_ = 0.0, track_breaks_ = 0.0, label_switches_ = 0.0;
+  PolicySummary totals_;        // the counters, summed as realisations come
   int final_correct_ = 0;
   std::size_t added_ = 0;
-  std::int64_t rejected_updates_ = 0, degenerate_pulses_ = 0, stand_off_corrections_ = 0;
 };
 
 // `runs[r]` is the evaluation of this policy in realisation r.

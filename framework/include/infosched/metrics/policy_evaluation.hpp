@@ -5,6 +5,7 @@
 // (evaluation/evaluate_policy.hpp computes them).
 
 #include <cstdint>
+#include <tuple>
 #include <vector>
 
 #include "infosched/sim/engine.hpp"
@@ -37,6 +38,16 @@ struct BinMetrics {
   // whole state (assign_states), -1 if it is absent or has none (for track
   // breaks and label switches).
   std::vector<int> assigned_track;
+
+  // The members a realisation record keeps, in its JSON array's order: the
+  // record's writer and reader, and the sums over realisations
+  // (metrics/aggregate.cpp), all go through this one list.
+  template <typename Bin>
+  static auto recorded_fields(Bin& b) {
+    return std::tie(b.squared_error_m2, b.assigned, b.ospa_m, b.cardinality, b.true_cardinality, b.nees,
+                    b.nees_count, b.bound_m2, b.bound_count, b.gospa_m, b.gospa_localisation, b.gospa_missed,
+                    b.gospa_false, b.assigned_track, b.paired_squared_error_m2, b.paired_bound_m2, b.paired_count);
+  }
 };
 
 // A platform at a metric time: where it is and the action in force.
