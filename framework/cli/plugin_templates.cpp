@@ -80,11 +80,10 @@ const Parameter<std::int64_t> kPasses =
 
 class @CLASS@ final : public ActionSearch {
  public:
-  explicit @CLASS@(const ParameterSet& p) : passes_(static_cast<int>(p[kPasses])) {}
+  // What it promises, declared once: it optimises (and, by the defaults, is
+  // not exhaustive and keeps to the discrete velocities).
+  explicit @CLASS@(const ParameterSet& p) : ActionSearch({.optimises = true}), passes_(static_cast<int>(p[kPasses])) {}
 
-  SearchCapabilities capabilities() const override {
-    return {.optimises = true, .exhaustive = false, .continuous_velocity = false};
-  }
   SearchResult search(const Objective& objective, const ActionSpace& space,
                       std::span<const PlatformAction> previous, RandomGenerator&) const override {
     SearchResult r;

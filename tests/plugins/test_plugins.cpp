@@ -36,10 +36,7 @@ class EscapingSearch : public test_plugins::FirstActionSearch {
 // Claims to optimise but returns its start (the first action of each platform).
 class LazyOptimiser : public test_plugins::FirstActionSearch {
  public:
-  using FirstActionSearch::FirstActionSearch;
-  SearchCapabilities capabilities() const override {
-    return {.optimises = true, .exhaustive = false, .continuous_velocity = false};
-  }
+  explicit LazyOptimiser(const ParameterSet& p) : FirstActionSearch(p, {.optimises = true}) {}
 };
 
 // Picks the first action, but throws at a decision with the given

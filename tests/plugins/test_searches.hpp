@@ -7,10 +7,9 @@ namespace test_plugins {
 
 class FirstActionSearch : public infosched::ActionSearch {
  public:
-  explicit FirstActionSearch(const infosched::ParameterSet&) {}
-  infosched::SearchCapabilities capabilities() const override {
-    return {.optimises = false, .exhaustive = false, .continuous_velocity = false};
-  }
+  explicit FirstActionSearch(const infosched::ParameterSet&, infosched::SearchCapabilities capabilities = {
+                                                                 .optimises = false})
+      : ActionSearch(capabilities) {}
   infosched::SearchResult search(const infosched::Objective&, const infosched::ActionSpace& space,
                                  std::span<const infosched::PlatformAction>,
                                  infosched::RandomGenerator&) const override {

@@ -26,8 +26,7 @@ std::shared_ptr<const ActionSearch> search(const std::string& name,
 class ComparingSearch final : public ActionSearch {
  public:
   ComparingSearch(std::shared_ptr<const ActionSearch> primary, std::shared_ptr<const ActionSearch> reference)
-      : primary_(std::move(primary)), reference_(std::move(reference)) {}
-  SearchCapabilities capabilities() const override { return primary_->capabilities(); }
+      : ActionSearch(primary->capabilities()), primary_(std::move(primary)), reference_(std::move(reference)) {}
   SearchResult search(const Objective& objective, const ActionSpace& space, std::span<const PlatformAction> previous,
                       RandomGenerator& rng) const override {
     const SearchResult a = primary_->search(objective, space, previous, rng);

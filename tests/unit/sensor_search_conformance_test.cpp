@@ -111,13 +111,12 @@ enum class SearchDefect { kNone, kNondeterministic, kWrongReward, kIgnoresStandO
 // Exhaustive over the grid (correct), or with one thing wrong.
 class BrokenSearch final : public ActionSearch {
  public:
-  explicit BrokenSearch(SearchDefect d) : d_(d) {}
-  SearchCapabilities capabilities() const override {
-    return {.optimises = true,
-            .exhaustive = true,
-            .continuous_velocity = false,
-            .plans_ahead = d_ == SearchDefect::kIgnoresStandOff};
-  }
+  explicit BrokenSearch(SearchDefect d)
+      : ActionSearch({.optimises = true,
+                      .exhaustive = true,
+                      .continuous_velocity = false,
+                      .plans_ahead = d == SearchDefect::kIgnoresStandOff}),
+        d_(d) {}
   SearchResult search(const Objective& f, const ActionSpace& space, std::span<const PlatformAction>,
                       RandomGenerator& rng) const override {
     // Every joint action of the (small) test spaces.

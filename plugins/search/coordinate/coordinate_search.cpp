@@ -18,10 +18,10 @@ const Parameter<std::int64_t> kPasses = Parameter<std::int64_t>("passes", "", "m
 
 class CoordinateSearch final : public ActionSearch {
  public:
-  explicit CoordinateSearch(const ParameterSet& p) : passes_(static_cast<int>(p[kPasses])) {}
-  SearchCapabilities capabilities() const override {
-    return {.optimises = true, .exhaustive = false, .continuous_velocity = false};
-  }
+  explicit CoordinateSearch(const ParameterSet& p)
+      : ActionSearch({.optimises = true, .exhaustive = false, .continuous_velocity = false}),
+        passes_(static_cast<int>(p[kPasses])) {}
+
   SearchResult search(const Objective& objective, const ActionSpace& space,
                       std::span<const PlatformAction> previous, RandomGenerator&) const override {
     SearchResult r;

@@ -22,11 +22,10 @@ const Parameter<std::int64_t> kVelocityChoice =
 class FixedSearch final : public ActionSearch {
  public:
   explicit FixedSearch(const ParameterSet& p)
-      : sensor_choice_(p[kSensorChoice]), setting_choice_(p[kSettingChoice]), velocity_choice_(p[kVelocityChoice]) {}
-
-  SearchCapabilities capabilities() const override {
-    return {.optimises = false, .exhaustive = false, .continuous_velocity = false};
-  }
+      : ActionSearch({.optimises = false, .exhaustive = false, .continuous_velocity = false}),
+        sensor_choice_(p[kSensorChoice]),
+        setting_choice_(p[kSettingChoice]),
+        velocity_choice_(p[kVelocityChoice]) {}
 
   SearchResult search(const Objective&, const ActionSpace& space, std::span<const PlatformAction>,
                       RandomGenerator&) const override {

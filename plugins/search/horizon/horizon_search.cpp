@@ -110,13 +110,10 @@ class OneStepCost final : public ceres::FirstOrderFunction {
 class HorizonSearch final : public ActionSearch {
  public:
   explicit HorizonSearch(const ParameterSet& p)
-      : options_{static_cast<int>(p[kSteps]), p[kStandOffWeight], static_cast<int>(p[kMaxComponents])},
+      : ActionSearch({.optimises = true, .exhaustive = false, .continuous_velocity = true, .plans_ahead = true}),
+        options_{static_cast<int>(p[kSteps]), p[kStandOffWeight], static_cast<int>(p[kMaxComponents])},
         max_iterations_(static_cast<int>(p[kMaxIterations])),
         random_starts_(static_cast<int>(p[kRandomStarts])) {}
-
-  SearchCapabilities capabilities() const override {
-    return {.optimises = true, .exhaustive = false, .continuous_velocity = true, .plans_ahead = true};
-  }
 
   SearchResult search(const Objective& objective, const ActionSpace& space, std::span<const PlatformAction> previous,
                       RandomGenerator& rng) const override {

@@ -15,10 +15,10 @@ const Parameter<std::int64_t> kMaxJointActions =
 
 class JointSearch final : public ActionSearch {
  public:
-  explicit JointSearch(const ParameterSet& p) : max_(static_cast<std::size_t>(p[kMaxJointActions])) {}
-  SearchCapabilities capabilities() const override {
-    return {.optimises = true, .exhaustive = true, .continuous_velocity = false};
-  }
+  explicit JointSearch(const ParameterSet& p)
+      : ActionSearch({.optimises = true, .exhaustive = true, .continuous_velocity = false}),
+        max_(static_cast<std::size_t>(p[kMaxJointActions])) {}
+
   SearchResult search(const Objective& objective, const ActionSpace& space, std::span<const PlatformAction>,
                       RandomGenerator&) const override {
     const std::size_t total = space.joint_size();

@@ -82,13 +82,10 @@ double polar_objective(unsigned, const double* x, double*, void* data) {
 class NloptSearch final : public ActionSearch {
  public:
   explicit NloptSearch(const ParameterSet& p)
-      : algorithm_(algorithms().at(p[algorithm_parameter()])),
+      : ActionSearch({.optimises = true, .exhaustive = false, .continuous_velocity = true}),
+        algorithm_(algorithms().at(p[algorithm_parameter()])),
         xtol_rel_(p[kXtolRel]),
         max_evaluations_(static_cast<int>(p[kMaxEvaluations])) {}
-
-  SearchCapabilities capabilities() const override {
-    return {.optimises = true, .exhaustive = false, .continuous_velocity = true};
-  }
 
   SearchResult search(const Objective& objective, const ActionSpace& space,
                       std::span<const PlatformAction> previous, RandomGenerator&) const override {

@@ -20,11 +20,8 @@ const Parameter<bool> kContinuous =
 
 class RandomSearch final : public ActionSearch {
  public:
-  explicit RandomSearch(const ParameterSet& p) : continuous_(p[kContinuous]) {}
-
-  SearchCapabilities capabilities() const override {
-    return {.optimises = false, .exhaustive = false, .continuous_velocity = continuous_};
-  }
+  explicit RandomSearch(const ParameterSet& p)
+      : ActionSearch({.optimises = false, .exhaustive = false, .continuous_velocity = p[kContinuous]}) {}
 
   SearchResult search(const Objective&, const ActionSpace& space, std::span<const PlatformAction>,
                       RandomGenerator& rng) const override {
@@ -32,7 +29,7 @@ class RandomSearch final : public ActionSearch {
     for (const auto& s : space.platforms()) {
       const auto index = static_cast<std::size_t>(uniform01(rng) * static_cast<double>(s.size()));
       PlatformAction a = s.action(std::min(index, s.size() - 1));
-      if (continuous_ && s.continuous_velocity()) {
+      if (capabilities().continuous_velocity && s.continuous_velocity()) {
         // Uniform over the disk: radius ~ sqrt(U).
         const double r = s.max_speed_mps() * std::sqrt(uniform01(rng));
         const double angle = 2.0 * kPi * uniform01(rng);
@@ -42,9 +39,6 @@ class RandomSearch final : public ActionSearch {
     }
     return result;
   }
-
- private:
-  bool continuous_;
 };
 
 std::vector<PluginDescriptor> plugins() {

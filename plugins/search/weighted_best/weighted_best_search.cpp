@@ -21,10 +21,10 @@ const Parameter<std::int64_t> kBlended =
 
 class WeightedBestSearch final : public ActionSearch {
  public:
-  explicit WeightedBestSearch(const ParameterSet& p) : k_(static_cast<std::size_t>(p[kBlended])) {}
-  SearchCapabilities capabilities() const override {
-    return {.optimises = true, .exhaustive = false, .continuous_velocity = true};
-  }
+  explicit WeightedBestSearch(const ParameterSet& p)
+      : ActionSearch({.optimises = true, .exhaustive = false, .continuous_velocity = true}),
+        k_(static_cast<std::size_t>(p[kBlended])) {}
+
   SearchResult search(const Objective& objective, const ActionSpace& space,
                       std::span<const PlatformAction> previous, RandomGenerator&) const override {
     SearchResult r;

@@ -42,9 +42,12 @@ struct SearchResult {
 
 class ActionSearch {
  public:
+  // A search declares what it promises once, when it is made (they may
+  // depend on its parameters, never on a decision).
+  explicit ActionSearch(SearchCapabilities capabilities) : capabilities_(capabilities) {}
   virtual ~ActionSearch();
 
-  virtual SearchCapabilities capabilities() const = 0;
+  SearchCapabilities capabilities() const { return capabilities_; }
 
   // Chooses a joint action in `space`. `previous` is the action chosen at the
   // last decision (one per platform; valid in `space`), a starting point for
@@ -54,6 +57,9 @@ class ActionSearch {
   virtual SearchResult search(const Objective& objective, const ActionSpace& space,
                               std::span<const PlatformAction> previous,
                               RandomGenerator& rng) const = 0;
+
+ private:
+  SearchCapabilities capabilities_;
 };
 
 }  // namespace infosched
