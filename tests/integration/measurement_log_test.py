@@ -14,6 +14,8 @@ import shutil
 import subprocess
 import sys
 
+import outcome
+
 
 def main(infosched, config, work):
     shutil.rmtree(work, ignore_errors=True)
@@ -82,10 +84,7 @@ def main(infosched, config, work):
             failures.append(f"{what}: exit {r.returncode}, {r.stderr.strip()[:300]}")
         if os.path.exists(out):
             failures.append(f"{what}: the output directory was created although the input was refused")
-    print(f"{3 + len(cases)} cases, {3 + len(cases) - len(failures)} as expected")
-    for f in failures:
-        print("  FAILED:", f)
-    return 1 if failures else 0
+    return outcome.report(3 + len(cases), "cases", "as expected", failures, "FAILED")
 
 
 if __name__ == "__main__":

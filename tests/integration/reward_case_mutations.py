@@ -15,6 +15,8 @@ import re
 import subprocess
 import sys
 
+import outcome
+
 # Keys with a default (plugin parameters and settings included).
 OPTIONAL = {"process_noise", "seed", "params", "sensor", "setting", "velocity", "weight", "existence",
             "alpha", "sigma_deg", "orientation_deg"}
@@ -116,10 +118,7 @@ def main(infosched, case_file, work):
     count += 1
     if r.returncode != 2 or "twice" not in r.stderr:
         failures.append(f"duplicate key: exit {r.returncode}, {r.stderr.strip()[:300]}")
-    print(f"{count} mutations, {count - len(failures)} refused with exit 2 and the key path")
-    for f in failures:
-        print("  NOT REFUSED:", f)
-    return 1 if failures else 0
+    return outcome.report(count, "mutations", "refused with exit 2 and the key path", failures, "NOT REFUSED")
 
 
 if __name__ == "__main__":

@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <initializer_list>
+#include <string>
 
 #include "infosched/errors.hpp"
 #include "infosched/plugin/abi.hpp"
@@ -36,35 +38,34 @@ void expect_contains(const std::string& text, const std::string& part) {
   EXPECT_NE(text.find(part), std::string::npos) << "message: " << text << "\nexpected: " << part;
 }
 
+// Loading `file` throws an E whose message holds every part.
+template <typename E>
+void expect_load_error(const std::filesystem::path& file, std::initializer_list<std::string> parts) {
+  const std::string message = load_error<E>(file);
+  for (const auto& part : parts) expect_contains(message, part);
+}
+
 TEST(PluginLoader, MissingFile) {
-  const auto msg = load_error<LibraryLoadError>(kTestPlugins / "nowhere.so");
-  expect_contains(msg, "nowhere.so");
-  expect_contains(msg, "does not exist");
+  expect_load_error<LibraryLoadError>(kTestPlugins / "nowhere.so", {"nowhere.so", "does not exist"});
 }
 
 TEST(PluginLoader, FileThatIsNotASharedLibrary) {
-  const auto msg = load_error<LibraryLoadError>(kTestPlugins / "not_a_library.so");
-  expect_contains(msg, "not_a_library.so");
-  expect_contains(msg, "not a shared library");
+  expect_load_error<LibraryLoadError>(kTestPlugins / "not_a_library.so", {"not_a_library.so", "not a shared library"});
 }
 
 TEST(PluginLoader, LibraryWithoutManifest) {
-  const auto msg = load_error<ManifestError>(test_lib("no_manifest"));
-  expect_contains(msg, "infosched_test_no_manifest.so");
-  expect_contains(msg, "does not export the 'infosched_plugins' alias");
+  expect_load_error<ManifestError>(test_lib("no_manifest"), {"infosched_test_no_manifest.so",
+                                                             "does not export the 'infosched_plugins' alias"});
 }
 
 TEST(PluginLoader, AbiMismatchNamesBothVersions) {
-  const auto msg = load_error<AbiMismatchError>(test_lib("wrong_abi"));
-  expect_contains(msg, "infosched_test_wrong_abi.so");
-  expect_contains(msg, "ABI version 999");
-  expect_contains(msg, "this framework uses ABI version " + std::to_string(kPluginAbiVersion));
+  expect_load_error<AbiMismatchError>(
+      test_lib("wrong_abi"),
+      {"infosched_test_wrong_abi.so", "ABI version 999", "this framework uses ABI version " + std::to_string(kPluginAbiVersion)});
 }
 
 TEST(PluginLoader, CompilerMismatch) {
-  const auto msg = load_error<AbiMismatchError>(test_lib("wrong_compiler"));
-  expect_contains(msg, "msvc-19/msvcstl");
-  expect_contains(msg, INFOSCHED_COMPILER_TAG);
+  expect_load_error<AbiMismatchError>(test_lib("wrong_compiler"), {"msvc-19/msvcstl", INFOSCHED_COMPILER_TAG});
 }
 
 TEST(PluginRegistry, APluginReadingAnUndeclaredParameterIsReportedAsItsDefect) {
@@ -98,14 +99,12 @@ TEST(PluginLoader, RecordsWhetherALibraryWasOptimised) {
 }
 
 TEST(PluginLoader, TwoPluginsWithOneNameInOneLibrary) {
-  const auto msg = load_error<ManifestError>(test_lib("duplicate_names"));
-  expect_contains(msg, "infosched_test_duplicate_names.so");
-  expect_contains(msg, "two plugins share the name 'twin'");
+  expect_load_error<ManifestError>(test_lib("duplicate_names"),
+                                   {"infosched_test_duplicate_names.so", "two plugins share the name 'twin'"});
 }
 
 TEST(PluginLoader, ManifestFunctionThatThrows) {
-  const auto msg = load_error<ManifestError>(test_lib("manifest_throws"));
-  expect_contains(msg, "plugin list exploded");
+  expect_load_error<ManifestError>(test_lib("manifest_throws"), {"plugin list exploded"});
 }
 
 TEST(PluginRegistry, NameClashAcrossLibrariesNamesBoth) {
@@ -181,8 +180,8 @@ TEST(PluginRegistry, ObjectsKeepTheirLibraryLoaded) {
   }
   // The registry is gone; the object still holds the library.
   ASSERT_FALSE(library.expired());
-  EXPECT_FALSE(search->capabilities().optimises);  // calls into the plugin's code
-  search.reset();
+  EXPECT_FALSE(search->capabilities().optimises);
+  search.reset();  // runs the plugin's destructor: its code must still be loaded
   EXPECT_TRUE(library.expired());
 }
 

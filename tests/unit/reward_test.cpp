@@ -109,6 +109,14 @@ BeliefView single_component(const StateMatrix& p, const StateVector& mean = Stat
   return b;
 }
 
+// One component at `mean`, position std `position_std_m` on each axis and
+// velocity std 5 m/s.
+BeliefView target_at(const StateVector& mean, double position_std_m) {
+  StateMatrix p = StateMatrix::Identity() * 25.0;
+  p(kX, kX) = p(kY, kY) = position_std_m * position_std_m;
+  return single_component(p, mean);
+}
+
 PlannedMeasurement planned(const SensorModel& s, Vector2 position = Vector2::Zero(), SensorSetting setting = {}) {
   PlannedMeasurement m;
   m.model = &s;
@@ -138,6 +146,25 @@ TEST(ClosedFormRewards, MatchTheStateSpaceComputationFor1DAnd2DMeasurements) {
   }
 }
 
+// `count` components of one target scattered over 3 km around the origin,
+// each its own random covariance; component `at_sensor` sits at the origin,
+// where the kernel tests put their sensors.
+BeliefView scattered_components(int count, int at_sensor, RandomGenerator& rng) {
+  BeliefView b;
+  b.hypothesis_probabilities = {1.0};
+  for (int i = 0; i < count; ++i) {
+    StateVector mean;
+    mean << 3000.0 * uniform01(rng) - 1500.0, 10.0, 3000.0 * uniform01(rng) - 1500.0, -5.0;
+    if (i == at_sensor) mean << 0.0, 3.0, 0.0, -1.0;
+    b.components.push_back(BeliefComponent{0.5 * uniform01(rng) + 0.01, mean, random_covariance(rng), 0, i});
+  }
+  return b;
+}
+
+std::shared_ptr<const SensorModel> aoa_with(const std::map<std::string, ParameterValue>& values) {
+  return conformance::load_sensor_plugin(kBuiltins / "infosched_sensor_aoa.so", "aoa", values);
+}
+
 // The separable kernel (the belief gathered into arrays, each sensor's
 // linearise_scalar, the divergence element by element) against the
 // state-space computation component by component: many components (an odd
@@ -149,18 +176,9 @@ TEST(ClosedFormRewards, TheSeparableKernelMatchesTheSumOverComponents) {
   auto rng = make_keyed_generator(23);
   const test::BearingSensor bearing(0.02, 0.8);
   const MatrixSensor linear(random_h(1, rng), random_r(1, rng), 0.7);
-  const auto aoa = conformance::load_sensor_plugin(kBuiltins / "infosched_sensor_aoa.so", "aoa",
-                                                   {{"sigma_deg", 1.5}, {"detection_probability", 0.9}});
-  const auto fading_aoa = conformance::load_sensor_plugin(
-      kBuiltins / "infosched_sensor_aoa.so", "aoa", {{"detection_probability", 0.9}, {"detection_half_range_m", 1500.0}});
-  BeliefView b;
-  b.hypothesis_probabilities = {1.0};
-  for (int i = 0; i < 37; ++i) {
-    StateVector mean;
-    mean << 3000.0 * uniform01(rng) - 1500.0, 10.0, 3000.0 * uniform01(rng) - 1500.0, -5.0;
-    if (i == 11) mean << 0.0, 3.0, 0.0, -1.0;  // at the sensor
-    b.components.push_back(BeliefComponent{0.5 * uniform01(rng) + 0.01, mean, random_covariance(rng), 0, i});
-  }
+  const auto aoa = aoa_with({{"sigma_deg", 1.5}, {"detection_probability", 0.9}});
+  const auto fading_aoa = aoa_with({{"detection_probability", 0.9}, {"detection_half_range_m", 1500.0}});
+  BeliefView b = scattered_components(37, 11, rng);
   b.components[5].weight = 0.0;  // left out
   for (const auto& [name, alpha] : {std::pair{"renyi", 0.5}, std::pair{"renyi", 0.3}, std::pair{"kl", 1.0}}) {
     const auto rw = name == std::string("kl") ? reward("kl") : reward("renyi", {{"alpha", alpha}});
@@ -258,18 +276,9 @@ TEST(ClosedFormRewards, TheJointKernelOfTwoScalarSensorsMatchesTheStackedComputa
   auto rng = make_keyed_generator(29);
   const test::BearingSensor bearing(0.02, 0.8);
   const MatrixSensor linear(random_h(1, rng), random_r(1, rng), 0.7), certain(random_h(1, rng), random_r(1, rng));
-  const auto aoa = conformance::load_sensor_plugin(kBuiltins / "infosched_sensor_aoa.so", "aoa",
-                                                   {{"sigma_deg", 1.5}, {"detection_probability", 0.9}});
-  const auto fading_aoa = conformance::load_sensor_plugin(
-      kBuiltins / "infosched_sensor_aoa.so", "aoa", {{"detection_probability", 0.9}, {"detection_half_range_m", 1500.0}});
-  BeliefView b;
-  b.hypothesis_probabilities = {1.0};
-  for (int i = 0; i < 29; ++i) {
-    StateVector mean;
-    mean << 3000.0 * uniform01(rng) - 1500.0, 10.0, 3000.0 * uniform01(rng) - 1500.0, -5.0;
-    if (i == 7) mean << 0.0, 3.0, 0.0, -1.0;  // at the sensors' position
-    b.components.push_back(BeliefComponent{0.5 * uniform01(rng) + 0.01, mean, random_covariance(rng), 0, i});
-  }
+  const auto aoa = aoa_with({{"sigma_deg", 1.5}, {"detection_probability", 0.9}});
+  const auto fading_aoa = aoa_with({{"detection_probability", 0.9}, {"detection_half_range_m", 1500.0}});
+  BeliefView b = scattered_components(29, 7, rng);
   const auto value_of = [](const SensorModel& s, const BeliefComponent& c, Vector2 at, double& pd, Eigen::MatrixXd& h,
                            Eigen::MatrixXd& r) {
     PlatformPose pose;
@@ -520,14 +529,10 @@ TEST(ClosedFormRewards, UnscentedLinearisationStaysBoundedAtShortRange) {
   // an angle.
   auto rng = make_keyed_generator(47);
   const auto aoa = conformance::load_sensor_plugin(kBuiltins / "infosched_sensor_aoa.so", "aoa");
-  StateMatrix p = StateMatrix::Identity() * 25.0;
-  p(kX, kX) = p(kY, kY) = 300.0 * 300.0;
-  StateVector mean;
-  mean << 20, 0, 0, 0;
+  const BeliefView target = target_at((StateVector() << 20, 0, 0, 0).finished(), 300.0);
   const std::vector<PlannedMeasurement> plan{planned(*aoa)};
-  const double jacobian = reward("kl")->evaluate(single_component(p, mean), plan, rng).value;
-  const double unscented =
-      reward("kl", {{"linearisation", std::string("unscented")}})->evaluate(single_component(p, mean), plan, rng).value;
+  const double jacobian = reward("kl")->evaluate(target, plan, rng).value;
+  const double unscented = reward("kl", {{"linearisation", std::string("unscented")}})->evaluate(target, plan, rng).value;
   const double sigma = deg_to_rad(3.0);
   EXPECT_NEAR(jacobian, 0.5 * std::log1p(std::pow(300.0 / 20.0, 2) / (sigma * sigma)), 1e-9);
   EXPECT_LT(unscented, 0.5 * std::log1p(kPi * kPi / (sigma * sigma)));
@@ -583,16 +588,13 @@ TEST(MonteCarloReward, AgreesWithRenyiForBearingsAndTdoaAtSmallPsi) {
   auto rng = make_keyed_generator(37);
   const auto mc = reward("montecarlo", {{"samples", std::int64_t{8000}}, {"inner_samples", std::int64_t{200}}});
   const auto renyi = reward("renyi");
-  StateMatrix p = StateMatrix::Identity() * 25.0;
-  p(kX, kX) = p(kY, kY) = 30.0 * 30.0;
-  StateVector mean;
-  mean << 2000, 10, 1500, -5;
+  const BeliefView target = target_at((StateVector() << 2000, 10, 1500, -5).finished(), 30.0);
   const auto aoa = conformance::load_sensor_plugin(kBuiltins / "infosched_sensor_aoa.so", "aoa");
   const auto tdoa = conformance::load_sensor_plugin(kBuiltins / "infosched_sensor_tdoa.so", "tdoa");
   for (const auto& [sensor, setting] : {std::pair{aoa, SensorSetting{}}, std::pair{tdoa, SensorSetting{127.0}}}) {
     const std::vector<PlannedMeasurement> plan{planned(*sensor, Vector2::Zero(), setting)};
-    const double closed = renyi->evaluate(single_component(p, mean), plan, rng).value;
-    const RewardEstimate e = mc->evaluate(single_component(p, mean), plan, rng);
+    const double closed = renyi->evaluate(target, plan, rng).value;
+    const RewardEstimate e = mc->evaluate(target, plan, rng);
     EXPECT_LT(relative(e.value, closed), 0.05) << "closed " << closed << ", Monte Carlo " << e.value << " +- "
                                                << e.std_error;
   }
@@ -606,14 +608,11 @@ TEST(MonteCarloReward, MeasuresTheLinearisationErrorAtCloseRange) {
   auto rng = make_keyed_generator(41);
   const auto mc = reward("montecarlo", {{"samples", std::int64_t{3000}}, {"inner_samples", std::int64_t{200}}});
   const auto renyi = reward("renyi");
-  StateMatrix p = StateMatrix::Identity() * 25.0;
-  p(kX, kX) = p(kY, kY) = 800.0 * 800.0;
-  StateVector mean;
-  mean << 1000, 0, 0, 0;
+  const BeliefView target = target_at((StateVector() << 1000, 0, 0, 0).finished(), 800.0);
   const auto aoa = conformance::load_sensor_plugin(kBuiltins / "infosched_sensor_aoa.so", "aoa");
   const std::vector<PlannedMeasurement> plan{planned(*aoa)};
-  const double closed = renyi->evaluate(single_component(p, mean), plan, rng).value;
-  const RewardEstimate e = mc->evaluate(single_component(p, mean), plan, rng);
+  const double closed = renyi->evaluate(target, plan, rng).value;
+  const RewardEstimate e = mc->evaluate(target, plan, rng);
   RecordProperty("closed_form", std::to_string(closed));
   RecordProperty("monte_carlo", std::to_string(e.value));
   EXPECT_GT(std::abs(e.value - closed), 5.0 * e.std_error) << "closed " << closed << ", Monte Carlo " << e.value;

@@ -131,12 +131,9 @@ TEST(MhtTracker, ASilentIntervalLowersExistenceAndWeighsHypotheses) {
   // A track detected at t = 0 by one receiver (P_D = 1, pulse rate 0.5) and
   // silent until t = 4: its existence follows silent_interval.
   const LinearPositionSensor sensor(10.0);
-  TrackerOptions o;
-  o.birth_rate_hz = 1.0;
-  o.pulse_rate_hz = 0.5;
-  o.target_lifetime_s = 20.0;
-  o.hypothesis_ratio = 1e-6;  // drops the far measurement's association to the track
-  o.death_after_s = 100.0;
+  // The hypothesis ratio drops the far measurement's association to the track.
+  const TrackerOptions o{.birth_rate_hz = 1.0, .pulse_rate_hz = 0.5, .target_lifetime_s = 20.0,
+                         .hypothesis_ratio = 1e-6, .death_after_s = 100.0};
   MhtTracker tracker(o);
   Measurement m;
   m.value = MeasurementVector::Zero(2);
@@ -162,10 +159,7 @@ TEST(MhtTracker, AReportedCovarianceCountsTheAssociationUncertainty) {
   // squared error over both, sum_h w_h (P_h + d_h d_h') / sum_h w_h with
   // w_h = P(h) e_h and d_h the offset of hypothesis h's mean.
   const LinearPositionSensor sensor(10.0);
-  TrackerOptions o;
-  o.birth_rate_hz = 0.3;
-  o.max_hypotheses = 10;
-  o.hypothesis_ratio = 0.0;
+  const TrackerOptions o{.birth_rate_hz = 0.3, .max_hypotheses = 10, .hypothesis_ratio = 0.0};
   MhtTracker tracker(o);
   Measurement m;
   m.value = MeasurementVector::Zero(2);

@@ -2,8 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <optional>
 #include <span>
 #include <sstream>
+#include <string>
 
 #include "conformance/geometry_sampler.hpp"
 #include "infosched/conformance/linear_position_sensor.hpp"
@@ -74,67 +77,66 @@ std::string number(double v) {
 
 }  // namespace
 
-CheckResult check_reward_finite_nonnegative(const Reward& reward, const RewardCheckOptions& o) {
-  const std::string name = "finite_and_nonnegative";
-  auto rng = make_keyed_generator(o.seed, 11);
-  const LinearPositionSensor a(20.0), b(200.0, 0.7);
+namespace {
+// Runs `per_belief(belief, k, rng)` on o.beliefs random beliefs drawn from
+// the check's own stream (the same generator then serves the evaluations);
+// the first message it returns fails the check.
+template <typename PerBelief>
+CheckResult over_random_beliefs(const std::string& name, const RewardCheckOptions& o, std::uint64_t stream,
+                                PerBelief per_belief) {
+  auto rng = make_keyed_generator(o.seed, stream);
   for (int k = 0; k < o.beliefs; ++k) {
     const BeliefView belief = random_belief(rng);
-    for (const auto& sensors : {std::vector<const SensorModel*>{&a},
-                                std::vector<const SensorModel*>{&a, &b}}) {
-      const auto plan = plan_for(sensors);
-      const RewardEstimate e = reward.evaluate(belief, plan, rng);
-      const double v = e.value;
-      // Monte Carlo rewards may dip below zero by their sampling noise.
-      if (!std::isfinite(v) || v < -1e-12 - 3.0 * e.std_error) {
-        return CheckResult::fail(name, "reward " + number(v) + " on random belief " +
-                                           std::to_string(k));
-      }
-    }
+    if (const std::optional<std::string> failure = per_belief(belief, k, rng)) return CheckResult::fail(name, *failure);
   }
   return CheckResult::pass(name);
+}
+
+using Failure = std::optional<std::string>;
+}  // namespace
+
+CheckResult check_reward_finite_nonnegative(const Reward& reward, const RewardCheckOptions& o) {
+  const LinearPositionSensor a(20.0), b(200.0, 0.7);
+  return over_random_beliefs("finite_and_nonnegative", o, 11, [&](const BeliefView& belief, int k, auto& rng) {
+    for (const auto& sensors : {std::vector<const SensorModel*>{&a}, std::vector<const SensorModel*>{&a, &b}}) {
+      const RewardEstimate e = reward.evaluate(belief, plan_for(sensors), rng);
+      // Monte Carlo rewards may dip below zero by their sampling noise.
+      if (!std::isfinite(e.value) || e.value < -1e-12 - 3.0 * e.std_error) {
+        return Failure("reward " + number(e.value) + " on random belief " + std::to_string(k));
+      }
+    }
+    return Failure();
+  });
 }
 
 CheckResult check_reward_uninformative(const Reward& reward, const RewardCheckOptions& o) {
-  const std::string name = "uninformative_measurement_gives_zero";
-  auto rng = make_keyed_generator(o.seed, 12);
   const LinearPositionSensor sharp(10.0), blind(5e7);
-  for (int k = 0; k < o.beliefs; ++k) {
-    const BeliefView belief = random_belief(rng);
+  return over_random_beliefs("uninformative_measurement_gives_zero", o, 12, [&](const BeliefView& belief, int, auto& rng) {
     const double informative = reward.evaluate(belief, plan_for({&sharp}), rng).value;
-    const RewardEstimate blind_estimate = reward.evaluate(belief, plan_for({&blind}), rng);
-    const double uninformative = blind_estimate.value;
-    if (!(std::abs(uninformative) <= 1e-6 * informative + 1e-12 + 3.0 * blind_estimate.std_error)) {
-      return CheckResult::fail(name, "noise std 5e7 m gives reward " + number(uninformative) +
-                                         " against " + number(informative) +
-                                         " for noise std 10 m; expected about zero");
-    }
-  }
-  return CheckResult::pass(name);
+    const RewardEstimate uninformative = reward.evaluate(belief, plan_for({&blind}), rng);
+    if (std::abs(uninformative.value) <= 1e-6 * informative + 1e-12 + 3.0 * uninformative.std_error) return Failure();
+    return Failure("noise std 5e7 m gives reward " + number(uninformative.value) + " against " + number(informative) +
+                   " for noise std 10 m; expected about zero");
+  });
 }
 
 CheckResult check_reward_monotone_in_noise(const Reward& reward, const RewardCheckOptions& o) {
-  const std::string name = "monotone_in_noise";
-  auto rng = make_keyed_generator(o.seed, 13);
-  const std::vector<double> sigmas{1.0, 10.0, 100.0, 1000.0, 10000.0};
-  for (int k = 0; k < o.beliefs; ++k) {
-    const BeliefView belief = random_belief(rng);
+  return over_random_beliefs("monotone_in_noise", o, 13, [&](const BeliefView& belief, int, auto& rng) {
     double previous = std::numeric_limits<double>::infinity();
     double previous_error = 0.0;
-    for (double s : sigmas) {
+    for (double s : {1.0, 10.0, 100.0, 1000.0, 10000.0}) {
       const LinearPositionSensor sensor(s);
       const RewardEstimate e = reward.evaluate(belief, plan_for({&sensor}), rng);
       // Allow Monte Carlo rewards their standard error.
       if (e.value > previous + 3.0 * (e.std_error + previous_error) + 1e-12 * std::abs(previous)) {
-        return CheckResult::fail(name, "reward grew from " + number(previous) + " to " +
-                                           number(e.value) + " as the noise std grew to " +
-                                           number(s) + " m");
+        return Failure("reward grew from " + number(previous) + " to " + number(e.value) +
+                       " as the noise std grew to " + number(s) + " m");
       }
       previous = e.value;
       previous_error = e.std_error;
     }
-  }
-  return CheckResult::pass(name);
+    return Failure();
+  });
 }
 
 CheckResult check_reward_deterministic(const Reward& reward, const RewardCheckOptions& o) {
@@ -142,24 +144,18 @@ CheckResult check_reward_deterministic(const Reward& reward, const RewardCheckOp
   if (!reward.properties().deterministic) {
     return CheckResult::skip(name, "the reward declares itself non-deterministic");
   }
-  auto rng = make_keyed_generator(o.seed, 14);
   const LinearPositionSensor sensor(30.0);
-  for (int k = 0; k < o.beliefs; ++k) {
-    const BeliefView belief = random_belief(rng);
+  return over_random_beliefs(name, o, 14, [&](const BeliefView& belief, int k, auto&) {
     auto r1 = make_keyed_generator(o.seed, 15, static_cast<std::uint64_t>(k));
     auto r2 = make_keyed_generator(o.seed, 16, static_cast<std::uint64_t>(k));
     const double a = reward.evaluate(belief, plan_for({&sensor}), r1).value;
     const double b = reward.evaluate(belief, plan_for({&sensor}), r2).value;
-    if (a != b) {
-      return CheckResult::fail(name, "two evaluations of the same inputs gave " + number(a) +
-                                         " and " + number(b));
-    }
-  }
-  return CheckResult::pass(name);
+    if (a == b) return Failure();
+    return Failure("two evaluations of the same inputs gave " + number(a) + " and " + number(b));
+  });
 }
 
 namespace {
-// |a - b| within rounding and three combined standard errors.
 // Equal up to rounding and, for a Monte Carlo reward, 4.5 reported standard
 // errors: a check makes tens of comparisons, and at 3 a correct estimator
 // failed one in a few seeds (the normal tail beyond 4.5 is 7e-6 per comparison).
@@ -175,48 +171,36 @@ CheckResult check_reward_separable(const Reward& reward, const RewardCheckOption
   if (!reward.properties().separable) {
     return CheckResult::skip(name, "the reward does not declare itself separable");
   }
-  auto rng = make_keyed_generator(o.seed, 17);
   const LinearPositionSensor a(20.0), b(80.0);
-  for (int k = 0; k < o.beliefs; ++k) {
-    const BeliefView belief = random_belief(rng);
-    const auto both = plan_for({&a, &b});
+  const auto both = plan_for({&a, &b});
+  return over_random_beliefs(name, o, 17, [&](const BeliefView& belief, int, auto& rng) {
     const RewardEstimate pair = reward.evaluate(belief, both, rng);
     const RewardEstimate a_only = reward.evaluate(belief, std::span(&both[0], 1), rng);
     const RewardEstimate b_only = reward.evaluate(belief, std::span(&both[1], 1), rng);
     const RewardEstimate mean{0.5 * (a_only.value + b_only.value),
                               0.5 * std::sqrt(a_only.std_error * a_only.std_error + b_only.std_error * b_only.std_error)};
-    if (!agree(pair, mean)) {
-      return CheckResult::fail(name, "plan of two gives " + number(pair.value) + ", the singles " +
-                                         number(a_only.value) + " and " + number(b_only.value) +
-                                         "; a separable reward must give their mean");
-    }
-  }
-  return CheckResult::pass(name);
+    if (agree(pair, mean)) return Failure();
+    return Failure("plan of two gives " + number(pair.value) + ", the singles " + number(a_only.value) + " and " +
+                   number(b_only.value) + "; a separable reward must give their mean");
+  });
 }
 
 CheckResult check_reward_detection_probability(const Reward& reward, const RewardCheckOptions& o) {
-  const std::string name = "detection_probability_scales_a_measurement";
-  auto rng = make_keyed_generator(o.seed, 18);
   const LinearPositionSensor sure(40.0), unsure(40.0, 0.35);
-  for (int k = 0; k < o.beliefs; ++k) {
-    const BeliefView belief = random_belief(rng);
-    const RewardEstimate full = reward.evaluate(belief, plan_for({&sure}), rng);
-    const RewardEstimate partial = reward.evaluate(belief, plan_for({&unsure}), rng);
-    if (!agree(partial, full, 0.35)) {
-      return CheckResult::fail(name, "P_D = 0.35 gives " + number(partial.value) + " (standard error " +
-                                         number(partial.std_error) + "), P_D = 1 gives " + number(full.value) +
-                                         " (" + number(full.std_error) + "); expected 0.35 times that");
-    }
-  }
-  return CheckResult::pass(name);
+  return over_random_beliefs(
+      "detection_probability_scales_a_measurement", o, 18, [&](const BeliefView& belief, int, auto& rng) {
+        const RewardEstimate full = reward.evaluate(belief, plan_for({&sure}), rng);
+        const RewardEstimate partial = reward.evaluate(belief, plan_for({&unsure}), rng);
+        if (agree(partial, full, 0.35)) return Failure();
+        return Failure("P_D = 0.35 gives " + number(partial.value) + " (standard error " + number(partial.std_error) +
+                       "), P_D = 1 gives " + number(full.value) + " (" + number(full.std_error) +
+                       "); expected 0.35 times that");
+      });
 }
 
 CheckResult check_reward_per_target(const Reward& reward, const RewardCheckOptions& o) {
-  const std::string name = "value_is_per_target";
-  auto rng = make_keyed_generator(o.seed, 19);
   const LinearPositionSensor sensor(30.0);
-  for (int k = 0; k < o.beliefs; ++k) {
-    const BeliefView belief = random_belief(rng);
+  return over_random_beliefs("value_is_per_target", o, 19, [&](const BeliefView& belief, int, auto& rng) {
     BeliefView split = belief;
     split.components.clear();
     int targets = 0;
@@ -230,12 +214,10 @@ CheckResult check_reward_per_target(const Reward& reward, const RewardCheckOptio
     }
     const RewardEstimate one = reward.evaluate(belief, plan_for({&sensor}), rng);
     const RewardEstimate two = reward.evaluate(split, plan_for({&sensor}), rng);
-    if (!agree(two, one)) {
-      return CheckResult::fail(name, "every target split into two identical halves changes the value from " +
-                                         number(one.value) + " to " + number(two.value));
-    }
-  }
-  return CheckResult::pass(name);
+    if (agree(two, one)) return Failure();
+    return Failure("every target split into two identical halves changes the value from " + number(one.value) +
+                   " to " + number(two.value));
+  });
 }
 
 CheckReport check_reward(const Reward& reward, const RewardCheckOptions& o) {

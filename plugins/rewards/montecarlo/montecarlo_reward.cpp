@@ -271,8 +271,7 @@ class MonteCarloReward final : public Reward {
 
   double alpha_;
   RewardMode mode_;
-  int samples_;
-  int inner_samples_;
+  int samples_, inner_samples_;  // outer (measurements) and inner (posterior) samples
 };
 
 std::vector<PluginDescriptor> plugins() {
