@@ -43,7 +43,7 @@ UkfUpdate ukf_update(const GaussianComponent& prior, const MeasurementVector& z,
     p = repaired_covariance(p, 1e-9 * std::max(1.0, p.diagonal().maxCoeff()), "posterior covariance");
   }
   out.posterior.covariance = p;
-  out.log_likelihood = log_normal_density(innovation, s);
+  out.log_likelihood = log_normal_density(innovation, llt);
   if (!out.posterior.mean.allFinite()) throw NumericalError("UKF update produced a non-finite mean");
   return out;
 }

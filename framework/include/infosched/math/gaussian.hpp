@@ -1,6 +1,8 @@
 #pragma once
 // Multivariate normal densities.
 
+#include <Eigen/Cholesky>
+
 #include "infosched/math/types.hpp"
 
 namespace infosched {
@@ -18,6 +20,9 @@ struct Gaussian {
 // log N(residual; 0, covariance) for a measurement-sized residual. Throws
 // NotPositiveDefiniteError if the covariance is not SPD.
 double log_normal_density(const MeasurementVector& residual, const MeasurementMatrix& covariance);
+// The same from the covariance's Cholesky factorisation, where the caller
+// has one already (the UKF update's innovation covariance): the same bits.
+double log_normal_density(const MeasurementVector& residual, const Eigen::LLT<MeasurementMatrix>& factor);
 
 // log N(r; 0, S) for a 2-D residual (position marginals).
 double log_normal_density(const Vector2& residual, const Matrix2& covariance);
