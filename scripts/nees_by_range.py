@@ -1,0 +1,68 @@
+#!/usr/bin/python3
+"""Where a tracker's covariance is too large or too small: NEES of the
+reported tracks by the range from the target to its nearest receiver.
+
+    nees_by_range.py SIMULATE_OUT [FROM_S] [MATCH_M]
+
+SIMULATE_OUT is the folder of `infosched simulate CONFIG --tracks --out ...`
+(truth.csv, platforms.csv, tracks.csv). From FROM_S (default 20) on, each
+reported track is paired with the nearest present target within MATCH_M
+(default 100 m); per range band it prints how many pairs, the mean position
+NEES (2 for a consistent tracker), velocity NEES (2), whole-state NEES (4),
+the mean squared position error against the mean trace of the reported
+position covariance, and the mean probability of the best hypothesis.
+"""
+import collections
+import csv
+import os
+import sys
+
+import numpy as np
+
+STATE = ("x_m", "vx_mps", "y_m", "vy_mps")
+BANDS = ((10, "< 10 m"), (25, "10-25 m"), (50, "25-50 m"), (500, "50-500 m"), (float("inf"), ">= 500 m"))
+
+
+def main(folder, from_s="20", match_m="100"):
+    from_s, match_m = float(from_s), float(match_m)
+    truth = collections.defaultdict(list)
+    for r in csv.DictReader(open(os.path.join(folder, "truth.csv"))):
+        truth[(r["realisation"], float(r["time_s"]))].append(np.array([float(r[k]) for k in STATE]))
+    receivers = collections.defaultdict(list)
+    for r in csv.DictReader(open(os.path.join(folder, "platforms.csv"))):
+        receivers[(r["realisation"], float(r["time_s"]))].append(np.array([float(r["x_m"]), float(r["y_m"])]))
+    rows = collections.defaultdict(list)
+    for r in csv.DictReader(open(os.path.join(folder, "tracks.csv"))):
+        key = (r["realisation"], float(r["time_s"]))
+        if key[1] < from_s or not truth[key] or not receivers[key]:
+            continue
+        mean = np.array([float(r[k]) for k in STATE])
+        cov = np.array([[float(r[f"P{i}{j}"]) for j in range(4)] for i in range(4)])
+        target = min(truth[key], key=lambda x: np.hypot(*(mean - x)[[0, 2]]))
+        d = mean - target
+        if np.hypot(d[0], d[2]) > match_m:
+            continue
+        distance = min(np.hypot(p[0] - target[0], p[1] - target[2]) for p in receivers[key])
+        band = next(name for limit, name in BANDS if distance < limit)
+
+        def nees(idx):
+            return d[idx] @ np.linalg.solve(cov[np.ix_(idx, idx)], d[idx])
+
+        rows[band].append((nees([0, 2]), nees([1, 3]), nees([0, 1, 2, 3]), d[0] ** 2 + d[2] ** 2,
+                           cov[0, 0] + cov[2, 2], float(r["hypothesis_probability"])))
+    print("| range to the nearest receiver | pairs | position NEES | velocity NEES | NEES | "
+          "squared position error (m²) | trace of position covariance (m²) | best hypothesis' probability |")
+    print("|---|---|---|---|---|---|---|---|")
+    for _, name in BANDS:
+        if rows[name]:
+            a = np.array(rows[name])
+            m = a.mean(axis=0)
+            print(f"| {name} | {len(a)} | {m[0]:.2f} | {m[1]:.2f} | {m[2]:.2f} | {m[3]:.1f} | {m[4]:.1f} | {m[5]:.2f} |")
+    return 0
+
+
+if __name__ == "__main__":
+    if len(sys.argv) < 2:
+        print(__doc__, file=sys.stderr)
+        sys.exit(2)
+    sys.exit(main(*sys.argv[1:]))
