@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <exception>
 #include <limits>
+#include <mutex>
 #include <thread>
 
 #include "infosched/errors.hpp"
@@ -85,9 +86,13 @@ std::size_t run_over_ranks(ProcessGroup& group, std::size_t runs, bool resume, c
   std::atomic<std::size_t> own_done{0};
   std::atomic<bool> own_finished{false};
   std::exception_ptr own_error;
+  // Held while a record is written: a failure takes it before the abort, so
+  // the job never dies between a record's temporary file and its rename.
+  std::mutex writing;
   std::thread own([&] {
     try {
       run_share(mine, threads, fingerprint, compute, [&](std::size_t r, std::string&& text) {
+        const std::lock_guard<std::mutex> lock(writing);
         write_file_atomically(record_path(out, r), text);
         ++own_done;
       });
@@ -105,6 +110,7 @@ std::size_t run_over_ranks(ProcessGroup& group, std::size_t runs, bool resume, c
     std::fprintf(stderr, "infosched: failure: %s; the job stops (records written so far are kept for --resume)\n",
                  message.c_str());
     std::fflush(stderr);
+    const std::lock_guard<std::mutex> lock(writing);  // never released: the abort ends the process
     group.abort(1);
   };
   while (ranks_done < group.size() || !own_finished) {
