@@ -82,7 +82,8 @@ class @CLASS@ final : public ActionSearch {
  public:
   // What it promises, declared once: it optimises (and, by the defaults, is
   // not exhaustive and keeps to the discrete velocities).
-  explicit @CLASS@(const ParameterSet& p) : ActionSearch({.optimises = true}), passes_(static_cast<int>(p[kPasses])) {}
+  explicit @CLASS@(const ParameterSet& p)
+      : ActionSearch({.optimises = true}), passes_(static_cast<int>(p[kPasses])) {}
 
   SearchResult search(const Objective& objective, const ActionSpace& space,
                       std::span<const PlatformAction> previous, RandomGenerator&) const override {

@@ -7,8 +7,8 @@ namespace test_plugins {
 
 class FirstActionSearch : public infosched::ActionSearch {
  public:
-  explicit FirstActionSearch(const infosched::ParameterSet&, infosched::SearchCapabilities capabilities = {
-                                                                 .optimises = false})
+  explicit FirstActionSearch(const infosched::ParameterSet&,
+                             infosched::SearchCapabilities capabilities = {.optimises = false})
       : ActionSearch(capabilities) {}
   infosched::SearchResult search(const infosched::Objective&, const infosched::ActionSpace& space,
                                  std::span<const infosched::PlatformAction>,
