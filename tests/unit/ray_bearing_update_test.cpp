@@ -6,11 +6,14 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Cholesky>
+#include <Eigen/LU>
 #include <cmath>
+#include <limits>
 #include <vector>
 
 #include "infosched/errors.hpp"
 #include "infosched/math/angles.hpp"
+#include "infosched/math/gaussian.hpp"
 #include "infosched/math/random.hpp"
 #include "infosched/tracking/ray_bearing_update.hpp"
 #include "infosched/tracking/ukf_update.hpp"
@@ -184,6 +187,21 @@ TEST(RayBearingUpdate, RefusesBadInput) {
   GaussianComponent flat = c;
   flat.covariance(kX, kX) = -1.0;
   EXPECT_THROW(ray_bearing_update(flat, 0.5, 0.01, {0.0, 0.0}), NotPositiveDefiniteError);
+  GaussianComponent lost = c;  // no ray carries mass: a clear error, not a NaN posterior
+  lost.mean[kX] = std::numeric_limits<double>::infinity();
+  EXPECT_THROW(ray_bearing_update(lost, 0.5, 0.01, {0.0, 0.0}), NumericalError);
+}
+
+TEST(LogNormalDensity, FromAFactorisationIsTheSameBitsAsFromTheCovariance) {
+  MeasurementMatrix s(2, 2);
+  s << 2.5, 0.3, 0.3, 0.7;
+  MeasurementVector r(2);
+  r << 0.4, -1.1;
+  const Eigen::LLT<MeasurementMatrix> factor(s);
+  EXPECT_EQ(log_normal_density(r, factor), log_normal_density(r, s));
+  // And the value itself, by hand: -(r' S^-1 r + log|S| + 2 log 2 pi) / 2.
+  const double expected = -0.5 * (r.dot(s.inverse() * r) + std::log(s.determinant()) + 2.0 * std::log(2.0 * kPi));
+  EXPECT_NEAR(log_normal_density(r, factor), expected, 1e-12);
 }
 
 }  // namespace
