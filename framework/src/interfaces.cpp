@@ -23,6 +23,10 @@ bool SensorModel::position_derivatives(const StateVector&, const PlatformPose&, 
   return false;
 }
 
+std::optional<BearingGeometry> SensorModel::bearing_geometry(const PlatformPose&, const SensorSetting&) const {
+  return std::nullopt;
+}
+
 void Objective::evaluate_platform(int platform, std::span<const PlatformAction> base,
                                   std::span<const PlatformAction> candidates,
                                   std::span<double> rewards) const {

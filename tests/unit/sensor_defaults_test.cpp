@@ -29,7 +29,7 @@ Vector2 offset_of(const StateVector& x, const PlatformPose& pose) {
 }
 
 // A bearing sensor written as a minimal plugin: four methods.
-class MinimalBearing final : public SensorModel {
+class MinimalBearing : public SensorModel {
  public:
   MeasurementSpace measurement_space(const PlatformPose&, const SensorSetting&) const override {
     MeasurementSpace s;
@@ -57,6 +57,20 @@ class MinimalBearing final : public SensorModel {
     return m;
   }
   double sigma_ = deg_to_rad(1.0);
+};
+
+// The minimal bearing declaring its bearing geometry: honest with the
+// defaults, or from a receiver `offset` off its position, or with a noise
+// std `std_factor` times its own.
+class DeclaringBearing final : public MinimalBearing {
+ public:
+  explicit DeclaringBearing(Vector2 offset = Vector2::Zero(), double std_factor = 1.0)
+      : offset_(std::move(offset)), std_factor_(std_factor) {}
+  std::optional<BearingGeometry> bearing_geometry(const PlatformPose& pose, const SensorSetting&) const override {
+    return BearingGeometry{pose.position + offset_, std_factor_ * sigma_};
+  }
+  Vector2 offset_;
+  double std_factor_;
 };
 
 // A range-rate (Doppler) receiver: one range rate says nothing about where a
@@ -87,6 +101,14 @@ class RangeRateWithBirth final : public RangeRate {
     GaussianMixture m;
     m.add(birth_component(1.0, pose.position, Matrix2::Identity() * 1e6, o.velocity_std_mps));
     return m;
+  }
+};
+
+// A range rate that claims to be a bearing.
+class RangeRateClaimingABearing final : public RangeRate {
+ public:
+  std::optional<BearingGeometry> bearing_geometry(const PlatformPose& pose, const SensorSetting&) const override {
+    return BearingGeometry{pose.position, 0.5};
   }
 };
 
@@ -265,6 +287,34 @@ TEST(SensorDefaults, ABatchLinearisationThatWronglyClaimsPositionOnlyFailsTheKit
       conformance::check_sensor_scalar_linearisation(RangeRateClaimingPositionOnly(), {});
   EXPECT_FALSE(r.passed);
   EXPECT_NE(r.detail.find("position_only"), std::string::npos) << r.detail;
+}
+
+TEST(SensorDefaults, ADeclaredBearingGeometryIsCheckedAgainstTheMeasurement) {
+  // None declared by default; the honest declaration passes, and each lie
+  // fails the check naming what it got wrong.
+  const conformance::CheckResult none = conformance::check_sensor_bearing_geometry(MinimalBearing(), {});
+  EXPECT_TRUE(none.passed) << none.detail;
+  EXPECT_NE(none.detail.find("no bearing geometry"), std::string::npos) << none.detail;
+  EXPECT_FALSE(MinimalBearing().bearing_geometry(SensorModel::reference_pose(), SensorSetting{}).has_value());
+  const conformance::CheckResult honest = conformance::check_sensor_bearing_geometry(DeclaringBearing(), {});
+  EXPECT_TRUE(honest.passed) << honest.detail;
+  // A receiver 5 m off: at 200 m and more the bearing differs by up to 1.4 degrees.
+  const conformance::CheckResult moved = conformance::check_sensor_bearing_geometry(DeclaringBearing({5.0, 0.0}), {});
+  EXPECT_FALSE(moved.passed);
+  EXPECT_NE(moved.detail.find("differs from the bearing"), std::string::npos) << moved.detail;
+  const conformance::CheckResult noisier =
+      conformance::check_sensor_bearing_geometry(DeclaringBearing(Vector2::Zero(), 1.001), {});
+  EXPECT_FALSE(noisier.passed);
+  EXPECT_NE(noisier.detail.find("variance"), std::string::npos) << noisier.detail;
+  const conformance::CheckResult no_angle = conformance::check_sensor_bearing_geometry(RangeRateClaimingABearing(), {});
+  EXPECT_FALSE(no_angle.passed);
+  EXPECT_NE(no_angle.detail.find("not one angle"), std::string::npos) << no_angle.detail;
+  // And the whole kit runs the check.
+  bool ran = false;
+  for (const auto& r : conformance::check_sensor(DeclaringBearing({5.0, 0.0}), {})) {
+    if (r.name == "bearing_geometry_matches_measurement") ran = !r.passed;
+  }
+  EXPECT_TRUE(ran);
 }
 
 TEST(SensorDefaults, ResidualAndSampleWrapAngles) {

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <sstream>
 #include <vector>
 
@@ -522,12 +523,67 @@ CheckResult check_sensor_scalar_linearisation(const SensorModel& sensor, const S
   return CheckResult::pass(name, std::to_string(o.geometries) + " batches of 11 states");
 }
 
+CheckResult check_sensor_bearing_geometry(const SensorModel& sensor, const SensorCheckOptions& o) {
+  const std::string name = "bearing_geometry_matches_measurement";
+  auto rng = make_keyed_generator(o.seed, 8);
+  int declared = 0;
+  for (int k = 0; k < o.geometries; ++k) {
+    const Geometry g = random_geometry(sensor, rng, 200.0, 20000.0);
+    std::optional<BearingGeometry> bearing;
+    try {
+      bearing = sensor.bearing_geometry(g.pose, g.setting);
+    } catch (const std::exception& e) {
+      return CheckResult::fail(name, std::string("bearing_geometry threw '") + e.what() + "' at " + describe(g));
+    }
+    if (!bearing) continue;
+    ++declared;
+    if (sensor.measurement_dimension() != 1 || !sensor.measurement_space(g.pose, g.setting).components[0].is_angle) {
+      return CheckResult::fail(name, "declares a bearing geometry but its measurement is not one angle");
+    }
+    if (!bearing->receiver.allFinite() || !(bearing->noise_std_rad > 0.0) || !std::isfinite(bearing->noise_std_rad)) {
+      return CheckResult::fail(name, "declares a receiver that is not finite or a noise std that is not positive at " +
+                                         describe(g));
+    }
+    // The bearing from the declared receiver, at the geometry's state and at
+    // one elsewhere (a bearing's noise does not depend on the target).
+    StateVector elsewhere = g.state;
+    elsewhere[kX] += 3000.0 * (uniform01(rng) - 0.5);
+    elsewhere[kY] += 3000.0 * (uniform01(rng) - 0.5);
+    for (const StateVector& x : {g.state, elsewhere}) {
+      const Vector2 d = position_of(x) - bearing->receiver;
+      if (d.norm() < 1.0) continue;
+      MeasurementVector expected(1);
+      expected[0] = std::atan2(d.y(), d.x());
+      double measured = 0.0, variance = 0.0;
+      try {
+        measured = sensor.residual(sensor.measure(x, g.pose, g.setting), expected)[0];
+        variance = sensor.noise_covariance(x, g.pose, g.setting)(0, 0);
+      } catch (const std::exception& e) {
+        return CheckResult::fail(name, std::string("measure or noise_covariance threw '") + e.what() + "' at " +
+                                           describe(g));
+      }
+      const double declared_variance = bearing->noise_std_rad * bearing->noise_std_rad;
+      // Angles to a few ulps of pi; the variance to rounding.
+      if (!(std::abs(measured) <= 1e-9) || !(std::abs(variance - declared_variance) <= 1e-12 * declared_variance)) {
+        std::ostringstream s;
+        s << "at " << describe(g) << " and target position [" << position_of(x).transpose()
+          << "]: the measurement differs from the bearing from the declared receiver [" << bearing->receiver.transpose()
+          << "] by " << measured << " rad, and its variance is " << variance << " against the declared "
+          << declared_variance;
+        return CheckResult::fail(name, s.str());
+      }
+    }
+  }
+  if (declared == 0) return CheckResult::pass(name, "declares no bearing geometry");
+  return CheckResult::pass(name, std::to_string(declared) + " geometries, each at two target positions");
+}
+
 CheckReport check_sensor(const SensorModel& sensor, const SensorCheckOptions& o) {
   return {check_sensor_jacobian(sensor, o),       check_sensor_position_derivatives(sensor, o),
           check_sensor_residual(sensor, o),
           check_sensor_noise_and_detection(sensor, o), check_sensor_sampling(sensor, o),
           check_sensor_birth(sensor, o),          check_sensor_degenerate_geometry(sensor, o),
-          check_sensor_scalar_linearisation(sensor, o)};
+          check_sensor_scalar_linearisation(sensor, o), check_sensor_bearing_geometry(sensor, o)};
 }
 
 }  // namespace infosched::conformance

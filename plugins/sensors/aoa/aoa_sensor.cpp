@@ -141,6 +141,12 @@ class AoaSensor final : public SensorModel {
     return true;
   }
 
+  // The bearing is measured from the platform's own position, with a
+  // constant noise std.
+  std::optional<BearingGeometry> bearing_geometry(const PlatformPose& pose, const SensorSetting&) const override {
+    return BearingGeometry{pose.position, sigma_rad_};
+  }
+
   MeasurementVector sample(const StateVector& x, const PlatformPose& pose,
                            const SensorSetting& setting, RandomGenerator& rng) const override {
     MeasurementVector z = measure(x, pose, setting);

@@ -66,6 +66,14 @@ CheckResult check_sensor_degenerate_geometry(const SensorModel& sensor,
 // row's scale. Passes (saying so) for a measurement of two components.
 CheckResult check_sensor_scalar_linearisation(const SensorModel& sensor, const SensorCheckOptions& o = {});
 
+// A declared bearing_geometry() is what the sensor measures: one angle
+// component, a finite receiver and a positive noise std, and at random
+// geometries (each at the geometry's target and at one up to 1.5 km away)
+// measure() the bearing from the receiver to 1e-9 rad and noise_covariance()
+// the declared variance to 1e-12 (relative). Passes (saying so) for a sensor
+// that declares none.
+CheckResult check_sensor_bearing_geometry(const SensorModel& sensor, const SensorCheckOptions& o = {});
+
 // All of the above.
 CheckReport check_sensor(const SensorModel& sensor, const SensorCheckOptions& o = {});
 

@@ -11,6 +11,7 @@
 // at the sensor, NaN input, ...) throw DegenerateGeometryError rather than
 // return NaN.
 
+#include <optional>
 #include <span>
 #include <string_view>
 
@@ -18,6 +19,7 @@
 #include "infosched/math/random.hpp"
 #include "infosched/math/types.hpp"
 #include "infosched/model/platform_pose.hpp"
+#include "infosched/sensing/bearing_geometry.hpp"
 #include "infosched/sensing/birth_options.hpp"
 #include "infosched/sensing/measurement_space.hpp"
 #include "infosched/sensing/position_derivatives.hpp"
@@ -116,6 +118,15 @@ class SensorModel {
   // conformance kit checks an override against the default.
   virtual void linearise_scalar(std::span<const StateVector> states, const PlatformPose& pose,
                                 const SensorSetting& setting, ScalarLinearisations& out) const;
+
+  // Optional: a sensor whose measurement at `pose` with `setting` is exactly
+  // a bearing from a point with target-independent noise (bearing_geometry.hpp)
+  // returns that point and the noise std, and a component whose spread holds
+  // the point is then updated exactly along the rays from it. Default: none
+  // (the tracker linearises). The conformance kit checks a declaration
+  // against measure() and noise_covariance().
+  virtual std::optional<BearingGeometry> bearing_geometry(const PlatformPose& pose,
+                                                          const SensorSetting& setting) const;
 
   // The pose and setting the defaults read the measurement space at: the
   // origin, at rest, and every setting at its declared default.

@@ -78,10 +78,14 @@ TYPED_TEST_P(SensorConformance, DegenerateGeometryIsReported) {
 TYPED_TEST_P(SensorConformance, ScalarLinearisationMatchesDefault) {
   INFOSCHED_EXPECT_CHECK(check_sensor_scalar_linearisation(*this->sensor_, this->options_));
 }
+TYPED_TEST_P(SensorConformance, BearingGeometryMatchesMeasurement) {
+  INFOSCHED_EXPECT_CHECK(check_sensor_bearing_geometry(*this->sensor_, this->options_));
+}
 REGISTER_TYPED_TEST_SUITE_P(SensorConformance, JacobianMatchesFiniteDifferences,
                             PositionDerivativesMatchFiniteDifferences, ResidualWrapsAngles, NoiseIsSpdAndDetectionIsAProbability,
                             SamplingMatchesNoiseModel, BirthDensityCoversTruth,
-                            DegenerateGeometryIsReported, ScalarLinearisationMatchesDefault);
+                            DegenerateGeometryIsReported, ScalarLinearisationMatchesDefault,
+                            BearingGeometryMatchesMeasurement);
 
 template <typename Factory>
 class RewardConformance : public ::testing::Test {
