@@ -15,6 +15,7 @@
 #include "infosched/math/angles.hpp"
 #include "infosched/math/gaussian.hpp"
 #include "infosched/math/random.hpp"
+#include "infosched/tracking/mht_tracker.hpp"
 #include "infosched/tracking/ray_bearing_update.hpp"
 #include "infosched/tracking/ukf_update.hpp"
 #include "support/bearing_sensor.hpp"
@@ -190,6 +191,54 @@ TEST(RayBearingUpdate, RefusesBadInput) {
   GaussianComponent lost = c;  // no ray carries mass: a clear error, not a NaN posterior
   lost.mean[kX] = std::numeric_limits<double>::infinity();
   EXPECT_THROW(ray_bearing_update(lost, 0.5, 0.01, {0.0, 0.0}), NumericalError);
+}
+
+TEST(RayBearingUpdate, TheTrackerUsesItWhereAComponentHoldsADeclaredReceiver) {
+  // One known target, 20 m std, with the receiver 5 m from its mean: the
+  // track's posterior is the ray update of its one component. A sensor that
+  // declares no bearing geometry, a receiver outside 3 sigma, and the option
+  // off all take the unscented path.
+  GaussianComponent c;
+  c.weight = 1.0;
+  c.mean << 0.0, 1.0, 0.0, -1.0;
+  c.covariance = StateMatrix::Identity() * 4.0;
+  c.covariance(kX, kX) = c.covariance(kY, kY) = 400.0;
+  const double sigma = deg_to_rad(1.0);
+  const auto run = [&](bool declares, bool enabled, Vector2 receiver) {
+    TrackerOptions o;
+    o.birth_rate_hz = 0.0;
+    o.initial_tracks = {GaussianMixture({c})};
+    o.ray_update.enabled = enabled;
+    MhtTracker tracker(o);
+    Measurement m;
+    m.pose.position = receiver;
+    m.value = MeasurementVector::Constant(1, 0.7);
+    tracker.update(m, test::BearingSensor(sigma, 1.0, declares), 0.0);
+    return std::make_pair(tracker.ray_updates(), tracker.hypotheses()[0].tracks[0]->density);
+  };
+  const Vector2 inside(5.0, 0.0), outside(70.0, 0.0);
+  const auto [rays, density] = run(true, true, inside);
+  EXPECT_EQ(rays, 1);
+  ASSERT_EQ(density.size(), 1u);
+  const UkfUpdate expected = ray_bearing_update(c, 0.7, sigma, inside);
+  EXPECT_LT((density.components()[0].mean - expected.posterior.mean).norm(), 1e-9);
+  EXPECT_LT((density.components()[0].covariance - expected.posterior.covariance).norm(), 1e-9);
+  EXPECT_EQ(run(false, true, inside).first, 0);
+  EXPECT_EQ(run(true, false, inside).first, 0);
+  EXPECT_EQ(run(true, true, outside).first, 0);
+}
+
+TEST(RayBearingUpdate, HoldsTheReceiverWithinTheGivenMahalanobisDistance) {
+  GaussianComponent c;
+  c.mean << 0.0, 0.0, 0.0, 0.0;
+  c.covariance = StateMatrix::Identity();
+  c.covariance(kX, kX) = 100.0;  // 10 m along x, 1 m along y
+  EXPECT_TRUE(holds_receiver(c, Vector2(29.9, 0.0), 3.0));
+  EXPECT_FALSE(holds_receiver(c, Vector2(30.1, 0.0), 3.0));
+  EXPECT_TRUE(holds_receiver(c, Vector2(0.0, 2.99), 3.0));
+  EXPECT_FALSE(holds_receiver(c, Vector2(0.0, 3.01), 3.0));
+  c.covariance(kX, kX) = -1.0;  // not a covariance: holds nothing
+  EXPECT_FALSE(holds_receiver(c, Vector2(0.0, 0.0), 3.0));
 }
 
 TEST(LogNormalDensity, FromAFactorisationIsTheSameBitsAsFromTheCovariance) {

@@ -92,6 +92,7 @@ TEST(TentativeTrack, IsSharedByEveryHypothesisAndTakesTheMeasurementWithItsProba
   const LinearPositionSensor sensor(sigma);
   TrackerOptions o = hand_case_options();
   o.existence_prune_threshold = 1e-9;  // keeps the new track, to check it
+  o.uncontested_update = "branch";      // A's two children as hypotheses
   GaussianComponent a;
   a.mean << 0.0, 0.0, 0.0, 0.0;
   a.covariance = StateMatrix::Identity() * sigma * sigma;

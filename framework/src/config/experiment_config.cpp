@@ -130,7 +130,7 @@ TrackerOptions read_tracker(const std::optional<ConfigNode>& node, double scan_p
   // Every scalar option from its one declaration (tracker_option_keys);
   // what relates two options, and the initial tracks, here.
   const auto& keys = tracker_option_keys();
-  const std::vector<std::string> sections{"birth", "split", "belief", "unscented"};
+  const std::vector<std::string> sections = sections_of(keys);
   std::vector<std::string> others = sections;
   others.push_back("initial_tracks");
   read_options(*node, keys, "", t, others);

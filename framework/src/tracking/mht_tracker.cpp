@@ -14,6 +14,8 @@
 #include "infosched/tracking/association_gate.hpp"
 #include "infosched/tracking/belief_reduction.hpp"
 #include "infosched/tracking/component_split.hpp"
+#include "infosched/tracking/hypothesis_merge.hpp"
+#include "infosched/tracking/ray_bearing_update.hpp"
 #include "infosched/tracking/silent_interval.hpp"
 #include "infosched/tracking/ukf_update.hpp"
 
@@ -35,6 +37,7 @@ MhtTracker::MhtTracker(TrackerOptions options)
     : options_(validated(std::move(options))),
       ut_(options_.unscented),
       marginal_tentative_(options_.tentative_update == "marginal"),
+      marginal_uncontested_(options_.uncontested_update == "marginal"),
       report_(options_.existence_report_threshold) {
   Hypothesis start{0.0, {}};
   for (const auto& mixture : options_.initial_tracks) {
@@ -161,6 +164,9 @@ void MhtTracker::update(const Measurement& m, const SensorModel& sensor, double 
   const double log_gate = options_.hypothesis_ratio > 0.0 ? std::log(options_.hypothesis_ratio) : kMinusInfinity;
   const bool gating = base_rate > 0.0 && options_.gate_margin > 0.0 && std::isfinite(log_gate);
   const double log_gated_below = log_unexplained + log_gate + std::log(options_.gate_margin);
+  // A bearing's receiver, for the exact update of components that hold it.
+  const std::optional<BearingGeometry> bearing =
+      options_.ray_update.enabled ? sensor.bearing_geometry(m.pose, m.setting) : std::nullopt;
   const auto detect_once = [&](const TrackPtr& t) -> const Detected& {
     auto it = detected.find(t.get());
     if (it != detected.end()) return it->second;
@@ -176,17 +182,29 @@ void MhtTracker::update(const Measurement& m, const SensorModel& sensor, double 
     std::vector<double> log_terms;
     std::vector<GaussianComponent> posterior;
     const double total_weight = t->density.total_weight();
+    const auto add = [&](const GaussianComponent& prior, const UkfUpdate& u, double pd) {
+      const double term = std::log(prior.weight) + std::log(pd) + u.log_likelihood;
+      log_terms.push_back(term);
+      posterior.push_back(u.posterior);
+      posterior.back().weight = term;  // log, normalised below
+    };
     for (const auto& c : t->density.components()) {
       try {
+        if (bearing && holds_receiver(c, bearing->receiver, options_.ray_update.receiver_within_std)) {
+          const double pd = sensor.detection_probability(c.mean, m.pose, m.setting);
+          if (pd > 0.0) {
+            add(c, ray_bearing_update(c, m.value[0], bearing->noise_std_rad, bearing->receiver,
+                                      options_.ray_update.rays),
+                pd);
+          }
+          ++ray_updates_;
+          continue;
+        }
         for (const auto& piece :
              split_for_update(c, sensor, m.pose, m.setting, split_for_weight(options_.split, c.weight / total_weight))) {
           const double pd = sensor.detection_probability(piece.mean, m.pose, m.setting);
           if (pd <= 0.0) continue;
-          const UkfUpdate u = ukf_update(piece, m.value, sensor, m.pose, m.setting, ut_);
-          const double term = std::log(piece.weight) + std::log(pd) + u.log_likelihood;
-          log_terms.push_back(term);
-          posterior.push_back(u.posterior);
-          posterior.back().weight = term;  // log, normalised below
+          add(piece, ukf_update(piece, m.value, sensor, m.pose, m.setting, ut_), pd);
         }
       } catch (const NumericalError&) {
         // A component the sensor cannot see (sigma point at the sensor,
@@ -232,7 +250,8 @@ void MhtTracker::update(const Measurement& m, const SensorModel& sensor, double 
     out->density = GaussianMixture(std::move(mixture));
     tidy(out->density);
     out->existence = existence;
-    out->confirmed = existence >= options_.existence_report_threshold;
+    // A confirmed track stays confirmed (and held per hypothesis).
+    out->confirmed = prior->confirmed || existence >= options_.existence_report_threshold;
     // The measurement is its last update if it more likely came from it than not.
     if (p >= 0.5) out->last_update_s = m.time_s;
     return out;
@@ -290,10 +309,19 @@ void MhtTracker::update(const Measurement& m, const SensorModel& sensor, double 
 
   std::vector<Hypothesis> children;
   std::vector<bool> unexplained_children;
+  // A parent whose only explanations are one confirmed track and no track:
+  // its two children, and the track's place in them.
+  struct Uncontested {
+    std::size_t track_child, unexplained_child, track;
+    TrackPtr prior;
+  };
+  std::vector<Uncontested> uncontested;
   for (const Hypothesis& parent : hypotheses_) {
     double log_parent = 0.0;
     std::vector<TrackPtr> tracks = surviving(parent, log_parent);
     const double log_unexplained_child = log_parent + (std::log(unexplained_total) + log_uniform);
+    const std::size_t first_child = children.size();
+    std::size_t taker = 0;
     for (std::size_t i = 0; i < tracks.size(); ++i) {
       if (is_tentative(*tracks[i])) continue;
       const Detected& d = detect_once(tracks[i]);
@@ -305,8 +333,13 @@ void MhtTracker::update(const Measurement& m, const SensorModel& sensor, double 
       h.tracks[i] = d.track;
       children.push_back(std::move(h));
       unexplained_children.push_back(false);
+      taker = i;
     }
+    const bool one_taker = children.size() == first_child + 1;
     if (unexplained_possible) {
+      if (marginal_uncontested_ && one_taker && !branching_birth) {
+        uncontested.push_back({first_child, children.size(), taker, tracks[taker]});
+      }
       Hypothesis h{log_unexplained_child, std::move(tracks)};
       if (branching_birth) h.tracks.push_back(branching_birth);
       children.push_back(std::move(h));
@@ -338,6 +371,37 @@ void MhtTracker::update(const Measurement& m, const SensorModel& sensor, double 
       if (birth) h.tracks.push_back(birth);
     }
   }
+  if (!uncontested.empty()) {
+    // Where one confirmed track is the only one that may have produced the
+    // measurement, its two children become one: the track is the mixture of
+    // its update and itself, weighted by the probability that it produced
+    // the measurement, and every other track is the same in both. That is
+    // exact for the parent (the new target, if any, is the tentative track
+    // all hypotheses share), and false alarms near a track no longer
+    // multiply hypotheses.
+    std::vector<bool> merged_away(children.size(), false);
+    for (const Uncontested& u : uncontested) {
+      Hypothesis& with_track = children[u.track_child];
+      Hypothesis& without = children[u.unexplained_child];
+      const double high = std::max(with_track.log_weight, without.log_weight);
+      const double log_total =
+          high + std::log1p(std::exp(std::min(with_track.log_weight, without.log_weight) - high));
+      const double p = std::exp(with_track.log_weight - log_total);
+      // The track's share of not having produced it is dropped where its
+      // child would have been (below the hypothesis ratio of its sibling).
+      const bool certain = options_.hypothesis_ratio > 0.0 && 1.0 - p < options_.hypothesis_ratio * p;
+      without.tracks[u.track] = certain ? with_track.tracks[u.track] : absorb(u.prior, *with_track.tracks[u.track], p);
+      without.log_weight = log_total;
+      merged_away[u.track_child] = true;
+      ++merged_updates_;
+    }
+    std::vector<Hypothesis> kept;
+    kept.reserve(children.size() - uncontested.size());
+    for (std::size_t c = 0; c < children.size(); ++c) {
+      if (!merged_away[c]) kept.push_back(std::move(children[c]));
+    }
+    children = std::move(kept);
+  }
   remember_receiver(m, sensor);
   if (children.empty()) {
     // Nothing can explain it (no birth, no clutter, no reachable track): keep
@@ -364,6 +428,9 @@ void MhtTracker::prune_hypotheses() {
   for (auto& h : hypotheses_) h.log_weight -= total;
   std::stable_sort(hypotheses_.begin(), hypotheses_.end(),
                    [](const Hypothesis& a, const Hypothesis& b) { return a.log_weight > b.log_weight; });
+  merged_hypotheses_ += static_cast<std::int64_t>(merge_similar_hypotheses(
+      hypotheses_, options_.hypothesis_merge_distance, options_.hypothesis_merge_existence,
+      [this](GaussianMixture& density) { tidy(density); }));
   if (hypotheses_.size() > static_cast<std::size_t>(options_.max_hypotheses)) {
     hypotheses_.resize(static_cast<std::size_t>(options_.max_hypotheses));
   }

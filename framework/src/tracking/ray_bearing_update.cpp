@@ -59,7 +59,20 @@ RayMoments ray_moments(double alpha) {
   return {log_phi + std::log(m1), m2 / m1, m3 / m1};
 }
 
+Matrix2 position_block(const StateMatrix& p) {
+  Matrix2 out;
+  out << p(kX, kX), p(kX, kY), p(kY, kX), p(kY, kY);
+  return out;
+}
+
 }  // namespace
+
+bool holds_receiver(const GaussianComponent& c, const Vector2& receiver, double within_std) {
+  const Eigen::LLT<Matrix2> llt(position_block(c.covariance));
+  if (llt.info() != Eigen::Success) return false;
+  const Vector2 d = position_of(c.mean) - receiver;
+  return d.dot(llt.solve(d)) <= within_std * within_std;
+}
 
 UkfUpdate ray_bearing_update(const GaussianComponent& prior, double bearing, double sigma_rad,
                              const Vector2& receiver, int nodes) {
@@ -68,9 +81,7 @@ UkfUpdate ray_bearing_update(const GaussianComponent& prior, double bearing, dou
     throw ParameterError("ray bearing update: the bearing must be finite and its std positive");
   }
   const Vector2 mean_p = position_of(prior.mean);
-  Matrix2 p_pp;
-  p_pp << prior.covariance(kX, kX), prior.covariance(kX, kY), prior.covariance(kY, kX), prior.covariance(kY, kY);
-  const auto llt = checked_cholesky(p_pp, "position covariance");
+  const auto llt = checked_cholesky(position_block(prior.covariance), "position covariance");
   const Matrix2 information = llt.solve(Matrix2::Identity());
   const double log_det = 2.0 * std::log(llt.matrixL()(0, 0) * llt.matrixL()(1, 1));
   const Vector2 d = mean_p - receiver;

@@ -33,6 +33,18 @@ std::vector<Key> declare() {
           [](auto& o) -> auto& { return o.birth_rate_hz; }),
       key("", Integer("max_hypotheses", "", "K: hypotheses kept").at_least(1).at_most(100000),
           [](auto& o) -> auto& { return o.max_hypotheses; }),
+      key("",
+          Real("hypothesis_merge_distance", "",
+               "merge hypotheses with the same tracks whose versions of each track are this close (squared "
+               "Mahalanobis distance of the means in the heavier one's covariance) before keeping the K best; 0: no "
+               "merging")
+              .at_least(0.0),
+          [](auto& o) -> auto& { return o.hypothesis_merge_distance; }),
+      key("",
+          Real("hypothesis_merge_existence", "", "... and whose existences differ by at most this")
+              .at_least(0.0)
+              .at_most(1.0),
+          [](auto& o) -> auto& { return o.hypothesis_merge_existence; }),
       key("", Real("hypothesis_ratio", "", "drop hypotheses below this ratio of the best").at_least(0.0).less_than(1.0),
           [](auto& o) -> auto& { return o.hypothesis_ratio; }),
       key("", Real("component_prune_weight", "", "drop components lighter than this").at_least(0.0).less_than(1.0),
@@ -66,6 +78,14 @@ std::vector<Key> declare() {
               .one_of({"marginal", "branch"}),
           [](auto& o) -> auto& { return o.tentative_update; }),
       key("",
+          Parameter<std::string>("uncontested_update",
+                                 "how a confirmed track takes a measurement no other confirmed track of its hypothesis "
+                                 "may have produced: marginal (the track becomes the mixture of its update and itself, "
+                                 "weighted by the probability it produced it; no hypotheses) or branch (a hypothesis "
+                                 "each)")
+              .one_of({"marginal", "branch"}),
+          [](auto& o) -> auto& { return o.uncontested_update; }),
+      key("",
           Real("existence_prune_threshold", "", "remove tracks whose existence falls below this")
               .greater_than(0.0)
               .at_most(0.5),
@@ -89,6 +109,20 @@ std::vector<Key> declare() {
       key("split",
           Parameter<bool>("pieces_by_weight", "a component gets max_pieces x its share of the track's weight, at least 3"),
           [](auto& o) -> auto& { return o.split.pieces_by_weight; }),
+      key("ray_update",
+          Parameter<bool>("enabled",
+                          "update a component whose position spread holds a bearing's receiver along the rays from "
+                          "the receiver, instead of splitting it for the unscented update (sensors that declare a "
+                          "bearing geometry)"),
+          [](auto& o) -> auto& { return o.ray_update.enabled; }),
+      key("ray_update",
+          Real("receiver_within_std", "",
+               "a component holds the receiver when the receiver is within this Mahalanobis distance of its position")
+              .greater_than(0.0)
+              .at_most(100.0),
+          [](auto& o) -> auto& { return o.ray_update.receiver_within_std; }),
+      key("ray_update", Integer("rays", "", "Gauss-Hermite rays over the bearing's likelihood").at_least(2).at_most(200),
+          [](auto& o) -> auto& { return o.ray_update.rays; }),
       key("belief",
           Integer("max_components", "", "the rewards see about this many components: each target merged down to its share")
               .at_least(1)

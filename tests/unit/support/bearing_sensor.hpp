@@ -14,8 +14,13 @@ namespace infosched::test {
 
 class BearingSensor final : public SensorModel {
  public:
-  explicit BearingSensor(double sigma_rad, double detection_probability = 1.0)
-      : sigma_(sigma_rad), detection_probability_(detection_probability) {}
+  // `declares_geometry`: it says it is a bearing (SensorModel::bearing_geometry).
+  explicit BearingSensor(double sigma_rad, double detection_probability = 1.0, bool declares_geometry = false)
+      : sigma_(sigma_rad), detection_probability_(detection_probability), declares_geometry_(declares_geometry) {}
+  std::optional<BearingGeometry> bearing_geometry(const PlatformPose& pose, const SensorSetting&) const override {
+    if (!declares_geometry_) return std::nullopt;
+    return BearingGeometry{pose.position, sigma_};
+  }
   int measurement_dimension() const override { return 1; }
   std::span<const SettingSpec> settings() const override { return {}; }
   MeasurementSpace measurement_space(const PlatformPose&, const SensorSetting&) const override {
@@ -63,6 +68,7 @@ class BearingSensor final : public SensorModel {
  private:
   double sigma_;
   double detection_probability_;
+  bool declares_geometry_;
 };
 
 }  // namespace infosched::test

@@ -67,6 +67,16 @@ class MhtTracker final : public Estimator {
   std::int64_t rejected_updates() const { return rejected_updates_; }
   // (track, measurement) pairs the gate spared a full update.
   std::int64_t gated_updates() const { return gated_updates_; }
+  // Component updates along the rays from a bearing's receiver
+  // (options.ray_update) since construction.
+  std::int64_t ray_updates() const { return ray_updates_; }
+  // Measurements one confirmed track alone could explain that it took as a
+  // mixture instead of a hypothesis each (options.uncontested_update), since
+  // construction; one per parent hypothesis.
+  std::int64_t merged_updates() const { return merged_updates_; }
+  // Hypotheses merged into a heavier one that says the same
+  // (options.hypothesis_merge_distance) since construction.
+  std::int64_t merged_hypotheses() const { return merged_hypotheses_; }
 
  private:
   struct Receiver {
@@ -93,12 +103,16 @@ class MhtTracker final : public Estimator {
   TrackerOptions options_;
   UnscentedTransform ut_;
   bool marginal_tentative_ = true;  // TrackerOptions::tentative_update
+  bool marginal_uncontested_ = true;  // TrackerOptions::uncontested_update
   std::vector<Hypothesis> hypotheses_;
   std::vector<Receiver> receivers_;
   double time_s_ = 0.0;
   int next_id_ = 0;
   std::int64_t rejected_updates_ = 0;
   std::int64_t gated_updates_ = 0;
+  std::int64_t ray_updates_ = 0;
+  std::int64_t merged_updates_ = 0;
+  std::int64_t merged_hypotheses_ = 0;
   // Remembers the labels reported. Mutable: naming what estimates() reports
   // does not change the belief.
   mutable TrackReport report_;

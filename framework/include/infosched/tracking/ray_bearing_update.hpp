@@ -13,14 +13,27 @@
 // bearing's likelihood, weighted by the prior mass along each. The velocity
 // follows from the position by the component's linear-Gaussian conditional.
 //
-// Not yet used by the tracker: the next step of the close-range work of
-// issue 10 (docs/results.md, "Known problems") is to update with it a
-// component whose spread holds a bearing's receiver.
+// The tracker updates with it, instead of splitting and the unscented
+// update, each component whose position spread holds the receiver of a
+// sensor that declares a bearing geometry (SensorModel::bearing_geometry).
 
 #include "infosched/math/gaussian_mixture.hpp"
 #include "infosched/tracking/ukf_update.hpp"
 
 namespace infosched {
+
+struct RayUpdateOptions {
+  bool enabled = true;
+  // A component holds the receiver when the receiver lies within this
+  // Mahalanobis distance of its position (in its position covariance).
+  double receiver_within_std = 3.0;
+  int rays = 16;  // Gauss-Hermite nodes over the bearing's likelihood
+  // Ranges: tracker_option_keys.hpp (the ray_update section).
+};
+
+// Whether `receiver` lies within `within_std` Mahalanobis distances of the
+// position of `c`. False where the position block is not SPD.
+bool holds_receiver(const GaussianComponent& c, const Vector2& receiver, double within_std);
 
 // `bearing` and `sigma_rad` in radians; `nodes` Gauss-Hermite rays (>= 2).
 // Throws NotPositiveDefiniteError if the prior's position block is not SPD,

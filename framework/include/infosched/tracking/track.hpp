@@ -16,8 +16,10 @@ struct Track {
   double time_s = 0.0;         // the time existence and density refer to
   double last_update_s = 0.0;  // last measurement assigned to it
   // Its existence has reached the report threshold once. Confirmed tracks
-  // branch hypotheses on every association; tentative ones are shared by
-  // every hypothesis (TrackerOptions::tentative_update).
+  // are held per hypothesis and branch it on an association another
+  // confirmed track contests (on every one with uncontested_update
+  // "branch"); tentative ones are shared by every hypothesis
+  // (TrackerOptions::tentative_update).
   bool confirmed = true;
 };
 

@@ -10,6 +10,7 @@
 #include "infosched/math/unscented_transform.hpp"
 #include "infosched/sensing/birth_options.hpp"
 #include "infosched/tracking/component_split.hpp"
+#include "infosched/tracking/ray_bearing_update.hpp"
 
 namespace infosched {
 
@@ -39,9 +40,22 @@ struct TrackerOptions {
   // alarms' tracks do not fill the hypothesis budget. "branch": a hypothesis
   // per association, as for confirmed tracks.
   std::string tentative_update = "marginal";
+  // How a confirmed track takes a measurement that no other confirmed track
+  // of its hypothesis may have produced (and that cannot start a confirmed
+  // track). "marginal": the hypothesis does not branch; the track becomes the
+  // mixture of its update and itself, weighted by the probability that it
+  // produced the measurement (exact for the hypothesis). "branch": a
+  // hypothesis each, the track updated in one and not in the other.
+  std::string uncontested_update = "marginal";
   // Tracks whose existence falls below this are removed.
   double existence_prune_threshold = 1e-3;
   int max_hypotheses = 10;          // K
+  // Hypotheses with the same tracks, each version of a track within this
+  // squared Mahalanobis distance of the heavier hypothesis' (and existence
+  // within hypothesis_merge_existence), become one before the K best are
+  // kept (hypothesis_merge.hpp); 0: no merging.
+  double hypothesis_merge_distance = 1.0;
+  double hypothesis_merge_existence = 0.1;
   double hypothesis_ratio = 1e-3;   // drop hypotheses below this ratio of the best
   double component_prune_weight = 1e-4;
   // Components within this squared Mahalanobis distance (in the heavier
@@ -55,6 +69,10 @@ struct TrackerOptions {
   // Components split before an update where the measurement is strongly
   // nonlinear across them (component_split.hpp).
   SplitOptions split;
+  // Instead, a component whose spread holds the receiver of a bearing
+  // (SensorModel::bearing_geometry) is updated along the rays from it
+  // (ray_bearing_update.hpp).
+  RayUpdateOptions ray_update;
   // Gating (association_gate.hpp): a track is not updated with a measurement
   // when its first-order detection likelihood, existence and pulse rate put
   // the child below gate_margin x hypothesis_ratio of its unexplained sibling

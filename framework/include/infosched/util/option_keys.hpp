@@ -5,6 +5,7 @@
 // The config reader, the struct's validate() and the reference tables of
 // docs/config.md (`infosched reference`) all come from that one declaration.
 
+#include <algorithm>
 #include <functional>
 #include <string>
 #include <type_traits>
@@ -83,6 +84,18 @@ ParameterSchema section_schema(const std::vector<OptionKey<Options>>& keys, cons
     if (key.section == section) schema.push_back(key.spec);
   }
   return schema;
+}
+
+// The sections the keys sit in (not the block itself), in declaration order.
+template <typename Options>
+std::vector<std::string> sections_of(const std::vector<OptionKey<Options>>& keys) {
+  std::vector<std::string> sections;
+  for (const auto& key : keys) {
+    if (!key.section.empty() && std::find(sections.begin(), sections.end(), key.section) == sections.end()) {
+      sections.push_back(key.section);
+    }
+  }
+  return sections;
 }
 
 // A key whose default the reader takes from elsewhere (the scenario's, a
