@@ -11,19 +11,13 @@
 #include "infosched/conformance/linear_position_sensor.hpp"
 #include "infosched/math/gaussian.hpp"
 #include "infosched/tracking/mht_tracker.hpp"
+#include "support/position_measurement.hpp"
 
 namespace infosched {
 namespace {
 
 using conformance::LinearPositionSensor;
-
-Measurement at(double t, double x, double y) {
-  Measurement m;
-  m.time_s = t;
-  m.value = MeasurementVector::Zero(2);
-  m.value << x, y;
-  return m;
-}
+using test_support::position_at;
 
 // The hand cases: a 10 m position sensor, birth 0.01 /s, false alarms 0.2 /s,
 // pulse rate 0.5 /s, every component kept and none merged (so the parts of a
@@ -49,12 +43,12 @@ TEST(TentativeTrack, AbsorbsAMeasurementAsOneBernoulliAsComputedByHand) {
   TrackerOptions o = hand_case_options();
   o.hypothesis_ratio = 0.0;
   MhtTracker tracker(o);
-  tracker.update(at(0.0, 0.0, 0.0), sensor, lambda);
+  tracker.update(position_at(0.0, 0.0, 0.0), sensor, lambda);
   const double r1 = beta / (beta + lambda);
   ASSERT_EQ(tracker.hypotheses().size(), 1u);
   ASSERT_FALSE(tracker.hypotheses()[0].tracks[0]->confirmed);
 
-  tracker.update(at(0.0, 64.0, 0.0), sensor, lambda);
+  tracker.update(position_at(0.0, 64.0, 0.0), sensor, lambda);
   const double volume = sensor.measurement_space(PlatformPose{}, SensorSetting{}).volume();
   const Matrix2 s = Matrix2::Identity() * 2.0 * sigma * sigma;
   const double from_track = r1 * pulse_rate * std::exp(log_normal_density(Vector2(64.0, 0.0), s));
@@ -98,12 +92,12 @@ TEST(TentativeTrack, IsSharedByEveryHypothesisAndTakesTheMeasurementWithItsProba
   a.covariance = StateMatrix::Identity() * sigma * sigma;
   o.initial_tracks = {GaussianMixture({a})};
   MhtTracker tracker(o);
-  tracker.update(at(0.0, 120.0, 0.0), sensor, lambda);
+  tracker.update(position_at(0.0, 120.0, 0.0), sensor, lambda);
   ASSERT_EQ(tracker.hypotheses().size(), 1u);
   const double r1 = beta / (beta + lambda);
   ASSERT_NEAR(tracker.hypotheses()[0].tracks[1]->existence, r1, 1e-12);
 
-  tracker.update(at(0.0, 60.0, 0.0), sensor, lambda);
+  tracker.update(position_at(0.0, 60.0, 0.0), sensor, lambda);
   const double volume = sensor.measurement_space(PlatformPose{}, SensorSetting{}).volume();
   const double likelihood = std::exp(log_normal_density(Vector2(60.0, 0.0), Matrix2::Identity() * 2.0 * sigma * sigma));
   const double from_a = 1.0 * pulse_rate * likelihood;
@@ -140,9 +134,9 @@ TEST(TentativeTrack, AMeasurementIsItsLastUpdateOnlyIfItMoreLikelyCameFromItThan
     o.existence_report_threshold = 0.99;
     o.existence_prune_threshold = 1e-6;
     MhtTracker tracker(o);
-    tracker.update(at(0.0, 0.0, 0.0), sensor, kLambda);
+    tracker.update(position_at(0.0, 0.0, 0.0), sensor, kLambda);
     const double r1 = tracker.hypotheses()[0].tracks[0]->existence;
-    tracker.update(at(5.0, d, 0.0), sensor, kLambda);
+    tracker.update(position_at(5.0, d, 0.0), sensor, kLambda);
     const Track& t = *tracker.hypotheses()[0].tracks[0];
     ASSERT_FALSE(t.confirmed);
     const double p = (t.existence - r1) / (1.0 - r1);
@@ -174,13 +168,13 @@ std::vector<TrackEstimate> track_after_clutter(const std::string& tentative_upda
   // r pulse_rate N(d; 0, 2 sigma^2) = 0.8 (beta + lambda) / V at d = 55.1 m.
   for (int pair = 0; pair < 4; ++pair) {
     const double x = 5000.0 * (pair + 1);
-    tracker.update(at(0.0, x, 0.0), sensor, lambda);
-    tracker.update(at(0.0, x + 55.1, 0.0), sensor, lambda);
+    tracker.update(position_at(0.0, x, 0.0), sensor, lambda);
+    tracker.update(position_at(0.0, x + 55.1, 0.0), sensor, lambda);
   }
   // Half as likely from the nearest earlier track at 56.7 m.
-  tracker.update(at(0.0, 0.0, 0.0), sensor, lambda);
-  tracker.update(at(0.0, 56.7, 0.0), sensor, lambda);
-  tracker.update(at(0.0, 28.35, 49.1), sensor, lambda);
+  tracker.update(position_at(0.0, 0.0, 0.0), sensor, lambda);
+  tracker.update(position_at(0.0, 56.7, 0.0), sensor, lambda);
+  tracker.update(position_at(0.0, 28.35, 49.1), sensor, lambda);
   return tracker.estimates(0.0);
 }
 

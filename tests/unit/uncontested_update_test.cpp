@@ -10,19 +10,13 @@
 
 #include "infosched/conformance/linear_position_sensor.hpp"
 #include "infosched/tracking/mht_tracker.hpp"
+#include "support/position_measurement.hpp"
 
 namespace infosched {
 namespace {
 
 using conformance::LinearPositionSensor;
-
-Measurement at(double t, double x, double y) {
-  Measurement m;
-  m.time_s = t;
-  m.value = MeasurementVector::Zero(2);
-  m.value << x, y;
-  return m;
-}
+using test_support::position_at;
 
 GaussianMixture target_at(double x, double y) {
   GaussianComponent c;
@@ -86,7 +80,7 @@ TEST(UncontestedUpdate, OneHypothesisHoldsWhatTheTwoBranchesHeld) {
   const double d = std::sqrt(2.0 * s * std::log(0.5 * volume / (false_alarms * 2.0 * M_PI * s)));
   MhtTracker branching(known_targets("branch", {target_at(0.0, 0.0)}));
   MhtTracker marginal(known_targets("marginal", {target_at(0.0, 0.0)}));
-  for (MhtTracker* t : {&branching, &marginal}) t->update(at(1.0, d, 0.0), sensor, false_alarms);
+  for (MhtTracker* t : {&branching, &marginal}) t->update(position_at(1.0, d, 0.0), sensor, false_alarms);
   ASSERT_EQ(branching.hypotheses().size(), 2u);
   const double p_track = std::exp(branching.hypotheses()[0].log_weight);
   ASSERT_GT(p_track, 0.1);
@@ -103,7 +97,7 @@ TEST(UncontestedUpdate, OneHypothesisHoldsWhatTheTwoBranchesHeld) {
   EXPECT_LT((got.mean - expected.mean).norm(), 1e-9);
   EXPECT_LT((got.covariance - expected.covariance).norm(), 1e-9 * expected.covariance.norm());
   // The next measurement sees the same: another, nearer the first.
-  for (MhtTracker* t : {&branching, &marginal}) t->update(at(2.0, 10.0, 5.0), sensor, false_alarms);
+  for (MhtTracker* t : {&branching, &marginal}) t->update(position_at(2.0, 10.0, 5.0), sensor, false_alarms);
   const Marginal expected2 = marginal_of(branching, 0), got2 = marginal_of(marginal, 0);
   EXPECT_NEAR(got2.existence, expected2.existence, 1e-12);
   EXPECT_LT((got2.mean - expected2.mean).norm(), 1e-9);
@@ -113,7 +107,7 @@ TEST(UncontestedUpdate, OneHypothesisHoldsWhatTheTwoBranchesHeld) {
 TEST(UncontestedUpdate, AMeasurementTwoTracksMayHaveProducedStillBranches) {
   const LinearPositionSensor sensor(10.0);
   MhtTracker marginal(known_targets("marginal", {target_at(-15.0, 0.0), target_at(15.0, 0.0)}));
-  marginal.update(at(1.0, 0.0, 0.0), sensor, 0.2);
+  marginal.update(position_at(1.0, 0.0, 0.0), sensor, 0.2);
   // The first track took it, the second did, or neither.
   EXPECT_EQ(marginal.hypotheses().size(), 3u);
   EXPECT_EQ(marginal.merged_updates(), 0);
@@ -126,7 +120,7 @@ TEST(UncontestedUpdate, ABranchingBirthKeepsTheHypothesesApart) {
   TrackerOptions o = known_targets("marginal", {target_at(0.0, 0.0)});
   o.birth_rate_hz = 0.01;
   MhtTracker tracker(o);
-  tracker.update(at(1.0, 45.0, 0.0), sensor, 0.0);
+  tracker.update(position_at(1.0, 45.0, 0.0), sensor, 0.0);
   EXPECT_EQ(tracker.hypotheses().size(), 2u);
   EXPECT_EQ(tracker.merged_updates(), 0);
 }
