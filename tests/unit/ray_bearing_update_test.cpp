@@ -95,6 +95,30 @@ TEST(RayBearingUpdate, MatchesTheIntegratedPosteriorWithTheReceiverInsideTheComp
   }
 }
 
+TEST(RayBearingUpdate, ThePlainUnscentedUpdateIsVisiblyWrongWhereTheRaysAreRight) {
+  // The case above, where the rays match the grid to 1e-4: one unscented
+  // update misses the grid's posterior mean by more than the posterior's own
+  // std for at least one bearing, and its position variance by more than
+  // half, far beyond the grid's error.
+  const GaussianComponent c = close_component();
+  const Vector2 receiver(10.0, -5.0);
+  const double sigma = deg_to_rad(1.0);
+  const test::BearingSensor sensor(sigma);
+  PlatformPose pose;
+  pose.position = receiver;
+  double worst_mean = 0.0, worst_variance = 0.0;
+  for (const double z : {0.7, 2.9, -1.9}) {
+    const GridPosterior g = grid_posterior(c, z, sigma, receiver);
+    const UkfUpdate ukf = ukf_update(c, MeasurementVector::Constant(1, z), sensor, pose, {}, UnscentedTransform());
+    const Vector2 miss(ukf.posterior.mean[kX] - g.mean.x(), ukf.posterior.mean[kY] - g.mean.y());
+    worst_mean = std::max(worst_mean, miss.norm() / std::sqrt(g.covariance.trace()));
+    const double variance = ukf.posterior.covariance(kX, kX) + ukf.posterior.covariance(kY, kY);
+    worst_variance = std::max(worst_variance, std::abs(variance / g.covariance.trace() - 1.0));
+  }
+  EXPECT_GT(worst_mean, 1.0);
+  EXPECT_GT(worst_variance, 0.5);
+}
+
 TEST(RayBearingUpdate, TheVelocityMatchesImportanceSamplingOfTheWholeState) {
   const GaussianComponent c = close_component();
   const Vector2 receiver(10.0, -5.0);
