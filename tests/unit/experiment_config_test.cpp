@@ -271,6 +271,35 @@ TEST(ExperimentConfig, TrackExistenceSettingsAreChecked) {
   EXPECT_EQ(gate.where().key_path, "tracker.gate_margin");
 }
 
+TEST(ExperimentConfig, CloseRangeAndHypothesisOptionsAreReadAndChecked) {
+  // Every section the declarations name is read (ray_update among them).
+  auto r = registry();
+  const ExperimentConfig c = load_experiment_config_from_string(
+      std::string(kGood) +
+          "tracker:\n  ray_update: {enabled: false, receiver_within_std: 4, rays: 8}\n"
+          "  uncontested_update: branch\n  hypothesis_merge_distance: 0.5\n  hypothesis_merge_existence: 0.2\n",
+      "good.yaml", r);
+  EXPECT_FALSE(c.tracker.ray_update.enabled);
+  EXPECT_EQ(c.tracker.ray_update.receiver_within_std, 4.0);
+  EXPECT_EQ(c.tracker.ray_update.rays, 8);
+  EXPECT_EQ(c.tracker.uncontested_update, "branch");
+  EXPECT_EQ(c.tracker.hypothesis_merge_distance, 0.5);
+  EXPECT_EQ(c.tracker.hypothesis_merge_existence, 0.2);
+  const auto rays = error_of(std::string(kGood) + "tracker:\n  ray_update: {rays: 1}\n");
+  EXPECT_EQ(rays.where().key_path, "tracker.ray_update.rays");
+  EXPECT_NE(rays.problem().find("[2, 200]"), std::string::npos) << rays.problem();
+  const auto within = error_of(std::string(kGood) + "tracker:\n  ray_update: {receiver_within_std: 0}\n");
+  EXPECT_EQ(within.where().key_path, "tracker.ray_update.receiver_within_std");
+  const auto uncontested = error_of(std::string(kGood) + "tracker:\n  uncontested_update: sometimes\n");
+  EXPECT_EQ(uncontested.where().key_path, "tracker.uncontested_update");
+  EXPECT_NE(uncontested.problem().find("marginal, branch"), std::string::npos) << uncontested.problem();
+  const auto distance = error_of(std::string(kGood) + "tracker:\n  hypothesis_merge_distance: -1\n");
+  EXPECT_EQ(distance.where().key_path, "tracker.hypothesis_merge_distance");
+  const auto existence = error_of(std::string(kGood) + "tracker:\n  hypothesis_merge_existence: 2\n");
+  EXPECT_EQ(existence.where().key_path, "tracker.hypothesis_merge_existence");
+  EXPECT_GT(existence.where().line, 0);
+}
+
 TEST(ExperimentConfig, ComplexKeyIsAConfigError) {
   const auto e = error_of("experiment:\n  ? {a: 1}\n  : 2\n");
   EXPECT_GT(e.where().line, 0);
