@@ -10,6 +10,7 @@
 
 #include "infosched/conformance/linear_position_sensor.hpp"
 #include "infosched/tracking/mht_tracker.hpp"
+#include "support/gaussian_track.hpp"
 #include "support/position_measurement.hpp"
 
 namespace infosched {
@@ -18,14 +19,8 @@ namespace {
 using conformance::LinearPositionSensor;
 using test_support::position_at;
 
-GaussianMixture target_at(double x, double y) {
-  GaussianComponent c;
-  c.weight = 1.0;
-  c.mean << x, 0.0, y, 0.0;
-  c.covariance = StateMatrix::Identity();
-  c.covariance(kX, kX) = c.covariance(kY, kY) = 400.0;
-  return GaussianMixture({c});
-}
+// A 20 m target at rest with unit velocity variance.
+GaussianMixture target_at(double x, double y) { return test_support::gaussian_track(0, x, y, 20.0)->density; }
 
 // Known targets, no birth, every component and hypothesis kept.
 TrackerOptions known_targets(const std::string& uncontested, std::vector<GaussianMixture> targets) {

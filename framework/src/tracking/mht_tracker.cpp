@@ -313,7 +313,6 @@ void MhtTracker::update(const Measurement& m, const SensorModel& sensor, double 
   // its two children, and the track's place in them.
   struct Uncontested {
     std::size_t track_child, unexplained_child, track;
-    TrackPtr prior;
   };
   std::vector<Uncontested> uncontested;
   for (const Hypothesis& parent : hypotheses_) {
@@ -338,7 +337,7 @@ void MhtTracker::update(const Measurement& m, const SensorModel& sensor, double 
     const bool one_taker = children.size() == first_child + 1;
     if (unexplained_possible) {
       if (marginal_uncontested_ && one_taker && !branching_birth) {
-        uncontested.push_back({first_child, children.size(), taker, tracks[taker]});
+        uncontested.push_back({first_child, children.size(), taker});
       }
       Hypothesis h{log_unexplained_child, std::move(tracks)};
       if (branching_birth) h.tracks.push_back(branching_birth);
@@ -390,7 +389,10 @@ void MhtTracker::update(const Measurement& m, const SensorModel& sensor, double 
       // The track's share of not having produced it is dropped where its
       // child would have been (below the hypothesis ratio of its sibling).
       const bool certain = options_.hypothesis_ratio > 0.0 && 1.0 - p < options_.hypothesis_ratio * p;
-      without.tracks[u.track] = certain ? with_track.tracks[u.track] : absorb(u.prior, *with_track.tracks[u.track], p);
+      // The sibling without it holds the track as it was (confirmed tracks
+      // are not among the shared tentative ones replaced above).
+      TrackPtr& held = without.tracks[u.track];
+      held = certain ? with_track.tracks[u.track] : absorb(held, *with_track.tracks[u.track], p);
       without.log_weight = log_total;
       merged_away[u.track_child] = true;
       ++merged_updates_;
