@@ -317,6 +317,21 @@ TEST(SensorDefaults, ADeclaredBearingGeometryIsCheckedAgainstTheMeasurement) {
   EXPECT_TRUE(ran);
 }
 
+TEST(SensorDefaults, TheBuiltInBearingSensorDeclaresItsGeometryAndTdoaDoesNot) {
+  // aoa measures from its own position with sigma_deg; a time difference is
+  // no bearing.
+  const std::filesystem::path dir = INFOSCHED_BUILTIN_PLUGIN_DIR;
+  const auto aoa = conformance::load_sensor_plugin(dir / "infosched_sensor_aoa.so", "aoa", {{"sigma_deg", 2.0}});
+  PlatformPose pose;
+  pose.position = Vector2(300.0, -40.0);
+  const auto declared = aoa->bearing_geometry(pose, aoa->default_setting());
+  ASSERT_TRUE(declared.has_value());
+  EXPECT_EQ(declared->receiver, pose.position);
+  EXPECT_NEAR(declared->noise_std_rad, deg_to_rad(2.0), 1e-15);
+  const auto tdoa = conformance::load_sensor_plugin(dir / "infosched_sensor_tdoa.so", "tdoa");
+  EXPECT_FALSE(tdoa->bearing_geometry(pose, tdoa->default_setting()).has_value());
+}
+
 TEST(SensorDefaults, ResidualAndSampleWrapAngles) {
   const MinimalBearing sensor;
   MeasurementVector a(1), b(1);
