@@ -22,11 +22,15 @@ class EmitterScan {
   double scan_period_s() const { return period_s_; }
 
   // The time of the first pulse after `after_s` reaching a receiver whose
-  // bearing from the target at time t is `bearing(t)` (a smooth function; both
-  // may move). Solved by fixed-point iteration, exact to 1e-10 s for platform
-  // and target speeds far below the beam's sweep speed. To step from one pulse
-  // to the next, pass a time a fraction of a scan after the previous pulse, so
-  // rounding cannot find the same pulse twice.
+  // bearing from the target at time t is `bearing(t)` (continuous; both may
+  // move): the first instant the beam points along it, to about 1e-12 s,
+  // found by marching up to a quarter scan at a time (shorter where the
+  // bearing turns fast) and solving within the step that crosses. Exact also where the bearing turns as fast as
+  // the beam or faster (a receiver metres from the target). Infinity if the
+  // beam does not meet the receiver within ten scans (a receiver turning with
+  // the beam). To step from one pulse to the next, pass a time a fraction of
+  // a scan after the previous pulse, so rounding cannot find the same pulse
+  // twice.
   double next_pulse(double after_s, const std::function<double(double)>& bearing) const;
 
  private:
