@@ -300,6 +300,33 @@ TEST(ExperimentConfig, CloseRangeAndHypothesisOptionsAreReadAndChecked) {
   EXPECT_GT(existence.where().line, 0);
 }
 
+TEST(ExperimentConfig, ScanTimingOptionsAreReadAndChecked) {
+  auto r = registry();
+  const ExperimentConfig c = load_experiment_config_from_string(
+      std::string(kGood) +
+          "tracker:\n  scan_timing: {enabled: false, min_period_s: 1.5, max_period_s: 4, lock_after: 6, "
+          "outlier_share: 0.05, lock_margin: 16}\n",
+      "good.yaml", r);
+  EXPECT_FALSE(c.tracker.scan_timing.enabled);
+  EXPECT_EQ(c.tracker.scan_timing.min_period_s, 1.5);
+  EXPECT_EQ(c.tracker.scan_timing.max_period_s, 4.0);
+  EXPECT_EQ(c.tracker.scan_timing.lock_after, 6);
+  EXPECT_EQ(c.tracker.scan_timing.outlier_share, 0.05);
+  EXPECT_EQ(c.tracker.scan_timing.lock_margin, 16.0);
+  const auto lock = error_of(std::string(kGood) + "tracker:\n  scan_timing: {lock_after: 2}\n");
+  EXPECT_EQ(lock.where().key_path, "tracker.scan_timing.lock_after");
+  EXPECT_NE(lock.problem().find("[3, 8]"), std::string::npos) << lock.problem();
+  const auto share = error_of(std::string(kGood) + "tracker:\n  scan_timing: {outlier_share: 0}\n");
+  EXPECT_EQ(share.where().key_path, "tracker.scan_timing.outlier_share");
+  // Periods the wrong way round, or a minimum above the default maximum.
+  const auto order = error_of(std::string(kGood) + "tracker:\n  scan_timing: {min_period_s: 3, max_period_s: 2}\n");
+  EXPECT_EQ(order.where().key_path, "tracker.scan_timing.min_period_s");
+  EXPECT_GT(order.where().line, 0);
+  EXPECT_NE(order.problem().find("max_period_s"), std::string::npos) << order.problem();
+  const auto above = error_of(std::string(kGood) + "tracker:\n  scan_timing: {min_period_s: 100}\n");
+  EXPECT_EQ(above.where().key_path, "tracker.scan_timing.min_period_s");
+}
+
 TEST(ExperimentConfig, ComplexKeyIsAConfigError) {
   const auto e = error_of("experiment:\n  ? {a: 1}\n  : 2\n");
   EXPECT_GT(e.where().line, 0);

@@ -262,6 +262,36 @@ TEST(PositionBound, FalseAlarmsReduceEachDetectionsInformationByTheOriginFactor)
   expect_recursion(s, truth, c.pulses, c.times, fixed, CovarianceRecursion(c.p0, 0.0, 0.05), pd * q_fixed, 1e-5);
 }
 
+TEST(PositionBound, ATrackerReadingPulseTimesSetsFalseAlarmsAsideAtBearingReceivers) {
+  // The case above with a sensor that declares its bearing: with scan_timing
+  // on, the tracker tells a pulse from false alarms at other times, and the
+  // bound is the clutter-free one; with it off, the origin factor applies;
+  // at a fixed-rate receiver (sampling times say nothing of the beam) it
+  // applies whatever scan_timing says.
+  StateVector x0;
+  x0 << 3000, -5, 4000, 2;
+  const double pd = 0.7, sigma = 0.02, rate = 0.4;
+  auto sensor = std::make_shared<test::BearingSensor>(sigma, pd, /*declares_geometry=*/true);
+  Scenario s = one_target(x0, 0.05, sensor);
+  const double period = s.targets[0].spec.scan_period_s;
+  const Truth truth(s, 5, 0);
+  const ZigzagCase c;
+  const auto with = [&](bool timing) {
+    TrackerOptions tracker = tracker_starting_at(x0, c.p0);
+    tracker.scan_timing.enabled = timing;
+    return position_bound_mse(s, truth, c.pulses, c.times, tracker);
+  };
+  const auto clear = with(true);
+  s.platforms[0].sensors[0].false_alarm_rate_hz = rate;
+  EXPECT_EQ(with(true), clear);
+  const double q = detection_information_fraction(rate * sigma * period / (2.0 * std::numbers::pi * pd), 1);
+  expect_recursion(s, truth, c.pulses, c.times, with(false), CovarianceRecursion(c.p0, 0.0, 0.05), pd * q, 1e-5);
+  s.platforms[0].sensors[0].arrival.fixed_rate = true;
+  s.platforms[0].sensors[0].arrival.period_s = 0.5;
+  const double q_fixed = detection_information_fraction(rate * sigma * 0.5 / (2.0 * std::numbers::pi * pd), 1);
+  expect_recursion(s, truth, c.pulses, c.times, with(true), CovarianceRecursion(c.p0, 0.0, 0.05), pd * q_fixed, 1e-5);
+}
+
 TEST(PositionBound, PairedRatioUsesOnlyTargetsWithBothAnEstimateAndABound) {
   // Two targets: T0 tracked (error 4 m^2, bound 5 m^2); T1 just born, not yet
   // reported (bound 400 m^2, no estimate). Over present targets the bound is

@@ -15,6 +15,7 @@
 #include "infosched/config/experiment_option_keys.hpp"
 #include "infosched/metrics/metric_option_keys.hpp"
 #include "infosched/tracking/tracker_option_keys.hpp"
+#include "infosched/math/angles.hpp"
 #include "infosched/math/spd.hpp"
 #include "infosched/util/suggest.hpp"
 
@@ -146,6 +147,13 @@ TrackerOptions read_tracker(const std::optional<ConfigNode>& node, double scan_p
         .value_or(node->get("existence_prune_threshold").value_or(*node))
         .fail("existence_report_threshold must be at least existence_prune_threshold (" +
               std::to_string(t.existence_prune_threshold) + ")");
+  }
+  if (!(t.max_beam_rate() > t.min_beam_rate())) {  // only a given scan_timing can do this
+    const ConfigNode timing = node->require("scan_timing");
+    timing.get("min_period_s").value_or(timing.get("max_period_s").value_or(timing))
+        .fail("the scan periods allowed must run from min_period_s up to a longer max_period_s (here " +
+              std::to_string(2.0 * kPi / t.max_beam_rate()) + " s to " + std::to_string(2.0 * kPi / t.min_beam_rate()) +
+              " s; 0 for either: from the scan period)");
   }
   if (auto tracks = node->get("initial_tracks")) {
     for (const auto& track : tracks->items()) t.initial_tracks.push_back(read_mixture(track));

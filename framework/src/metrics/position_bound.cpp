@@ -114,11 +114,20 @@ std::vector<std::vector<double>> position_bound_mse(const Scenario& scenario, co
           const MeasurementJacobian h = sensor.jacobian(x, pulse.pose, pulse.setting);
           const MeasurementMatrix r = sensor.noise_covariance(x, pulse.pose, pulse.setting);
           const double pd = sensor.detection_probability(x, pulse.pose, pulse.setting);
-          const double fraction = detection_information_fraction(
-              clutter_ratio(instance.false_alarm_rate_hz, r, sensor.measurement_space(pulse.pose, pulse.setting),
-                            instance.arrival.fixed_rate ? instance.arrival.period_s : target.spec().scan_period_s,
-                            pd),
-              static_cast<int>(r.rows()));
+          // A tracker that reads a bearing's arrival time against the beam
+          // can tell the emitter's pulse from every false alarm at another
+          // time: the clutter-free information.
+          const bool timed = tracker.scan_timing.enabled && !instance.arrival.fixed_rate &&
+                             sensor.bearing_geometry(pulse.pose, pulse.setting).has_value();
+          const double fraction =
+              timed ? 1.0
+                    : detection_information_fraction(
+                          clutter_ratio(instance.false_alarm_rate_hz, r,
+                                        sensor.measurement_space(pulse.pose, pulse.setting),
+                                        instance.arrival.fixed_rate ? instance.arrival.period_s
+                                                                    : target.spec().scan_period_s,
+                                        pd),
+                          static_cast<int>(r.rows()));
           const StateMatrix j = StateMatrix(pred.inverse()) + pd * fraction * h.transpose() * r.inverse() * h;
           p = symmetrised(StateMatrix(j.inverse()));
         }

@@ -8,6 +8,7 @@
 #include <unordered_map>
 
 #include "infosched/errors.hpp"
+#include "infosched/math/angles.hpp"
 #include "infosched/math/log_sum_exp.hpp"
 #include "infosched/math/spd.hpp"
 #include "infosched/model/constant_velocity.hpp"
@@ -113,6 +114,18 @@ void MhtTracker::update(const Measurement& m, const SensorModel& sensor, double 
   const MeasurementSpace space = sensor.measurement_space(m.pose, m.setting);
   const double log_uniform = -std::log(space.volume());
   const double pulse_rate = options_.pulse_rate_at(m.platform, m.sensor);
+  // The bearing's reading of an emitter's beam, where its arrival time is the
+  // beam's (scan_timing.hpp).
+  std::optional<BeamObservation> beam_reading;
+  if (options_.scan_timing.enabled && !options_.fixed_rate_at(m.platform, m.sensor)) {
+    if (const auto g = sensor.bearing_geometry(m.pose, m.setting)) {
+      beam_reading = BeamObservation{m.time_s, wrap_angle(m.value[0] - kPi), g->noise_std_rad * g->noise_std_rad};
+    }
+  }
+  const double min_beam_rate = options_.min_beam_rate(), max_beam_rate = options_.max_beam_rate();
+  const auto beam_after = [&](const BeamEstimate& beam) {
+    return beam_reading ? beam.observed(*beam_reading, min_beam_rate, max_beam_rate, options_.scan_timing) : beam;
+  };
 
   // A measurement not from a tracked target starts a track whose existence is
   // the odds of a new target against a false alarm (and against the
@@ -143,6 +156,7 @@ void MhtTracker::update(const Measurement& m, const SensorModel& sensor, double 
     t->density = *birth_density;
     t->time_s = t->last_update_s = m.time_s;
     t->confirmed = existence >= options_.existence_report_threshold;
+    t->beam = beam_after(BeamEstimate{});
     return TrackPtr(std::move(t));
   };
 
@@ -171,10 +185,12 @@ void MhtTracker::update(const Measurement& m, const SensorModel& sensor, double 
     auto it = detected.find(t.get());
     if (it != detected.end()) return it->second;
     Detected d;
+    const double log_timing =
+        beam_reading ? t->beam.log_timing_factor(*beam_reading, options_.scan_timing.outlier_share) : 0.0;
     if (gating) {
       const std::optional<double> log_detect = linearised_log_detection(
           t->density, m.value, sensor, m.pose, m.setting, options_.split.nonlinearity_threshold);
-      if (log_detect && std::log(t->existence) + std::log(pulse_rate) + *log_detect < log_gated_below) {
+      if (log_detect && std::log(t->existence) + std::log(pulse_rate) + *log_detect + log_timing < log_gated_below) {
         ++gated_updates_;
         return detected.emplace(t.get(), std::move(d)).first->second;
       }
@@ -213,15 +229,17 @@ void MhtTracker::update(const Measurement& m, const SensorModel& sensor, double 
         ++rejected_updates_;
       }
     }
-    const double log_detect = posterior.empty() ? kMinusInfinity : log_sum_exp(log_terms);
+    const double log_position = posterior.empty() ? kMinusInfinity : log_sum_exp(log_terms);
+    const double log_detect = log_position + log_timing;
     if (std::isfinite(log_detect)) {
-      for (auto& c : posterior) c.weight = std::exp(c.weight - log_detect);
+      for (auto& c : posterior) c.weight = std::exp(c.weight - log_position);
       auto updated = std::make_shared<Track>(*t);
       updated->density = GaussianMixture(std::move(posterior));
       tidy(updated->density);
       updated->existence = 1.0;
       updated->confirmed = true;
       updated->last_update_s = m.time_s;
+      updated->beam = beam_after(t->beam);
       d.track = std::move(updated);
       d.log_likelihood = log_detect;
     }
@@ -253,7 +271,10 @@ void MhtTracker::update(const Measurement& m, const SensorModel& sensor, double 
     // A confirmed track stays confirmed (and held per hypothesis).
     out->confirmed = prior->confirmed || existence >= options_.existence_report_threshold;
     // The measurement is its last update if it more likely came from it than not.
-    if (p >= 0.5) out->last_update_s = m.time_s;
+    if (p >= 0.5) {
+      out->last_update_s = m.time_s;
+      out->beam = updated.beam;
+    }
     return out;
   };
 

@@ -123,6 +123,31 @@ std::vector<Key> declare() {
           [](auto& o) -> auto& { return o.ray_update.receiver_within_std; }),
       key("ray_update", Integer("rays", "", "Gauss-Hermite rays over the bearing's likelihood").at_least(2).at_most(200),
           [](auto& o) -> auto& { return o.ray_update.rays; }),
+      key("scan_timing",
+          Parameter<bool>("enabled",
+                          "weigh where a bearing came from by its arrival time against the beam its track has learnt "
+                          "(emitter-scan receivers with a bearing geometry; the state is still updated from the bearing "
+                          "alone)"),
+          [](auto& o) -> auto& { return o.scan_timing.enabled; }),
+      key("scan_timing",
+          Real("min_period_s", "s", "the emitters' scan periods are at least this; 0: 2/3 of the scan period")
+              .at_least(0.0),
+          [](auto& o) -> auto& { return o.scan_timing.min_period_s; }),
+      key("scan_timing",
+          Real("max_period_s", "s", "... and at most this; 0: 3/2 of the scan period").at_least(0.0),
+          [](auto& o) -> auto& { return o.scan_timing.max_period_s; }),
+      key("scan_timing",
+          Integer("lock_after", "", "bearings a track takes before its beam is fitted").at_least(3).at_most(
+              BeamEstimate::kMaxPending),
+          [](auto& o) -> auto& { return o.scan_timing.lock_after; }),
+      key("scan_timing",
+          Real("outlier_share", "", "chance that a pulse does not follow its track's fitted beam")
+              .greater_than(0.0)
+              .at_most(1.0),
+          [](auto& o) -> auto& { return o.scan_timing.outlier_share; }),
+      key("scan_timing",
+          Real("lock_margin", "", "a beam is taken when every other rate fits worse by this chi-square").greater_than(0.0),
+          [](auto& o) -> auto& { return o.scan_timing.lock_margin; }),
       key("belief",
           Integer("max_components", "", "the rewards see about this many components: each target merged down to its share")
               .at_least(1)

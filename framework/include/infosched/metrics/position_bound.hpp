@@ -9,9 +9,10 @@
 // is the share of a detection's information left when it may be a false
 // alarm, for the tracker's model in which an emitter's pulses arrive at the
 // receiver at their rate (1 / scan_period_s, or 1 / arrival period) at
-// unknown times. (An estimator told each pulse's
-// time could set aside every false alarm between pulses; its bound is the one
-// with q = 1. The tracker is not told, so that is not the bound it can reach.)
+// unknown times. An estimator that knows when each pulse is due sets aside
+// every false alarm at another time: its bound has q = 1. The tracker learns
+// that from the bearings' arrival times (TrackerOptions::scan_timing), so with
+// scan_timing on, a bearing at an emitter-scan receiver counts whole.
 // Other targets' measurements are not counted as confusers: the bound stays
 // a lower bound, slightly optimistic where targets are close.
 // Q is the truth's own process noise (TargetSpec::process_noise_q): the bound

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "infosched/math/gaussian_mixture.hpp"
+#include "infosched/tracking/scan_timing.hpp"
 
 namespace infosched {
 
@@ -21,6 +22,8 @@ struct Track {
   // "branch"); tentative ones are shared by every hypothesis
   // (TrackerOptions::tentative_update).
   bool confirmed = true;
+  // What the bearings it took say about its emitter's beam (scan_timing.hpp).
+  BeamEstimate beam;
 };
 
 // Hypotheses share tracks they did not change.

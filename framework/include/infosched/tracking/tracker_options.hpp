@@ -11,6 +11,7 @@
 #include "infosched/sensing/birth_options.hpp"
 #include "infosched/tracking/component_split.hpp"
 #include "infosched/tracking/ray_bearing_update.hpp"
+#include "infosched/tracking/scan_timing.hpp"
 
 namespace infosched {
 
@@ -73,6 +74,10 @@ struct TrackerOptions {
   // (SensorModel::bearing_geometry) is updated along the rays from it
   // (ray_bearing_update.hpp).
   RayUpdateOptions ray_update;
+  // A bearing's arrival time against the beam its track has learnt, in the
+  // odds of where it came from (scan_timing.hpp). Not at fixed-rate
+  // receivers, whose sampling times say nothing of the beam.
+  ScanTimingOptions scan_timing;
   // Gating (association_gate.hpp): a track is not updated with a measurement
   // when its first-order detection likelihood, existence and pulse rate put
   // the child below gate_margin x hypothesis_ratio of its unexplained sibling
@@ -92,6 +97,12 @@ struct TrackerOptions {
 
   // The pulse rate the tracker assumes at receiver (platform, sensor).
   double pulse_rate_at(int platform, int sensor) const;
+  // Whether receiver (platform, sensor) samples at its own fixed rate.
+  bool fixed_rate_at(int platform, int sensor) const;
+  // The beam rates (rad/s) scan_timing allows, from its periods or the
+  // nominal one.
+  double min_beam_rate() const;
+  double max_beam_rate() const;
 
   // Empty if valid, else a message naming the option (as the config spells
   // it, e.g. "belief.max_components") and what it allows.

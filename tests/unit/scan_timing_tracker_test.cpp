@@ -1,0 +1,143 @@
+// The tracker weighs where a bearing came from by its arrival time against
+// the beam its track has learnt (TrackerOptions::scan_timing): the odds of
+// the track against a false alarm are those without timing times the timing
+// factor, computed here from the wrapped normal by hand; the state is updated
+// from the bearing alone; and receivers whose timing says nothing of the beam
+// (fixed-rate) or sensors that declare no bearing are left as they were.
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "infosched/math/angles.hpp"
+#include "infosched/tracking/mht_tracker.hpp"
+#include "support/bearing_sensor.hpp"
+#include "support/gaussian_track.hpp"
+
+namespace infosched {
+namespace {
+
+constexpr double kSigma = 0.0175;
+constexpr double kPhase = 1.1, kPeriod = 2.0, kRate = 2.0 * kPi / kPeriod;
+// Directions from the target (at the origin, at rest) to the three receivers.
+constexpr double kDirections[3] = {0.3, 2.0, 3.7};
+
+Vector2 receiver(int j) { return 1000.0 * Vector2(std::cos(kDirections[j]), std::sin(kDirections[j])); }
+
+// A bearing from receiver j at time t, `off` radians from the true one.
+Measurement bearing_at(int j, double t, double off = 0.0) {
+  Measurement m;
+  m.time_s = t;
+  m.platform = j;
+  m.sensor = 0;
+  m.pose.position = receiver(j);
+  m.pose.time_s = t;
+  m.value = MeasurementVector::Constant(1, wrap_angle(kDirections[j] + kPi + off));
+  return m;
+}
+
+// The one known target, no birth, every hypothesis kept, each association a
+// hypothesis (so the odds can be read off two of them).
+TrackerOptions options(bool timing) {
+  TrackerOptions o;
+  o.birth_rate_hz = 0.0;
+  o.pulse_rate_hz = 1.0 / kPeriod;
+  o.process_noise_q = 0.01;
+  o.component_prune_weight = 0.0;
+  o.component_merge_distance = 0.0;
+  o.hypothesis_ratio = 0.0;
+  o.hypothesis_merge_distance = 0.0;
+  o.gate_margin = 0.0;
+  o.uncontested_update = "branch";
+  o.scan_timing.enabled = timing;
+  o.initial_tracks.push_back(test_support::gaussian_track(0, 5.0, -3.0, 20.0)->density);
+  return o;
+}
+
+// Three scans of the beam's pulses at the three receivers, no clutter: one
+// hypothesis throughout. Returns the time of the last pulse.
+double feed_pulses(MhtTracker& tracker, const SensorModel& sensor) {
+  std::vector<std::pair<double, int>> pulses;
+  for (int scan = 0; scan < 3; ++scan) {
+    for (int j = 0; j < 3; ++j) {
+      pulses.emplace_back((std::fmod(kDirections[j] - kPhase + 4.0 * kPi, 2.0 * kPi) + 2.0 * kPi * scan) / kRate, j);
+    }
+  }
+  std::sort(pulses.begin(), pulses.end());
+  for (const auto& [t, j] : pulses) tracker.update(bearing_at(j, t), sensor, 0.0);
+  return pulses.back().first;
+}
+
+// The odds that the last measurement came from the track, against a false
+// alarm: the two hypotheses' weights.
+double odds_of_track(const MhtTracker& tracker) {
+  EXPECT_EQ(tracker.hypotheses().size(), 2u);
+  double with = 0.0, without = 0.0;
+  for (const auto& h : tracker.hypotheses()) {
+    (h.tracks[0]->last_update_s == tracker.time_s() ? with : without) = std::exp(h.log_weight);
+  }
+  return with / without;
+}
+
+// (1 - share) 2 pi N_wrapped(r; 0, s^2) + share, by the sum over turns.
+double timing_factor_by_hand(const BeamEstimate& beam, double t, double angle, double share) {
+  const double dt = t - beam.time_s();
+  const Matrix2& p = beam.covariance();
+  const double s2 = p(0, 0) + 2.0 * dt * p(0, 1) + dt * dt * p(1, 1) + kSigma * kSigma;
+  const double r = wrap_angle(angle - beam.angle() - beam.rate() * dt);
+  double density = 0.0;
+  for (int k = -5; k <= 5; ++k) {
+    const double u = r + 2.0 * kPi * k;
+    density += std::exp(-0.5 * u * u / s2) / std::sqrt(2.0 * kPi * s2);
+  }
+  return (1.0 - share) * 2.0 * kPi * density + share;
+}
+
+TEST(ScanTimingTracker, OddsOfTheTrackAreThoseWithoutTimingTimesTheTimingFactor) {
+  const test::BearingSensor sensor(kSigma, 1.0, /*declares_geometry=*/true);
+  for (const double when : {0.0, 0.25, 0.5}) {  // on the beam, a quarter and half a scan later
+    MhtTracker timed(options(true)), plain(options(false));
+    const double last = feed_pulses(timed, sensor);
+    feed_pulses(plain, sensor);
+    const BeamEstimate beam = timed.hypotheses()[0].tracks[0]->beam;
+    ASSERT_TRUE(beam.locked());
+    EXPECT_NEAR(beam.rate(), kRate, 1e-3);
+    ASSERT_FALSE(plain.hypotheses()[0].tracks[0]->beam.locked());
+    // The next pulse at receiver 0, `when` scans late, bearing on the target.
+    const double t = last + std::fmod(kDirections[0] - kPhase - kRate * last + 8.0 * kPi, 2.0 * kPi) / kRate +
+                     when * kPeriod + 0.002;
+    const Measurement m = bearing_at(0, t);
+    timed.update(m, sensor, 0.5);
+    plain.update(m, sensor, 0.5);
+    const double factor = timing_factor_by_hand(beam, t, wrap_angle(m.value[0] - kPi), 0.01);
+    EXPECT_NEAR(odds_of_track(timed) / odds_of_track(plain), factor, 1e-9 * factor) << when;
+    if (when == 0.0) EXPECT_GT(factor, 100.0);
+    if (when == 0.5) EXPECT_LT(factor, 0.02);
+    // The state is the bearing's update alone: the same track with or without timing.
+    for (const auto& h : timed.hypotheses()) {
+      const auto& track = *h.tracks[0];
+      for (const auto& g : plain.hypotheses()) {
+        if (g.tracks[0]->last_update_s != track.last_update_s) continue;
+        EXPECT_LT((track.density.mean() - g.tracks[0]->density.mean()).norm(), 1e-9);
+      }
+    }
+  }
+}
+
+TEST(ScanTimingTracker, NoTimingAtAFixedRateReceiverNorForASensorDeclaringNoBearing) {
+  const test::BearingSensor declared(kSigma, 1.0, true), undeclared(kSigma, 1.0, false);
+  // Fixed-rate receivers: their sampling times say nothing of the beam.
+  TrackerOptions fixed = options(true);
+  fixed.receiver_pulse_rate_hz = {{1.0}, {1.0}, {1.0}};
+  MhtTracker sampled(fixed);
+  feed_pulses(sampled, declared);
+  EXPECT_FALSE(sampled.hypotheses()[0].tracks[0]->beam.locked());
+  EXPECT_EQ(sampled.hypotheses()[0].tracks[0]->beam.pending(), 0);
+  MhtTracker blind(options(true));
+  feed_pulses(blind, undeclared);
+  EXPECT_EQ(blind.hypotheses()[0].tracks[0]->beam.pending(), 0);
+}
+
+}  // namespace
+}  // namespace infosched
