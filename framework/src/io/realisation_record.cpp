@@ -42,6 +42,11 @@ json to_json(const PolicyEvaluation& e) {
           {"rejected_updates", e.rejected_updates},
           {"degenerate_pulses", e.degenerate_pulses},
           {"stand_off_corrections", e.stand_off_corrections},
+          {"tracker_counts",
+           {{"ray_updates", e.tracker_counts.ray_updates},
+            {"uncontested_mixtures", e.tracker_counts.uncontested_mixtures},
+            {"merged_hypotheses", e.tracker_counts.merged_hypotheses},
+            {"beams_fitted", e.tracker_counts.beams_fitted}}},
           {"platforms", platforms}};
 }
 
@@ -63,6 +68,13 @@ PolicyEvaluation from_json(const json& j) {
   e.rejected_updates = j.at("rejected_updates").get<std::int64_t>();
   e.degenerate_pulses = j.at("degenerate_pulses").get<int>();
   e.stand_off_corrections = j.at("stand_off_corrections").get<int>();
+  // Records written before the counters existed hold none: zero.
+  if (const auto c = j.find("tracker_counts"); c != j.end()) {
+    e.tracker_counts.ray_updates = c->value("ray_updates", std::int64_t{0});
+    e.tracker_counts.uncontested_mixtures = c->value("uncontested_mixtures", std::int64_t{0});
+    e.tracker_counts.merged_hypotheses = c->value("merged_hypotheses", std::int64_t{0});
+    e.tracker_counts.beams_fitted = c->value("beams_fitted", std::int64_t{0});
+  }
   for (const auto& row : j.at("platforms")) {
     std::vector<PlatformSnapshot> bin;
     for (const auto& p : row) {

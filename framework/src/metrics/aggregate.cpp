@@ -155,6 +155,7 @@ void PolicyAccumulator::add(const PolicyEvaluation& run) {
   totals_.rejected_updates += run.rejected_updates;
   totals_.degenerate_pulses += run.degenerate_pulses;
   totals_.stand_off_corrections += run.stand_off_corrections;
+  totals_.tracker_counts += run.tracker_counts;
   final_correct_ += run.final_cardinality == run.final_true_cardinality;
   ++added_;
 }

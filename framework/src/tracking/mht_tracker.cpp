@@ -240,6 +240,7 @@ void MhtTracker::update(const Measurement& m, const SensorModel& sensor, double 
       updated->confirmed = true;
       updated->last_update_s = m.time_s;
       updated->beam = beam_after(t->beam);
+      if (updated->beam.locked() && !t->beam.locked()) ++beams_fitted_;
       d.track = std::move(updated);
       d.log_likelihood = log_detect;
     }

@@ -57,6 +57,24 @@ struct PlatformSnapshot {
   SensorSetting setting;
 };
 
+// What the tracker did, over a run (MhtTracker's counters): component
+// updates along the rays from a receiver inside the component, measurements
+// one confirmed track took as a mixture instead of branching, hypotheses
+// merged into a heavier one that says the same, and emitter beams fitted.
+struct TrackerCounts {
+  std::int64_t ray_updates = 0;
+  std::int64_t uncontested_mixtures = 0;
+  std::int64_t merged_hypotheses = 0;
+  std::int64_t beams_fitted = 0;
+  TrackerCounts& operator+=(const TrackerCounts& o) {
+    ray_updates += o.ray_updates;
+    uncontested_mixtures += o.uncontested_mixtures;
+    merged_hypotheses += o.merged_hypotheses;
+    beams_fitted += o.beams_fitted;
+    return *this;
+  }
+};
+
 struct PolicyEvaluation {
   std::vector<BinMetrics> bins;      // at MetricOptions::times(duration)
   std::vector<double> decision_us;   // latency of each decision
@@ -70,6 +88,7 @@ struct PolicyEvaluation {
   std::int64_t rejected_updates = 0;  // component updates the tracker refused
   int degenerate_pulses = 0;          // pulses not measured: degenerate geometry (target at the receiver)
   int stand_off_corrections = 0;      // search results moved to keep the policy's stand-off
+  TrackerCounts tracker_counts;
   std::vector<Decision> decisions;   // for action statistics
   std::vector<std::vector<PlatformSnapshot>> platforms;  // [bin][platform]
 };

@@ -77,6 +77,9 @@ class MhtTracker final : public Estimator {
   // Hypotheses merged into a heavier one that says the same
   // (options.hypothesis_merge_distance) since construction.
   std::int64_t merged_hypotheses() const { return merged_hypotheses_; }
+  // Tracks (each version once) whose emitter's beam was fitted on taking a
+  // bearing (options.scan_timing) since construction.
+  std::int64_t beams_fitted() const { return beams_fitted_; }
 
  private:
   struct Receiver {
@@ -113,6 +116,7 @@ class MhtTracker final : public Estimator {
   std::int64_t ray_updates_ = 0;
   std::int64_t merged_updates_ = 0;
   std::int64_t merged_hypotheses_ = 0;
+  std::int64_t beams_fitted_ = 0;
   // Remembers the labels reported. Mutable: naming what estimates() reports
   // does not change the belief.
   mutable TrackReport report_;
