@@ -23,38 +23,43 @@ struct Fit {
   Matrix2 covariance = Matrix2::Zero();
 };
 
+// Sum of the squared whitened residuals of the bearings against the beam
+// (angle at mean_time, rate).
+double cost_of(const BeamObservation* o, int n, double mean_time, double angle, double rate) {
+  double cost = 0.0;
+  for (int k = 0; k < n; ++k) {
+    const double r = wrap_angle(o[k].angle - angle - rate * (o[k].time_s - mean_time));
+    cost += r * r / o[k].variance;
+  }
+  return cost;
+}
+
 // Gauss-Newton on (angle, rate) from a start close enough that the
-// residuals' wrapping does not change (linear least squares once it holds).
+// residuals' wrapping does not change (linear least squares once it holds:
+// the normal matrix does not depend on the estimate).
 Fit refine(const BeamObservation* o, int n, double mean_time, double angle, double rate) {
+  Matrix2 normal = Matrix2::Zero();
+  for (int k = 0; k < n; ++k) {
+    const Vector2 a(1.0, o[k].time_s - mean_time);
+    normal += (1.0 / o[k].variance) * a * a.transpose();
+  }
   Fit f;
   f.angle = angle;
   f.rate = rate;
+  f.covariance = normal.inverse();
   for (int iteration = 0; iteration < 6; ++iteration) {
-    Matrix2 normal = Matrix2::Zero();
     Vector2 gradient = Vector2::Zero();
-    double cost = 0.0;
     for (int k = 0; k < n; ++k) {
       const double dt = o[k].time_s - mean_time;
       const double r = wrap_angle(o[k].angle - f.angle - f.rate * dt);
-      const double w = 1.0 / o[k].variance;
-      const Vector2 a(1.0, dt);
-      normal += w * a * a.transpose();
-      gradient += w * r * a;
-      cost += w * r * r;
+      gradient += (r / o[k].variance) * Vector2(1.0, dt);
     }
-    f.covariance = normal.inverse();
-    f.cost = cost;
     const Vector2 step = f.covariance * gradient;
     f.angle = wrap_angle(f.angle + step(0));
     f.rate += step(1);
     if (std::abs(step(0)) < 1e-12 && std::abs(step(1)) < 1e-12) break;
   }
-  // The cost at the final estimate.
-  f.cost = 0.0;
-  for (int k = 0; k < n; ++k) {
-    const double r = wrap_angle(o[k].angle - f.angle - f.rate * (o[k].time_s - mean_time));
-    f.cost += r * r / o[k].variance;
-  }
+  f.cost = cost_of(o, n, mean_time, f.angle, f.rate);
   return f;
 }
 
@@ -91,12 +96,7 @@ std::optional<Fitted> fit(const BeamObservation* o, int n, double min_rate, doub
       s += std::sin(a) / o[k].variance;
     }
     const double mean = std::atan2(s, c);
-    double j = 0.0;
-    for (int k = 0; k < n; ++k) {
-      const double r = wrap_angle(o[k].angle - mean - rate * (o[k].time_s - mean_time));
-      j += r * r / o[k].variance;
-    }
-    cost[static_cast<std::size_t>(i)] = j;
+    cost[static_cast<std::size_t>(i)] = cost_of(o, n, mean_time, mean, rate);
     angle[static_cast<std::size_t>(i)] = mean;
   }
   // Every local minimum of the grid, refined; the same minimum found twice
