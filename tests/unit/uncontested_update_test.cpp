@@ -11,30 +11,18 @@
 #include "infosched/conformance/linear_position_sensor.hpp"
 #include "infosched/tracking/mht_tracker.hpp"
 #include "support/gaussian_track.hpp"
+#include "support/known_targets.hpp"
 #include "support/position_measurement.hpp"
 
 namespace infosched {
 namespace {
 
 using conformance::LinearPositionSensor;
+using test_support::known_targets;
 using test_support::position_at;
 
 // A 20 m target at rest with unit velocity variance.
 GaussianMixture target_at(double x, double y) { return test_support::gaussian_track(0, x, y, 20.0)->density; }
-
-// Known targets, no birth, every component and hypothesis kept.
-TrackerOptions known_targets(const std::string& uncontested, std::vector<GaussianMixture> targets) {
-  TrackerOptions o;
-  o.birth_rate_hz = 0.0;
-  o.pulse_rate_hz = 0.5;
-  o.component_prune_weight = 0.0;
-  o.component_merge_distance = 0.0;
-  o.hypothesis_ratio = 0.0;
-  o.hypothesis_merge_distance = 0.0;
-  o.uncontested_update = uncontested;
-  o.initial_tracks = std::move(targets);
-  return o;
-}
 
 // Over hypotheses: the probability that track `id` exists, and the mean and
 // covariance of its density given that, as one mixture.
