@@ -9,11 +9,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 
+#include "infosched/conformance/load_plugin.hpp"
 #include "infosched/math/angles.hpp"
 #include "infosched/tracking/mht_tracker.hpp"
 #include "support/bearing_sensor.hpp"
 #include "support/gaussian_track.hpp"
+#include "support/known_targets.hpp"
 
 namespace infosched {
 namespace {
@@ -37,27 +40,22 @@ Measurement bearing_at(int j, double t, double off = 0.0) {
   return m;
 }
 
-// The one known target, no birth, every hypothesis kept, each association a
-// hypothesis (so the odds can be read off two of them).
+// The one known target (its beam's period the tracker's 1 / 0.5 Hz), every
+// hypothesis kept, each association a hypothesis (so the odds can be read
+// off two of them).
 TrackerOptions options(bool timing) {
-  TrackerOptions o;
-  o.birth_rate_hz = 0.0;
-  o.pulse_rate_hz = 1.0 / kPeriod;
+  TrackerOptions o =
+      test_support::known_targets("branch", {test_support::gaussian_track(0, 5.0, -3.0, 20.0)->density});
   o.process_noise_q = 0.01;
-  o.component_prune_weight = 0.0;
-  o.component_merge_distance = 0.0;
-  o.hypothesis_ratio = 0.0;
-  o.hypothesis_merge_distance = 0.0;
   o.gate_margin = 0.0;
-  o.uncontested_update = "branch";
   o.scan_timing.enabled = timing;
-  o.initial_tracks.push_back(test_support::gaussian_track(0, 5.0, -3.0, 20.0)->density);
   return o;
 }
 
-// Three scans of the beam's pulses at the three receivers, no clutter: one
-// hypothesis throughout. Returns the time of the last pulse.
-double feed_pulses(MhtTracker& tracker, const SensorModel& sensor) {
+// Three scans of the beam's pulses at the three receivers, told the
+// receivers' false-alarm rate (none: one hypothesis throughout). Returns the
+// time of the last pulse.
+double feed_pulses(MhtTracker& tracker, const SensorModel& sensor, double false_alarm_rate_hz = 0.0) {
   std::vector<std::pair<double, int>> pulses;
   for (int scan = 0; scan < 3; ++scan) {
     for (int j = 0; j < 3; ++j) {
@@ -65,7 +63,7 @@ double feed_pulses(MhtTracker& tracker, const SensorModel& sensor) {
     }
   }
   std::sort(pulses.begin(), pulses.end());
-  for (const auto& [t, j] : pulses) tracker.update(bearing_at(j, t), sensor, 0.0);
+  for (const auto& [t, j] : pulses) tracker.update(bearing_at(j, t), sensor, false_alarm_rate_hz);
   return pulses.back().first;
 }
 
@@ -123,6 +121,36 @@ TEST(ScanTimingTracker, OddsOfTheTrackAreThoseWithoutTimingTimesTheTimingFactor)
       }
     }
   }
+}
+
+TEST(ScanTimingTracker, ATrackTakingBearingsAsMixturesKeepsItsBeam) {
+  // With false alarms each bearing is taken as the mixture of the track's
+  // update and itself (uncontested_update: marginal; nothing dropped as
+  // certain with the hypothesis ratio at 0): one hypothesis, whose track
+  // holds the beam its updates learnt.
+  const test::BearingSensor sensor(kSigma, 1.0, true);
+  TrackerOptions o = options(true);
+  o.uncontested_update = "marginal";
+  MhtTracker tracker(o);
+  feed_pulses(tracker, sensor, 0.5);
+  ASSERT_EQ(tracker.hypotheses().size(), 1u);
+  EXPECT_GT(tracker.merged_updates(), 0);
+  const BeamEstimate& beam = tracker.hypotheses()[0].tracks[0]->beam;
+  ASSERT_TRUE(beam.locked());
+  EXPECT_NEAR(beam.rate(), kRate, 1e-3);
+}
+
+TEST(ScanTimingTracker, ATrackStartedByABearingHoldsItForItsBeam) {
+  // The built-in aoa sensor (the test double starts no tracks).
+  const auto sensor = conformance::load_sensor_plugin(
+      std::filesystem::path(INFOSCHED_BUILTIN_PLUGIN_DIR) / "infosched_sensor_aoa.so", "aoa");
+  TrackerOptions o;  // birth on, no initial tracks
+  o.pulse_rate_hz = 1.0 / kPeriod;
+  MhtTracker tracker(o);
+  tracker.update(bearing_at(0, 0.3), *sensor, 0.5);
+  ASSERT_EQ(tracker.hypotheses().size(), 1u);
+  ASSERT_EQ(tracker.hypotheses()[0].tracks.size(), 1u);
+  EXPECT_EQ(tracker.hypotheses()[0].tracks[0]->beam.pending(), 1);
 }
 
 TEST(ScanTimingTracker, NoTimingAtAFixedRateReceiverNorForASensorDeclaringNoBearing) {
