@@ -10,6 +10,7 @@
 #include "infosched/math/spd.hpp"
 #include "infosched/metrics/origin_uncertainty.hpp"
 #include "infosched/model/constant_velocity.hpp"
+#include "infosched/tracking/timed_bearing.hpp"
 
 namespace infosched {
 
@@ -117,8 +118,9 @@ std::vector<std::vector<double>> position_bound_mse(const Scenario& scenario, co
           // A tracker that reads a bearing's arrival time against the beam
           // can tell the emitter's pulse from every false alarm at another
           // time: the clutter-free information.
-          const bool timed = tracker.scan_timing.enabled && !instance.arrival.fixed_rate &&
-                             sensor.bearing_geometry(pulse.pose, pulse.setting).has_value();
+          const bool timed =
+              timed_bearing(tracker.scan_timing, instance.arrival.fixed_rate, sensor, pulse.pose, pulse.setting)
+                  .has_value();
           const double fraction =
               timed ? 1.0
                     : detection_information_fraction(

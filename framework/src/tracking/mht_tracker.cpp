@@ -18,6 +18,7 @@
 #include "infosched/tracking/hypothesis_merge.hpp"
 #include "infosched/tracking/ray_bearing_update.hpp"
 #include "infosched/tracking/silent_interval.hpp"
+#include "infosched/tracking/timed_bearing.hpp"
 #include "infosched/tracking/ukf_update.hpp"
 
 namespace infosched {
@@ -117,10 +118,9 @@ void MhtTracker::update(const Measurement& m, const SensorModel& sensor, double 
   // The bearing's reading of an emitter's beam, where its arrival time is the
   // beam's (scan_timing.hpp).
   std::optional<BeamObservation> beam_reading;
-  if (options_.scan_timing.enabled && !options_.fixed_rate_at(m.platform, m.sensor)) {
-    if (const auto g = sensor.bearing_geometry(m.pose, m.setting)) {
-      beam_reading = BeamObservation{m.time_s, wrap_angle(m.value[0] - kPi), g->noise_std_rad * g->noise_std_rad};
-    }
+  if (const auto g = timed_bearing(options_.scan_timing, options_.fixed_rate_at(m.platform, m.sensor), sensor,
+                                   m.pose, m.setting)) {
+    beam_reading = BeamObservation{m.time_s, wrap_angle(m.value[0] - kPi), g->noise_std_rad * g->noise_std_rad};
   }
   const double min_beam_rate = options_.min_beam_rate(), max_beam_rate = options_.max_beam_rate();
   const auto beam_after = [&](const BeamEstimate& beam) {
