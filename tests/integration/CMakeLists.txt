@@ -242,6 +242,10 @@ cli_test(track_negative_realisation 2 "negative_realisation\\.csv:2:1: realisati
 add_test(NAME cli.track_measurement_log_strict
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/measurement_log_test.py $<TARGET_FILE:infosched>
           ${PAPER}/type_orientation.yaml ${CMAKE_CURRENT_BINARY_DIR}/measurement_log)
+# Realisations where the tracker once failed, replayed (tests/configs/hard_cases/README.md).
+add_test(NAME track.hard_cases
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/hard_case_test.py $<TARGET_FILE:infosched>
+          ${CMAKE_CURRENT_SOURCE_DIR}/../configs/hard_cases ${RUN_OUT}/hard_cases)
 add_test(NAME track.score_matches_run
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/replay_score_test.py $<TARGET_FILE:infosched>
           ${PROJECT_SOURCE_DIR}/configs/tutorial/turning_target.yaml ${RUN_OUT}/replay_score)

@@ -74,19 +74,22 @@ TEST(RealisationRecord, EveryBinFieldSurvivesTheRecord) {
 TEST(RealisationRecord, TrackerCountsSurviveTheRecordAndOldRecordsReadAsZero) {
   PolicyEvaluation e;
   e.bins = {distinct_bin(0)};
-  e.tracker_counts = {11, 12, 13, 14};
+  e.tracker_counts = {11, 12, 13, 14, 15};
   const std::string text = record_text({"f", {e}});
   const TrackerCounts c = parse_record(text, "f", "test").policies[0].tracker_counts;
   EXPECT_EQ(c.ray_updates, 11);
   EXPECT_EQ(c.uncontested_mixtures, 12);
   EXPECT_EQ(c.merged_hypotheses, 13);
   EXPECT_EQ(c.beams_fitted, 14);
+  EXPECT_EQ(c.taken_back, 15);
   // A record written before the counters: the same text without them.
   auto old = nlohmann::json::parse(text);
   for (auto& policy : old.at("policies")) policy.erase("tracker_counts");
   ASSERT_NE(old.dump().find("\"cpu_s\""), std::string::npos);
   const TrackerCounts none = parse_record(old.dump(), "f", "test").policies[0].tracker_counts;
-  EXPECT_EQ(none.ray_updates + none.uncontested_mixtures + none.merged_hypotheses + none.beams_fitted, 0);
+  EXPECT_EQ(none.ray_updates + none.uncontested_mixtures + none.merged_hypotheses + none.beams_fitted +
+                none.taken_back,
+            0);
 }
 
 TEST(PolicyAccumulator, EverySeriesIsItsHandComputationOverRealisations) {
@@ -101,8 +104,8 @@ TEST(PolicyAccumulator, EverySeriesIsItsHandComputationOverRealisations) {
   r0.rejected_updates = 3, r1.rejected_updates = 4;
   r0.degenerate_pulses = 5, r1.degenerate_pulses = 6;
   r0.stand_off_corrections = 7, r1.stand_off_corrections = 8;
-  r0.tracker_counts = {1, 2, 3, 4};
-  r1.tracker_counts = {10, 20, 30, 40};
+  r0.tracker_counts = {1, 2, 3, 4, 5};
+  r1.tracker_counts = {10, 20, 30, 40, 50};
   r0.final_cardinality = 2, r0.final_true_cardinality = 2;  // right
   r1.final_cardinality = 2, r1.final_true_cardinality = 5;  // wrong
   r0.decision_us = {10.0};
@@ -133,6 +136,7 @@ TEST(PolicyAccumulator, EverySeriesIsItsHandComputationOverRealisations) {
   EXPECT_EQ(s.tracker_counts.uncontested_mixtures, 22);
   EXPECT_EQ(s.tracker_counts.merged_hypotheses, 33);
   EXPECT_EQ(s.tracker_counts.beams_fitted, 44);
+  EXPECT_EQ(s.tracker_counts.taken_back, 55);
   EXPECT_DOUBLE_EQ(s.final_cardinality_correct, 0.5);
   // One bin: each time average is that bin's value.
   EXPECT_DOUBLE_EQ(s.nees_mean, t.nees_mean[0]);

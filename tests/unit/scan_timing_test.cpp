@@ -2,7 +2,8 @@
 // (tracking/scan_timing.hpp): the fit against a Monte Carlo of noisy
 // bearings, its refusal where one receiver cannot tell the rate from its
 // multiples, the timing factor against a numerical integral over the scan,
-// the Kalman update and forgetting, and a false alarm left out of the fit.
+// the Kalman update and forgetting, a false alarm left out of the fit, and
+// the gate a bearing follows the beam within.
 
 #include "infosched/tracking/scan_timing.hpp"
 
@@ -169,6 +170,25 @@ TEST(ScanTiming, OneFalseAlarmAmongTheBearingsIsLeftOut) {
   ASSERT_TRUE(b.locked());
   EXPECT_NEAR(b.rate(), kPi, 4.0 * std::sqrt(b.covariance()(1, 1)));
   EXPECT_NEAR(wrap_angle(b.angle() - (1.1 + kPi * b.time_s())), 0.0, 4.0 * std::sqrt(b.covariance()(0, 0)));
+}
+
+TEST(ScanTiming, ABearingFollowsTheBeamWithinFourStdAtItsTimeBeforeOrAfter) {
+  // A beam known at t = 10 s with its angle's and rate's covariance: at
+  // t = 10 + dt the beam's std is sqrt(P00 + 2 dt P01 + dt^2 P11 + s^2)
+  // (the rate carries it back as well as forward).
+  Matrix2 p;
+  p << 4e-4, -1e-4, -1e-4, 1e-4;
+  const BeamEstimate beam = BeamEstimate::known(10.0, 0.5, kPi, p);
+  for (const double dt : {-6.0, -1.0, 0.0, 2.5}) {
+    const double t = 10.0 + dt;
+    const double std = std::sqrt(p(0, 0) + 2.0 * dt * p(0, 1) + dt * dt * p(1, 1) + kSigma * kSigma);
+    const double on = 0.5 + kPi * dt;
+    EXPECT_TRUE(beam.follows({t, wrap_angle(on + 3.9 * std), kSigma * kSigma})) << dt;
+    EXPECT_TRUE(beam.follows({t, wrap_angle(on - 3.9 * std), kSigma * kSigma})) << dt;
+    EXPECT_FALSE(beam.follows({t, wrap_angle(on + 4.1 * std), kSigma * kSigma})) << dt;
+    EXPECT_FALSE(beam.follows({t, wrap_angle(on - 4.1 * std), kSigma * kSigma})) << dt;
+  }
+  EXPECT_FALSE(BeamEstimate{}.follows({0.0, 0.0, kSigma * kSigma}));  // no beam known
 }
 
 }  // namespace

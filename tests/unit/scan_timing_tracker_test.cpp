@@ -140,17 +140,25 @@ TEST(ScanTimingTracker, ATrackTakingBearingsAsMixturesKeepsItsBeam) {
   EXPECT_NEAR(beam.rate(), kRate, 1e-3);
 }
 
-TEST(ScanTimingTracker, ATrackStartedByABearingHoldsItForItsBeam) {
+TEST(ScanTimingTracker, ATrackStartedByABearingKeepsItForTheTakeBackOrElseForItsBeam) {
   // The built-in aoa sensor (the test double starts no tracks).
   const auto sensor = conformance::load_sensor_plugin(
       std::filesystem::path(INFOSCHED_BUILTIN_PLUGIN_DIR) / "infosched_sensor_aoa.so", "aoa");
-  TrackerOptions o;  // birth on, no initial tracks
-  o.pulse_rate_hz = 1.0 / kPeriod;
-  MhtTracker tracker(o);
-  tracker.update(bearing_at(0, 0.3), *sensor, 0.5);
-  ASSERT_EQ(tracker.hypotheses().size(), 1u);
-  ASSERT_EQ(tracker.hypotheses()[0].tracks.size(), 1u);
-  EXPECT_EQ(tracker.hypotheses()[0].tracks[0]->beam.pending(), 1);
+  for (const bool take_back : {true, false}) {
+    TrackerOptions o;  // birth on, no initial tracks
+    o.pulse_rate_hz = 1.0 / kPeriod;
+    o.scan_timing.take_back = take_back;
+    MhtTracker tracker(o);
+    tracker.update(bearing_at(0, 0.3), *sensor, 0.5);
+    ASSERT_EQ(tracker.hypotheses().size(), 1u);
+    ASSERT_EQ(tracker.hypotheses()[0].tracks.size(), 1u);
+    const Track& track = *tracker.hypotheses()[0].tracks[0];
+    // Kept to be tested against the beam once fitted (early_updates.hpp),
+    // the birth does not shape the fit; without the take-back it does.
+    EXPECT_EQ(track.beam.pending(), take_back ? 0 : 1);
+    EXPECT_EQ(track.early != nullptr, take_back);
+    if (take_back) EXPECT_EQ(track.early->measurement.time_s, 0.3);
+  }
 }
 
 TEST(ScanTimingTracker, NoTimingAtAFixedRateReceiverNorForASensorDeclaringNoBearing) {

@@ -1,7 +1,7 @@
 // A run's tracker counters (PolicyEvaluation::tracker_counts) are the
 // tracker's own, each zero with its option off: a platform over a target in
 // clutter (configs/stress/vanishing_under_platform.yaml) makes ray updates,
-// uncontested mixtures and fitted beams; paper B's two targets merged
+// uncontested mixtures, fitted beams and measurements taken back; paper B's two targets merged
 // hypotheses.
 
 #include <gtest/gtest.h>
@@ -34,6 +34,7 @@ TEST(TrackerCounts, EachCountsWhatItsOptionDoes) {
   EXPECT_GT(all.ray_updates, 0);
   EXPECT_GT(all.uncontested_mixtures, 0);
   EXPECT_GT(all.beams_fitted, 0);
+  EXPECT_GT(all.taken_back, 0);
 
   TrackerOptions off = v.config.tracker;
   off.ray_update.enabled = false;
@@ -44,6 +45,11 @@ TEST(TrackerCounts, EachCountsWhatItsOptionDoes) {
   off = v.config.tracker;
   off.scan_timing.enabled = false;
   EXPECT_EQ(v.counts(off).beams_fitted, 0);
+  off = v.config.tracker;
+  off.scan_timing.take_back = false;
+  const TrackerCounts kept = v.counts(off);
+  EXPECT_GT(kept.beams_fitted, 0);
+  EXPECT_EQ(kept.taken_back, 0);
 
   const ConfigRun b("configs/paper/trajectory.yaml");
   ASSERT_EQ(b.policies.at(1).name, "scheduled");

@@ -46,7 +46,8 @@ json to_json(const PolicyEvaluation& e) {
            {{"ray_updates", e.tracker_counts.ray_updates},
             {"uncontested_mixtures", e.tracker_counts.uncontested_mixtures},
             {"merged_hypotheses", e.tracker_counts.merged_hypotheses},
-            {"beams_fitted", e.tracker_counts.beams_fitted}}},
+            {"beams_fitted", e.tracker_counts.beams_fitted},
+            {"taken_back", e.tracker_counts.taken_back}}},
           {"platforms", platforms}};
 }
 
@@ -74,6 +75,7 @@ PolicyEvaluation from_json(const json& j) {
     e.tracker_counts.uncontested_mixtures = c->value("uncontested_mixtures", std::int64_t{0});
     e.tracker_counts.merged_hypotheses = c->value("merged_hypotheses", std::int64_t{0});
     e.tracker_counts.beams_fitted = c->value("beams_fitted", std::int64_t{0});
+    e.tracker_counts.taken_back = c->value("taken_back", std::int64_t{0});
   }
   for (const auto& row : j.at("platforms")) {
     std::vector<PlatformSnapshot> bin;

@@ -17,6 +17,7 @@
 #include "infosched/tracking/component_split.hpp"
 #include "infosched/tracking/hypothesis_merge.hpp"
 #include "infosched/tracking/ray_bearing_update.hpp"
+#include "infosched/tracking/retrodict_component.hpp"
 #include "infosched/tracking/silent_interval.hpp"
 #include "infosched/tracking/timed_bearing.hpp"
 #include "infosched/tracking/ukf_update.hpp"
@@ -50,6 +51,182 @@ MhtTracker::MhtTracker(TrackerOptions options)
     start.tracks.push_back(std::move(t));
   }
   hypotheses_.push_back(std::move(start));
+}
+
+MhtTracker::Posterior MhtTracker::update_components(const GaussianMixture& density, const Measurement& m,
+                                                    const SensorModel& sensor,
+                                                    const std::optional<BearingGeometry>& bearing) {
+  std::vector<double> log_terms;
+  Posterior out;
+  const double total_weight = density.total_weight();
+  const auto add = [&](const GaussianComponent& prior, const UkfUpdate& u, double pd) {
+    const double term = std::log(prior.weight) + std::log(pd) + u.log_likelihood;
+    log_terms.push_back(term);
+    out.components.push_back(u.posterior);
+    out.components.back().weight = term;  // log, normalised below
+  };
+  for (const auto& c : density.components()) {
+    try {
+      if (bearing && holds_receiver(c, bearing->receiver, options_.ray_update.receiver_within_std)) {
+        const double pd = sensor.detection_probability(c.mean, m.pose, m.setting);
+        if (pd > 0.0) {
+          add(c, ray_bearing_update(c, m.value[0], bearing->noise_std_rad, bearing->receiver, options_.ray_update.rays),
+              pd);
+        }
+        ++ray_updates_;
+        continue;
+      }
+      for (const auto& piece :
+           split_for_update(c, sensor, m.pose, m.setting, split_for_weight(options_.split, c.weight / total_weight))) {
+        const double pd = sensor.detection_probability(piece.mean, m.pose, m.setting);
+        if (pd <= 0.0) continue;
+        add(piece, ukf_update(piece, m.value, sensor, m.pose, m.setting, ut_), pd);
+      }
+    } catch (const NumericalError&) {
+      // A component the sensor cannot see (sigma point at the sensor,
+      // degenerate covariance) cannot have produced the measurement; the
+      // density's other components still can.
+      ++rejected_updates_;
+    }
+  }
+  out.log_position = out.components.empty() ? kMinusInfinity : log_sum_exp(log_terms);
+  if (std::isfinite(out.log_position)) {
+    for (auto& c : out.components) c.weight = std::exp(c.weight - out.log_position);
+  }
+  return out;
+}
+
+std::optional<GaussianMixture> MhtTracker::run_again(const std::vector<const EarlyUpdate*>& chain,
+                                                    const std::vector<bool>& kept,
+                                                    const std::vector<double>& log_timing, std::size_t from,
+                                                    double until_s) {
+  const EarlyUpdate& birth = *chain[from];
+  const Measurement& b = birth.measurement;
+  GaussianMixture density;
+  try {
+    density = birth.sensor->birth_density(b.value, b.pose, b.setting, options_.birth);
+  } catch (const DegenerateGeometryError&) {
+    return std::nullopt;
+  }
+  density.normalise();
+  double time = b.time_s;
+  // Each later one kept. A measurement the track took as a mixture (share
+  // below 1) is taken again with the odds it had then, times the ratio of
+  // its likelihood under this run to that under the track then, times its
+  // timing factor (the beam was not known then). (The prediction leaves out
+  // the silent intervals' missed detections: the receivers' positions then
+  // are not kept.)
+  for (std::size_t k = from + 1; k < chain.size(); ++k) {
+    if (!kept[k]) continue;
+    const EarlyUpdate& e = *chain[k];
+    const Measurement& m = e.measurement;
+    for (auto& c : density.components()) c = predict_component(c, options_.process_noise_q, m.time_s - time);
+    time = m.time_s;
+    const std::optional<BearingGeometry> bearing =
+        options_.ray_update.enabled ? e.sensor->bearing_geometry(m.pose, m.setting) : std::nullopt;
+    Posterior posterior = update_components(density, m, *e.sensor, bearing);
+    if (!std::isfinite(posterior.log_position)) continue;
+    double share = e.share;
+    if (share < 1.0) {
+      const double log_odds =
+          std::log(share) - std::log1p(-share) + posterior.log_position - e.log_position + log_timing[k];
+      share = 1.0 / (1.0 + std::exp(-log_odds));
+    }
+    std::vector<GaussianComponent> mixture = std::move(posterior.components);
+    for (auto& c : mixture) c.weight *= share;
+    if (share < 1.0) {
+      for (auto c : density.components()) {
+        c.weight *= 1.0 - share;
+        mixture.push_back(std::move(c));
+      }
+    }
+    density = GaussianMixture(std::move(mixture));
+    tidy(density);
+  }
+  for (auto& c : density.components()) c = predict_component(c, options_.process_noise_q, until_s - time);
+  return density;
+}
+
+void MhtTracker::take_back_off_beam(Track& track) {
+  // Held here: the track lets go of it.
+  const EarlyUpdates latest = std::move(track.early);
+  track.early = nullptr;
+  if (!latest) return;
+  std::vector<const EarlyUpdate*> chain;  // oldest first below
+  for (const EarlyUpdate* link = latest.get(); link != nullptr; link = link->previous.get()) chain.push_back(link);
+  std::reverse(chain.begin(), chain.end());
+  // The bearings that arrived when the beam was not pointing along them are
+  // taken back.
+  std::vector<bool> kept(chain.size(), true);
+  std::vector<std::optional<BeamObservation>> readings(chain.size());
+  std::vector<double> log_timing(chain.size(), 0.0);
+  int taken_back = 0;
+  for (std::size_t k = 0; k < chain.size(); ++k) {
+    const Measurement& e = chain[k]->measurement;
+    const auto g = timed_bearing(options_.scan_timing, options_.fixed_rate_at(e.platform, e.sensor),
+                                 *chain[k]->sensor, e.pose, e.setting);
+    if (!g) continue;
+    readings[k] = BeamObservation{e.time_s, wrap_angle(e.value[0] - kPi), g->noise_std_rad * g->noise_std_rad};
+    kept[k] = track.beam.follows(*readings[k]);
+    log_timing[k] = track.beam.log_timing_factor(*readings[k], options_.scan_timing.outlier_share);
+    if (!kept[k]) ++taken_back;
+  }
+  // A track is born again only from a bearing the beam confirms and that it
+  // more likely took than not (given that it exists): a measurement the beam
+  // cannot check (TDOA) is as doubtful as the birth it would replace.
+  const auto next_start = [&](std::size_t from) {
+    std::size_t k = from;
+    while (k < chain.size() && !(kept[k] && readings[k] && chain[k]->share >= 0.5 &&
+                                 chain[k]->sensor->initiates_tracks())) {
+      ++k;
+    }
+    return k;
+  };
+  const auto born_again = [&](std::size_t from, int count) {
+    if (from >= chain.size()) return;
+    if (auto density = run_again(chain, kept, log_timing, from, track.time_s)) {
+      track.density = std::move(*density);
+      taken_back_ += count;
+    }
+  };
+  if (!kept[0]) {
+    born_again(next_start(1), taken_back);
+    return;
+  }
+  // The birth stands by the beam's gate, but it is a measurement no gate of
+  // the track chose, and under clutter most are false alarms. Where the
+  // timing factor says it is less likely the emitter's than not (below 1),
+  // it is weighed against the track run from the next measurement and
+  // predicted back to it: the odds pulse rate x likelihood x timing factor
+  // against (false-alarm rate + birth rate) / volume. Below 1 the track is
+  // that run. Where the factor is 1 or more the timing is trusted (a run from
+  // a later measurement can be worse than the track: a false alarm it took
+  // early becomes its birth).
+  if (readings[0]) {
+    const std::size_t next = next_start(1);
+    if (log_timing[0] < 0.0 && next < chain.size()) {
+      if (auto later = run_again(chain, kept, log_timing, next, track.time_s)) {
+        const EarlyUpdate& birth = *chain[0];
+        const Measurement& b = birth.measurement;
+        GaussianMixture back = *later;
+        for (auto& c : back.components()) {
+          c = retrodict_component(c, options_.process_noise_q, track.time_s - b.time_s);
+        }
+        const std::optional<BearingGeometry> bearing =
+            options_.ray_update.enabled ? birth.sensor->bearing_geometry(b.pose, b.setting) : std::nullopt;
+        const double log_position = update_components(back, b, *birth.sensor, bearing).log_position;
+        const double volume = birth.sensor->measurement_space(b.pose, b.setting).volume();
+        const double log_odds = std::log(options_.pulse_rate_at(b.platform, b.sensor)) + log_position + log_timing[0] -
+                                std::log((birth.false_alarm_rate_hz + options_.birth_rate_hz) / volume);
+        if (!(log_odds >= 0.0)) {
+          track.density = std::move(*later);
+          taken_back_ += taken_back + 1;
+          return;
+        }
+      }
+    }
+  }
+  if (taken_back > 0) born_again(0, taken_back);
 }
 
 MhtTracker::Advanced MhtTracker::advance(const TrackPtr& track, double t) const {
@@ -156,7 +333,13 @@ void MhtTracker::update(const Measurement& m, const SensorModel& sensor, double 
     t->density = *birth_density;
     t->time_s = t->last_update_s = m.time_s;
     t->confirmed = existence >= options_.existence_report_threshold;
-    t->beam = beam_after(BeamEstimate{});
+    // A track that can take its birth back on the fit of its beam keeps it out
+    // of the fit, to test it against a beam it did not shape.
+    if (options_.scan_timing.enabled && options_.scan_timing.take_back) {
+      t->early = appended(nullptr, m, sensor, false_alarm_rate_hz, 1.0, 0.0);
+    } else {
+      t->beam = beam_after(BeamEstimate{});
+    }
     return TrackPtr(std::move(t));
   };
 
@@ -165,6 +348,7 @@ void MhtTracker::update(const Measurement& m, const SensorModel& sensor, double 
   struct Detected {
     TrackPtr track;  // null: this measurement cannot come from the track
     double log_likelihood = kMinusInfinity;
+    double log_position = kMinusInfinity;  // of the position alone (no timing factor)
   };
   std::unordered_map<const Track*, Detected> detected;
   const auto advance_once = [&](const TrackPtr& t) -> const Advanced& {
@@ -195,61 +379,32 @@ void MhtTracker::update(const Measurement& m, const SensorModel& sensor, double 
         return detected.emplace(t.get(), std::move(d)).first->second;
       }
     }
-    std::vector<double> log_terms;
-    std::vector<GaussianComponent> posterior;
-    const double total_weight = t->density.total_weight();
-    const auto add = [&](const GaussianComponent& prior, const UkfUpdate& u, double pd) {
-      const double term = std::log(prior.weight) + std::log(pd) + u.log_likelihood;
-      log_terms.push_back(term);
-      posterior.push_back(u.posterior);
-      posterior.back().weight = term;  // log, normalised below
-    };
-    for (const auto& c : t->density.components()) {
-      try {
-        if (bearing && holds_receiver(c, bearing->receiver, options_.ray_update.receiver_within_std)) {
-          const double pd = sensor.detection_probability(c.mean, m.pose, m.setting);
-          if (pd > 0.0) {
-            add(c, ray_bearing_update(c, m.value[0], bearing->noise_std_rad, bearing->receiver,
-                                      options_.ray_update.rays),
-                pd);
-          }
-          ++ray_updates_;
-          continue;
-        }
-        for (const auto& piece :
-             split_for_update(c, sensor, m.pose, m.setting, split_for_weight(options_.split, c.weight / total_weight))) {
-          const double pd = sensor.detection_probability(piece.mean, m.pose, m.setting);
-          if (pd <= 0.0) continue;
-          add(piece, ukf_update(piece, m.value, sensor, m.pose, m.setting, ut_), pd);
-        }
-      } catch (const NumericalError&) {
-        // A component the sensor cannot see (sigma point at the sensor,
-        // degenerate covariance) cannot have produced the measurement; the
-        // track's other components still can.
-        ++rejected_updates_;
-      }
-    }
-    const double log_position = posterior.empty() ? kMinusInfinity : log_sum_exp(log_terms);
-    const double log_detect = log_position + log_timing;
+    Posterior posterior = update_components(t->density, m, sensor, bearing);
+    const double log_detect = posterior.log_position + log_timing;
     if (std::isfinite(log_detect)) {
-      for (auto& c : posterior) c.weight = std::exp(c.weight - log_position);
       auto updated = std::make_shared<Track>(*t);
-      updated->density = GaussianMixture(std::move(posterior));
+      updated->density = GaussianMixture(std::move(posterior.components));
       tidy(updated->density);
       updated->existence = 1.0;
       updated->confirmed = true;
       updated->last_update_s = m.time_s;
       updated->beam = beam_after(t->beam);
-      if (updated->beam.locked() && !t->beam.locked()) ++beams_fitted_;
+      if (t->early) updated->early = appended(t->early, m, sensor, false_alarm_rate_hz, 1.0, posterior.log_position);
+      if (updated->beam.locked() && !t->beam.locked()) {
+        ++beams_fitted_;
+        take_back_off_beam(*updated);
+      }
       d.track = std::move(updated);
       d.log_likelihood = log_detect;
+      d.log_position = posterior.log_position;
     }
     return detected.emplace(t.get(), std::move(d)).first->second;
   };
   // A tentative track that produced the measurement with probability p: one
   // Bernoulli, the mixture of its update (weight p) and of itself had the
   // measurement come from elsewhere.
-  const auto absorb = [&](const TrackPtr& prior, const Track& updated, double p) -> TrackPtr {
+  const auto absorb = [&](const TrackPtr& prior, const Detected& detection, double p) -> TrackPtr {
+    const Track& updated = *detection.track;
     const double existence = p + (1.0 - p) * prior->existence;
     const double updated_share = p / existence;
     // The update's components would be pruned, and the existence moves by
@@ -271,10 +426,14 @@ void MhtTracker::update(const Measurement& m, const SensorModel& sensor, double 
     out->existence = existence;
     // A confirmed track stays confirmed (and held per hypothesis).
     out->confirmed = prior->confirmed || existence >= options_.existence_report_threshold;
+    if (prior->early && updated_share >= 0.01) {
+      out->early = appended(prior->early, m, sensor, false_alarm_rate_hz, updated_share, detection.log_position);
+    }
     // The measurement is its last update if it more likely came from it than not.
     if (p >= 0.5) {
       out->last_update_s = m.time_s;
       out->beam = updated.beam;
+      if (out->beam.locked() && !prior->beam.locked()) take_back_off_beam(*out);
     }
     return out;
   };
@@ -302,7 +461,7 @@ void MhtTracker::update(const Measurement& m, const SensorModel& sensor, double 
   // same for every parent: they are read from the first.
   struct Tentative {
     TrackPtr prior;
-    const Track* updated;
+    const Detected* detection;
     double rate;  // r * pulse rate * likelihood, relative to the uniform density
   };
   std::vector<Tentative> tentative;
@@ -313,7 +472,7 @@ void MhtTracker::update(const Measurement& m, const SensorModel& sensor, double 
     const Detected& d = detect_once(t);
     if (!d.track) continue;
     const double rate = std::exp(std::log(t->existence) + std::log(pulse_rate) + d.log_likelihood - log_uniform);
-    tentative.push_back({t, d.track.get(), rate});
+    tentative.push_back({t, &d, rate});
     unexplained_total += rate;
   }
   const bool unexplained_possible = unexplained_total > 0.0;
@@ -379,7 +538,7 @@ void MhtTracker::update(const Measurement& m, const SensorModel& sensor, double 
     const double p_unexplained = std::exp(log_sum_exp(unexplained) - log_sum_exp(all));
     std::unordered_map<const Track*, TrackPtr> absorbed;
     for (const Tentative& t : tentative) {
-      TrackPtr now = absorb(t.prior, *t.updated, p_unexplained * t.rate / unexplained_total);
+      TrackPtr now = absorb(t.prior, *t.detection, p_unexplained * t.rate / unexplained_total);
       if (now != t.prior) absorbed.emplace(t.prior.get(), std::move(now));
     }
     const double birth_existence = p_unexplained * birth_existence_unexplained;
@@ -414,7 +573,7 @@ void MhtTracker::update(const Measurement& m, const SensorModel& sensor, double 
       // The sibling without it holds the track as it was (confirmed tracks
       // are not among the shared tentative ones replaced above).
       TrackPtr& held = without.tracks[u.track];
-      held = certain ? with_track.tracks[u.track] : absorb(held, *with_track.tracks[u.track], p);
+      held = certain ? with_track.tracks[u.track] : absorb(held, detected.at(held.get()), p);
       without.log_weight = log_total;
       merged_away[u.track_child] = true;
       ++merged_updates_;

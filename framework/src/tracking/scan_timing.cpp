@@ -163,6 +163,15 @@ double BeamEstimate::log_timing_factor(const BeamObservation& o, double outlier_
   return std::log((1.0 - outlier_share) * 2.0 * kPi * density + outlier_share);
 }
 
+bool BeamEstimate::follows(const BeamObservation& o) const {
+  if (!locked_) return false;
+  const double dt = o.time_s - time_s_;
+  const double variance =
+      covariance_(0, 0) + 2.0 * dt * covariance_(0, 1) + dt * dt * covariance_(1, 1) + o.variance;
+  const double r = wrap_angle(o.angle - angle_ - rate_ * dt);
+  return r * r <= 16.0 * variance;
+}
+
 BeamEstimate BeamEstimate::observed(const BeamObservation& o, double min_rate, double max_rate,
                                     const ScanTimingOptions& options) const {
   if (locked_) {
@@ -173,7 +182,7 @@ BeamEstimate BeamEstimate::observed(const BeamObservation& o, double min_rate, d
     const double innovation_variance = predicted(0, 0) + o.variance;
     const double r = wrap_angle(o.angle - angle_ - rate_ * dt);
     BeamEstimate out = *this;
-    if (r * r > 16.0 * innovation_variance) {
+    if (!follows(o)) {
       // Not the beam's: three in a row and the beam is forgotten.
       if (++out.misses_ < 3) return out;
       BeamEstimate fresh;

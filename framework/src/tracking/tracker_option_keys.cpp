@@ -148,6 +148,11 @@ std::vector<Key> declare() {
       key("scan_timing",
           Real("lock_margin", "", "a beam is taken when every other rate fits worse by this chi-square").greater_than(0.0),
           [](auto& o) -> auto& { return o.scan_timing.lock_margin; }),
+      key("scan_timing",
+          Parameter<bool>("take_back",
+                          "when a track's beam is fitted, run the track again without the bearings it took that "
+                          "arrived off the beam, and without its first one if that is more likely a false alarm"),
+          [](auto& o) -> auto& { return o.scan_timing.take_back; }),
       key("belief",
           Integer("max_components", "", "the rewards see about this many components: each target merged down to its share")
               .at_least(1)

@@ -60,17 +60,20 @@ struct PlatformSnapshot {
 // What the tracker did, over a run (MhtTracker's counters): component
 // updates along the rays from a receiver inside the component, measurements
 // one confirmed track took as a mixture instead of branching, hypotheses
-// merged into a heavier one that says the same, and emitter beams fitted.
+// merged into a heavier one that says the same, emitter beams fitted, and
+// measurements taken back from tracks when their beam was fitted (off it).
 struct TrackerCounts {
   std::int64_t ray_updates = 0;
   std::int64_t uncontested_mixtures = 0;
   std::int64_t merged_hypotheses = 0;
   std::int64_t beams_fitted = 0;
+  std::int64_t taken_back = 0;
   TrackerCounts& operator+=(const TrackerCounts& o) {
     ray_updates += o.ray_updates;
     uncontested_mixtures += o.uncontested_mixtures;
     merged_hypotheses += o.merged_hypotheses;
     beams_fitted += o.beams_fitted;
+    taken_back += o.taken_back;
     return *this;
   }
 };

@@ -31,6 +31,7 @@
 // gives the same belief as the closed loop that recorded it.
 
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include "infosched/tracking/estimator.hpp"
@@ -80,6 +81,9 @@ class MhtTracker final : public Estimator {
   // Tracks (each version once) whose emitter's beam was fitted on taking a
   // bearing (options.scan_timing) since construction.
   std::int64_t beams_fitted() const { return beams_fitted_; }
+  // Measurements taken back from tracks on the fit of their beam (those
+  // that arrived off it) since construction.
+  std::int64_t taken_back() const { return taken_back_; }
 
  private:
   struct Receiver {
@@ -95,8 +99,27 @@ class MhtTracker final : public Estimator {
     double log_likelihood = 0.0;  // of the silent interval
   };
 
+  // The components' updates by one measurement, weights normalised, and the
+  // log of their total before normalising (sum_a w_a P_D,a N(z; ...)): -inf
+  // if no component can have produced it. `bearing`: the receiver's, for the
+  // exact update of components that hold it (options.ray_update).
+  struct Posterior {
+    std::vector<GaussianComponent> components;
+    double log_position = 0.0;
+  };
+  Posterior update_components(const GaussianMixture& density, const Measurement& m, const SensorModel& sensor,
+                              const std::optional<BearingGeometry>& bearing);
   // The track predicted to t through a silent interval of the known receivers.
   Advanced advance(const TrackPtr& track, double t) const;
+  // On the fit of its beam: the track's density run again from its early
+  // updates without the bearings off the beam, if there are any (and if one
+  // that can start a track is left); the early updates are then dropped.
+  void take_back_off_beam(Track& track);
+  // The density from chain[from]'s birth and the later ones kept, at until_s
+  // (none if chain[from] cannot start one).
+  std::optional<GaussianMixture> run_again(const std::vector<const EarlyUpdate*>& chain,
+                                           const std::vector<bool>& kept, const std::vector<double>& log_timing,
+                                           std::size_t from, double until_s);
   void prune_hypotheses();
   // Normalised, pruned, merged and reduced as after every update.
   void tidy(GaussianMixture& density) const;
@@ -117,6 +140,7 @@ class MhtTracker final : public Estimator {
   std::int64_t merged_updates_ = 0;
   std::int64_t merged_hypotheses_ = 0;
   std::int64_t beams_fitted_ = 0;
+  std::int64_t taken_back_ = 0;
   // Remembers the labels reported. Mutable: naming what estimates() reports
   // does not change the belief.
   mutable TrackReport report_;

@@ -38,6 +38,9 @@ struct ScanTimingOptions {
   int lock_after = 5;             // bearings before the beam is fitted
   double outlier_share = 0.01;    // chance a pulse does not follow the fitted beam
   double lock_margin = 25.0;      // least chi-square gap to the second-best rate
+  // On the fit, the track is run again without the bearings it took off the
+  // beam (MhtTracker; early_updates.hpp).
+  bool take_back = true;
   // Ranges: tracker_option_keys.cpp (the scan_timing section).
 };
 
@@ -68,6 +71,10 @@ class BeamEstimate {
   // theta(o.time_s)); 0, var theta + o.variance) + outlier_share), which
   // averages to 1 over a scan (exactly, for a beam whose rate is known).
   double log_timing_factor(const BeamObservation& o, double outlier_share) const;
+
+  // Locked: whether the bearing lies within 4 std of the beam at its time
+  // (before or after time_s), the gate of the update below.
+  bool follows(const BeamObservation& o) const;
 
   // The estimate after the track took the bearing. Locked: a Kalman update
   // (a bearing more than 4 std off the beam is not used, and three of them in

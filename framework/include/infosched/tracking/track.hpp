@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "infosched/math/gaussian_mixture.hpp"
+#include "infosched/tracking/early_updates.hpp"
 #include "infosched/tracking/scan_timing.hpp"
 
 namespace infosched {
@@ -24,6 +25,9 @@ struct Track {
   bool confirmed = true;
   // What the bearings it took say about its emitter's beam (scan_timing.hpp).
   BeamEstimate beam;
+  // Until the beam is known, the measurements since its birth (null for a
+  // track given in the options, or once the beam is known).
+  EarlyUpdates early;
 };
 
 // Hypotheses share tracks they did not change.
