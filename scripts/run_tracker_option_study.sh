@@ -9,6 +9,7 @@
 #   branch     the defaults with uncontested_update: branch
 #   no_ray     the defaults with ray_update.enabled: false
 #   no_timing  the defaults with scan_timing.enabled: false
+#   no_take_back  the defaults with scan_timing.take_back: false
 #   RUNS=N   realisations (default 100)
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -22,6 +23,7 @@ mkdir -p docs/data
     --variant "branch=uncontested_update:branch" \
     --variant "no_ray=ray_update.enabled:false" \
     --variant "no_timing=scan_timing.enabled:false" \
+    --variant "no_take_back=scan_timing.take_back:false" \
     configs/paper/trajectory.yaml configs/stress/crossing.yaml configs/stress/mixed.yaml \
     configs/stress/low_detection.yaml configs/stress/vanishing_under_platform.yaml configs/stress/heavy_clutter.yaml
 } > docs/data/tracker_options.md
