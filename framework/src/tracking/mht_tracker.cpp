@@ -193,15 +193,15 @@ void MhtTracker::take_back_off_beam(Track& track) {
     born_again(next_start(1), taken_back);
     return;
   }
-  // The birth stands by the beam's gate, but it is a measurement no gate of
-  // the track chose, and under clutter most are false alarms. Where the
-  // timing factor says it is less likely the emitter's than not (below 1),
-  // it is weighed against the track run from the next measurement and
-  // predicted back to it: the odds pulse rate x likelihood x timing factor
-  // against (false-alarm rate + birth rate) / volume. Below 1 the track is
-  // that run. Where the factor is 1 or more the timing is trusted (a run from
-  // a later measurement can be worse than the track: a false alarm it took
-  // early becomes its birth).
+  // The birth passed the beam's gate (or is no bearing, and stands). No gate
+  // of the track chose it, and under clutter most births are false alarms.
+  // Where its timing factor says it is less likely the emitter's than not
+  // (below 1), it is weighed against the track run from the next
+  // measurement and predicted back to it: the odds pulse rate x likelihood
+  // x timing factor against (false-alarm rate + birth rate) / volume. Below
+  // 1 the track is that run. With a factor of 1 or more the timing is
+  // trusted and nothing is run (before the shares were re-weighed, such a
+  // run lost a track whose next measurement was a false alarm).
   if (readings[0]) {
     const std::size_t next = next_start(1);
     if (log_timing[0] < 0.0 && next < chain.size()) {
