@@ -30,3 +30,10 @@ PY
 mkdir -p docs/data
 /usr/bin/python3 scripts/paper_tables.py results/type_orientation results/trajectory > docs/data/paper_results.md
 echo "tables in docs/data/paper_results.md"
+# The plots docs/results.md shows.
+mkdir -p docs/img
+cp results/type_orientation/rms.png docs/img/a_rms.png
+for p in S1 S2; do cp "results/type_orientation/actions_$p.png" "docs/img/a_actions_$p.png"; done
+cp results/trajectory/rms.png docs/img/b_rms.png
+for p in random scheduled; do cp "results/trajectory/paths_$p.png" "docs/img/b_paths_$p.png"; done
+echo "plots in docs/img (a_*, b_*)"
