@@ -81,8 +81,9 @@ class MhtTracker final : public Estimator {
   // Tracks (each version once) whose emitter's beam was fitted on taking a
   // bearing (options.scan_timing) since construction.
   std::int64_t beams_fitted() const { return beams_fitted_; }
-  // Measurements taken back from tracks on the fit of their beam (those
-  // that arrived off it) since construction.
+  // Measurements taken back from tracks (each version once) on the fit of
+  // their beam (bearings off it, births weighed as false alarms) since
+  // construction.
   std::int64_t taken_back() const { return taken_back_; }
 
  private:
