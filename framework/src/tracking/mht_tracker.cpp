@@ -28,6 +28,20 @@ namespace {
 
 constexpr double kMinusInfinity = -std::numeric_limits<double>::infinity();
 
+// A Bernoulli that took a measurement with probability `share` (given that
+// it exists): its update's components weighted by share, its own by 1 - share.
+GaussianMixture taken_with_share(std::vector<GaussianComponent> updated, const GaussianMixture& prior, double share) {
+  for (auto& c : updated) c.weight *= share;
+  if (share < 1.0) {
+    updated.reserve(updated.size() + prior.size());
+    for (auto c : prior.components()) {
+      c.weight *= 1.0 - share;
+      updated.push_back(std::move(c));
+    }
+  }
+  return GaussianMixture(std::move(updated));
+}
+
 TrackerOptions validated(TrackerOptions options) {
   const std::string problem = options.validate();
   if (!problem.empty()) throw ParameterError("tracker: " + problem);
@@ -51,6 +65,14 @@ MhtTracker::MhtTracker(TrackerOptions options)
     start.tracks.push_back(std::move(t));
   }
   hypotheses_.push_back(std::move(start));
+}
+
+std::optional<BeamObservation> MhtTracker::beam_reading_of(const Measurement& m, const SensorModel& sensor) const {
+  return beam_reading(options_.scan_timing, options_.fixed_rate_at(m.platform, m.sensor), sensor, m);
+}
+
+std::optional<BearingGeometry> MhtTracker::ray_receiver(const Measurement& m, const SensorModel& sensor) const {
+  return options_.ray_update.enabled ? sensor.bearing_geometry(m.pose, m.setting) : std::nullopt;
 }
 
 MhtTracker::Posterior MhtTracker::update_components(const GaussianMixture& density, const Measurement& m,
@@ -122,9 +144,7 @@ std::optional<GaussianMixture> MhtTracker::run_again(const std::vector<const Ear
     const Measurement& m = e.measurement;
     for (auto& c : density.components()) c = predict_component(c, options_.process_noise_q, m.time_s - time);
     time = m.time_s;
-    const std::optional<BearingGeometry> bearing =
-        options_.ray_update.enabled ? e.sensor->bearing_geometry(m.pose, m.setting) : std::nullopt;
-    Posterior posterior = update_components(density, m, *e.sensor, bearing);
+    Posterior posterior = update_components(density, m, *e.sensor, ray_receiver(m, *e.sensor));
     if (!std::isfinite(posterior.log_position)) continue;
     double share = e.share;
     if (share < 1.0) {
@@ -132,15 +152,7 @@ std::optional<GaussianMixture> MhtTracker::run_again(const std::vector<const Ear
           std::log(share) - std::log1p(-share) + posterior.log_position - e.log_position + log_timing[k];
       share = 1.0 / (1.0 + std::exp(-log_odds));
     }
-    std::vector<GaussianComponent> mixture = std::move(posterior.components);
-    for (auto& c : mixture) c.weight *= share;
-    if (share < 1.0) {
-      for (auto c : density.components()) {
-        c.weight *= 1.0 - share;
-        mixture.push_back(std::move(c));
-      }
-    }
-    density = GaussianMixture(std::move(mixture));
+    density = taken_with_share(std::move(posterior.components), density, share);
     tidy(density);
   }
   for (auto& c : density.components()) c = predict_component(c, options_.process_noise_q, until_s - time);
@@ -162,11 +174,8 @@ void MhtTracker::take_back_off_beam(Track& track) {
   std::vector<double> log_timing(chain.size(), 0.0);
   int taken_back = 0;
   for (std::size_t k = 0; k < chain.size(); ++k) {
-    const Measurement& e = chain[k]->measurement;
-    const auto g = timed_bearing(options_.scan_timing, options_.fixed_rate_at(e.platform, e.sensor),
-                                 *chain[k]->sensor, e.pose, e.setting);
-    if (!g) continue;
-    readings[k] = BeamObservation{e.time_s, wrap_angle(e.value[0] - kPi), g->noise_std_rad * g->noise_std_rad};
+    readings[k] = beam_reading_of(chain[k]->measurement, *chain[k]->sensor);
+    if (!readings[k]) continue;
     kept[k] = track.beam.follows(*readings[k]);
     log_timing[k] = track.beam.log_timing_factor(*readings[k], options_.scan_timing.outlier_share);
     if (!kept[k]) ++taken_back;
@@ -212,9 +221,8 @@ void MhtTracker::take_back_off_beam(Track& track) {
         for (auto& c : back.components()) {
           c = retrodict_component(c, options_.process_noise_q, track.time_s - b.time_s);
         }
-        const std::optional<BearingGeometry> bearing =
-            options_.ray_update.enabled ? birth.sensor->bearing_geometry(b.pose, b.setting) : std::nullopt;
-        const double log_position = update_components(back, b, *birth.sensor, bearing).log_position;
+        const double log_position =
+            update_components(back, b, *birth.sensor, ray_receiver(b, *birth.sensor)).log_position;
         const double volume = birth.sensor->measurement_space(b.pose, b.setting).volume();
         const double log_odds = std::log(options_.pulse_rate_at(b.platform, b.sensor)) + log_position + log_timing[0] -
                                 std::log((birth.false_alarm_rate_hz + options_.birth_rate_hz) / volume);
@@ -294,11 +302,7 @@ void MhtTracker::update(const Measurement& m, const SensorModel& sensor, double 
   const double pulse_rate = options_.pulse_rate_at(m.platform, m.sensor);
   // The bearing's reading of an emitter's beam, where its arrival time is the
   // beam's (scan_timing.hpp).
-  std::optional<BeamObservation> beam_reading;
-  if (const auto g = timed_bearing(options_.scan_timing, options_.fixed_rate_at(m.platform, m.sensor), sensor,
-                                   m.pose, m.setting)) {
-    beam_reading = BeamObservation{m.time_s, wrap_angle(m.value[0] - kPi), g->noise_std_rad * g->noise_std_rad};
-  }
+  const std::optional<BeamObservation> beam_reading = beam_reading_of(m, sensor);
   const double min_beam_rate = options_.min_beam_rate(), max_beam_rate = options_.max_beam_rate();
   const auto beam_after = [&](const BeamEstimate& beam) {
     return beam_reading ? beam.observed(*beam_reading, min_beam_rate, max_beam_rate, options_.scan_timing) : beam;
@@ -363,8 +367,7 @@ void MhtTracker::update(const Measurement& m, const SensorModel& sensor, double 
   const bool gating = base_rate > 0.0 && options_.gate_margin > 0.0 && std::isfinite(log_gate);
   const double log_gated_below = log_unexplained + log_gate + std::log(options_.gate_margin);
   // A bearing's receiver, for the exact update of components that hold it.
-  const std::optional<BearingGeometry> bearing =
-      options_.ray_update.enabled ? sensor.bearing_geometry(m.pose, m.setting) : std::nullopt;
+  const std::optional<BearingGeometry> bearing = ray_receiver(m, sensor);
   const auto detect_once = [&](const TrackPtr& t) -> const Detected& {
     auto it = detected.find(t.get());
     if (it != detected.end()) return it->second;
@@ -410,18 +413,8 @@ void MhtTracker::update(const Measurement& m, const SensorModel& sensor, double 
     // The update's components would be pruned, and the existence moves by
     // less than that share of itself.
     if (!(updated_share >= options_.component_prune_weight)) return prior;
-    std::vector<GaussianComponent> mixture;
-    mixture.reserve(updated.density.size() + prior->density.size());
-    for (auto c : updated.density.components()) {
-      c.weight *= updated_share;
-      mixture.push_back(std::move(c));
-    }
-    for (auto c : prior->density.components()) {
-      c.weight *= 1.0 - updated_share;
-      mixture.push_back(std::move(c));
-    }
     auto out = std::make_shared<Track>(*prior);
-    out->density = GaussianMixture(std::move(mixture));
+    out->density = taken_with_share(updated.density.components(), prior->density, updated_share);
     tidy(out->density);
     out->existence = existence;
     // A confirmed track stays confirmed (and held per hypothesis).

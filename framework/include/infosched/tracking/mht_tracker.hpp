@@ -100,6 +100,12 @@ class MhtTracker final : public Estimator {
     double log_likelihood = 0.0;  // of the silent interval
   };
 
+  // The measurement's reading of its emitter's beam, where the timing applies
+  // (timed_bearing.hpp).
+  std::optional<BeamObservation> beam_reading_of(const Measurement& m, const SensorModel& sensor) const;
+  // A bearing's receiver, for the exact update of components that hold it
+  // (options.ray_update); none where that is off or the sensor is no bearing.
+  std::optional<BearingGeometry> ray_receiver(const Measurement& m, const SensorModel& sensor) const;
   // The components' updates by one measurement, weights normalised, and the
   // log of their total before normalising (sum_a w_a P_D,a N(z; ...)): -inf
   // if no component can have produced it. `bearing`: the receiver's, for the

@@ -8,6 +8,7 @@
 
 #include <optional>
 
+#include "infosched/sensing/measurement.hpp"
 #include "infosched/sensing/sensor_model.hpp"
 #include "infosched/tracking/scan_timing.hpp"
 
@@ -16,5 +17,10 @@ namespace infosched {
 std::optional<BearingGeometry> timed_bearing(const ScanTimingOptions& options, bool fixed_rate_receiver,
                                              const SensorModel& sensor, const PlatformPose& pose,
                                              const SensorSetting& setting);
+
+// The measurement's reading of its emitter's beam (the bearing turned by pi,
+// at its arrival time), where the timing applies.
+std::optional<BeamObservation> beam_reading(const ScanTimingOptions& options, bool fixed_rate_receiver,
+                                            const SensorModel& sensor, const Measurement& m);
 
 }  // namespace infosched
