@@ -305,7 +305,7 @@ TEST(ExperimentConfig, ScanTimingOptionsAreReadAndChecked) {
   const ExperimentConfig c = load_experiment_config_from_string(
       std::string(kGood) +
           "tracker:\n  scan_timing: {enabled: false, min_period_s: 1.5, max_period_s: 4, lock_after: 6, "
-          "outlier_share: 0.05, lock_margin: 16}\n",
+          "outlier_share: 0.05, lock_margin: 16, take_back: false}\n",
       "good.yaml", r);
   EXPECT_FALSE(c.tracker.scan_timing.enabled);
   EXPECT_EQ(c.tracker.scan_timing.min_period_s, 1.5);
@@ -313,6 +313,11 @@ TEST(ExperimentConfig, ScanTimingOptionsAreReadAndChecked) {
   EXPECT_EQ(c.tracker.scan_timing.lock_after, 6);
   EXPECT_EQ(c.tracker.scan_timing.outlier_share, 0.05);
   EXPECT_EQ(c.tracker.scan_timing.lock_margin, 16.0);
+  EXPECT_FALSE(c.tracker.scan_timing.take_back);
+  EXPECT_TRUE(TrackerOptions{}.scan_timing.take_back);
+  const auto take_back = error_of(std::string(kGood) + "tracker:\n  scan_timing: {take_back: sometimes}\n");
+  EXPECT_EQ(take_back.where().key_path, "tracker.scan_timing.take_back");
+  EXPECT_GT(take_back.where().line, 0);
   const auto lock = error_of(std::string(kGood) + "tracker:\n  scan_timing: {lock_after: 2}\n");
   EXPECT_EQ(lock.where().key_path, "tracker.scan_timing.lock_after");
   EXPECT_NE(lock.problem().find("[3, 8]"), std::string::npos) << lock.problem();
