@@ -148,6 +148,32 @@ TEST(TentativeTrack, AMeasurementIsItsLastUpdateOnlyIfItMoreLikelyCameFromItThan
   EXPECT_TRUE(saw_unlikely);
 }
 
+TEST(TentativeTrack, KeepsEveryMeasurementItTookForTheTakeBackHoweverSmallItsShare) {
+  // Until its beam is fitted a track keeps what it took (early_updates.hpp),
+  // to take it again on the fit; a measurement it took with a small share is
+  // kept with that share (leaving it out measured no better:
+  // docs/data/early_links_all.md). The first hand case, with the second
+  // measurement at increasing distances, at the same time (so the existence
+  // before the update is r1): p = (r' - r1) / (1 - r1), the share p / r'.
+  const LinearPositionSensor sensor(kSigma);
+  int small_shares = 0;
+  for (double d = 0.0; d <= 200.0; d += 5.0) {
+    MhtTracker tracker(hand_case_options());
+    tracker.update(position_at(0.0, 0.0, 0.0), sensor, kLambda);
+    const double r1 = tracker.hypotheses()[0].tracks[0]->existence;
+    tracker.update(position_at(0.0, d, 0.0), sensor, kLambda);
+    ASSERT_EQ(tracker.hypotheses().size(), 1u);  // the tentative track absorbed it
+    const Track& t = *tracker.hypotheses()[0].tracks[0];
+    const double p = (t.existence - r1) / (1.0 - r1);
+    if (!(p > 1e-6)) continue;  // not taken at all
+    ASSERT_TRUE(t.early) << "d = " << d;
+    EXPECT_EQ(t.early->count, 2) << "d = " << d << " m, p = " << p;
+    EXPECT_NEAR(t.early->share, p / t.existence, 1e-9 * p / t.existence) << "d = " << d;
+    if (p / t.existence < 0.01) ++small_shares;
+  }
+  EXPECT_GE(small_shares, 2);  // the case reaches small shares
+}
+
 // A hypothesis budget of 8, filled by four pairs of false alarms far apart,
 // each pair nearly as likely one target as two (0.8 : 1; 2^4 hypotheses of
 // comparable weight);

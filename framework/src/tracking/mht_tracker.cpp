@@ -419,7 +419,9 @@ void MhtTracker::update(const Measurement& m, const SensorModel& sensor, double 
     out->existence = existence;
     // A confirmed track stays confirmed (and held per hypothesis).
     out->confirmed = prior->confirmed || existence >= options_.existence_report_threshold;
-    if (prior->early && updated_share >= 0.01) {
+    // Kept whatever its share: leaving out shares below 1% measured no
+    // better (docs/data/early_links_all.md).
+    if (prior->early) {
       out->early = appended(prior->early, m, sensor, false_alarm_rate_hz, updated_share, detection.log_position);
     }
     // The measurement is its last update if it more likely came from it than not.
