@@ -107,9 +107,16 @@ py::dict load_config(const std::string& path) {
 }
 
 py::dict run(const std::string& config, int runs, int threads, long long seed, const std::string& out,
-             const std::vector<std::string>& policies, bool resume) {
+             const std::vector<std::string>& policies, bool resume, const py::dict& set) {
   cli::RunOptions o;
   o.config = config;
+  // {path: value}: a str is YAML text as on the command line; anything else
+  // is written as JSON, which YAML reads (False -> false, [1, 2], {"a": 1}).
+  const py::object dumps = py::module_::import("json").attr("dumps");
+  for (const auto& [path, value] : set) {
+    const std::string text = py::isinstance<py::str>(value) ? value.cast<std::string>() : dumps(value).cast<std::string>();
+    o.sets.push_back(py::str(path).cast<std::string>() + "=" + text);
+  }
   o.runs = runs;
   o.threads = threads;
   o.seed = seed;
@@ -208,9 +215,12 @@ PYBIND11_MODULE(infosched, m) {
         "metrics (every option by its config path)}. Raises infosched.ConfigError like validate().");
   m.def("run", &run, py::arg("config"), py::arg("runs") = 0, py::arg("threads") = 0, py::arg("seed") = -1,
         py::arg("out") = "", py::arg("policies") = std::vector<std::string>{}, py::arg("resume") = false,
+        py::arg("set") = py::dict(),
         "Run every policy of a config over Monte Carlo realisations, as `infosched run --no-plot`.\n\n"
         "runs, threads, seed: 0 / 0 / -1 take the config's. out: the output directory (default:\n"
-        "the config's output_dir), which holds the same files as the CLI's. Returns\n"
+        "the config's output_dir), which holds the same files as the CLI's. set: config values\n"
+        "changed for this run, {path: value} as `--set path=value` (a str is YAML text, anything\n"
+        "else is written as JSON); out is required with it and gets the changed config.yaml. Returns\n"
         "{out, summary (summary.json as a dict), timeseries and runs (numpy structured arrays of\n"
         "timeseries.csv and runs.csv)}. The GIL is released while it runs; Ctrl-C stops it after the\n"
         "realisations under way (KeyboardInterrupt), and resume=True carries on from their records.");

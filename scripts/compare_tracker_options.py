@@ -5,45 +5,27 @@ per config: per variant and policy the figures of issue 10 and the wall time.
     compare_tracker_options.py [--runs N] [--from-s T] [--bin BIN] [--out DIR]
         --variant NAME=KEY:VALUE,KEY:VALUE ... CONFIG...
 
-A variant's keys go under the config's `tracker:` block (a dotted key such as
-ray_update.enabled:false becomes `ray_update: {enabled: false}`); a variant
-with no keys (NAME=) runs the config as it is. --from-s sets
-metrics.average_from_s. Each run is `infosched run CONFIG --runs N
---threads 2 --no-plot` on a copy of the config in OUT (default
-results/tracker_options).
+A variant's keys are tracker options (a dotted key such as
+ray_update.enabled:false is tracker.ray_update.enabled); a variant with no
+keys (NAME=) runs the config as it is. --from-s sets metrics.average_from_s.
+Each run is `infosched run CONFIG --runs N --threads 2 --no-plot --out
+OUT/NAME_VARIANT --set tracker.KEY=VALUE ...` (OUT default
+results/tracker_options), which writes the config it ran there.
 """
 import argparse
-import collections
 import json
 import os
-import re
 import subprocess
 
 
-def variant_lines(spec):
-    sections = collections.OrderedDict()
+def variant_sets(spec, from_s):
+    sets = []
     for item in filter(None, spec.split(",")):
         key, value = item.split(":", 1)
-        section, _, name = key.rpartition(".")
-        sections.setdefault(section, []).append((name, value))
-    lines = []
-    for section, pairs in sections.items():
-        if section:
-            lines.append(f"  {section}: {{{', '.join(f'{k}: {v}' for k, v in pairs)}}}")
-        else:
-            lines.extend(f"  {k}: {v}" for k, v in pairs)
-    return lines
-
-
-def with_variant(text, lines, from_s):
-    out = []
-    for line in text.splitlines():
-        if from_s is not None and re.match(r"\s+average_from_s:", line):
-            line = re.sub(r"average_from_s:\s*[0-9.]+", f"average_from_s: {from_s}", line)
-        out.append(line)
-        if line.rstrip() == "tracker:":
-            out.extend(lines)
-    return "\n".join(out) + "\n"
+        sets += ["--set", f"tracker.{key}={value}"]
+    if from_s is not None:
+        sets += ["--set", f"metrics.average_from_s={from_s}"]
+    return sets
 
 
 def main():
@@ -59,17 +41,14 @@ def main():
     os.makedirs(args.out, exist_ok=True)
     for config in args.configs:
         name = os.path.splitext(os.path.basename(config))[0]
-        text = open(config).read()
         print(f"\n### {name} ({args.runs} realisations)\n")
         print("| variant | policy | right at end | mean NEES | RMS (m) | RMS / PCRLB (paired) | GOSPA (m) | breaks / run | wall (s) |")
         print("|---|---|---|---|---|---|---|---|---|")
         for vname, spec in variants:
-            path = os.path.join(args.out, f"{name}_{vname}.yaml")
-            with open(path, "w") as f:
-                f.write(with_variant(text, variant_lines(spec), args.from_s))
             out = os.path.join(args.out, f"{name}_{vname}")
-            subprocess.run([args.bin, "run", path, "--runs", str(args.runs), "--threads", "2", "--no-plot",
-                            "--out", out], check=True, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+            subprocess.run([args.bin, "run", config, "--runs", str(args.runs), "--threads", "2", "--no-plot",
+                            "--out", out] + variant_sets(spec, args.from_s),
+                           check=True, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
             summary = json.load(open(os.path.join(out, "summary.json")))
             for p in summary["policies"]:
                 cells = [p["final_cardinality_correct"], p["nees_mean"], p["rms_position_m"],

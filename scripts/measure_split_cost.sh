@@ -4,7 +4,7 @@
 # change), with the default tracker (pieces by each component's share of
 # its track), with every component allowed max_pieces
 # (tracker.split.pieces_by_weight: false) and with splitting off
-# (tracker.split.nonlinearity_threshold: 0), each in a copy of the config.
+# (tracker.split.nonlinearity_threshold: 0), each by `run --set`.
 # Writes docs/data/split_cost.md from the runs' summary.json. Run it on an
 # otherwise idle machine.
 set -euo pipefail
@@ -13,21 +13,15 @@ cmake --preset default > /dev/null && cmake --build --preset default -j2 > /dev/
 out=${OUT:-results/split_cost}
 runs=${RUNS:-200}
 mkdir -p "$out" docs/data
-# In the same directory as the original, so its relative paths still resolve.
-no_split=configs/paper/.trajectory_no_split.yaml
-every_piece=configs/paper/.trajectory_every_piece.yaml
-trap 'rm -f "$no_split" "$every_piece"' EXIT
-sed 's/^tracker:$/tracker:\n  split: {nonlinearity_threshold: 0}/' configs/paper/trajectory.yaml > "$no_split"
-sed 's/^tracker:$/tracker:\n  split: {pieces_by_weight: false}/' configs/paper/trajectory.yaml > "$every_piece"
 for policy in scheduled nlopt; do
   for variant in by_weight every_piece without; do
     case $variant in
-      by_weight) config=configs/paper/trajectory.yaml ;;
-      every_piece) config=$every_piece ;;
-      without) config=$no_split ;;
+      by_weight) change=() ;;
+      every_piece) change=(--set tracker.split.pieces_by_weight=false) ;;
+      without) change=(--set tracker.split.nonlinearity_threshold=0) ;;
     esac
-    build/default/bin/infosched run "$config" --runs "$runs" --policy "$policy" --no-plot \
-      --out "$out/${variant}_$policy" > /dev/null 2>&1
+    build/default/bin/infosched run configs/paper/trajectory.yaml "${change[@]}" --runs "$runs" --policy "$policy" \
+      --no-plot --out "$out/${variant}_$policy" > /dev/null 2>&1
   done
 done
 /usr/bin/python3 - "$out" "$runs" > docs/data/split_cost.md.partial <<'PY'

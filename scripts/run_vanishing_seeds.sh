@@ -19,14 +19,11 @@ fi
 bin=${BIN:-build/default/bin/infosched}
 out=${OUT:-results/vanishing_seeds}
 config=configs/stress/vanishing_under_platform.yaml
-mkdir -p "$out"
-no_take_back="$out/no_take_back.yaml"
-sed 's/^tracker:$/tracker:\n  scan_timing: {take_back: false}/' "$config" > "$no_take_back"
 dirs=()
 for seed in ${SEEDS:-5 6 8}; do
   "$bin" run "$config" --runs "${RUNS:-400}" --seed "$seed" --out "$out/seed_$seed" --no-plot > /dev/null
-  "$bin" run "$no_take_back" --policy renyi --runs "${RUNS:-400}" --seed "$seed" \
-    --out "$out/seed_${seed}_no_take_back" --no-plot > /dev/null
+  "$bin" run "$config" --set tracker.scan_timing.take_back=false --policy renyi --runs "${RUNS:-400}" \
+    --seed "$seed" --out "$out/seed_${seed}_no_take_back" --no-plot > /dev/null
   dirs+=("$out/seed_$seed")
 done
 "$bin" run "$config" --policy renyi --runs "${LONG:-2000}" --seed "${LONG_SEED:-11}" --out "$out/long" \

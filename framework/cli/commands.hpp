@@ -51,6 +51,10 @@ struct RunOptions {
   long long seed = -1;
   std::string out;
   std::vector<std::string> policies;  // empty: all
+  // key.path=value changes of the config (config_override.hpp); the changed
+  // config is written to out/config.yaml and run from there, so `out` is
+  // required with them.
+  std::vector<std::string> sets;
   bool plot = true;
   bool resume = false;
   bool quiet = false;  // no progress, no table on stdout (the Python module)

@@ -1,4 +1,4 @@
-// `infosched run CONFIG [--runs N] [--threads T] [--seed S] [--out DIR]`: every
+// `infosched run CONFIG [--runs N] [--threads T] [--seed S] [--out DIR] [--set k=v]`: every
 // policy of the config over N realisations on common random numbers, with the
 // tracker in the loop; summary.json, timeseries.csv and plots.
 
@@ -13,6 +13,7 @@
 #include <mutex>
 #include <sstream>
 
+#include "changed_config.hpp"
 #include "commands.hpp"
 #include "distributed_run.hpp"
 #include "infosched/config/experiment_config.hpp"
@@ -78,9 +79,38 @@ double peak_memory_mb() {
   return static_cast<double>(usage.ru_maxrss) / 1024.0;
 }
 
+// The run of the config with `o.sets` applied: written to OUT/config.yaml
+// (with what changed in its first lines), and run from that file.
+int run_changed_config(const RunOptions& o, std::filesystem::path* written_to) {
+  if (o.out.empty()) {
+    throw ParameterError("--set changes the config: give --out for its results (the config's output_dir is for the "
+                         "config as it is)");
+  }
+  std::vector<ConfigOverride> changes;
+  std::string label;
+  for (const auto& s : o.sets) {
+    const auto [path, values] = parse_sweep_option(s);
+    if (values.size() != 1) {
+      throw ParameterError("--set '" + s + "': a run takes one value (several are a sweep: infosched sweep)");
+    }
+    changes.push_back({path, values.front()});
+    label += (label.empty() ? "" : ", ") + path + "=" + values.front();
+  }
+  const PrivateConfigDir private_dir(ProcessGroup::world().rank());
+  RunOptions changed = o;
+  changed.sets.clear();
+  changed.config = write_changed_config(o.config, changes, private_dir.folder(o.out),
+                                        "# " + o.config + " with --set " + label + "\n" +
+                                            "# (written by infosched run; the same run with --resume reuses its "
+                                            "records)\n")
+                       .string();
+  return run_experiment(changed, written_to);
+}
+
 }  // namespace
 
 int run_experiment(const RunOptions& o, std::filesystem::path* written_to) {
+  if (!o.sets.empty()) return run_changed_config(o, written_to);
   const auto wall_start = std::chrono::steady_clock::now();
   LoadedExperiment loaded(o.config);
   const ExperimentConfig& config = loaded.config;
@@ -247,6 +277,10 @@ void add_run_command(CLI::App& app, Command& selected) {
   cmd->add_option("--seed", o->seed, "seed (default: the config's)")->check(CLI::NonNegativeNumber);
   cmd->add_option("--out", o->out, "output directory (default: the config's output_dir)");
   cmd->add_option("--policy", o->policies, "run only this policy (repeatable; default: all)");
+  cmd->add_option("--set", o->sets,
+                  "key.path=value: a config value changed for this run (lists by [name] or [index], e.g. "
+                  "tracker.scan_timing.take_back=false); repeatable; needs --out, where the changed config is "
+                  "written as config.yaml");
   cmd->add_flag("!--no-plot", o->plot, "skip the plots");
   cmd->add_flag("--resume", o->resume, "reuse the realisations already recorded under OUT/records");
   cmd->callback([&selected, o] { selected = [o] { return run_experiment(*o); }; });

@@ -6,7 +6,6 @@
 // first swept value. `--resume` resumes every point from its records; under
 // `mpirun -n K` each point's realisations are spread over the ranks.
 
-#include <unistd.h>
 
 #include <cmath>
 #include <fstream>
@@ -14,6 +13,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "changed_config.hpp"
 #include "commands.hpp"
 #include "infosched/config/config_override.hpp"
 #include "infosched/config/experiment_config.hpp"
@@ -38,42 +38,10 @@ struct SweepOptions {
   bool resume = false;
 };
 
-// Where a rank other than 0 of an MPI job keeps its copies of the point
-// configs (rank 0 writes DIR/point_NN/config.yaml; the others only read the
-// config and must not write the same files): a directory of its own, removed
-// when the sweep ends.
-class PrivateConfigDir {
- public:
-  explicit PrivateConfigDir(int rank) {
-    if (rank == 0) return;
-    path_ = std::filesystem::temp_directory_path() /
-            ("infosched-sweep-" + std::to_string(getpid()) + "-rank" + std::to_string(rank));
-  }
-  ~PrivateConfigDir() {
-    std::error_code ignored;
-    if (!path_.empty()) std::filesystem::remove_all(path_, ignored);
-  }
-  // The folder a point's config goes in.
-  std::filesystem::path point_folder(const std::filesystem::path& out, const std::string& point) const {
-    return (path_.empty() ? out : path_) / point;
-  }
-
- private:
-  std::filesystem::path path_;
-};
-
 std::string point_name(std::size_t i) {
   char buffer[32];
   std::snprintf(buffer, sizeof buffer, "point_%02zu", i);
   return buffer;
-}
-
-std::string read_text(const std::filesystem::path& path) {
-  std::ifstream in(path);
-  if (!in) throw ConfigError(SourceLocation{path.string(), 0, 0, ""}, "cannot be read");
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
 }
 
 // Mean and 95% half-width of a column of runs.csv for one policy.
@@ -126,7 +94,7 @@ int sweep(const SweepOptions& o) {
   std::vector<std::pair<std::string, std::vector<std::string>>> options;
   for (const auto& s : o.sets) options.push_back(parse_sweep_option(s));
   const auto points = sweep_points(options);
-  const std::string text = read_text(o.config);
+  read_text(o.config);  // an unreadable config is one error, not one per point
   const std::filesystem::path out(o.out);
   // Under MPI every rank validates every point and takes part in each
   // point's run (its realisations spread over the ranks); rank 0 alone
@@ -141,15 +109,11 @@ int sweep(const SweepOptions& o) {
   for (std::size_t i = 0; i < points.size(); ++i) {
     std::string label;
     for (const auto& p : points[i]) label += (label.empty() ? "" : ", ") + p.path + "=" + p.value;
-    const std::filesystem::path file = private_dir.point_folder(out, point_name(i)) / "config.yaml";
+    std::filesystem::path file = private_dir.folder(out, point_name(i)) / "config.yaml";
     try {
-      const std::filesystem::path config_dir = std::filesystem::path(o.config).parent_path();
-      const std::string changed =
-          apply_overrides(text, o.config, points[i], config_dir.empty() ? "." : config_dir.string());
-      std::filesystem::create_directories(file.parent_path());
-      write_file_atomically(file, "# Sweep point " + std::to_string(i) + " of " + o.config + ": " + label + "\n" +
-                                      "# (written by infosched sweep; the sweep reads the original, not this copy)\n" +
-                                      changed);
+      file = write_changed_config(o.config, points[i], file.parent_path(),
+                                  "# Sweep point " + std::to_string(i) + " of " + o.config + ": " + label + "\n" +
+                                      "# (written by infosched sweep; the sweep reads the original, not this copy)\n");
       PluginRegistry registry = default_registry();
       const ExperimentConfig config = load_experiment_config(file, registry);
       instantiate_plugins(config);

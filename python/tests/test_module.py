@@ -86,6 +86,27 @@ def test_a_run_without_out_writes_and_reads_the_configs_output_dir(tmp_path):
     assert len(result["runs"]) == 2 * 4
 
 
+def test_a_run_with_values_set_equals_the_clis_and_writes_what_ran(tmp_path):
+    py_out, cli_out = str(tmp_path / "py"), str(tmp_path / "cli")
+    changes = {"experiment.realisations": 3, "tracker.scan_timing.take_back": False,
+               "policies[S2].reward.params.alpha": 0.3}
+    result = infosched.run(PAPER_A, threads=2, seed=4, out=py_out, set=changes)
+    subprocess.run([BIN, "run", PAPER_A, "--threads", "2", "--seed", "4", "--out", cli_out, "--no-plot",
+                    "--set", "experiment.realisations=3", "--set", "tracker.scan_timing.take_back=false",
+                    "--set", "policies[S2].reward.params.alpha=0.3"], check=True, capture_output=True)
+    assert result["summary"]["runs"] == 3
+    with open(os.path.join(cli_out, "runs.csv")) as a, open(os.path.join(py_out, "runs.csv")) as b:
+        assert a.read() == b.read()
+    ran = infosched.load_config(os.path.join(py_out, "config.yaml"))
+    assert ran["tracker"]["scan_timing.take_back"] is False
+    assert ran["policies"][2]["reward"]["params"]["alpha"] == 0.3
+    with pytest.raises(infosched.ConfigError) as bad:
+        infosched.run(PAPER_A, out=str(tmp_path / "typo"), set={"trackr.max_hypotheses": 1})
+    assert bad.value.key_path == "trackr" and "did you mean 'tracker'" in bad.value.problem
+    with pytest.raises(infosched.Error, match="give --out"):
+        infosched.run(PAPER_A, set={"tracker.max_hypotheses": 10})
+
+
 def test_plugins_and_describe_match_the_cli():
     cli = json.loads(subprocess.run([BIN, "plugins", "list", "--json"], check=True, capture_output=True,
                                     text=True).stdout)

@@ -274,6 +274,26 @@ add_test(NAME cli.sweep_table
           -DCONFIG=${PROJECT_SOURCE_DIR}/configs/paper/type_orientation.yaml
           -P ${CMAKE_CURRENT_SOURCE_DIR}/sweep_table.cmake)
 
+# A run with config values changed (--set): the value takes effect (one
+# realisation where the config has more), a section the config lacks is
+# added and read as strictly as the file (a bad value and a misspelt section
+# name the written config's line), several values are a sweep, and --out is
+# required.
+set(RUN_SET_CONFIG ${PROJECT_SOURCE_DIR}/configs/paper/type_orientation.yaml)
+cli_test(run_set_takes_effect 0 "1 realisations in"
+  ARGS run ${RUN_SET_CONFIG} --set experiment.realisations=1 --set tracker.scan_timing.take_back=false
+       --out ${CMAKE_CURRENT_BINARY_DIR}/run_set --no-plot)
+cli_test(run_set_bad_value 2 "run_set_bad/config\\.yaml:[0-9]+:[0-9]+: tracker\\.scan_timing\\.take_back: "
+  ARGS run ${RUN_SET_CONFIG} --set tracker.scan_timing.take_back=maybe --out ${CMAKE_CURRENT_BINARY_DIR}/run_set_bad
+       --runs 1 --no-plot)
+cli_test(run_set_misspelt_section 2 "config\\.yaml:[0-9]+:[0-9]+: trackr: unknown key 'trackr' \\(did you mean 'tracker'\\?\\)"
+  ARGS run ${RUN_SET_CONFIG} --set trackr.max_hypotheses=1 --out ${CMAKE_CURRENT_BINARY_DIR}/run_set_typo
+       --runs 1 --no-plot)
+cli_test(run_set_several_values 2 "a run takes one value \\(several are a sweep: infosched sweep\\)"
+  ARGS run ${RUN_SET_CONFIG} --set tracker.max_hypotheses=10,20 --out ${CMAKE_CURRENT_BINARY_DIR}/run_set_two)
+cli_test(run_set_needs_out 2 "--set changes the config: give --out"
+  ARGS run ${RUN_SET_CONFIG} --set tracker.max_hypotheses=10)
+
 # A team of 16 controlled platforms and 8 targets runs end to end (issue 15).
 cli_test(run_team_m16 0 "2 realisations in" ARGS run ${PROJECT_SOURCE_DIR}/configs/scale/team_m16.yaml --runs 2
          --out ${CMAKE_CURRENT_BINARY_DIR}/team_m16 --no-plot)

@@ -1,10 +1,11 @@
-// Overrides of config values for sweeps: the --set syntax, paths through
-// mappings and lists, errors that say what the config has, the cartesian
-// product of points, and relative file paths made absolute.
+// Overrides of config values (run --set, sweep --set): the syntax, paths
+// through mappings and lists, sections added, errors that say what the config
+// has, the cartesian product of points, and relative file paths made absolute.
 
 #include "infosched/config/config_override.hpp"
 
 #include <gtest/gtest.h>
+#include <yaml-cpp/yaml.h>
 
 #include "infosched/errors.hpp"
 
@@ -39,6 +40,7 @@ TEST(ConfigOverride, ParsesValuesAndKeepsBracketedLists) {
   EXPECT_EQ(path, "policies[S1].reward.params.alpha");
   EXPECT_EQ(values, (std::vector<std::string>{"0.1", "0.3", " 0.5"}));
   EXPECT_EQ(parse_sweep_option("a.b=[1, 2],[3,4]").second, (std::vector<std::string>{"[1, 2]", "[3,4]"}));
+  EXPECT_EQ(parse_sweep_option("a.b={x: 1, y: 2},{x: 3}").second, (std::vector<std::string>{"{x: 1, y: 2}", "{x: 3}"}));
   for (const std::string bad : {"alpha", "=1", "a=", "a=1,,2"}) {
     EXPECT_THROW(parse_sweep_option(bad), ParameterError) << bad;
   }
@@ -55,8 +57,25 @@ TEST(ConfigOverride, SetsValuesThroughMappingsAndLists) {
   EXPECT_EQ(out.find("alpha: 0.5"), std::string::npos) << out;
 }
 
+TEST(ConfigOverride, AddsTheSectionsAConfigLeavesAtTheirDefaults) {
+  // tracker.scan_timing and the kl policy's reward params are not in the
+  // config: both are added, nested where the path says.
+  const std::string out = apply_overrides(kConfig, "c.yaml",
+                                          {{"tracker.scan_timing.take_back", "false"},
+                                           {"policies[S2].search.params.pieces", "{a: 1, b: [2, 3]}"}});
+  const YAML::Node root = YAML::Load(out);
+  EXPECT_FALSE(root["tracker"]["scan_timing"]["take_back"].as<bool>()) << out;
+  EXPECT_EQ(root["tracker"]["max_hypotheses"].as<int>(), 20) << out;
+  EXPECT_EQ(root["policies"][1]["search"]["params"]["pieces"]["b"][1].as<int>(), 3) << out;
+  EXPECT_EQ(root["policies"][1]["search"]["plugin"].as<std::string>(), "my_plugins/libmine.so") << out;
+  // A misspelt section is added too: the strict reader refuses it with the
+  // keys allowed there (cli.run_set_misspelt_section).
+  EXPECT_TRUE(YAML::Load(apply_overrides(kConfig, "c.yaml", {{"trackr.max_hypotheses", "1"}}))["trackr"]);
+}
+
 TEST(ConfigOverride, ABrokenPathSaysWhatTheConfigHas) {
-  EXPECT_NE(error_of({{"trackr.max_hypotheses", "1"}}).find("has no key 'trackr' (did you mean 'tracker'?)"),
+  // A list element is not made up: a missing list says what the mapping has.
+  EXPECT_NE(error_of({{"polices[S1].reward.plugin", "kl"}}).find("has no key 'polices' (did you mean 'policies'?)"),
             std::string::npos);
   EXPECT_NE(error_of({{"policies[S3].reward.plugin", "kl"}}).find("no element named 'S3'"), std::string::npos);
   EXPECT_NE(error_of({{"policies[S3].reward.plugin", "kl"}}).find("names: S1, S2"), std::string::npos);

@@ -81,8 +81,10 @@ void apply(YAML::Node& root, const ConfigOverride& o) {
         node[s.key] = YAML::Load(o.value);
         return;
       }
-      if (s.key == "params" && !s.selects) {
-        // A plugin given without parameters: its params mapping is added.
+      if (!s.selects) {
+        // A section the config leaves at its defaults (a plugin's params, a
+        // tracker option group): added. Whether the key exists at all is the
+        // strict reader's to say, with what is allowed there.
         node[s.key] = YAML::Node(YAML::NodeType::Map);
       }
     }
@@ -171,8 +173,8 @@ std::pair<std::string, std::vector<std::string>> parse_sweep_option(const std::s
   std::string current;
   int depth = 0;
   for (char c : text.substr(eq + 1)) {
-    if (c == '[') ++depth;
-    if (c == ']') --depth;
+    if (c == '[' || c == '{') ++depth;
+    if (c == ']' || c == '}') --depth;
     if (c == ',' && depth == 0) {
       values.push_back(current);
       current.clear();

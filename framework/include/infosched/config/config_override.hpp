@@ -1,12 +1,14 @@
 #pragma once
-// Changing values of an experiment config from the command line, for sweeps:
+// Changing values of an experiment config from the command line (`run --set`,
+// `sweep --set`):
 //   tracker.max_hypotheses=60
 //   policies[S2].reward.params.alpha=0.3      (a list element by its name)
 //   platforms[0].sensors[1].params.sigma_ns=6 (or by its index)
 // A path goes through mappings by key and through lists by [name] or [index];
-// its last key is set (added if the mapping lacks it, as is a missing
-// `params` mapping, so a plugin parameter left at its default can be swept).
-// The result is validated as any config.
+// its last key is set, and a key the config lacks on the way is added (a
+// plugin's `params`, `tracker.scan_timing`), so a value left at its default
+// can be set. The result is validated as any config: a misspelt key is the
+// strict reader's error, with the keys allowed there.
 
 #include <string>
 #include <utility>
@@ -19,8 +21,8 @@ struct ConfigOverride {
   std::string value;  // YAML: 0.3, true, aoa, [1, 2]
 };
 
-// "key.path=v1,v2,..." -> the path and its values (commas inside [...] do not
-// split). Throws ParameterError naming the option if it has no '=', an empty
+// "key.path=v1,v2,..." -> the path and its values (commas inside [...] or
+// {...} do not split). Throws ParameterError naming the option if it has no '=', an empty
 // path or an empty value.
 std::pair<std::string, std::vector<std::string>> parse_sweep_option(const std::string& text);
 
