@@ -1,8 +1,8 @@
 #!/usr/bin/python3
 """Where a tracker's covariance is too large or too small: NEES of the
-reported tracks by the range from the target to its nearest receiver.
+reported tracks by the range from the track to its nearest receiver.
 
-    nees_by_range.py SIMULATE_OUT [FROM_S] [MATCH_M]
+    nees_by_range.py [--by-truth] SIMULATE_OUT [FROM_S] [MATCH_M]
 
 SIMULATE_OUT is the folder of `infosched simulate CONFIG --tracks --out ...`
 (truth.csv, platforms.csv, tracks.csv). From FROM_S (default 20) on, each
@@ -11,7 +11,16 @@ reported track is paired with the nearest present target within MATCH_M
 NEES (2 for a consistent tracker), velocity NEES (2), whole-state NEES (4),
 the mean squared position error against the mean trace of the reported
 position covariance, and the mean probability of the best hypothesis.
+
+The band is the range from the track's mean to the nearest receiver: what
+the tracker knows. For a tracker whose covariance is right, NEES given
+anything it knows averages the state's dimension; given the truth's range it
+need not. With --by-truth the band is the range from the target instead,
+which under control is biased: a platform flies to the estimate, so a target
+10-25 m from it is one whose estimate is off by about that much (a band of
+the errors' tail, over-confident by selection).
 """
+import argparse
 import collections
 import csv
 import os
@@ -23,8 +32,7 @@ STATE = ("x_m", "vx_mps", "y_m", "vy_mps")
 BANDS = ((10, "< 10 m"), (25, "10-25 m"), (50, "25-50 m"), (500, "50-500 m"), (float("inf"), ">= 500 m"))
 
 
-def main(folder, from_s="20", match_m="100"):
-    from_s, match_m = float(from_s), float(match_m)
+def main(folder, from_s, match_m, by_truth):
     truth = collections.defaultdict(list)
     for r in csv.DictReader(open(os.path.join(folder, "truth.csv"))):
         truth[(r["realisation"], float(r["time_s"]))].append(np.array([float(r[k]) for k in STATE]))
@@ -42,7 +50,8 @@ def main(folder, from_s="20", match_m="100"):
         d = mean - target
         if np.hypot(d[0], d[2]) > match_m:
             continue
-        distance = min(np.hypot(p[0] - target[0], p[1] - target[2]) for p in receivers[key])
+        where = target if by_truth else mean
+        distance = min(np.hypot(p[0] - where[0], p[1] - where[2]) for p in receivers[key])
         band = next(name for limit, name in BANDS if distance < limit)
 
         def nees(idx):
@@ -50,7 +59,7 @@ def main(folder, from_s="20", match_m="100"):
 
         rows[band].append((nees([0, 2]), nees([1, 3]), nees([0, 1, 2, 3]), d[0] ** 2 + d[2] ** 2,
                            cov[0, 0] + cov[2, 2], float(r["hypothesis_probability"])))
-    print("| range to the nearest receiver | pairs | position NEES | velocity NEES | NEES | "
+    print(f"| range from the {'target' if by_truth else 'track'} to the nearest receiver | pairs | position NEES | velocity NEES | NEES | "
           "squared position error (m²) | trace of position covariance (m²) | best hypothesis' probability |")
     print("|---|---|---|---|---|---|---|---|")
     for _, name in BANDS:
@@ -62,7 +71,10 @@ def main(folder, from_s="20", match_m="100"):
 
 
 if __name__ == "__main__":
-    if len(sys.argv) < 2:
-        print(__doc__, file=sys.stderr)
-        sys.exit(2)
-    sys.exit(main(*sys.argv[1:]))
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--by-truth", action="store_true", help="band by the target's range (biased under control)")
+    parser.add_argument("folder")
+    parser.add_argument("from_s", nargs="?", type=float, default=20.0)
+    parser.add_argument("match_m", nargs="?", type=float, default=100.0)
+    args = parser.parse_args()
+    sys.exit(main(args.folder, args.from_s, args.match_m, args.by_truth))
