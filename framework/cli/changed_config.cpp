@@ -51,4 +51,26 @@ std::filesystem::path write_changed_config(const std::filesystem::path& config_f
   return file;
 }
 
+std::string config_to_read(const std::string& config_file, const std::vector<std::string>& sets,
+                           const std::string& out, const PrivateConfigDir& private_dir, const std::string& command) {
+  if (sets.empty()) return config_file;
+  if (out.empty()) {
+    throw ParameterError("--set changes the config: give --out for the results (the config's output_dir is for the "
+                         "config as it is)");
+  }
+  std::vector<ConfigOverride> changes;
+  std::string label;
+  for (const auto& s : sets) {
+    const auto [path, values] = parse_sweep_option(s);
+    if (values.size() != 1) {
+      throw ParameterError("--set '" + s + "': " + command + " takes one value (several are a sweep: infosched sweep)");
+    }
+    changes.push_back({path, values.front()});
+    label += (label.empty() ? "" : ", ") + path + "=" + values.front();
+  }
+  const std::string header = "# " + config_file + " with --set " + label + "\n# (written by infosched " + command +
+                             "; the same command reads it again)\n";
+  return write_changed_config(config_file, changes, private_dir.folder(out), header).string();
+}
+
 }  // namespace infosched::cli

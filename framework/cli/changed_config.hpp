@@ -38,4 +38,12 @@ std::filesystem::path write_changed_config(const std::filesystem::path& config_f
                                            const std::vector<ConfigOverride>& changes,
                                            const std::filesystem::path& folder, const std::string& header);
 
+// The config a command reads: `config_file` itself when `sets` is empty;
+// else `config_file` with `sets` (key.path=value, one value each) applied,
+// written by write_changed_config to OUT/config.yaml (`folder` is
+// private_dir.folder(OUT)) under a header naming `command` and the changes.
+// Throws ParameterError if `out` is empty or a --set has several values.
+std::string config_to_read(const std::string& config_file, const std::vector<std::string>& sets,
+                           const std::string& out, const PrivateConfigDir& private_dir, const std::string& command);
+
 }  // namespace infosched::cli

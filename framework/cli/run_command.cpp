@@ -79,38 +79,19 @@ double peak_memory_mb() {
   return static_cast<double>(usage.ru_maxrss) / 1024.0;
 }
 
-// The run of the config with `o.sets` applied: written to OUT/config.yaml
-// (with what changed in its first lines), and run from that file.
-int run_changed_config(const RunOptions& o, std::filesystem::path* written_to) {
-  if (o.out.empty()) {
-    throw ParameterError("--set changes the config: give --out for its results (the config's output_dir is for the "
-                         "config as it is)");
-  }
-  std::vector<ConfigOverride> changes;
-  std::string label;
-  for (const auto& s : o.sets) {
-    const auto [path, values] = parse_sweep_option(s);
-    if (values.size() != 1) {
-      throw ParameterError("--set '" + s + "': a run takes one value (several are a sweep: infosched sweep)");
-    }
-    changes.push_back({path, values.front()});
-    label += (label.empty() ? "" : ", ") + path + "=" + values.front();
-  }
-  const PrivateConfigDir private_dir(ProcessGroup::world().rank());
-  RunOptions changed = o;
-  changed.sets.clear();
-  changed.config = write_changed_config(o.config, changes, private_dir.folder(o.out),
-                                        "# " + o.config + " with --set " + label + "\n" +
-                                            "# (written by infosched run; the same run with --resume reuses its "
-                                            "records)\n")
-                       .string();
-  return run_experiment(changed, written_to);
-}
-
 }  // namespace
 
 int run_experiment(const RunOptions& o, std::filesystem::path* written_to) {
-  if (!o.sets.empty()) return run_changed_config(o, written_to);
+  if (!o.sets.empty()) {
+    // Run from the changed config, written to OUT/config.yaml: the records'
+    // fingerprint is that file's text, so --resume with the same --set
+    // carries on.
+    const PrivateConfigDir private_dir(ProcessGroup::world().rank());
+    RunOptions changed = o;
+    changed.sets.clear();
+    changed.config = config_to_read(o.config, o.sets, o.out, private_dir, "run");
+    return run_experiment(changed, written_to);
+  }
   const auto wall_start = std::chrono::steady_clock::now();
   LoadedExperiment loaded(o.config);
   const ExperimentConfig& config = loaded.config;

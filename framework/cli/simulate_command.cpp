@@ -4,6 +4,7 @@
 #include <cstdlib>
 #include <iostream>
 
+#include "changed_config.hpp"
 #include "commands.hpp"
 #include "infosched/config/experiment_config.hpp"
 #include "infosched/io/atomic_file.hpp"
@@ -23,20 +24,25 @@ struct SimulateOptions {
   std::string policy;
   int runs = 1;
   int threads = 0;  // 0: the config's
+  long long seed = -1;  // -1: the config's
+  std::vector<std::string> sets;
   bool plot = true;
   bool tracks = false;
 };
 
 int simulate(const SimulateOptions& o) {
-  const LoadedExperiment loaded(o.config);
+  const PrivateConfigDir private_dir(0);
+  const std::string config_file = config_to_read(o.config, o.sets, o.out, private_dir, "simulate");
+  const LoadedExperiment loaded(config_file);
   const ExperimentConfig& config = loaded.config;
   const Scenario& scenario = loaded.scenario;
   const std::vector<Policy>& policies = loaded.policies;
   const Policy* policy = o.policy.empty() ? &policies.front() : &find_policy(policies, o.policy, o.config);
   const int threads = o.threads > 0 ? o.threads : static_cast<int>(config.experiment.threads);
+  const std::uint64_t seed = o.seed >= 0 ? static_cast<std::uint64_t>(o.seed) : config.experiment.seed;
   const auto runs = run_realisations<SimulatedRealisation>(
       static_cast<std::size_t>(o.runs), threads, [&](std::size_t r) {
-        Truth truth(scenario, config.experiment.seed, r);
+        Truth truth(scenario, seed, r);
         if (!o.tracks) {
           RunRecord record = run_policy(scenario, truth, *policy, nullptr);
           return SimulatedRealisation{r, std::move(truth), std::move(record), {}};
@@ -85,6 +91,11 @@ void add_simulate_command(CLI::App& app, Command& selected) {
   cmd->add_option("--policy", o->policy, "policy to fly (default: the first)");
   cmd->add_option("--runs", o->runs, "realisations to simulate")->check(CLI::Range(1, 100000));
   cmd->add_option("--threads", o->threads, "threads (default: the config's)")->check(CLI::Range(1, 256));
+  cmd->add_option("--seed", o->seed, "seed (default: the config's; realisation r is run's realisation r)")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--set", o->sets,
+                  "key.path=value: a config value changed (as run --set; the changed config is written to "
+                  "OUT/config.yaml)");
   cmd->add_flag("!--no-plot", o->plot, "skip the scenario plot");
   cmd->add_flag("--tracks", o->tracks, "run the tracker in the loop and write tracks.csv");
   cmd->callback([&selected, o] { selected = [o] { return simulate(*o); }; });

@@ -11,6 +11,7 @@
 #include <iostream>
 #include <optional>
 
+#include "changed_config.hpp"
 #include "commands.hpp"
 #include "infosched/config/experiment_config.hpp"
 #include "infosched/io/associations_csv.hpp"
@@ -31,12 +32,14 @@ struct TrackOptions {
   std::string config;
   std::string measurements;
   std::string out;
+  std::vector<std::string> sets;
   bool score = false;
   bool associations = false;
 };
 
 int track(const TrackOptions& o) {
-  const LoadedExperiment loaded(o.config);
+  const PrivateConfigDir private_dir(0);
+  const LoadedExperiment loaded(config_to_read(o.config, o.sets, o.out, private_dir, "track"));
   const ExperimentConfig& config = loaded.config;
   const Scenario& scenario = loaded.scenario;
   const auto log = read_measurement_log(o.measurements, scenario);
@@ -108,6 +111,9 @@ void add_track_command(CLI::App& app, Command& selected) {
   cmd->add_option("CONFIG", o->config, "experiment config (YAML): receivers, sensors, tracker")->required();
   cmd->add_option("--measurements", o->measurements, "measurements.csv (the format of infosched simulate)")->required();
   cmd->add_option("--out", o->out, "output directory")->required();
+  cmd->add_option("--set", o->sets,
+                  "key.path=value: a config value changed, e.g. a tracker option (as run --set; the changed "
+                  "config is written to OUT/config.yaml)");
   cmd->add_flag("--score", o->score,
                 "score the tracks against the config's truth (same seed and realisations; as after simulate): "
                 "summary.json with RMS, bound, OSPA, NEES");

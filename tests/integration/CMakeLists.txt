@@ -289,10 +289,15 @@ cli_test(run_set_bad_value 2 "run_set_bad/config\\.yaml:[0-9]+:[0-9]+: tracker\\
 cli_test(run_set_misspelt_section 2 "config\\.yaml:[0-9]+:[0-9]+: trackr: unknown key 'trackr' \\(did you mean 'tracker'\\?\\)"
   ARGS run ${RUN_SET_CONFIG} --set trackr.max_hypotheses=1 --out ${CMAKE_CURRENT_BINARY_DIR}/run_set_typo
        --runs 1 --no-plot)
-cli_test(run_set_several_values 2 "a run takes one value \\(several are a sweep: infosched sweep\\)"
+cli_test(run_set_several_values 2 "run takes one value \\(several are a sweep: infosched sweep\\)"
   ARGS run ${RUN_SET_CONFIG} --set tracker.max_hypotheses=10,20 --out ${CMAKE_CURRENT_BINARY_DIR}/run_set_two)
 cli_test(run_set_needs_out 2 "--set changes the config: give --out"
   ARGS run ${RUN_SET_CONFIG} --set tracker.max_hypotheses=10)
+
+add_test(NAME cli.simulate_track_set
+  COMMAND ${CMAKE_COMMAND} -DINFOSCHED=$<TARGET_FILE:infosched> -DDIR=${CMAKE_CURRENT_BINARY_DIR}/simulate_track_set
+          -DCONFIG=${PROJECT_SOURCE_DIR}/configs/paper/trajectory.yaml
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/simulate_track_set.cmake)
 
 # A team of 16 controlled platforms and 8 targets runs end to end (issue 15).
 cli_test(run_team_m16 0 "2 realisations in" ARGS run ${PROJECT_SOURCE_DIR}/configs/scale/team_m16.yaml --runs 2
