@@ -3,6 +3,7 @@
 
 #include "infosched/math/angles.hpp"
 #include "infosched/math/unscented_transform.hpp"
+#include "infosched/tracking/ray_bearing_update.hpp"
 
 namespace {
 
@@ -30,5 +31,25 @@ void BM_UnscentedBearingPrediction(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations());
 }
 BENCHMARK(BM_UnscentedBearingPrediction);
+
+// One bearing update of one component along the rays from its receiver
+// (ray_update.rays nodes), the tracker's update where a component holds
+// its receiver: the cost against the unscented prediction above decides how
+// far out the tracker can afford it.
+void BM_RayBearingUpdate(benchmark::State& state) {
+  GaussianComponent c;
+  c.mean << 1030.0, 5.0, 1010.0, -3.0;
+  c.covariance = StateMatrix::Identity() * 4.0;
+  c.covariance(kX, kX) = c.covariance(kY, kY) = 100.0;
+  const Vector2 receiver(1000.0, 1000.0);
+  const int rays = static_cast<int>(state.range(0));
+  double bearing = 0.3;
+  for (auto _ : state) {
+    bearing += 1e-6;
+    benchmark::DoNotOptimize(ray_bearing_update(c, bearing, deg_to_rad(1.0), receiver, rays));
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_RayBearingUpdate)->Arg(16)->Arg(64);
 
 }  // namespace

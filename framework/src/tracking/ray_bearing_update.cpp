@@ -3,6 +3,7 @@
 #include <Eigen/Eigenvalues>
 #include <cmath>
 #include <limits>
+#include <unordered_map>
 #include <vector>
 
 #include "infosched/errors.hpp"
@@ -19,11 +20,20 @@ struct HermiteRule {
   Eigen::VectorXd nodes, weights;
 };
 
-HermiteRule hermite_rule(int n) {
+HermiteRule computed_hermite_rule(int n) {
   Eigen::MatrixXd jacobi = Eigen::MatrixXd::Zero(n, n);
   for (int k = 1; k < n; ++k) jacobi(k, k - 1) = jacobi(k - 1, k) = std::sqrt(static_cast<double>(k));
   const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eigen(jacobi);
   return {eigen.eigenvalues(), eigen.eigenvectors().row(0).transpose().array().square()};
+}
+
+// The rule for n nodes, computed once per thread: the eigen-decomposition
+// costs 50 times the update itself (bench: BM_RayBearingUpdate).
+const HermiteRule& hermite_rule(int n) {
+  thread_local std::unordered_map<int, HermiteRule> rules;
+  auto found = rules.find(n);
+  if (found == rules.end()) found = rules.emplace(n, computed_hermite_rule(n)).first;
+  return found->second;
 }
 
 // Along a ray: integrals over r > 0 of r^k N(r; mu, tau^2), k = 1, 2, 3,
@@ -87,7 +97,7 @@ UkfUpdate ray_bearing_update(const GaussianComponent& prior, double bearing, dou
   const Vector2 d = mean_p - receiver;
   const double c = d.dot(information * d);
 
-  const HermiteRule rule = hermite_rule(nodes);
+  const HermiteRule& rule = hermite_rule(nodes);
   std::vector<double> log_weight(static_cast<std::size_t>(nodes));
   std::vector<Vector2> direction(static_cast<std::size_t>(nodes));
   std::vector<RayMoments> along(static_cast<std::size_t>(nodes));
