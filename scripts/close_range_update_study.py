@@ -4,7 +4,7 @@ tracker's unscented update against the best a single Gaussian can do (the
 exact posterior's mean and covariance), over the joint distribution of the
 truth (drawn from the prior) and the bearing (drawn given the truth).
 
-    close_range_update_study.py [TRIALS]
+    close_range_update_study.py [TRIALS [DISTANCE_M...]]
 
 Position only (the bearing depends on position alone): prior N(m, 4.4^2 I)
 with m at a distance d from the receiver at the origin, bearing noise 1 deg,
@@ -14,8 +14,10 @@ velocity points sit at the mean's position: weight 0.6 at the mean, 0.1 at
 +-sqrt(5) sigma along each axis). The exact moments integrate the posterior
 along the rays from the receiver: the bearing fixes the ray up to its noise,
 and the prior restricted to a ray, times the polar Jacobian r, is integrated
-on a grid in r. Prints, per distance, the mean NEES (2 for a consistent
-update), the mean squared error and the mean trace of the covariance.
+on a grid in r. Prints, per distance (default 3, 5, 10, 25 and 100 m; in
+prior standard deviations as well, the tracker's ray_update.receiver_within_std
+scale), the mean NEES (2 for a consistent update), the mean squared error
+and the mean trace of the covariance.
 """
 import sys
 
@@ -58,12 +60,12 @@ def exact_moments(m, p, z, rng, rays=400, steps=400):
     return mean, second - np.outer(mean, mean)
 
 
-def main(trials="300"):
+def main(trials="300", *distances):
     rng = np.random.default_rng(7)
-    print("| distance to the receiver | unscented: NEES | squared error (m²) | trace (m²) "
+    print("| distance to the receiver | in prior stds | unscented: NEES | squared error (m²) | trace (m²) "
           "| exact moments: NEES | squared error (m²) | trace (m²) |")
-    print("|---|---|---|---|---|---|---|")
-    for distance in DISTANCES:
+    print("|---|---|---|---|---|---|---|---|")
+    for distance in [float(d) for d in distances] or DISTANCES:
         m, p = np.array([float(distance), 0.0]), np.eye(2) * SIGMA_POSITION**2
         rows = {"unscented": [], "exact": []}
         for _ in range(int(trials)):
@@ -73,7 +75,7 @@ def main(trials="300"):
                 e = x - mean
                 rows[name].append((e @ np.linalg.solve(cov, e), e @ e, np.trace(cov)))
         u, x = np.mean(rows["unscented"], 0), np.mean(rows["exact"], 0)
-        print(f"| {distance} m | {u[0]:.2f} | {u[1]:.1f} | {u[2]:.1f} | {x[0]:.2f} | {x[1]:.1f} | {x[2]:.1f} |")
+        print(f"| {distance:g} m | {distance / SIGMA_POSITION:.1f} | {u[0]:.2f} | {u[1]:.1f} | {u[2]:.1f} | {x[0]:.2f} | {x[1]:.1f} | {x[2]:.1f} |")
     return 0
 
 

@@ -2,6 +2,11 @@
 """Issue 10's figures of two builds side by side, on the hard cases.
 
     scripts/compare_builds.py BASE_INFOSCHED NEW_INFOSCHED [--out DIR] [--case CONFIG:RUNS[:SEED]]...
+        [--base-set KEY=VALUE]... [--new-set KEY=VALUE]...
+
+The same binary twice with --new-set (or --base-set) compares config options
+instead of builds: each is passed to every run as `--set KEY=VALUE`, e.g.
+--new-set tracker.ray_update.receiver_within_std=6.
 
 Each binary runs with the core library and plugins of its own build tree
 (LD_LIBRARY_PATH is set to its ../lib), so build the commit before a change
@@ -36,8 +41,10 @@ DEFAULT_CASES = [
 ]
 
 
-def run(binary, config, runs, seed, out):
+def run(binary, config, runs, seed, out, sets):
     command = [binary, "run", config, "--runs", str(runs), "--no-plot", "--out", out]
+    for change in sets:
+        command += ["--set", change]
     if seed is not None:
         command += ["--seed", str(seed)]
     # The core library next to the binary, not the one its run path names:
@@ -69,6 +76,8 @@ def main():
     parser.add_argument("new")
     parser.add_argument("--out", default="results/compare_builds")
     parser.add_argument("--case", action="append", help="CONFIG:RUNS[:SEED] (default: the hard cases)")
+    parser.add_argument("--base-set", action="append", default=[], help="KEY=VALUE for the base's runs")
+    parser.add_argument("--new-set", action="append", default=[], help="KEY=VALUE for the new's runs")
     args = parser.parse_args()
     for case in args.case or DEFAULT_CASES:
         parts = case.split(":")
@@ -76,8 +85,8 @@ def main():
         seed = int(parts[2]) if len(parts) > 2 else None
         label = os.path.splitext(os.path.basename(config))[0] + (f", seed {seed}" if seed is not None else "")
         tag = label.replace(", seed ", "_seed_")
-        base, base_rows = run(args.base, config, runs, seed, os.path.join(args.out, "base", tag))
-        new, new_rows = run(args.new, config, runs, seed, os.path.join(args.out, "new", tag))
+        base, base_rows = run(args.base, config, runs, seed, os.path.join(args.out, "base", tag), args.base_set)
+        new, new_rows = run(args.new, config, runs, seed, os.path.join(args.out, "new", tag), args.new_set)
         print(f"\n### {label} ({runs} realisations; wall {base['wall_s']:.1f} -> {new['wall_s']:.1f} s)\n")
         print("| policy | RMS / PCRLB | mean NEES | RMS (m) | GOSPA (m) | right at end | MSE new − base (m², 95%) | changed |")
         print("|---|---|---|---|---|---|---|---|")
