@@ -140,9 +140,12 @@ add_test(NAME run.stand_off_kept_horizon3
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_stand_off.py ${RUN_OUT}/horizon_b horizon3 ${STAND_OFF_FLOOR_M} C1 C2)
 set_tests_properties(run.stand_off_kept_horizon3 PROPERTIES DEPENDS cli.run_horizon_b)
 # The single-observer problem, short: looking 8 steps ahead beats the myopic
-# planner (the documented run, 200 realisations: -43 +- 9% MSE).
+# planner (200 realisations: -31 +- 12% MSE). The paired differences' spread
+# (about 430 000 m^2 per realisation) needs some 75 realisations to show that
+# gain nine times in ten; 30 were enough before the ray update reached 10 std
+# and made the myopic planner's track better (RMS 741 -> 698 m).
 cli_test(run_single_observer 0 "h8 .*realisations in" ARGS run ${PROJECT_SOURCE_DIR}/configs/horizon/single_observer.yaml
-  --runs 30 --policy h1 --policy h8 --out ${RUN_OUT}/single_observer --no-plot)
+  --runs 80 --policy h1 --policy h8 --out ${RUN_OUT}/single_observer --no-plot)
 add_test(NAME run.looking_ahead_beats_myopic
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_paired_gain.py ${RUN_OUT}/single_observer h8 h1)
 set_tests_properties(run.looking_ahead_beats_myopic PROPERTIES DEPENDS cli.run_single_observer)

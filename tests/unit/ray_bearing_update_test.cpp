@@ -7,6 +7,7 @@
 
 #include <Eigen/Cholesky>
 #include <Eigen/LU>
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <vector>
@@ -45,15 +46,16 @@ struct GridPosterior {
 
 // p(z), mean and covariance of the position posterior by the trapezoid rule
 // on a polar grid about the receiver: theta over z +- 10 sigma, r over
-// [0, 60 m] (the prior's mass ends well inside).
-GridPosterior grid_posterior(const GaussianComponent& c, double z, double sigma, const Vector2& s) {
+// [0, r_max] (the prior's mass must end well inside).
+GridPosterior grid_posterior(const GaussianComponent& c, double z, double sigma, const Vector2& s,
+                             double r_max = 60.0) {
   const Vector2 m(c.mean[kX], c.mean[kY]);
   Matrix2 p;
   p << c.covariance(kX, kX), c.covariance(kX, kY), c.covariance(kY, kX), c.covariance(kY, kY);
   const Matrix2 info = p.inverse();
   const double norm = 1.0 / (2.0 * kPi * std::sqrt(p.determinant()));
   const int nt = 4001, nr = 6001;
-  const double dt = 20.0 * sigma / (nt - 1), dr = 60.0 / (nr - 1);
+  const double dt = 20.0 * sigma / (nt - 1), dr = r_max / (nr - 1);
   double mass = 0.0;
   Vector2 first = Vector2::Zero();
   Matrix2 second = Matrix2::Zero();
@@ -220,8 +222,8 @@ TEST(RayBearingUpdate, RefusesBadInput) {
 TEST(RayBearingUpdate, TheTrackerUsesItWhereAComponentHoldsADeclaredReceiver) {
   // One known target, 20 m std, with the receiver 5 m from its mean: the
   // track's posterior is the ray update of its one component. A sensor that
-  // declares no bearing geometry, a receiver outside 3 sigma, and the option
-  // off all take the unscented path.
+  // declares no bearing geometry, a receiver beyond the default reach (10
+  // sigma), and the option off all take the unscented path.
   GaussianComponent c;
   c.weight = 1.0;
   c.mean << 0.0, 1.0, 0.0, -1.0;
@@ -240,7 +242,7 @@ TEST(RayBearingUpdate, TheTrackerUsesItWhereAComponentHoldsADeclaredReceiver) {
     tracker.update(m, test::BearingSensor(sigma, 1.0, declares), 0.0);
     return std::make_pair(tracker.ray_updates(), tracker.hypotheses()[0].tracks[0]->density);
   };
-  const Vector2 inside(5.0, 0.0), outside(70.0, 0.0);
+  const Vector2 inside(5.0, 0.0), outside(250.0, 0.0);
   const auto [rays, density] = run(true, true, inside);
   EXPECT_EQ(rays, 1);
   ASSERT_EQ(density.size(), 1u);
@@ -250,6 +252,62 @@ TEST(RayBearingUpdate, TheTrackerUsesItWhereAComponentHoldsADeclaredReceiver) {
   EXPECT_EQ(run(false, true, inside).first, 0);
   EXPECT_EQ(run(true, false, inside).first, 0);
   EXPECT_EQ(run(true, true, outside).first, 0);
+}
+
+TEST(RayBearingUpdate, TheTrackersDefaultUpdateIsTheIntegratedPosteriorOutToTenStd) {
+  // One known target, position std 4.4 m (as paper B's tracks near a
+  // receiver), its receiver 3.5 to 9.5 std away along x, bearing noise 1 deg,
+  // bearings across the component. With the default reach of the ray update
+  // the track's posterior is the grid's, within 1e-4 of the posterior's std
+  // in its mean and 1e-4 in its variance (16 rays and the grid both resolve
+  // it to about 1e-8); with the earlier reach of 3 std the split unscented
+  // update there misses by 25%
+  // (scripts/close_range_update_study.py: position NEES 66 at 3 std, 6.6 at 5,
+  // 2.5 at 10 against 2).
+  GaussianComponent c;
+  c.weight = 1.0;
+  c.mean << 0.0, 1.0, 0.0, -1.0;
+  c.covariance = StateMatrix::Identity();
+  c.covariance(kX, kX) = c.covariance(kY, kY) = 4.4 * 4.4;
+  const double sigma = deg_to_rad(1.0);
+  struct Case {
+    Vector2 receiver;
+    double z;
+    GridPosterior exact;
+  };
+  std::vector<Case> cases;
+  for (const double distance_std : {3.5, 6.0, 9.5}) {
+    const Vector2 receiver(-distance_std * 4.4, 0.0);
+    for (const double across_std : {-1.5, 0.5}) {
+      const double z = std::atan2(across_std * 4.4, -receiver.x());
+      cases.push_back({receiver, z, grid_posterior(c, z, sigma, receiver, 100.0)});
+    }
+  }
+  const auto worst_miss = [&](const TrackerOptions& base) {
+    double worst = 0.0;
+    for (const Case& k : cases) {
+      TrackerOptions o = base;
+      o.birth_rate_hz = 0.0;
+      o.initial_tracks = {GaussianMixture({c})};
+      MhtTracker tracker(o);
+      Measurement m;
+      m.pose.position = k.receiver;
+      m.value = MeasurementVector::Constant(1, k.z);
+      tracker.update(m, test::BearingSensor(sigma, 1.0, true), 0.0);
+      const GaussianMixture& density = tracker.hypotheses()[0].tracks[0]->density;
+      const StateVector mean = density.mean();
+      const StateMatrix cov = density.covariance();
+      const double std = std::sqrt(k.exact.covariance.trace());
+      const double mean_miss = Vector2(mean[kX] - k.exact.mean.x(), mean[kY] - k.exact.mean.y()).norm() / std;
+      const double variance_miss = std::abs((cov(kX, kX) + cov(kY, kY)) / k.exact.covariance.trace() - 1.0);
+      worst = std::max({worst, mean_miss, variance_miss});
+    }
+    return worst;
+  };
+  EXPECT_LT(worst_miss(TrackerOptions{}), 1e-4);
+  TrackerOptions earlier;
+  earlier.ray_update.receiver_within_std = 3.0;
+  EXPECT_GT(worst_miss(earlier), 0.1);
 }
 
 TEST(RayBearingUpdate, HoldsTheReceiverWithinTheGivenMahalanobisDistance) {

@@ -25,8 +25,12 @@ namespace infosched {
 struct RayUpdateOptions {
   bool enabled = true;
   // A component holds the receiver when the receiver lies within this
-  // Mahalanobis distance of its position (in its position covariance).
-  double receiver_within_std = 3.0;
+  // Mahalanobis distance of its position (in its position covariance). Out
+  // to about 10 the split unscented update is still overconfident (position
+  // NEES 66 at 3, 6.6 at 5, 2.5 at 10 against 2); 10 against 3 in paper B,
+  // scheduled: MSE -3.0 +- 1.0 m^2 at the same run time
+  // (docs/data/ray_update_reach.md, scripts/measure_ray_update_reach.sh).
+  double receiver_within_std = 10.0;
   int rays = 16;  // Gauss-Hermite nodes over the bearing's likelihood
   // Ranges: tracker_option_keys.hpp (the ray_update section).
 };
