@@ -10,7 +10,12 @@ reported track is paired with the nearest present target within MATCH_M
 (default 100 m); per range band it prints how many pairs, the mean position
 NEES (2 for a consistent tracker), velocity NEES (2), whole-state NEES (4),
 the mean squared position error against the mean trace of the reported
-position covariance, and the mean probability of the best hypothesis.
+position covariance, and the mean probability of the best hypothesis. Its
+second table tells a covariance too small throughout from a tail: per band
+the median position NEES (1.39 for chi-square with 2 degrees of freedom),
+the share of pairs beyond chi-square's 99% point (9.21; 1% for a
+consistent tracker), and the position NEES split along and across the ray
+from the nearest receiver (each 1 when consistent).
 
 The band is the range from the track's mean to the nearest receiver: what
 the tracker knows. For a tracker whose covariance is right, NEES given
@@ -29,6 +34,7 @@ import sys
 import numpy as np
 
 STATE = ("x_m", "vx_mps", "y_m", "vy_mps")
+CHI2_2_99 = 9.21  # chi-square with 2 degrees of freedom: P(X > 9.21) = 0.01
 BANDS = ((10, "< 10 m"), (25, "10-25 m"), (50, "25-50 m"), (500, "50-500 m"), (float("inf"), ">= 500 m"))
 
 
@@ -57,8 +63,16 @@ def main(folder, from_s, match_m, by_truth):
         def nees(idx):
             return d[idx] @ np.linalg.solve(cov[np.ix_(idx, idx)], d[idx])
 
+        nearest = min(receivers[key], key=lambda p: np.hypot(p[0] - where[0], p[1] - where[2]))
+        ray = np.array([mean[0] - nearest[0], mean[2] - nearest[1]])
+        ray = ray / np.linalg.norm(ray) if np.linalg.norm(ray) > 0 else np.array([1.0, 0.0])
+        position = cov[np.ix_([0, 2], [0, 2])]
+        along, across = ray, np.array([-ray[1], ray[0]])
+        e = d[[0, 2]]
         rows[band].append((nees([0, 2]), nees([1, 3]), nees([0, 1, 2, 3]), d[0] ** 2 + d[2] ** 2,
-                           cov[0, 0] + cov[2, 2], float(r["hypothesis_probability"])))
+                           cov[0, 0] + cov[2, 2], float(r["hypothesis_probability"]),
+                           (e @ along) ** 2 / (along @ position @ along),
+                           (e @ across) ** 2 / (across @ position @ across)))
     print(f"| range from the {'target' if by_truth else 'track'} to the nearest receiver | pairs | position NEES | velocity NEES | NEES | "
           "squared position error (m²) | trace of position covariance (m²) | best hypothesis' probability |")
     print("|---|---|---|---|---|---|---|---|")
@@ -67,6 +81,15 @@ def main(folder, from_s, match_m, by_truth):
             a = np.array(rows[name])
             m = a.mean(axis=0)
             print(f"| {name} | {len(a)} | {m[0]:.2f} | {m[1]:.2f} | {m[2]:.2f} | {m[3]:.1f} | {m[4]:.1f} | {m[5]:.2f} |")
+    print()
+    print("| band | median position NEES (1.39) | beyond chi-square's 99% point (1%) | "
+          "position NEES along the ray (1) | across the ray (1) |")
+    print("|---|---|---|---|---|")
+    for _, name in BANDS:
+        if rows[name]:
+            a = np.array(rows[name])
+            print(f"| {name} | {np.median(a[:, 0]):.2f} | {100 * np.mean(a[:, 0] > CHI2_2_99):.1f}% | "
+                  f"{a[:, 6].mean():.2f} | {a[:, 7].mean():.2f} |")
     return 0
 
 
