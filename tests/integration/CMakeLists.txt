@@ -296,6 +296,12 @@ cli_test(run_set_several_values 2 "run takes one value \\(several are a sweep: i
   ARGS run ${RUN_SET_CONFIG} --set tracker.max_hypotheses=10,20 --out ${CMAKE_CURRENT_BINARY_DIR}/run_set_two)
 cli_test(run_set_needs_out 2 "--set changes the config: give --out"
   ARGS run ${RUN_SET_CONFIG} --set tracker.max_hypotheses=10)
+# The changed config of a run, changed again with --out its own folder, would
+# be written over the file being read: refused.
+cli_test(run_set_over_its_own_config 2 "run_set/config\\.yaml is the config being changed; give another output directory"
+  ARGS run ${CMAKE_CURRENT_BINARY_DIR}/run_set/config.yaml --set experiment.realisations=2
+       --out ${CMAKE_CURRENT_BINARY_DIR}/run_set --no-plot)
+set_tests_properties(cli.run_set_over_its_own_config PROPERTIES DEPENDS cli.run_set_takes_effect)
 
 add_test(NAME cli.simulate_track_set
   COMMAND ${CMAKE_COMMAND} -DINFOSCHED=$<TARGET_FILE:infosched> -DDIR=${CMAKE_CURRENT_BINARY_DIR}/simulate_track_set
