@@ -57,13 +57,13 @@ def main(folder, from_s, match_m, by_truth):
         if np.hypot(d[0], d[2]) > match_m:
             continue
         where = target if by_truth else mean
-        distance = min(np.hypot(p[0] - where[0], p[1] - where[2]) for p in receivers[key])
+        nearest = min(receivers[key], key=lambda p: np.hypot(p[0] - where[0], p[1] - where[2]))
+        distance = np.hypot(nearest[0] - where[0], nearest[1] - where[2])
         band = next(name for limit, name in BANDS if distance < limit)
 
         def nees(idx):
             return d[idx] @ np.linalg.solve(cov[np.ix_(idx, idx)], d[idx])
 
-        nearest = min(receivers[key], key=lambda p: np.hypot(p[0] - where[0], p[1] - where[2]))
         ray = np.array([mean[0] - nearest[0], mean[2] - nearest[1]])
         ray = ray / np.linalg.norm(ray) if np.linalg.norm(ray) > 0 else np.array([1.0, 0.0])
         position = cov[np.ix_([0, 2], [0, 2])]

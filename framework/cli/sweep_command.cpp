@@ -6,7 +6,6 @@
 // first swept value. `--resume` resumes every point from its records; under
 // `mpirun -n K` each point's realisations are spread over the ranks.
 
-
 #include <cmath>
 #include <fstream>
 #include <iostream>

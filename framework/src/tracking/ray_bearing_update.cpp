@@ -27,8 +27,9 @@ HermiteRule computed_hermite_rule(int n) {
   return {eigen.eigenvalues(), eigen.eigenvectors().row(0).transpose().array().square()};
 }
 
-// The rule for n nodes, computed once per thread: the eigen-decomposition
-// costs 50 times the update itself (bench: BM_RayBearingUpdate).
+// The rule for n nodes, computed once per thread: its eigen-decomposition
+// cost 9 times the rest of the update with 16 nodes, 60 times with 64
+// (bench: BM_RayBearingUpdate).
 const HermiteRule& hermite_rule(int n) {
   thread_local std::unordered_map<int, HermiteRule> rules;
   auto found = rules.find(n);
