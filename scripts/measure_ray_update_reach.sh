@@ -5,8 +5,9 @@
 # the receiver lies within 3 standard deviations of a component (the earlier
 # default) against REACHES (default "6 10"), each by `run --set
 # tracker.ray_update.receiver_within_std=R` on one build, paired per
-# realisation on the hard cases (scripts/compare_builds.py's; CASES="..." to
-# change them, e.g. CASES="configs/stress/mixed.yaml:100"). Writes
+# realisation on the hard cases (scripts/compare_builds.py's) and the
+# single-observer problem (CASES="..." to change them, e.g.
+# CASES="configs/stress/mixed.yaml:100"). Writes
 # docs/data/ray_update_reach.md. INFOSCHED=BINARY runs a build of its own
 # (e.g. a copy of build/default, so the tree can be rebuilt meanwhile).
 # Run it on an otherwise idle machine: the walls are compared.
@@ -19,8 +20,14 @@ if [ -z "$binary" ]; then
 fi
 out=${OUT:-results/ray_update_reach}
 reaches=${REACHES:-6 10}
+# compare_builds.py's hard cases, and the single-observer planner problem,
+# where the prior's near-range components hold the observer at 6-10 std.
+default_cases="configs/stress/vanishing_under_platform.yaml:400:5 configs/stress/vanishing_under_platform.yaml:400:6
+  configs/stress/vanishing_under_platform.yaml:400:8 configs/stress/heavy_clutter.yaml:400 configs/stress/mixed.yaml:100
+  configs/stress/low_detection.yaml:100 configs/stress/crossing.yaml:100 configs/paper/trajectory.yaml:200
+  configs/horizon/single_observer.yaml:200"
 case_args=()
-for c in ${CASES:-}; do case_args+=(--case "$c"); done
+for c in ${CASES:-$default_cases}; do case_args+=(--case "$c"); done
 mkdir -p docs/data
 {
   echo "One bearing update of one component, its receiver 3, 5, 6 and 10 prior stds away"
