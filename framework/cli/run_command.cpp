@@ -239,6 +239,14 @@ int run_experiment(const RunOptions& o, std::filesystem::path* written_to) {
                    s.name.c_str(), static_cast<long long>(s.rejected_updates),
                    static_cast<long long>(s.degenerate_pulses));
     }
+    if (s.nees_refused > 0 || s.tracker_counts.covariance_repairs > 0) {
+      std::fprintf(stderr,
+                   "infosched: warning: policy '%s': %lld component covariances repaired into the positive-definite "
+                   "cone and %lld estimates left out of the NEES for a covariance that is not positive definite, "
+                   "over all realisations (summary.json: tracker_counts.covariance_repairs, nees_refused)\n",
+                   s.name.c_str(), static_cast<long long>(s.tracker_counts.covariance_repairs),
+                   static_cast<long long>(s.nees_refused));
+    }
   }
   if (o.plot) {
     const int status = run_plot_script({"run", out.string()});

@@ -311,3 +311,11 @@ add_test(NAME cli.simulate_track_set
 # A team of 16 controlled platforms and 8 targets runs end to end (issue 15).
 cli_test(run_team_m16 0 "2 realisations in" ARGS run ${PROJECT_SOURCE_DIR}/configs/scale/team_m16.yaml --runs 2
          --out ${CMAKE_CURRENT_BINARY_DIR}/team_m16 --no-plot)
+
+# Published references, regenerated from their descriptions (tests/references):
+# label `reference`; each README says the published figure and where the
+# tracker stands against it.
+add_test(NAME reference.toolbox_bearings
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/../references/toolbox_bearings/check.py
+          --infosched $<TARGET_FILE:infosched> --runs 200 --rmse-at-most 0.135)
+set_tests_properties(reference.toolbox_bearings PROPERTIES LABELS reference ENVIRONMENT "INFOSCHED_PLUGIN_PATH=")

@@ -10,12 +10,15 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <string>
 #include <vector>
 
 #include "infosched/errors.hpp"
 #include "infosched/math/angles.hpp"
 #include "infosched/math/gaussian.hpp"
 #include "infosched/math/random.hpp"
+#include "infosched/math/spd.hpp"
+#include "infosched/model/constant_velocity.hpp"
 #include "infosched/tracking/mht_tracker.hpp"
 #include "infosched/tracking/ray_bearing_update.hpp"
 #include "infosched/tracking/ukf_update.hpp"
@@ -240,7 +243,7 @@ TEST(RayBearingUpdate, TheTrackerUsesItWhereAComponentHoldsADeclaredReceiver) {
     m.pose.position = receiver;
     m.value = MeasurementVector::Constant(1, 0.7);
     tracker.update(m, test::BearingSensor(sigma, 1.0, declares), 0.0);
-    return std::make_pair(tracker.ray_updates(), tracker.hypotheses()[0].tracks[0]->density);
+    return std::make_pair(tracker.counts().ray_updates, tracker.hypotheses()[0].tracks[0]->density);
   };
   const Vector2 inside(5.0, 0.0), outside(250.0, 0.0);
   const auto [rays, density] = run(true, true, inside);
@@ -308,6 +311,144 @@ TEST(RayBearingUpdate, TheTrackersDefaultUpdateIsTheIntegratedPosteriorOutToTenS
   TrackerOptions earlier;
   earlier.ray_update.receiver_within_std = 3.0;
   EXPECT_GT(worst_miss(earlier), 0.1);
+}
+
+// A component of the EKF/UKF toolbox's bearings-only demo (receivers one to
+// two units away, bearings of 0.05 rad): position std `along` on the ray from
+// the receiver and `across` it, velocity std 3 correlated 0.9 with position.
+GaussianComponent narrow_across_the_ray(const Vector2& receiver, double distance, double along, double across) {
+  const double angle = 0.4;
+  const Vector2 u(std::cos(angle), std::sin(angle)), v(-std::sin(angle), std::cos(angle));
+  Matrix2 pos = along * along * u * u.transpose() + across * across * v * v.transpose();
+  GaussianComponent c;
+  c.weight = 1.0;
+  const Vector2 mean = receiver + distance * u;
+  c.mean << mean.x(), 1.0, mean.y(), -0.5;
+  // Velocity = 0.9 * (3 / std) * position offset + independent rest: the
+  // joint covariance is SPD with a position-velocity correlation of 0.9.
+  StateMatrix p = StateMatrix::Zero();
+  const int ip[2] = {kX, kY}, iv[2] = {kVx, kVy};
+  const Matrix2 vel = 9.0 * Matrix2::Identity();
+  const Eigen::LLT<Matrix2> lp(pos);
+  const Matrix2 root_v = vel.llt().matrixL();
+  const Matrix2 cross = 0.9 * root_v * Matrix2(lp.matrixL()).transpose();
+  for (int i = 0; i < 2; ++i) {
+    for (int j = 0; j < 2; ++j) {
+      p(ip[i], ip[j]) = pos(i, j);
+      p(iv[i], iv[j]) = vel(i, j);
+      p(iv[i], ip[j]) = p(ip[j], iv[i]) = cross(i, j);
+    }
+  }
+  c.covariance = p;
+  return c;
+}
+
+TEST(RayBearingUpdate, MatchesTheIntegratedPosteriorWhereTheComponentIsNarrowAcrossTheRay) {
+  // The toolbox's regime: a receiver 1 to 2 units from a component whose
+  // spread across the ray, seen from the receiver, is 0.3 to 6 bearing stds.
+  // The likelihood's own rays step over a prior that narrow (errors of 1e-3
+  // to 1e-1); rays placed on the posterior's angle resolve it as the grid
+  // does: 1e-4 of the posterior's std in the mean and 1e-3 of its trace in
+  // the covariance (the grid's own error is about 1e-5). A needle along the
+  // ray (100 : 1, reaching half-way to the receiver) has a heavy-tailed
+  // angle that one Gaussian proposal holds to about 1e-2.
+  const Vector2 receiver(-1.0, -2.0);
+  const double sigma = 0.05;
+  struct Case {
+    double distance, across, mean_tolerance, covariance_tolerance;
+  };
+  for (const Case& k : {Case{1.0, 0.03, 1e-3, 1e-3}, Case{1.0, 0.3, 1e-4, 1e-3}, Case{2.0, 0.03, 1e-4, 1e-3},
+                        Case{2.0, 0.3, 1e-4, 1e-3}, Case{2.0, 0.003, 1e-4, 1e-3}, Case{1.0, 0.003, 2e-2, 4e-2}}) {
+    const GaussianComponent c = narrow_across_the_ray(receiver, k.distance, 0.3, k.across);
+    for (const double off : {-1.0, 0.0, 2.5}) {  // the bearing, in bearing stds from the mean's
+      const double z = 0.4 + off * sigma;
+      const UkfUpdate u = ray_bearing_update(c, z, sigma, receiver);
+      const GridPosterior g = grid_posterior(c, z, sigma, receiver, k.distance + 3.0);
+      const double std = std::sqrt(g.covariance.trace());
+      const std::string at = "distance " + std::to_string(k.distance) + " across " + std::to_string(k.across) +
+                             " off " + std::to_string(off);
+      EXPECT_NEAR(std::exp(u.log_likelihood), g.likelihood, k.mean_tolerance * g.likelihood) << at;
+      EXPECT_NEAR(u.posterior.mean[kX], g.mean.x(), k.mean_tolerance * std) << at;
+      EXPECT_NEAR(u.posterior.mean[kY], g.mean.y(), k.mean_tolerance * std) << at;
+      for (int i = 0; i < 2; ++i) {
+        for (int j = 0; j < 2; ++j) {
+          const int si = i == 0 ? kX : kY, sj = j == 0 ? kX : kY;
+          EXPECT_NEAR(u.posterior.covariance(si, sj), g.covariance(i, j), k.covariance_tolerance * g.covariance.trace())
+              << at;
+        }
+      }
+      EXPECT_TRUE(is_symmetric_positive_definite(u.posterior.covariance)) << at;
+    }
+  }
+}
+
+TEST(RayBearingUpdate, ManyRaysAgreeWithSixteen) {
+  // More rays refine the same integral: 64 and 200 agree with 16 to 1e-6 of
+  // the posterior's std. The outer nodes' weights (1e-49 at 64, far below
+  // 1e-16 at 200) must be right to their own size: the rays' importance
+  // ratios are large there.
+  const Vector2 receiver(-1.0, -2.0);
+  for (const double across : {0.03, 0.3}) {
+    const GaussianComponent c = narrow_across_the_ray(receiver, 1.5, 0.1, across);
+    const UkfUpdate sixteen = ray_bearing_update(c, 0.42, 0.05, receiver, 16);
+    const double std = std::sqrt(sixteen.posterior.covariance(kX, kX) + sixteen.posterior.covariance(kY, kY));
+    for (const int n : {64, 200}) {
+      const UkfUpdate many = ray_bearing_update(c, 0.42, 0.05, receiver, n);
+      EXPECT_NEAR(many.log_likelihood, sixteen.log_likelihood, 1e-6) << n;
+      EXPECT_LT((many.posterior.mean - sixteen.posterior.mean).norm(), 1e-6 * std) << n;
+      EXPECT_LT((many.posterior.covariance - sixteen.posterior.covariance).norm(), 1e-6 * std * std) << n;
+    }
+  }
+}
+
+TEST(RayBearingUpdate, ASequenceInTheToolboxRegimeIsConsistent) {
+  // The toolbox demo's filter (two receivers at (-1, -2) and (1, 1), bearings
+  // of 0.05 rad every 0.01 s, q = 0.1, prior diag(0.1, 10, 0.1, 10)) with
+  // every update along the rays, over 300 targets drawn from the filter's own
+  // model: after 100 steps the position NEES averages 2 (its Monte Carlo std
+  // is 2 / sqrt(300) = 0.12; the bound is 4 of them), and the error is at
+  // most the unscented filter's on the same data.
+  const Vector2 receivers[2] = {{-1.0, -2.0}, {1.0, 1.0}};
+  const double sigma = 0.05, q = 0.1, dt = 0.01;
+  const int runs = 300, steps = 100;
+  const test::BearingSensor sensor(sigma, 1.0, true);
+  const UnscentedTransform ut;
+  double nees = 0.0, ray_error = 0.0, ukf_error = 0.0;
+  for (int run = 0; run < runs; ++run) {
+    auto rng = make_keyed_generator(71, static_cast<std::uint64_t>(run));
+    GaussianComponent prior;
+    prior.weight = 1.0;
+    prior.mean = StateVector::Zero();
+    prior.covariance = StateVector(0.1, 10.0, 0.1, 10.0).asDiagonal();
+    const Eigen::Matrix4d l0 = prior.covariance.llt().matrixL();
+    StateVector e0;
+    for (int i = 0; i < 4; ++i) e0[i] = standard_normal(rng);
+    StateVector truth = prior.mean + l0 * e0;
+    GaussianComponent ray = prior, ukf = prior;
+    const Eigen::Matrix4d lq = cv_process_noise(q, dt).llt().matrixL();
+    for (int k = 0; k < steps; ++k) {
+      StateVector w;
+      for (int i = 0; i < 4; ++i) w[i] = standard_normal(rng);
+      truth = cv_transition(dt) * truth + lq * w;
+      ray = predict_component(ray, q, dt);
+      ukf = predict_component(ukf, q, dt);
+      for (const Vector2& s : receivers) {
+        const double z = wrap_angle(std::atan2(truth[kY] - s.y(), truth[kX] - s.x()) + sigma * standard_normal(rng));
+        ray = ray_bearing_update(ray, z, sigma, s).posterior;
+        PlatformPose pose;
+        pose.position = s;
+        ukf = ukf_update(ukf, MeasurementVector::Constant(1, z), sensor, pose, {}, ut).posterior;
+      }
+    }
+    const Vector2 e(ray.mean[kX] - truth[kX], ray.mean[kY] - truth[kY]);
+    Matrix2 p;
+    p << ray.covariance(kX, kX), ray.covariance(kX, kY), ray.covariance(kY, kX), ray.covariance(kY, kY);
+    nees += e.dot(p.inverse() * e) / runs;
+    ray_error += e.squaredNorm() / runs;
+    ukf_error += (Vector2(ukf.mean[kX] - truth[kX], ukf.mean[kY] - truth[kY])).squaredNorm() / runs;
+  }
+  EXPECT_NEAR(nees, 2.0, 4.0 * 2.0 / std::sqrt(static_cast<double>(runs)));
+  EXPECT_LT(ray_error, ukf_error);
 }
 
 TEST(RayBearingUpdate, HoldsTheReceiverWithinTheGivenMahalanobisDistance) {

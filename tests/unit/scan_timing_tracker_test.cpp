@@ -134,7 +134,7 @@ TEST(ScanTimingTracker, ATrackTakingBearingsAsMixturesKeepsItsBeam) {
   MhtTracker tracker(o);
   feed_pulses(tracker, sensor, 0.5);
   ASSERT_EQ(tracker.hypotheses().size(), 1u);
-  EXPECT_GT(tracker.merged_updates(), 0);
+  EXPECT_GT(tracker.counts().uncontested_mixtures, 0);
   const BeamEstimate& beam = tracker.hypotheses()[0].tracks[0]->beam;
   ASSERT_TRUE(beam.locked());
   EXPECT_NEAR(beam.rate(), kRate, 1e-3);

@@ -60,7 +60,7 @@ TrackEstimate estimate_after(const SensorModel& sensor, bool take_back, double f
     tracker.update(m, sensor, 0.5);
     last = m.time_s;
   }
-  if (taken_back) *taken_back = tracker.taken_back();
+  if (taken_back) *taken_back = tracker.counts().taken_back;
   const auto estimates = tracker.estimates(last);
   EXPECT_EQ(estimates.size(), 1u);
   return estimates.empty() ? TrackEstimate{} : estimates.front();

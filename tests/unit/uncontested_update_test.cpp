@@ -69,8 +69,8 @@ TEST(UncontestedUpdate, OneHypothesisHoldsWhatTheTwoBranchesHeld) {
   ASSERT_GT(p_track, 0.1);
   ASSERT_LT(p_track, 0.9);
   ASSERT_EQ(marginal.hypotheses().size(), 1u);
-  EXPECT_EQ(marginal.merged_updates(), 1);
-  EXPECT_EQ(branching.merged_updates(), 0);
+  EXPECT_EQ(marginal.counts().uncontested_mixtures, 1);
+  EXPECT_EQ(branching.counts().uncontested_mixtures, 0);
   const Track& track = *marginal.hypotheses()[0].tracks[0];
   EXPECT_TRUE(track.confirmed);
   EXPECT_EQ(track.density.size(), 2u);  // its update and itself
@@ -93,7 +93,7 @@ TEST(UncontestedUpdate, AMeasurementTwoTracksMayHaveProducedStillBranches) {
   marginal.update(position_at(1.0, 0.0, 0.0), sensor, 0.2);
   // The first track took it, the second did, or neither.
   EXPECT_EQ(marginal.hypotheses().size(), 3u);
-  EXPECT_EQ(marginal.merged_updates(), 0);
+  EXPECT_EQ(marginal.counts().uncontested_mixtures, 0);
 }
 
 TEST(UncontestedUpdate, ABranchingBirthKeepsTheHypothesesApart) {
@@ -105,7 +105,7 @@ TEST(UncontestedUpdate, ABranchingBirthKeepsTheHypothesesApart) {
   MhtTracker tracker(o);
   tracker.update(position_at(1.0, 45.0, 0.0), sensor, 0.0);
   EXPECT_EQ(tracker.hypotheses().size(), 2u);
-  EXPECT_EQ(tracker.merged_updates(), 0);
+  EXPECT_EQ(tracker.counts().uncontested_mixtures, 0);
 }
 
 }  // namespace

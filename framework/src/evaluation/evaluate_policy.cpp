@@ -44,8 +44,7 @@ PolicyEvaluation evaluate_policy(const Scenario& scenario, const Truth& truth, c
   }
   count_track_continuity(truth, probe.times, out);
   out.rejected_updates = tracker.rejected_updates();
-  out.tracker_counts = {tracker.ray_updates(), tracker.merged_updates(), tracker.merged_hypotheses(),
-                        tracker.beams_fitted(), tracker.taken_back()};
+  out.tracker_counts = tracker.counts();
   out.degenerate_pulses = record.degenerate_pulses;
   out.stand_off_corrections = record.stand_off_corrections;
   out.final_cardinality = out.bins.empty() ? 0 : static_cast<int>(out.bins.back().cardinality);

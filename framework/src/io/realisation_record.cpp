@@ -9,6 +9,7 @@
 
 #include "infosched/errors.hpp"
 #include "infosched/io/atomic_file.hpp"
+#include "io/tracker_counts_json.hpp"
 
 namespace infosched {
 
@@ -42,12 +43,7 @@ json to_json(const PolicyEvaluation& e) {
           {"rejected_updates", e.rejected_updates},
           {"degenerate_pulses", e.degenerate_pulses},
           {"stand_off_corrections", e.stand_off_corrections},
-          {"tracker_counts",
-           {{"ray_updates", e.tracker_counts.ray_updates},
-            {"uncontested_mixtures", e.tracker_counts.uncontested_mixtures},
-            {"merged_hypotheses", e.tracker_counts.merged_hypotheses},
-            {"beams_fitted", e.tracker_counts.beams_fitted},
-            {"taken_back", e.tracker_counts.taken_back}}},
+          {"tracker_counts", tracker_counts_json(e.tracker_counts)},
           {"platforms", platforms}};
 }
 
@@ -56,8 +52,12 @@ PolicyEvaluation from_json(const json& j) {
   for (const auto& j_bin : j.at("bins")) {
     BinMetrics b;
     std::size_t i = 0;
-    std::apply([&](auto&... field) { ((field = j_bin.at(i++).get<std::remove_cvref_t<decltype(field)>>()), ...); },
-               BinMetrics::recorded_fields(b));
+    // Fields added after a record was written are missing from its end: their defaults.
+    const auto read = [&](auto& field) {
+      if (i < j_bin.size()) field = j_bin.at(i).get<std::remove_cvref_t<decltype(field)>>();
+      ++i;
+    };
+    std::apply([&](auto&... field) { (read(field), ...); }, BinMetrics::recorded_fields(b));
     e.bins.push_back(std::move(b));
   }
   e.decision_us = j.at("decision_us").get<std::vector<double>>();
@@ -71,11 +71,7 @@ PolicyEvaluation from_json(const json& j) {
   e.stand_off_corrections = j.at("stand_off_corrections").get<int>();
   // Records written before the counters existed hold none: zero.
   if (const auto c = j.find("tracker_counts"); c != j.end()) {
-    e.tracker_counts.ray_updates = c->value("ray_updates", std::int64_t{0});
-    e.tracker_counts.uncontested_mixtures = c->value("uncontested_mixtures", std::int64_t{0});
-    e.tracker_counts.merged_hypotheses = c->value("merged_hypotheses", std::int64_t{0});
-    e.tracker_counts.beams_fitted = c->value("beams_fitted", std::int64_t{0});
-    e.tracker_counts.taken_back = c->value("taken_back", std::int64_t{0});
+    for (const auto& f : TrackerCounts::fields()) e.tracker_counts.*f.value = c->value(f.name, std::int64_t{0});
   }
   for (const auto& row : j.at("platforms")) {
     std::vector<PlatformSnapshot> bin;

@@ -7,6 +7,7 @@
 
 #include "infosched/sim/truth.hpp"
 #include "infosched/version.hpp"
+#include "io/tracker_counts_json.hpp"
 
 namespace infosched {
 
@@ -229,11 +230,8 @@ std::string summary_json(const RunDescription& run, const std::vector<PolicySumm
     p["rejected_updates"] = s.rejected_updates;
     p["degenerate_pulses"] = s.degenerate_pulses;
     p["stand_off_corrections"] = s.stand_off_corrections;
-    p["tracker_counts"] = {{"ray_updates", s.tracker_counts.ray_updates},
-                           {"uncontested_mixtures", s.tracker_counts.uncontested_mixtures},
-                           {"merged_hypotheses", s.tracker_counts.merged_hypotheses},
-                           {"beams_fitted", s.tracker_counts.beams_fitted},
-                           {"taken_back", s.tracker_counts.taken_back}};
+    p["tracker_counts"] = tracker_counts_json(s.tracker_counts);
+    p["nees_refused"] = s.nees_refused;
     p["decision_time_us"] = {{"median", number(s.decision_time_median_us)}, {"p99", number(s.decision_time_p99_us)}};
     p["cpu_s"] = number(s.cpu_s);
     p["paired_vs_" + policies.front().name] = paired_json(s.comparisons);

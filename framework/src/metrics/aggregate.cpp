@@ -175,6 +175,7 @@ PolicySummary PolicyAccumulator::summary() const {
     s.series.true_cardinality_mean.push_back(t.true_cardinality / r);
     s.series.cardinality_error.push_back(bins_[k].cardinality_error / r);
     s.series.nees_mean.push_back(t.nees_count ? t.nees / t.nees_count : kNaN);
+    s.nees_refused += t.nees_refused;
     s.series.gospa_m.push_back(t.gospa_m / r);
     s.series.gospa_localisation_m.push_back(std::pow(t.gospa_localisation / r, 1.0 / order_));
     s.series.gospa_missed.push_back(t.gospa_missed / r);

@@ -1,5 +1,6 @@
 #include "infosched/metrics/score.hpp"
 
+#include <Eigen/Cholesky>
 #include <Eigen/LU>
 #include <cmath>
 #include <limits>
@@ -65,10 +66,14 @@ BinMetrics score_estimates(const Truth& truth, double t, const std::vector<Track
     const TrackEstimate& e = estimates[paired_estimate[static_cast<std::size_t>(same_target[k])]];
     b.assigned_track[target_index[i]] = e.id;
     const StateVector error = e.mean - truth_states[i];
-    const double nees = error.dot(e.covariance.inverse() * error);
-    if (std::isfinite(nees)) {
+    // A covariance that is not one has no NEES: counted, never averaged.
+    const Eigen::LLT<StateMatrix> factor(e.covariance);
+    const double nees = factor.info() == Eigen::Success ? error.dot(factor.solve(error)) : std::numeric_limits<double>::quiet_NaN();
+    if (std::isfinite(nees) && nees >= 0.0) {
       b.nees += nees;
       ++b.nees_count;
+    } else {
+      ++b.nees_refused;
     }
   }
   return b;

@@ -86,6 +86,13 @@ MhtTracker::Posterior MhtTracker::update_components(const GaussianMixture& densi
     log_terms.push_back(term);
     out.components.push_back(u.posterior);
     out.components.back().weight = term;  // log, normalised below
+    // No covariance outside the cone goes further than the update that made
+    // it: every later step (prediction, gating, the report, the NEES) factors it.
+    StateMatrix& p = out.components.back().covariance;
+    if (!is_symmetric_positive_definite(p)) {
+      p = repaired_covariance(p, 1e-9 * std::max(1.0, p.diagonal().maxCoeff()), "posterior covariance");
+      ++counts_.covariance_repairs;
+    }
   };
   for (const auto& c : density.components()) {
     try {
@@ -95,7 +102,7 @@ MhtTracker::Posterior MhtTracker::update_components(const GaussianMixture& densi
           add(c, ray_bearing_update(c, m.value[0], bearing->noise_std_rad, bearing->receiver, options_.ray_update.rays),
               pd);
         }
-        ++ray_updates_;
+        ++counts_.ray_updates;
         continue;
       }
       for (const auto& piece :
@@ -195,7 +202,7 @@ void MhtTracker::take_back_off_beam(Track& track) {
     if (from >= chain.size()) return;
     if (auto density = run_again(chain, kept, log_timing, from, track.time_s)) {
       track.density = std::move(*density);
-      taken_back_ += count;
+      counts_.taken_back += count;
     }
   };
   if (!kept[0]) {
@@ -228,7 +235,7 @@ void MhtTracker::take_back_off_beam(Track& track) {
                                 std::log((birth.false_alarm_rate_hz + options_.birth_rate_hz) / volume);
         if (!(log_odds >= 0.0)) {
           track.density = std::move(*later);
-          taken_back_ += taken_back + 1;
+          counts_.taken_back += taken_back + 1;
           return;
         }
       }
@@ -394,7 +401,7 @@ void MhtTracker::update(const Measurement& m, const SensorModel& sensor, double 
       updated->beam = beam_after(t->beam);
       if (t->early) updated->early = appended(t->early, m, sensor, false_alarm_rate_hz, 1.0, posterior.log_position);
       if (updated->beam.locked() && !t->beam.locked()) {
-        ++beams_fitted_;
+        ++counts_.beams_fitted;
         take_back_off_beam(*updated);
       }
       d.track = std::move(updated);
@@ -571,7 +578,7 @@ void MhtTracker::update(const Measurement& m, const SensorModel& sensor, double 
       held = certain ? with_track.tracks[u.track] : absorb(held, detected.at(held.get()), p);
       without.log_weight = log_total;
       merged_away[u.track_child] = true;
-      ++merged_updates_;
+      ++counts_.uncontested_mixtures;
     }
     std::vector<Hypothesis> kept;
     kept.reserve(children.size() - uncontested.size());
@@ -606,7 +613,7 @@ void MhtTracker::prune_hypotheses() {
   for (auto& h : hypotheses_) h.log_weight -= total;
   std::stable_sort(hypotheses_.begin(), hypotheses_.end(),
                    [](const Hypothesis& a, const Hypothesis& b) { return a.log_weight > b.log_weight; });
-  merged_hypotheses_ += static_cast<std::int64_t>(merge_similar_hypotheses(
+  counts_.merged_hypotheses += static_cast<std::int64_t>(merge_similar_hypotheses(
       hypotheses_, options_.hypothesis_merge_distance, options_.hypothesis_merge_existence,
       [this](GaussianMixture& density) { tidy(density); }));
   if (hypotheses_.size() > static_cast<std::size_t>(options_.max_hypotheses)) {

@@ -14,8 +14,12 @@ namespace infosched {
 
 namespace {
 
-// Probabilists' Gauss-Hermite rule: E[f(xi)], xi ~ N(0, 1), as sum w_k f(x_k)
-// (Golub-Welsch: the nodes are the eigenvalues of the Jacobi matrix).
+// Probabilists' Gauss-Hermite rule: E[f(xi)], xi ~ N(0, 1), as sum w_k f(x_k).
+// The nodes are the eigenvalues of the Jacobi matrix (Golub-Welsch); the
+// weights are 1 / (n psi_{n-1}(x_k)^2), psi the orthonormal Hermite
+// polynomials, not the eigenvectors' squared first components: those carry
+// an absolute error of about 1e-16 even where the weight is 1e-40, and
+// the rays' importance ratios, large on the outer nodes, would multiply it.
 struct HermiteRule {
   Eigen::VectorXd nodes, weights;
 };
@@ -23,8 +27,20 @@ struct HermiteRule {
 HermiteRule computed_hermite_rule(int n) {
   Eigen::MatrixXd jacobi = Eigen::MatrixXd::Zero(n, n);
   for (int k = 1; k < n; ++k) jacobi(k, k - 1) = jacobi(k - 1, k) = std::sqrt(static_cast<double>(k));
-  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eigen(jacobi);
-  return {eigen.eigenvalues(), eigen.eigenvectors().row(0).transpose().array().square()};
+  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eigen(jacobi, Eigen::EigenvaluesOnly);
+  HermiteRule rule{eigen.eigenvalues(), Eigen::VectorXd(n)};
+  for (int i = 0; i < n; ++i) {
+    const double x = rule.nodes[i];
+    double previous = 0.0, psi = 1.0;  // psi_{k-1}, psi_k
+    for (int k = 0; k + 1 < n; ++k) {
+      const double next = (x * psi - std::sqrt(static_cast<double>(k)) * previous) / std::sqrt(k + 1.0);
+      previous = psi;
+      psi = next;
+    }
+    rule.weights[i] = 1.0 / (n * psi * psi);
+  }
+  rule.weights /= rule.weights.sum();
+  return rule;
 }
 
 // The rule for n nodes, computed once per thread: its eigen-decomposition
@@ -70,6 +86,26 @@ RayMoments ray_moments(double alpha) {
   return {log_phi + std::log(m1), m2 / m1, m3 / m1};
 }
 
+// The information (1 / variance) of the prior's angle about the receiver,
+// linearised at its mean d from the receiver, for placing the rays. Its
+// variance is widened by the spread along the ray: nearer parts of the
+// prior subtend wider angles, and a proposal narrower than the posterior
+// loses its tails. It fades to 0 (the likelihood's own nodes) as the bearing
+// leaves the prior's angle (`offset` from it), where the linearisation no
+// longer says where the posterior is (a bearing pointing away from the
+// prior reaches it only through its tail behind the receiver).
+double prior_angle_information(const Matrix2& p_pp, const Vector2& d, double sigma_rad, double offset) {
+  const double range2 = d.squaredNorm();
+  const Vector2 across(-d.y(), d.x());
+  const double across_variance = across.dot(p_pp * across);
+  if (!(range2 > 0.0) || !(across_variance > 0.0)) return 0.0;  // the receiver at the mean
+  const double along_variance = d.dot(p_pp * d) / range2;
+  const double angle_variance = across_variance / (range2 * range2) * (1.0 + 4.0 * along_variance / range2);
+  const double mismatch = std::abs(offset) / std::sqrt(sigma_rad * sigma_rad + angle_variance);
+  const double fade = mismatch <= 3.0 ? 1.0 : mismatch >= 6.0 ? 0.0 : 0.5 * (1.0 + std::cos(kPi * (mismatch - 3.0) / 3.0));
+  return fade / angle_variance;
+}
+
 Matrix2 position_block(const StateMatrix& p) {
   Matrix2 out;
   out << p(kX, kX), p(kX, kY), p(kY, kX), p(kY, kY);
@@ -92,11 +128,26 @@ UkfUpdate ray_bearing_update(const GaussianComponent& prior, double bearing, dou
     throw ParameterError("ray bearing update: the bearing must be finite and its std positive");
   }
   const Vector2 mean_p = position_of(prior.mean);
-  const auto llt = checked_cholesky(position_block(prior.covariance), "position covariance");
+  const Matrix2 p_pp = position_block(prior.covariance);
+  const auto llt = checked_cholesky(p_pp, "position covariance");
   const Matrix2 information = llt.solve(Matrix2::Identity());
   const double log_det = 2.0 * std::log(llt.matrixL()(0, 0) * llt.matrixL()(1, 1));
   const Vector2 d = mean_p - receiver;
   const double c = d.dot(information * d);
+
+  // The rays are placed where the posterior over their angle lies: the
+  // Gauss-Hermite nodes of N(theta; centre, spread^2), the product of the
+  // bearing's likelihood and the prior's angle seen from the receiver
+  // (linearised), each node weighted by likelihood x prior mass / proposal.
+  // Where the receiver is inside the spread the prior's angle is wide, the
+  // product is the likelihood and the weights are the prior masses. Where
+  // the prior is narrow across the ray (many across-ray stds from the
+  // receiver) the likelihood's own nodes would step over it.
+  const double centre_angle = bearing + wrap_angle(std::atan2(d.y(), d.x()) - bearing);
+  const double likelihood_information = 1.0 / (sigma_rad * sigma_rad);
+  const double angle_information = prior_angle_information(p_pp, d, sigma_rad, centre_angle - bearing);
+  const double spread = 1.0 / std::sqrt(likelihood_information + angle_information);
+  const double centre = spread * spread * (likelihood_information * bearing + angle_information * centre_angle);
 
   const HermiteRule& rule = hermite_rule(nodes);
   std::vector<double> log_weight(static_cast<std::size_t>(nodes));
@@ -106,7 +157,7 @@ UkfUpdate ray_bearing_update(const GaussianComponent& prior, double bearing, dou
   double largest = -std::numeric_limits<double>::infinity();
   for (int k = 0; k < nodes; ++k) {
     const auto i = static_cast<std::size_t>(k);
-    const double theta = bearing + sigma_rad * rule.nodes[k];
+    const double theta = centre + spread * rule.nodes[k];
     const Vector2 u(std::cos(theta), std::sin(theta));
     // The prior along the ray s + r u: exp(-(a r^2 - 2 b r + c) / 2) / (2 pi sqrt|P|).
     const double a = u.dot(information * u), b = u.dot(information * d);
@@ -114,10 +165,13 @@ UkfUpdate ray_bearing_update(const GaussianComponent& prior, double bearing, dou
     tau[i] = 1.0 / std::sqrt(a);
     along[i] = ray_moments(mu / tau[i]);
     direction[i] = u;
+    // log likelihood(theta) / proposal(theta); 0 where the proposal is the likelihood.
+    const double off = (theta - bearing) / sigma_rad;
+    const double log_ratio = -0.5 * off * off + 0.5 * rule.nodes[k] * rule.nodes[k] + std::log(spread / sigma_rad);
     // Prior mass along the ray with its Jacobian r: the Gaussian's constant,
     // exp(-(c - b^2/a) / 2), sqrt(2 pi) tau from the r-Gaussian, and tau m1.
-    log_weight[i] = std::log(rule.weights[k]) - std::log(2.0 * kPi) - 0.5 * log_det - 0.5 * (c - b * mu) +
-                    0.5 * std::log(2.0 * kPi) + 2.0 * std::log(tau[i]) + along[i].log_m1;
+    log_weight[i] = std::log(rule.weights[k]) + log_ratio - std::log(2.0 * kPi) - 0.5 * log_det -
+                    0.5 * (c - b * mu) + 0.5 * std::log(2.0 * kPi) + 2.0 * std::log(tau[i]) + along[i].log_m1;
     largest = std::max(largest, log_weight[i]);
   }
   if (!std::isfinite(largest)) throw NumericalError("ray bearing update: no ray carries prior mass");

@@ -91,6 +91,9 @@ struct PolicySummary {
   // (degenerate geometry), search results moved to keep the stand-off.
   std::int64_t rejected_updates = 0, degenerate_pulses = 0, stand_off_corrections = 0;
   TrackerCounts tracker_counts;  // over all realisations
+  // Paired estimates, over all realisations and bins, left out of the NEES
+  // because their covariance is not positive definite (a tracker defect).
+  std::int64_t nees_refused = 0;
   double final_cardinality_correct = 0.0;  // share of realisations
   double decision_time_median_us = 0.0;
   double decision_time_p99_us = 0.0;

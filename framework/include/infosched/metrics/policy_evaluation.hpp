@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "infosched/sim/engine.hpp"
+#include "infosched/tracking/tracker_counts.hpp"
 
 namespace infosched {
 
@@ -20,6 +21,7 @@ struct BinMetrics {
   double true_cardinality = 0.0;
   double nees = 0.0;              // sum over targets paired on the whole state (assign_states)
   int nees_count = 0;
+  int nees_refused = 0;           // paired estimates whose covariance is not positive definite
   double bound_m2 = 0.0;          // sum over present targets with a bound
   int bound_count = 0;
   double gospa_m = 0.0;           // GOSPA (alpha = 2, the OSPA cut-off and order)
@@ -46,7 +48,8 @@ struct BinMetrics {
   static auto recorded_fields(Bin& b) {
     return std::tie(b.squared_error_m2, b.assigned, b.ospa_m, b.cardinality, b.true_cardinality, b.nees,
                     b.nees_count, b.bound_m2, b.bound_count, b.gospa_m, b.gospa_localisation, b.gospa_missed,
-                    b.gospa_false, b.assigned_track, b.paired_squared_error_m2, b.paired_bound_m2, b.paired_count);
+                    b.gospa_false, b.assigned_track, b.paired_squared_error_m2, b.paired_bound_m2, b.paired_count,
+                    b.nees_refused);
   }
 };
 
@@ -55,27 +58,6 @@ struct PlatformSnapshot {
   Vector2 position = Vector2::Zero();
   int sensor = 0;
   SensorSetting setting;
-};
-
-// What the tracker did, over a run (MhtTracker's counters): component
-// updates along the rays from a receiver inside the component, measurements
-// one confirmed track took as a mixture instead of branching, hypotheses
-// merged into a heavier one that says the same, emitter beams fitted, and
-// measurements taken back from tracks when their beam was fitted (off it).
-struct TrackerCounts {
-  std::int64_t ray_updates = 0;
-  std::int64_t uncontested_mixtures = 0;
-  std::int64_t merged_hypotheses = 0;
-  std::int64_t beams_fitted = 0;
-  std::int64_t taken_back = 0;
-  TrackerCounts& operator+=(const TrackerCounts& o) {
-    ray_updates += o.ray_updates;
-    uncontested_mixtures += o.uncontested_mixtures;
-    merged_hypotheses += o.merged_hypotheses;
-    beams_fitted += o.beams_fitted;
-    taken_back += o.taken_back;
-    return *this;
-  }
 };
 
 struct PolicyEvaluation {

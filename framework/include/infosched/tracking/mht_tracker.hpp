@@ -34,6 +34,7 @@
 #include <optional>
 #include <vector>
 
+#include "infosched/tracking/tracker_counts.hpp"
 #include "infosched/tracking/estimator.hpp"
 #include "infosched/tracking/track.hpp"
 #include "infosched/tracking/track_report.hpp"
@@ -68,23 +69,8 @@ class MhtTracker final : public Estimator {
   std::int64_t rejected_updates() const { return rejected_updates_; }
   // (track, measurement) pairs the gate spared a full update.
   std::int64_t gated_updates() const { return gated_updates_; }
-  // Component updates along the rays from a bearing's receiver
-  // (options.ray_update) since construction.
-  std::int64_t ray_updates() const { return ray_updates_; }
-  // Measurements one confirmed track alone could explain that it took as a
-  // mixture instead of a hypothesis each (options.uncontested_update), since
-  // construction; one per parent hypothesis.
-  std::int64_t merged_updates() const { return merged_updates_; }
-  // Hypotheses merged into a heavier one that says the same
-  // (options.hypothesis_merge_distance) since construction.
-  std::int64_t merged_hypotheses() const { return merged_hypotheses_; }
-  // Tracks (each version once) whose emitter's beam was fitted on taking a
-  // bearing (options.scan_timing) since construction.
-  std::int64_t beams_fitted() const { return beams_fitted_; }
-  // Measurements taken back from tracks (each version once) on the fit of
-  // their beam (bearings off it, births weighed as false alarms) since
-  // construction.
-  std::int64_t taken_back() const { return taken_back_; }
+  // What the tracker did since construction (tracker_counts.hpp).
+  const TrackerCounts& counts() const { return counts_; }
 
  private:
   struct Receiver {
@@ -143,11 +129,7 @@ class MhtTracker final : public Estimator {
   int next_id_ = 0;
   std::int64_t rejected_updates_ = 0;
   std::int64_t gated_updates_ = 0;
-  std::int64_t ray_updates_ = 0;
-  std::int64_t merged_updates_ = 0;
-  std::int64_t merged_hypotheses_ = 0;
-  std::int64_t beams_fitted_ = 0;
-  std::int64_t taken_back_ = 0;
+  TrackerCounts counts_;
   // Remembers the labels reported. Mutable: naming what estimates() reports
   // does not change the belief.
   mutable TrackReport report_;
