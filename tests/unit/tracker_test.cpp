@@ -419,6 +419,30 @@ TEST(Assignment, OnTheWholeStatePairsAsManyAsTheCutOffAllows) {
   EXPECT_EQ(assign_states(std::vector<StateVector>{truth[0]}, far, 50.0)[0], -1);
 }
 
+TEST(Score, RefusesTheNeesOfACovarianceThatIsNotPositiveDefinite) {
+  // One target, one estimate 6 m off along x whose covariance has a negative
+  // velocity variance: the quadratic form along the error is positive (0.36),
+  // so a plain inverse would average it; the NEES refuses and counts it.
+  Scenario s;
+  s.duration_s = 10.0;
+  TargetSpec east;
+  east.initial_state = StateVector{0, 40, 0, 0};
+  s.targets.push_back({"east", east});
+  const Truth truth(s, 1, 0);
+  MetricOptions metrics;
+  metrics.ospa_cutoff_m = 500.0;
+  const StateMatrix indefinite = Eigen::Vector4d(100, 25, 100, -25).asDiagonal();
+  const BinMetrics bad = score_estimates(truth, 0.0, {{7, StateVector{6, 40, 0, 0}, indefinite, 1.0}}, metrics);
+  EXPECT_EQ(bad.nees_count, 0);
+  EXPECT_EQ(bad.nees_refused, 1);
+  EXPECT_EQ(bad.nees, 0.0);
+  const StateMatrix good = Eigen::Vector4d(100, 25, 100, 25).asDiagonal();
+  const BinMetrics fine = score_estimates(truth, 0.0, {{7, StateVector{6, 40, 0, 0}, good, 1.0}}, metrics);
+  EXPECT_EQ(fine.nees_count, 1);
+  EXPECT_EQ(fine.nees_refused, 0);
+  EXPECT_NEAR(fine.nees, 0.36, 1e-12);
+}
+
 TEST(Score, NeesAndTrackIdentityFollowTheWholeStateThroughACrossing) {
   // The crossing above, as one metric bin and then a second bin where the
   // targets are apart: a tracker that kept both identities shows a small NEES
