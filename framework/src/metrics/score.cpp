@@ -68,7 +68,8 @@ BinMetrics score_estimates(const Truth& truth, double t, const std::vector<Track
     const StateVector error = e.mean - truth_states[i];
     // A covariance that is not one has no NEES: counted, never averaged.
     const Eigen::LLT<StateMatrix> factor(e.covariance);
-    const double nees = factor.info() == Eigen::Success ? error.dot(factor.solve(error)) : std::numeric_limits<double>::quiet_NaN();
+    const double nees = factor.info() == Eigen::Success ? error.dot(factor.solve(error))
+                                                        : std::numeric_limits<double>::quiet_NaN();
     if (std::isfinite(nees) && nees >= 0.0) {
       b.nees += nees;
       ++b.nees_count;
