@@ -38,15 +38,17 @@ BeliefView many_components(int n) {
   return b;
 }
 
-void BM_ClosedFormComponentEvaluations(benchmark::State& state, const char* reward_name, const char* mode) {
+void BM_ClosedFormComponentEvaluations(benchmark::State& state, const char* reward_name, const char* mode,
+                                       int planned, double detection_probability) {
   const auto reward = conformance::load_reward_plugin(kPlugins + "/infosched_reward_" + reward_name + ".so",
                                                       reward_name, {{"mode", std::string(mode)}});
-  const auto aoa = conformance::load_sensor_plugin(kPlugins + "/infosched_sensor_aoa.so", "aoa");
+  const auto aoa = conformance::load_sensor_plugin(kPlugins + "/infosched_sensor_aoa.so", "aoa",
+                                                   {{"detection_probability", detection_probability}});
   const BeliefView belief = many_components(256);
-  std::vector<PlannedMeasurement> plan(2);
-  for (int j = 0; j < 2; ++j) {
+  std::vector<PlannedMeasurement> plan(static_cast<std::size_t>(planned));
+  for (int j = 0; j < planned; ++j) {
     plan[static_cast<std::size_t>(j)].model = aoa.get();
-    plan[static_cast<std::size_t>(j)].pose.position = {0.0, 500.0 * j};
+    plan[static_cast<std::size_t>(j)].pose.position = {300.0 * (j % 2), 500.0 * j};
   }
   auto rng = make_keyed_generator(1);
   for (auto _ : state) {
@@ -56,10 +58,16 @@ void BM_ClosedFormComponentEvaluations(benchmark::State& state, const char* rewa
   // One component-action pair: one component scored for one planned sensor.
   state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(belief.components.size() * plan.size()));
 }
-BENCHMARK_CAPTURE(BM_ClosedFormComponentEvaluations, renyi_separable, "renyi", "separable");
-BENCHMARK_CAPTURE(BM_ClosedFormComponentEvaluations, renyi_joint, "renyi", "joint");
-BENCHMARK_CAPTURE(BM_ClosedFormComponentEvaluations, kl_separable, "kl", "separable");
-BENCHMARK_CAPTURE(BM_ClosedFormComponentEvaluations, kl_joint, "kl", "joint");
+// Two bearings that always arrive (the paper's), then the joint reward's
+// expectation over which of 2 and 4 bearings arrive (P_D 0.85: 4 and 16 patterns).
+BENCHMARK_CAPTURE(BM_ClosedFormComponentEvaluations, renyi_separable, "renyi", "separable", 2, 1.0);
+BENCHMARK_CAPTURE(BM_ClosedFormComponentEvaluations, renyi_joint, "renyi", "joint", 2, 1.0);
+BENCHMARK_CAPTURE(BM_ClosedFormComponentEvaluations, kl_separable, "kl", "separable", 2, 1.0);
+BENCHMARK_CAPTURE(BM_ClosedFormComponentEvaluations, kl_joint, "kl", "joint", 2, 1.0);
+BENCHMARK_CAPTURE(BM_ClosedFormComponentEvaluations, renyi_joint_pd_2, "renyi", "joint", 2, 0.85);
+BENCHMARK_CAPTURE(BM_ClosedFormComponentEvaluations, renyi_separable_pd_4, "renyi", "separable", 4, 0.85);
+BENCHMARK_CAPTURE(BM_ClosedFormComponentEvaluations, renyi_joint_pd_4, "renyi", "joint", 4, 0.85);
+BENCHMARK_CAPTURE(BM_ClosedFormComponentEvaluations, kl_joint_pd_4, "kl", "joint", 4, 0.85);
 
 // The state of a decision mid-run: the tracker after `until_s` of the first
 // policy's measurements, and the platforms there.

@@ -49,35 +49,43 @@ struct GridPosterior {
 
 // p(z), mean and covariance of the position posterior by the trapezoid rule
 // on a polar grid about the receiver: theta over z +- 10 sigma, r over
-// [0, r_max] (the prior's mass must end well inside).
+// [0, r_max] (the prior's mass must end well inside) in radial_nodes steps.
+// Plain scalars in the inner loop: the suite also runs unoptimised under the
+// sanitizers, where fixed-size Eigen temporaries cost a hundredfold.
 GridPosterior grid_posterior(const GaussianComponent& c, double z, double sigma, const Vector2& s,
-                             double r_max = 60.0) {
-  const Vector2 m(c.mean[kX], c.mean[kY]);
+                             double r_max = 60.0, int radial_nodes = 6001) {
+  const double mx = c.mean[kX] - s.x(), my = c.mean[kY] - s.y();
   Matrix2 p;
   p << c.covariance(kX, kX), c.covariance(kX, kY), c.covariance(kY, kX), c.covariance(kY, kY);
   const Matrix2 info = p.inverse();
+  const double ixx = info(0, 0), ixy = info(0, 1), iyy = info(1, 1);
   const double norm = 1.0 / (2.0 * kPi * std::sqrt(p.determinant()));
-  const int nt = 4001, nr = 6001;
+  const int nt = 4001, nr = radial_nodes;
   const double dt = 20.0 * sigma / (nt - 1), dr = r_max / (nr - 1);
-  double mass = 0.0;
-  Vector2 first = Vector2::Zero();
-  Matrix2 second = Matrix2::Zero();
+  // Moments about the receiver, shifted back at the end.
+  double mass = 0.0, fx = 0.0, fy = 0.0, sxx = 0.0, sxy = 0.0, syy = 0.0;
   for (int i = 0; i < nt; ++i) {
     const double theta = z - 10.0 * sigma + i * dt;
     const double wt = (i == 0 || i == nt - 1 ? 0.5 : 1.0) * dt * std::exp(-0.5 * std::pow((theta - z) / sigma, 2)) /
                       (std::sqrt(2.0 * kPi) * sigma);
+    const double ct = std::cos(theta), st = std::sin(theta);
     for (int j = 1; j < nr; ++j) {
       const double r = j * dr;
-      const Vector2 x = s + r * Vector2(std::cos(theta), std::sin(theta));
-      const Vector2 d = x - m;
-      const double w = wt * (j == nr - 1 ? 0.5 : 1.0) * dr * r * norm * std::exp(-0.5 * d.dot(info * d));
+      const double x = r * ct, y = r * st, dx = x - mx, dy = y - my;
+      const double w = wt * (j == nr - 1 ? 0.5 : 1.0) * dr * r * norm *
+                       std::exp(-0.5 * (ixx * dx * dx + 2.0 * ixy * dx * dy + iyy * dy * dy));
       mass += w;
-      first += w * x;
-      second += w * x * x.transpose();
+      fx += w * x;
+      fy += w * y;
+      sxx += w * x * x;
+      sxy += w * x * y;
+      syy += w * y * y;
     }
   }
-  const Vector2 mean = first / mass;
-  return {mass, mean, second / mass - mean * mean.transpose()};
+  const double ex = fx / mass, ey = fy / mass;
+  Matrix2 covariance;
+  covariance << sxx / mass - ex * ex, sxy / mass - ex * ey, sxy / mass - ex * ey, syy / mass - ey * ey;
+  return {mass, s + Vector2(ex, ey), covariance};
 }
 
 TEST(RayBearingUpdate, MatchesTheIntegratedPosteriorWithTheReceiverInsideTheComponent) {
@@ -363,7 +371,7 @@ TEST(RayBearingUpdate, MatchesTheIntegratedPosteriorWhereTheComponentIsNarrowAcr
     for (const double off : {-1.0, 0.0, 2.5}) {  // the bearing, in bearing stds from the mean's
       const double z = 0.4 + off * sigma;
       const UkfUpdate u = ray_bearing_update(c, z, sigma, receiver);
-      const GridPosterior g = grid_posterior(c, z, sigma, receiver, k.distance + 3.0);
+      const GridPosterior g = grid_posterior(c, z, sigma, receiver, k.distance + 3.0, 1501);
       const double std = std::sqrt(g.covariance.trace());
       const std::string at = "distance " + std::to_string(k.distance) + " across " + std::to_string(k.across) +
                              " off " + std::to_string(off);

@@ -324,6 +324,69 @@ TEST(ClosedFormRewards, TheJointKernelOfTwoScalarSensorsMatchesTheStackedComputa
   }
 }
 
+// The same for 3 to 6 scalar measurements (the exact expectation over up to
+// 64 detection patterns, detection_patterns.hpp) against the state-space
+// computation of every pattern, component by component: bearings from the
+// test sensor and the aoa plugin, linear sensors with velocity terms, P_D
+// from 0.05 to 1, one component at the first sensor. The unscented
+// linearisation (its own loop) with linear sensors, where it is exact.
+TEST(ClosedFormRewards, TheJointRewardOfManyScalarSensorsIsTheExpectationOverEveryDetectionPattern) {
+  auto rng = make_keyed_generator(37);
+  const test::BearingSensor bearing(0.02, 0.8);
+  const MatrixSensor rare(random_h(1, rng), random_r(1, rng), 0.05), likely(random_h(1, rng), random_r(1, rng), 0.7),
+      certain(random_h(1, rng), random_r(1, rng));
+  const auto aoa = aoa_with({{"sigma_deg", 1.5}, {"detection_probability", 0.85}});
+  const BeliefView b = scattered_components(11, 4, rng);
+  const std::vector<const SensorModel*> sensors{&bearing, &likely, aoa.get(), &rare, &certain, aoa.get()};
+  const std::vector<Vector2> at{{0.0, 0.0}, {0.0, 0.0}, {400.0, -300.0}, {0.0, 0.0}, {0.0, 0.0}, {-900.0, 1200.0}};
+  const std::vector<const SensorModel*> linear{&likely, &rare, &certain, &likely};
+  for (const std::string linearisation : {"jacobian", "unscented"}) {
+    const auto& used = linearisation == "jacobian" ? sensors : linear;
+    for (const auto& [name, alpha] : {std::pair{"renyi", 0.5}, std::pair{"renyi", 0.2}, std::pair{"kl", 1.0}}) {
+      std::map<std::string, ParameterValue> params{{"mode", std::string("joint")}, {"linearisation", linearisation}};
+      if (alpha < 1.0) params["alpha"] = alpha;
+      const auto rw = reward(name, params);
+      for (std::size_t k = 3; k <= used.size(); ++k) {
+        std::vector<PlannedMeasurement> plan;
+        for (std::size_t i = 0; i < k; ++i) plan.push_back(planned(*used[i], at[i]));
+        double expected = 0.0;
+        for (const BeliefComponent& c : b.components) {
+          std::vector<double> pd(k, 0.0);
+          std::vector<Eigen::MatrixXd> h(k), r(k);
+          for (std::size_t i = 0; i < k; ++i) {
+            try {
+              pd[i] = used[i]->detection_probability(c.mean, plan[i].pose, {});
+              h[i] = used[i]->jacobian(c.mean, plan[i].pose, {});
+              r[i] = used[i]->noise_covariance(c.mean, plan[i].pose, {});
+            } catch (const DegenerateGeometryError&) {
+              pd[i] = 0.0;
+            }
+          }
+          for (unsigned s = 1; s < (1u << k); ++s) {
+            double probability = 1.0;
+            std::vector<std::size_t> in;
+            for (std::size_t i = 0; i < k; ++i) {
+              const bool detected = (s >> i) & 1u;
+              probability *= detected ? pd[i] : 1.0 - pd[i];
+              if (detected) in.push_back(i);
+            }
+            if (probability == 0.0) continue;
+            const auto n = static_cast<Eigen::Index>(in.size());
+            Eigen::MatrixXd hs(n, 4), rs = Eigen::MatrixXd::Zero(n, n);
+            for (Eigen::Index j = 0; j < n; ++j) {
+              hs.row(j) = h[in[static_cast<std::size_t>(j)]];
+              rs(j, j) = r[in[static_cast<std::size_t>(j)]](0, 0);
+            }
+            expected += c.weight * probability * state_space_expected_divergence(c.covariance, hs, rs, alpha);
+          }
+        }
+        EXPECT_NEAR(rw->evaluate(b, plan, rng).value, expected, 1e-9 * expected)
+            << name << " alpha " << alpha << " " << linearisation << " k " << k;
+      }
+    }
+  }
+}
+
 TEST(ClosedFormRewards, DetectionProbabilityIsTheExpectationOverWhichSensorsDetect) {
   // The reward contract (reward.hpp): a measurement arrives with its P_D and a
   // miss teaches nothing. Against the state-space computation per detection

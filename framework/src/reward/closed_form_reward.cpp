@@ -10,6 +10,7 @@
 
 #include "infosched/errors.hpp"
 #include "infosched/math/spd.hpp"
+#include "infosched/reward/detection_patterns.hpp"
 #include "infosched/sensing/sensor_model.hpp"
 
 namespace infosched {
@@ -30,6 +31,10 @@ struct KernelScratch {
   bool have_all = false;  // the entries beyond the position block too
   ScalarLinearisations linearisations, second;
   std::vector<double> psi, value, cross, psi_second, value_second;
+  // The joint kernel's: each planned measurement's linearisation, and the
+  // whitened Psi entry of each pair (i <= j) of them.
+  std::vector<ScalarLinearisations> planned;
+  std::vector<std::vector<double>> pair_psi;
   std::vector<double> log_a, log_p;  // scalar_divergences' logs
 
   void gather_covariance(std::initializer_list<std::size_t> entries);
@@ -434,13 +439,59 @@ double ClosedFormReward::separable(const BeliefView& belief, std::span<const Pla
   return total / static_cast<double>(plan.size());
 }
 
+bool ClosedFormReward::joint_in_arrays(std::span<const PlannedMeasurement> plan) const {
+  if (linearisation_ != Linearisation::kJacobian || marginal_ != Marginal::kState || !form_) return false;
+  if (plan.size() > static_cast<std::size_t>(kMaxPatternMeasurements)) return false;
+  for (const PlannedMeasurement& m : plan) {
+    if (m.model->measurement_dimension() != 1) return false;
+  }
+  return true;
+}
+
+double ClosedFormReward::joint_scalar_kernel(const BeliefView& belief, std::span<const PlannedMeasurement> plan) const {
+  gather(belief);
+  KernelScratch& k = scratch;
+  const std::size_t n = k.means.size();
+  if (n == 0) return 0.0;
+  const int m = static_cast<int>(plan.size());
+  k.planned.resize(plan.size());
+  bool position_block_only = true;
+  for (int i = 0; i < m; ++i) {
+    plan[i].model->linearise_scalar(k.means, plan[i].pose, plan[i].setting, k.planned[i]);
+    position_block_only = position_block_only && position_only(k.planned[i]);
+  }
+  gather_for(k, position_block_only);
+  // Psi's entries for every pair, as arrays over the components (vectorised);
+  // then each component's expectation over the detection patterns. Where a
+  // sensor cannot detect a component its linearisation is 0, so are its Psi
+  // entries, and its patterns carry probability 0.
+  k.pair_psi.resize(static_cast<std::size_t>(m * (m + 1) / 2));
+  for (int i = 0, e = 0; i < m; ++i) {
+    for (int j = i; j < m; ++j, ++e) whitened_form(k, k.planned[i], k.planned[j], position_block_only, k.pair_psi[e]);
+  }
+  thread_local DetectionPatternWorkspace work;
+  std::array<double, kMaxPatternMeasurements * kMaxPatternMeasurements> psi{};
+  std::array<double, kMaxPatternMeasurements> pd{};
+  double total = 0.0;
+  for (std::size_t c = 0; c < n; ++c) {
+    for (int i = 0, e = 0; i < m; ++i) {
+      pd[i] = k.planned[i].detection[c];
+      for (int j = i; j < m; ++j, ++e) psi[i * m + j] = psi[j * m + i] = k.pair_psi[e][c];
+    }
+    total += k.weight[c] * expected_over_detection_patterns(*form_, m, psi.data(), m, pd.data(), work);
+  }
+  return total;
+}
+
 double ClosedFormReward::joint(const BeliefView& belief, std::span<const PlannedMeasurement> plan) const {
-  // Two scalar measurements (the common plan of two platforms) in arrays:
-  // the whitened 2 x 2 Psi of every component from the sensors'
-  // linearise_scalar, and the expectation over which of the two detect in
-  // closed form, P1 P2 f(Psi) + P1 (1 - P2) f(a) + (1 - P1) P2 f(c).
-  if (linearisation_ == Linearisation::kJacobian && marginal_ == Marginal::kState && form_ && plan.size() == 2 &&
-      plan[0].model->measurement_dimension() == 1 && plan[1].model->measurement_dimension() == 1) {
+  // Two scalar measurements (the common plan of two platforms) vectorised
+  // over the components: the whitened 2 x 2 Psi of every component from the
+  // sensors' linearise_scalar, and the expectation over which of the two
+  // detect in closed form, P1 P2 f(Psi) + P1 (1 - P2) f(a) + (1 - P1) P2 f(c).
+  // More scalar measurements: joint_scalar_kernel.
+  const bool arrays = joint_in_arrays(plan);
+  if (arrays && plan.size() != 2) return joint_scalar_kernel(belief, plan);
+  if (arrays) {
     gather(belief);
     KernelScratch& k = scratch;
     const std::size_t n = k.means.size();

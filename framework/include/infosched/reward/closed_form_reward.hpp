@@ -77,6 +77,13 @@ class ClosedFormReward : public Reward {
   void gather(const BeliefView& belief) const;
   double scalar_kernel(const PlannedMeasurement& m) const;
   double joint(const BeliefView& belief, std::span<const PlannedMeasurement> plan) const;
+  // The joint reward's hot path: up to kMaxPatternMeasurements scalar
+  // measurements, Jacobian linearisation of the whole state. Psi's entries
+  // as arrays over the components from the sensors' linearise_scalar, then
+  // each component's exact expectation over the detection patterns
+  // (detection_patterns.hpp).
+  bool joint_in_arrays(std::span<const PlannedMeasurement> plan) const;
+  double joint_scalar_kernel(const BeliefView& belief, std::span<const PlannedMeasurement> plan) const;
   // Psi of `plan` (stacked, P_D not applied) for one component by the
   // unscented transform; no blocks if no planned sensor can measure it.
   StackedPsi unscented_psi(const BeliefComponent& c, std::span<const PlannedMeasurement> plan) const;
