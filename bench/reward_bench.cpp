@@ -195,6 +195,14 @@ BENCHMARK_CAPTURE(BM_Decision, scenario_a_S2, "paper/type_orientation.yaml", "S2
 BENCHMARK_CAPTURE(BM_Decision, scenario_b_coordinate, "paper/trajectory.yaml", "scheduled", 30.0)->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(BM_Decision, scenario_b_weighted_best, "paper/trajectory.yaml", "weighted_best", 30.0)->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(BM_Decision, scenario_b_nlopt, "paper/trajectory.yaml", "nlopt", 30.0)->Unit(benchmark::kMicrosecond);
+// A controlled platform choosing its sensor while it moves, four measuring
+// platforms at P_D 0.85 (configs/stress/moving_sensor_choice.yaml): the joint
+// reward's coordinate search (16 detection patterns) against the separable one.
+BENCHMARK_CAPTURE(BM_Decision, moving_sensor_choice_joint, "stress/moving_sensor_choice.yaml", "renyi", 40.0)
+    ->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_Decision, moving_sensor_choice_separable, "stress/moving_sensor_choice.yaml", "renyi_separable",
+                  40.0)
+    ->Unit(benchmark::kMicrosecond);
 // One coordinate-search decision for teams of m platforms on the same 8
 // targets and grid (configs/scale/team_mNN.yaml); scripts/measure_team_scaling.sh
 // fits the log-log slope of its median against m.

@@ -73,7 +73,7 @@ platforms:
         false_alarm_rate_hz: 0.1
 policies:
   - name: renyi
-    reward: {plugin: renyi, params: {alpha: 0.5}}
+    reward: {plugin: renyi, params: {alpha: 0.5, mode: separable}}
     search: {plugin: coordinate}
     stand_off_m: 300
     actions:
@@ -81,7 +81,7 @@ policies:
       - {platform: C2, velocities: {directions: 8, speeds: 2}}
       - {platform: S3, sensors: [aoa, tdoa], settings: {tdoa: {orientation_deg: {count: 4}}}}
   - name: horizon3
-    reward: {plugin: renyi, params: {alpha: 0.5}}
+    reward: {plugin: renyi, params: {alpha: 0.5, mode: separable}}
     search: {plugin: horizon, params: {steps: 3}}
     stand_off_m: 300
     actions:

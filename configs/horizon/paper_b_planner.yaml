@@ -58,7 +58,7 @@ platforms:
         params: {sigma_deg: 1}
 policies:
   - name: scheduled         # the paper's: Renyi, coordinate search over the 8 x 3 grid
-    reward: {plugin: renyi, params: {alpha: 0.5}}
+    reward: {plugin: renyi, params: {alpha: 0.5, mode: separable}}
     search: {plugin: coordinate}
     lookahead_s: 2
     stand_off_m: 300
@@ -66,7 +66,7 @@ policies:
       - {platform: C1, velocities: {directions: 8, speeds: 3}}
       - {platform: C2, velocities: {directions: 8, speeds: 3}}
   - name: horizon3          # Renyi summed over 3 steps of 2 s, continuous velocities
-    reward: {plugin: renyi, params: {alpha: 0.5}}
+    reward: {plugin: renyi, params: {alpha: 0.5, mode: separable}}
     search: {plugin: horizon, params: {steps: 3}}
     lookahead_s: 2
     stand_off_m: 300
@@ -74,7 +74,7 @@ policies:
       - {platform: C1, velocities: {directions: 8, speeds: 3, continuous: true}}
       - {platform: C2, velocities: {directions: 8, speeds: 3, continuous: true}}
   - name: horizon5          # the same over 5 steps
-    reward: {plugin: renyi, params: {alpha: 0.5}}
+    reward: {plugin: renyi, params: {alpha: 0.5, mode: separable}}
     search: {plugin: horizon, params: {steps: 5}}
     lookahead_s: 2
     stand_off_m: 300

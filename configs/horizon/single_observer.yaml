@@ -73,28 +73,28 @@ platforms:
         params: {sigma_deg: 1}
 policies:
   - name: h1
-    reward: {plugin: renyi, params: {alpha: 0.5}}
+    reward: {plugin: renyi, params: {alpha: 0.5, mode: separable}}
     search: {plugin: horizon, params: {steps: 1, random_starts: 3}}
     lookahead_s: 2
     stand_off_m: 500
     actions:
       - {platform: observer, velocities: {directions: 8, speeds: 2, continuous: true}}
   - name: h3
-    reward: {plugin: renyi, params: {alpha: 0.5}}
+    reward: {plugin: renyi, params: {alpha: 0.5, mode: separable}}
     search: {plugin: horizon, params: {steps: 3, random_starts: 3}}
     lookahead_s: 2
     stand_off_m: 500
     actions:
       - {platform: observer, velocities: {directions: 8, speeds: 2, continuous: true}}
   - name: h5
-    reward: {plugin: renyi, params: {alpha: 0.5}}
+    reward: {plugin: renyi, params: {alpha: 0.5, mode: separable}}
     search: {plugin: horizon, params: {steps: 5, random_starts: 3}}
     lookahead_s: 2
     stand_off_m: 500
     actions:
       - {platform: observer, velocities: {directions: 8, speeds: 2, continuous: true}}
   - name: h8
-    reward: {plugin: renyi, params: {alpha: 0.5}}
+    reward: {plugin: renyi, params: {alpha: 0.5, mode: separable}}
     search: {plugin: horizon, params: {steps: 8, random_starts: 3}}
     lookahead_s: 2
     stand_off_m: 500

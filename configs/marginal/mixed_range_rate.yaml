@@ -84,14 +84,14 @@ platforms:
         false_alarm_rate_hz: 0.1
 policies:
   - name: state             # Renyi of the whole state (paired reference)
-    reward: {plugin: renyi, params: {alpha: 0.5, marginal: state}}
+    reward: {plugin: renyi, params: {alpha: 0.5, marginal: state, mode: separable}}
     search: {plugin: coordinate}
     actions:
       - {platform: C1, sensors: [aoa, range_rate], velocities: {directions: 8, speeds: 2}}
       - {platform: C2, sensors: [aoa, range_rate], velocities: {directions: 8, speeds: 2}}
       - {platform: S3, sensors: [aoa, tdoa], settings: {tdoa: {orientation_deg: {count: 4}}}}
   - name: position          # Renyi of the position marginal only
-    reward: {plugin: renyi, params: {alpha: 0.5, marginal: position}}
+    reward: {plugin: renyi, params: {alpha: 0.5, marginal: position, mode: separable}}
     search: {plugin: coordinate}
     actions:
       - {platform: C1, sensors: [aoa, range_rate], velocities: {directions: 8, speeds: 2}}

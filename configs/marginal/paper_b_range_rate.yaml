@@ -71,14 +71,14 @@ platforms:
         params: {sigma_deg: 1}
 policies:
   - name: state             # Renyi of the whole state (the paper; paired reference)
-    reward: {plugin: renyi, params: {alpha: 0.5, marginal: state}}
+    reward: {plugin: renyi, params: {alpha: 0.5, marginal: state, mode: separable}}
     search: {plugin: coordinate}
     lookahead_s: 2
     actions:
       - {platform: C1, sensors: [aoa, range_rate], velocities: {directions: 8, speeds: 3}}
       - {platform: C2, sensors: [aoa, range_rate], velocities: {directions: 8, speeds: 3}}
   - name: position          # Renyi of the position marginal only
-    reward: {plugin: renyi, params: {alpha: 0.5, marginal: position}}
+    reward: {plugin: renyi, params: {alpha: 0.5, marginal: position, mode: separable}}
     search: {plugin: coordinate}
     lookahead_s: 2
     actions:

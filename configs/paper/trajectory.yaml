@@ -66,21 +66,21 @@ policies:
       - {platform: C1, velocities: {directions: 8, speeds: 3}}
       - {platform: C2, velocities: {directions: 8, speeds: 3}}
   - name: scheduled         # Renyi, alpha = 0.5, coordinate search over the p x q grid
-    reward: {plugin: renyi, params: {alpha: 0.5}}
+    reward: {plugin: renyi, params: {alpha: 0.5, mode: separable}}
     search: {plugin: coordinate}
     lookahead_s: 2
     actions:
       - {platform: C1, velocities: {directions: 8, speeds: 3}}
       - {platform: C2, velocities: {directions: 8, speeds: 3}}
   - name: weighted_best     # blend of the best 3 grid velocities
-    reward: {plugin: renyi, params: {alpha: 0.5}}
+    reward: {plugin: renyi, params: {alpha: 0.5, mode: separable}}
     search: {plugin: weighted_best, params: {k: 3}}
     lookahead_s: 2
     actions:
       - {platform: C1, velocities: {directions: 8, speeds: 3, continuous: true}}
       - {platform: C2, velocities: {directions: 8, speeds: 3, continuous: true}}
   - name: nlopt             # continuous velocity from the best grid action
-    reward: {plugin: renyi, params: {alpha: 0.5}}
+    reward: {plugin: renyi, params: {alpha: 0.5, mode: separable}}
     search: {plugin: nlopt, params: {algorithm: LN_BOBYQA, max_evaluations: 20}}
     lookahead_s: 2
     actions:

@@ -69,7 +69,7 @@ policies:
       - {platform: C1, velocities: {directions: 8, speeds: 3}}
       - {platform: C2, velocities: {directions: 8, speeds: 3}}
   - name: scheduled         # Renyi, alpha = 0.5, coordinate search over the p x q grid
-    reward: {plugin: renyi, params: {alpha: 0.5}}
+    reward: {plugin: renyi, params: {alpha: 0.5, mode: separable}}
     search: {plugin: coordinate}
     lookahead_s: 2
     stand_off_m: 300          # keep 300 m from every target the belief holds
@@ -77,7 +77,7 @@ policies:
       - {platform: C1, velocities: {directions: 8, speeds: 3}}
       - {platform: C2, velocities: {directions: 8, speeds: 3}}
   - name: weighted_best     # blend of the best 3 grid velocities
-    reward: {plugin: renyi, params: {alpha: 0.5}}
+    reward: {plugin: renyi, params: {alpha: 0.5, mode: separable}}
     search: {plugin: weighted_best, params: {k: 3}}
     lookahead_s: 2
     stand_off_m: 300          # keep 300 m from every target the belief holds
@@ -85,7 +85,7 @@ policies:
       - {platform: C1, velocities: {directions: 8, speeds: 3, continuous: true}}
       - {platform: C2, velocities: {directions: 8, speeds: 3, continuous: true}}
   - name: nlopt             # continuous velocity from the best grid action
-    reward: {plugin: renyi, params: {alpha: 0.5}}
+    reward: {plugin: renyi, params: {alpha: 0.5, mode: separable}}
     search: {plugin: nlopt, params: {algorithm: LN_BOBYQA, max_evaluations: 20}}
     lookahead_s: 2
     stand_off_m: 300          # keep 300 m from every target the belief holds

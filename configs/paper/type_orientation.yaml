@@ -59,14 +59,14 @@ policies:
       - {platform: S1, sensors: [aoa]}
       - {platform: S2, sensors: [aoa]}
   - name: S1                # choose AOA or TDOA, orientation fixed at 0 deg
-    reward: {plugin: renyi, params: {alpha: 0.5}}
+    reward: {plugin: renyi, params: {alpha: 0.5, mode: separable}}
     search: {plugin: grid}
     lookahead_s: 2
     actions:
       - {platform: S1, sensors: [aoa, tdoa], settings: {tdoa: {orientation_deg: [0]}}}
       - {platform: S2, sensors: [aoa, tdoa], settings: {tdoa: {orientation_deg: [0]}}}
   - name: S2                # choose type and orientation, q_phi = 8: 0, 22.5, ..., 157.5 deg
-    reward: {plugin: renyi, params: {alpha: 0.5}}
+    reward: {plugin: renyi, params: {alpha: 0.5, mode: separable}}
     search: {plugin: grid}
     lookahead_s: 2
     actions:

@@ -72,7 +72,7 @@ policies:
       - {platform: P01, velocities: {directions: 8, speeds: 2}}
       - {platform: P02, velocities: {directions: 8, speeds: 2}}
   - name: renyi
-    reward: {plugin: renyi, params: {alpha: 0.5}}
+    reward: {plugin: renyi, params: {alpha: 0.5, mode: separable}}
     search: {plugin: coordinate}
     actions:
       - {platform: P01, velocities: {directions: 8, speeds: 2}}

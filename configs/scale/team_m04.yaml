@@ -86,7 +86,7 @@ policies:
       - {platform: P03, velocities: {directions: 8, speeds: 2}}
       - {platform: P04, velocities: {directions: 8, speeds: 2}}
   - name: renyi
-    reward: {plugin: renyi, params: {alpha: 0.5}}
+    reward: {plugin: renyi, params: {alpha: 0.5, mode: separable}}
     search: {plugin: coordinate}
     actions:
       - {platform: P01, velocities: {directions: 8, speeds: 2}}

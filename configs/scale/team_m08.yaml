@@ -114,7 +114,7 @@ policies:
       - {platform: P07, velocities: {directions: 8, speeds: 2}}
       - {platform: P08, velocities: {directions: 8, speeds: 2}}
   - name: renyi
-    reward: {plugin: renyi, params: {alpha: 0.5}}
+    reward: {plugin: renyi, params: {alpha: 0.5, mode: separable}}
     search: {plugin: coordinate}
     actions:
       - {platform: P01, velocities: {directions: 8, speeds: 2}}

@@ -170,7 +170,7 @@ policies:
       - {platform: P15, velocities: {directions: 8, speeds: 2}}
       - {platform: P16, velocities: {directions: 8, speeds: 2}}
   - name: renyi
-    reward: {plugin: renyi, params: {alpha: 0.5}}
+    reward: {plugin: renyi, params: {alpha: 0.5, mode: separable}}
     search: {plugin: coordinate}
     actions:
       - {platform: P01, velocities: {directions: 8, speeds: 2}}

@@ -62,13 +62,13 @@ policies:
       - {platform: C1, velocities: {directions: 8, speeds: 3}}
       - {platform: C2, velocities: {directions: 8, speeds: 3}}
   - name: renyi
-    reward: {plugin: renyi, params: {alpha: 0.5}}
+    reward: {plugin: renyi, params: {alpha: 0.5, mode: separable}}
     search: {plugin: coordinate}
     actions:
       - {platform: C1, velocities: {directions: 8, speeds: 3}}
       - {platform: C2, velocities: {directions: 8, speeds: 3}}
   - name: nlopt
-    reward: {plugin: renyi, params: {alpha: 0.5}}
+    reward: {plugin: renyi, params: {alpha: 0.5, mode: separable}}
     search: {plugin: nlopt, params: {algorithm: LN_BOBYQA, max_evaluations: 20}}
     actions:
       - {platform: C1, velocities: {directions: 8, speeds: 3, continuous: true}}

@@ -90,14 +90,14 @@ policies:
       - {platform: C2, velocities: {directions: 8, speeds: 2}}
       - {platform: S3, sensors: [aoa, tdoa], settings: {tdoa: {orientation_deg: {count: 4}}}}
   - name: renyi
-    reward: {plugin: renyi, params: {alpha: 0.5}}
+    reward: {plugin: renyi, params: {alpha: 0.5, mode: separable}}
     search: {plugin: coordinate}
     actions:
       - {platform: C1, velocities: {directions: 8, speeds: 2}}
       - {platform: C2, velocities: {directions: 8, speeds: 2}}
       - {platform: S3, sensors: [aoa, tdoa], settings: {tdoa: {orientation_deg: {count: 4}}}}
   - name: kl
-    reward: {plugin: kl}
+    reward: {plugin: kl, params: {mode: separable}}
     search: {plugin: coordinate}
     actions:
       - {platform: C1, velocities: {directions: 8, speeds: 2}}

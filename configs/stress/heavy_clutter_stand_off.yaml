@@ -88,7 +88,7 @@ policies:
       - {platform: C2, velocities: {directions: 8, speeds: 2}}
       - {platform: S3, sensors: [aoa, tdoa], settings: {tdoa: {orientation_deg: {count: 4}}}}
   - name: renyi
-    reward: {plugin: renyi, params: {alpha: 0.5}}
+    reward: {plugin: renyi, params: {alpha: 0.5, mode: separable}}
     stand_off_m: 150
     search: {plugin: coordinate}
     actions:
@@ -96,7 +96,7 @@ policies:
       - {platform: C2, velocities: {directions: 8, speeds: 2}}
       - {platform: S3, sensors: [aoa, tdoa], settings: {tdoa: {orientation_deg: {count: 4}}}}
   - name: kl
-    reward: {plugin: kl}
+    reward: {plugin: kl, params: {mode: separable}}
     stand_off_m: 150
     search: {plugin: coordinate}
     actions:

@@ -79,14 +79,14 @@ policies:
       - {platform: C2, velocities: {directions: 8, speeds: 2}}
       - {platform: S3, sensors: [aoa, tdoa], settings: {tdoa: {orientation_deg: {count: 4}}}}
   - name: renyi
-    reward: {plugin: renyi, params: {alpha: 0.5}}
+    reward: {plugin: renyi, params: {alpha: 0.5, mode: separable}}
     search: {plugin: coordinate}
     actions:
       - {platform: C1, velocities: {directions: 8, speeds: 2}}
       - {platform: C2, velocities: {directions: 8, speeds: 2}}
       - {platform: S3, sensors: [aoa, tdoa], settings: {tdoa: {orientation_deg: {count: 4}}}}
   - name: kl
-    reward: {plugin: kl}
+    reward: {plugin: kl, params: {mode: separable}}
     search: {plugin: coordinate}
     actions:
       - {platform: C1, velocities: {directions: 8, speeds: 2}}
@@ -94,11 +94,9 @@ policies:
       - {platform: S3, sensors: [aoa, tdoa], settings: {tdoa: {orientation_deg: {count: 4}}}}
   # Exhaustive joint search with the separable reward: it must choose what the
   # coordinate search chooses (the same figures in the tables are the check),
-  # at the cost of every joint action. The joint reward (mode: joint) with
-  # P_D < 1 takes the expectation over which of the 4 receivers detect (up to
-  # 16 patterns per component and joint action): too slow for this suite.
+  # at the cost of every joint action.
   - name: renyi_joint
-    reward: {plugin: renyi, params: {alpha: 0.5}}
+    reward: {plugin: renyi, params: {alpha: 0.5, mode: separable}}
     search: {plugin: joint}
     actions:
       - {platform: C1, velocities: {directions: 8, speeds: 2}}

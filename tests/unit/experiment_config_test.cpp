@@ -102,7 +102,7 @@ TEST(ExperimentConfig, APlanningSearchNeedsAClosedFormRewardAndContinuousVelocit
     return reward + "    search: {plugin: horizon" + params + "}\n    actions:\n      - {platform: west, velocities: " +
            velocities + "}";
   };
-  const std::string renyi = "    reward: {plugin: renyi}\n";
+  const std::string renyi = "    reward: {plugin: renyi, params: {mode: separable}}\n";
   const std::string continuous = "{directions: 8, speeds: 2, continuous: true}";
   for (const char* steps : {"0", "11", "2.5"}) {
     const ConfigError e = error_of(good_with(from, planner(renyi, std::string(", params: {steps: ") + steps + "}", continuous)));
@@ -125,6 +125,10 @@ TEST(ExperimentConfig, APlanningSearchNeedsAClosedFormRewardAndContinuousVelocit
   e = build_error(good_with(from, planner("    reward: {plugin: montecarlo}\n", "", continuous)));
   EXPECT_NE(e.problem().find("'montecarlo' has none (use renyi or kl)"), std::string::npos) << e.what();
   e = build_error(good_with(from, planner("    reward: {plugin: kl, params: {mode: joint}}\n", "", continuous)));
+  EXPECT_NE(e.problem().find("use mode: separable"), std::string::npos) << e.what();
+  // The default mode is joint: the planner asks for separable by name.
+  e = build_error(good_with(from, planner("    reward: {plugin: renyi}\n", "", continuous)));
+  EXPECT_EQ(e.where().key_path, "policies[0].search") << e.what();
   EXPECT_NE(e.problem().find("use mode: separable"), std::string::npos) << e.what();
   e = build_error(good_with(from, planner(renyi, "", "{directions: 8, speeds: 2}")));
   EXPECT_NE(e.problem().find("continuous velocities"), std::string::npos) << e.what();

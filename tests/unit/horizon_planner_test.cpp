@@ -71,7 +71,8 @@ struct Decision {
       kBuiltins / "infosched_sensor_tdoa.so", "tdoa",
       {{"detection_probability", 0.9}, {"detection_half_range_m", 3000.0}});
   std::shared_ptr<const SensorModel> plain = std::make_shared<WithoutDerivatives>(aoa);
-  std::shared_ptr<Reward> reward = conformance::load_reward_plugin(kBuiltins / "infosched_reward_renyi.so", "renyi");
+  std::shared_ptr<Reward> reward = conformance::load_reward_plugin(kBuiltins / "infosched_reward_renyi.so", "renyi",
+                                                                        {{"mode", std::string("separable")}});
   BeliefView belief;
   std::vector<PlatformAtDecision> platforms;
   std::vector<PlatformActionSpace> spaces;
@@ -269,7 +270,8 @@ TEST(HorizonObjective, RefusesWhatItCannotPlan) {
 struct OneObserver {
   std::shared_ptr<SensorModel> aoa =
       conformance::load_sensor_plugin(kBuiltins / "infosched_sensor_aoa.so", "aoa", {{"sigma_deg", 1.0}});
-  std::shared_ptr<Reward> reward = conformance::load_reward_plugin(kBuiltins / "infosched_reward_renyi.so", "renyi");
+  std::shared_ptr<Reward> reward = conformance::load_reward_plugin(kBuiltins / "infosched_reward_renyi.so", "renyi",
+                                                                        {{"mode", std::string("separable")}});
   BeliefView belief;
   std::vector<PlatformAtDecision> platforms{1};
   DecisionContext context;

@@ -181,7 +181,8 @@ TEST(ClosedFormRewards, TheSeparableKernelMatchesTheSumOverComponents) {
   BeliefView b = scattered_components(37, 11, rng);
   b.components[5].weight = 0.0;  // left out
   for (const auto& [name, alpha] : {std::pair{"renyi", 0.5}, std::pair{"renyi", 0.3}, std::pair{"kl", 1.0}}) {
-    const auto rw = name == std::string("kl") ? reward("kl") : reward("renyi", {{"alpha", alpha}});
+    const auto rw = name == std::string("kl") ? reward("kl", {{"mode", std::string("separable")}})
+                                              : reward("renyi", {{"alpha", alpha}, {"mode", std::string("separable")}});
     for (const SensorModel* sensor : {static_cast<const SensorModel*>(&bearing), static_cast<const SensorModel*>(&linear),
                                       static_cast<const SensorModel*>(aoa.get()), static_cast<const SensorModel*>(fading_aoa.get())}) {
       double expected = 0.0;
@@ -223,7 +224,7 @@ TEST(ClosedFormRewards, TheScalarRenyiKernelKeepsItsDigitsAtEveryScale) {
   const MatrixSensor sensor_xy(hxy, Eigen::MatrixXd::Identity(2, 2));
   const std::vector<PlannedMeasurement> plan_2d{planned(sensor_xy)};
   for (const double alpha : {0.5, 0.3}) {
-    const auto renyi = reward("renyi", {{"alpha", alpha}});
+    const auto renyi = reward("renyi", {{"alpha", alpha}, {"mode", std::string("separable")}});
     const auto joint = reward("renyi", {{"alpha", alpha}, {"mode", std::string("joint")}});
     for (const double psi : {1e-14, 1e-10, 3e-7, 1e-4, 0.03, 0.5, 1.0, 7.0, 1e3, 1e6, 1e12}) {
       StateMatrix p = StateMatrix::Identity();
@@ -249,7 +250,7 @@ TEST(ClosedFormRewards, TheScalarRenyiKernelKeepsItsDigitsAtEveryScale) {
 TEST(ClosedFormRewards, JointModeMatchesTheStackedStateSpaceComputation) {
   auto rng = make_keyed_generator(19);
   const auto renyi = reward("renyi", {{"alpha", 0.5}, {"mode", std::string("joint")}});
-  const auto separable = reward("renyi", {{"alpha", 0.5}});
+  const auto separable = reward("renyi", {{"alpha", 0.5}, {"mode", std::string("separable")}});
   for (int trial = 0; trial < 10; ++trial) {
     const StateMatrix p = random_covariance(rng);
     const MatrixSensor a(random_h(1, rng), random_r(1, rng)), b(random_h(2, rng), random_r(2, rng));
@@ -387,6 +388,41 @@ TEST(ClosedFormRewards, TheJointRewardOfManyScalarSensorsIsTheExpectationOverEve
   }
 }
 
+// A coordinate step's candidates through evaluate_alternatives (the
+// unchanged entries' patterns once, each candidate's on top) against
+// evaluate() of each whole plan: 1 to 6 scalar measurements, every entry
+// changing in turn, candidates that cannot see some components.
+TEST(ClosedFormRewards, TheJointRewardsAlternativesEqualEachWholePlan) {
+  auto rng = make_keyed_generator(39);
+  const test::BearingSensor bearing(0.02, 0.8);
+  const MatrixSensor likely(random_h(1, rng), random_r(1, rng), 0.7), certain(random_h(1, rng), random_r(1, rng));
+  const auto aoa = aoa_with({{"sigma_deg", 1.5}, {"detection_probability", 0.85}, {"detection_half_range_m", 900.0}});
+  const BeliefView b = scattered_components(9, 2, rng);
+  const std::vector<const SensorModel*> sensors{aoa.get(), &bearing, &likely, aoa.get(), &certain, &bearing};
+  const std::vector<Vector2> at{{0.0, 0.0}, {700.0, 100.0}, {0.0, 0.0}, {-600.0, 800.0}, {0.0, 0.0}, {300.0, -900.0}};
+  std::vector<PlannedMeasurement> candidates{planned(*aoa, {200.0, 200.0}), planned(bearing, {0.0, 0.0}),
+                                             planned(certain), planned(*aoa, {-1400.0, 50.0})};
+  for (const auto& [name, alpha] : {std::pair{"renyi", 0.5}, std::pair{"kl", 1.0}}) {
+    std::map<std::string, ParameterValue> params{{"mode", std::string("joint")}};
+    if (alpha < 1.0) params["alpha"] = alpha;
+    const auto rw = reward(name, params);
+    for (std::size_t k = 1; k <= sensors.size(); ++k) {
+      std::vector<PlannedMeasurement> plan;
+      for (std::size_t i = 0; i < k; ++i) plan.push_back(planned(*sensors[i], at[i]));
+      for (std::size_t changing = 0; changing < k; ++changing) {
+        std::vector<RewardEstimate> out(candidates.size());
+        rw->evaluate_alternatives(b, plan, changing, candidates, rng, out);
+        for (std::size_t i = 0; i < candidates.size(); ++i) {
+          std::vector<PlannedMeasurement> trial = plan;
+          trial[changing] = candidates[i];
+          const double whole = rw->evaluate(b, trial, rng).value;
+          EXPECT_NEAR(out[i].value, whole, 1e-12 * whole) << name << " k " << k << " entry " << changing << " candidate " << i;
+        }
+      }
+    }
+  }
+}
+
 TEST(ClosedFormRewards, DetectionProbabilityIsTheExpectationOverWhichSensorsDetect) {
   // The reward contract (reward.hpp): a measurement arrives with its P_D and a
   // miss teaches nothing. Against the state-space computation per detection
@@ -395,7 +431,7 @@ TEST(ClosedFormRewards, DetectionProbabilityIsTheExpectationOverWhichSensorsDete
   for (const std::string linearisation : {"jacobian", "unscented"}) {
     for (const double alpha : {0.5, 1.0}) {
       const std::string name = alpha == 1.0 ? "kl" : "renyi";
-      std::map<std::string, ParameterValue> params{{"linearisation", linearisation}};
+      std::map<std::string, ParameterValue> params{{"linearisation", linearisation}, {"mode", std::string("separable")}};
       if (alpha < 1.0) params["alpha"] = alpha;
       const auto separable = reward(name, params);
       params["mode"] = std::string("joint");
@@ -562,7 +598,7 @@ TEST(ClosedFormRewards, WeightsAndDetectionProbabilityScaleTheSum) {
   const StateMatrix p = random_covariance(rng);
   const MatrixSensor sensor(random_h(1, rng), random_r(1, rng));
   const std::vector<PlannedMeasurement> one{planned(sensor)}, two{planned(sensor), planned(sensor)};
-  const auto renyi = reward("renyi");
+  const auto renyi = reward("renyi", {{"mode", std::string("separable")}});
   BeliefView b = single_component(p);
   const double base = renyi->evaluate(b, one, rng).value;
   b.components[0].weight = 0.25;
@@ -682,15 +718,35 @@ TEST(MonteCarloReward, MeasuresTheLinearisationErrorAtCloseRange) {
   EXPECT_LT(e.std_error, 0.005 * e.value);
 }
 
+TEST(ClosedFormRewards, TheDefaultModeIsJointAndSeparableIsKeptWhenAskedFor) {
+  // Two bearings from nearly the same place tell little more than one: the
+  // joint reward (the default) scores the pair below the two alone added up,
+  // the separable one their mean; the declared properties follow the mode.
+  auto rng = make_keyed_generator(53);
+  const test::BearingSensor bearing(0.02);
+  const BeliefView b = target_at((StateVector() << 1000.0, 0.0, 800.0, 0.0).finished(), 200.0);
+  const std::vector<PlannedMeasurement> one{planned(bearing)}, pair{planned(bearing), planned(bearing, {1.0, 0.0})};
+  for (const std::string name : {"renyi", "kl"}) {
+    const auto by_default = reward(name), joint = reward(name, {{"mode", std::string("joint")}}),
+               separable = reward(name, {{"mode", std::string("separable")}});
+    EXPECT_FALSE(by_default->properties().separable) << name;
+    EXPECT_TRUE(separable->properties().separable) << name;
+    EXPECT_EQ(by_default->evaluate(b, pair, rng).value, joint->evaluate(b, pair, rng).value) << name;
+    const double single = separable->evaluate(b, one, rng).value;
+    EXPECT_NEAR(separable->evaluate(b, pair, rng).value, single, 1e-3 * single) << name;
+    EXPECT_LT(by_default->evaluate(b, pair, rng).value, 1.9 * single) << name;
+  }
+}
+
 // The conformance suites on the reward plugins.
 struct RenyiFactory {
-  static std::shared_ptr<const Reward> make() { return reward("renyi"); }
+  static std::shared_ptr<const Reward> make() { return reward("renyi", {{"mode", std::string("separable")}}); }
 };
 struct RenyiJointFactory {
   static std::shared_ptr<const Reward> make() { return reward("renyi", {{"mode", std::string("joint")}}); }
 };
 struct KlFactory {
-  static std::shared_ptr<const Reward> make() { return reward("kl"); }
+  static std::shared_ptr<const Reward> make() { return reward("kl", {{"mode", std::string("separable")}}); }
 };
 struct MonteCarloFactory {
   static std::shared_ptr<const Reward> make() {

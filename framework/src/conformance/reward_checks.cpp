@@ -185,6 +185,31 @@ CheckResult check_reward_separable(const Reward& reward, const RewardCheckOption
   });
 }
 
+CheckResult check_reward_alternatives(const Reward& reward, const RewardCheckOptions& o) {
+  const LinearPositionSensor a(20.0), b(200.0, 0.7), c(80.0, 0.5);
+  const LinearPositionSensor near(50.0), poor(300.0, 0.4);
+  const auto plan = plan_for({&a, &b, &c});
+  std::vector<PlannedMeasurement> candidates = plan_for({&near, &poor});
+  for (auto& m : candidates) m.pose.position.y() += 700.0;
+  return over_random_beliefs("alternatives_match_evaluate", o, 20, [&](const BeliefView& belief, int, auto& rng) {
+    for (const std::size_t changing : {std::size_t{0}, std::size_t{2}}) {
+      std::vector<RewardEstimate> out(candidates.size());
+      reward.evaluate_alternatives(belief, plan, changing, candidates, rng, out);
+      for (std::size_t i = 0; i < candidates.size(); ++i) {
+        std::vector<PlannedMeasurement> trial = plan;
+        trial[changing] = candidates[i];
+        const RewardEstimate whole = reward.evaluate(belief, trial, rng);
+        if (!agree(out[i], whole)) {
+          return Failure("evaluate_alternatives gives " + number(out[i].value) + " for candidate " +
+                         std::to_string(i) + " in entry " + std::to_string(changing) + ", evaluate() of that plan " +
+                         number(whole.value));
+        }
+      }
+    }
+    return Failure();
+  });
+}
+
 CheckResult check_reward_detection_probability(const Reward& reward, const RewardCheckOptions& o) {
   const LinearPositionSensor sure(40.0), unsure(40.0, 0.35);
   return over_random_beliefs(
@@ -223,7 +248,8 @@ CheckResult check_reward_per_target(const Reward& reward, const RewardCheckOptio
 CheckReport check_reward(const Reward& reward, const RewardCheckOptions& o) {
   return {check_reward_finite_nonnegative(reward, o), check_reward_uninformative(reward, o),
           check_reward_monotone_in_noise(reward, o), check_reward_deterministic(reward, o),
-          check_reward_separable(reward, o), check_reward_detection_probability(reward, o),
+          check_reward_separable(reward, o), check_reward_alternatives(reward, o),
+          check_reward_detection_probability(reward, o),
           check_reward_per_target(reward, o)};
 }
 

@@ -73,7 +73,14 @@ void RewardObjective::evaluate_platform(int platform, std::span<const PlatformAc
                                         std::span<const PlatformAction> candidates,
                                         std::span<double> rewards) const {
   if (!separable_) {
-    Objective::evaluate_platform(platform, base, candidates, rewards);
+    // The reward's own: a joint reward computes the other platforms' part once.
+    const auto p = static_cast<std::size_t>(platform);
+    for (std::size_t j = 0; j < base.size(); ++j) plan_[j] = planned(j, base[j]);
+    candidates_.resize(candidates.size());
+    estimates_.resize(candidates.size());
+    for (std::size_t i = 0; i < candidates.size(); ++i) candidates_[i] = planned(p, candidates[i]);
+    reward_.evaluate_alternatives(belief_, plan_, p, candidates_, rng_, estimates_);
+    for (std::size_t i = 0; i < candidates.size(); ++i) rewards[i] = estimates_[i].value;
     return;
   }
   // Separable: value(plan) = (1/m) sum_j value({j}) with value({j}) the single

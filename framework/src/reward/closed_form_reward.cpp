@@ -1,6 +1,7 @@
 #include "infosched/reward/closed_form_reward.hpp"
 
 #include <Eigen/Core>
+#include <algorithm>
 #include <array>
 #include <bit>
 #include <cmath>
@@ -33,8 +34,9 @@ struct KernelScratch {
   std::vector<double> psi, value, cross, psi_second, value_second;
   // The joint kernel's: each planned measurement's linearisation, and the
   // whitened Psi entry of each pair (i <= j) of them.
-  std::vector<ScalarLinearisations> planned;
-  std::vector<std::vector<double>> pair_psi;
+  std::vector<ScalarLinearisations> planned, candidates;
+  std::vector<std::vector<double>> pair_psi, candidate_psi;
+  std::vector<double> candidate_total;
   std::vector<double> log_a, log_p;  // scalar_divergences' logs
 
   void gather_covariance(std::initializer_list<std::size_t> entries);
@@ -481,6 +483,68 @@ double ClosedFormReward::joint_scalar_kernel(const BeliefView& belief, std::span
     total += k.weight[c] * expected_over_detection_patterns(*form_, m, psi.data(), m, pd.data(), work);
   }
   return total;
+}
+
+void ClosedFormReward::evaluate_alternatives(const BeliefView& belief, std::span<const PlannedMeasurement> plan,
+                                             std::size_t changing, std::span<const PlannedMeasurement> candidates,
+                                             RandomGenerator& rng, std::span<RewardEstimate> out) const {
+  const auto scalar = [](const PlannedMeasurement& m) { return m.model->measurement_dimension() == 1; };
+  if (mode_ != RewardMode::kJoint || changing >= plan.size() || out.size() != candidates.size() ||
+      !joint_in_arrays(plan) || !std::all_of(candidates.begin(), candidates.end(), scalar)) {
+    Reward::evaluate_alternatives(belief, plan, changing, candidates, rng, out);
+    return;
+  }
+  gather(belief);
+  KernelScratch& k = scratch;
+  const std::size_t n = k.means.size(), count = candidates.size();
+  const int m = static_cast<int>(plan.size()), fixed = m - 1;
+  // The unchanged entries first, in plan order; the candidate last.
+  k.planned.resize(static_cast<std::size_t>(fixed));
+  bool position_block_only = true;
+  for (int i = 0, at = 0; i < m; ++i) {
+    if (static_cast<std::size_t>(i) == changing) continue;
+    ScalarLinearisations& l = k.planned[at++];
+    plan[i].model->linearise_scalar(k.means, plan[i].pose, plan[i].setting, l);
+    position_block_only = position_block_only && position_only(l);
+  }
+  k.candidates.resize(count);
+  for (std::size_t c = 0; c < count; ++c) {
+    candidates[c].model->linearise_scalar(k.means, candidates[c].pose, candidates[c].setting, k.candidates[c]);
+    position_block_only = position_block_only && position_only(k.candidates[c]);
+  }
+  gather_for(k, position_block_only);
+  k.pair_psi.resize(static_cast<std::size_t>(fixed * (fixed + 1) / 2));
+  for (int i = 0, e = 0; i < fixed; ++i) {
+    for (int j = i; j < fixed; ++j, ++e) whitened_form(k, k.planned[i], k.planned[j], position_block_only, k.pair_psi[e]);
+  }
+  k.candidate_psi.resize(count * static_cast<std::size_t>(m));
+  for (std::size_t c = 0; c < count; ++c) {
+    for (int i = 0; i < fixed; ++i) {
+      whitened_form(k, k.planned[i], k.candidates[c], position_block_only, k.candidate_psi[c * m + i]);
+    }
+    whitened_form(k, k.candidates[c], k.candidates[c], position_block_only, k.candidate_psi[c * m + fixed]);
+  }
+  thread_local DetectionPatternWorkspace work;
+  std::array<double, kMaxPatternMeasurements * kMaxPatternMeasurements> psi{};
+  std::array<double, kMaxPatternMeasurements> pd{};
+  k.candidate_total.assign(count, 0.0);
+  for (std::size_t c = 0; c < n; ++c) {
+    for (int i = 0, e = 0; i < fixed; ++i) {
+      pd[i] = k.planned[i].detection[c];
+      for (int j = i; j < fixed; ++j, ++e) psi[i * m + j] = psi[j * m + i] = k.pair_psi[e][c];
+    }
+    const double without = fixed_patterns(*form_, fixed, psi.data(), m, pd.data(), work);
+    for (std::size_t a = 0; a < count; ++a) {
+      for (int i = 0; i <= fixed; ++i) psi[i * m + fixed] = psi[fixed * m + i] = k.candidate_psi[a * m + i][c];
+      const double p = k.candidates[a].detection[c];
+      const double with = with_one_more(*form_, fixed, psi.data(), m, work);
+      k.candidate_total[a] += k.weight[c] * ((1.0 - p) * without + p * with);
+    }
+  }
+  for (std::size_t a = 0; a < count; ++a) {
+    if (!std::isfinite(k.candidate_total[a])) throw NumericalError("closed-form reward is not finite");
+    out[a] = {k.candidate_total[a], 0.0};
+  }
 }
 
 double ClosedFormReward::joint(const BeliefView& belief, std::span<const PlannedMeasurement> plan) const {

@@ -1,5 +1,6 @@
 #include "infosched/reward/detection_patterns.hpp"
 
+#include <algorithm>
 #include <bit>
 #include <cmath>
 
@@ -9,11 +10,12 @@ namespace {
 
 using Minors = DetectionPatternWorkspace::Minors;
 
-void principal_minors(int k, const double* psi, int stride, double t, Minors& out) {
+// The minors of the patterns first <= s < last, each from its parent (s
+// without its highest measurement, < s, so already there).
+void principal_minors(unsigned first, unsigned last, const double* psi, int stride, double t, Minors& out) {
   out.det_minus_one[0] = 0.0;
   out.log_det[0] = 0.0;
-  const unsigned patterns = 1u << k;
-  for (unsigned s = 1; s < patterns; ++s) {
+  for (unsigned s = std::max(first, 1u); s < last; ++s) {
     const int h = std::bit_width(s) - 1;  // the new measurement, the pattern's highest
     const unsigned parent = s & ~(1u << h);
     // Forward substitution through the parent's factor: the parent's r-th
@@ -42,11 +44,8 @@ void principal_minors(int k, const double* psi, int stride, double t, Minors& ou
   }
 }
 
-}  // namespace
-
-double expected_over_detection_patterns(const DivergenceForm& form, int k, const double* psi, int stride,
-                                        const double* pd, DetectionPatternWorkspace& work) {
-  const unsigned patterns = 1u << k;
+// The patterns' probabilities over the first k measurements.
+void pattern_probabilities(int k, const double* pd, DetectionPatternWorkspace& work) {
   auto& probability = work.probability;
   probability[0] = 1.0;
   for (int i = 0; i < k; ++i) {
@@ -56,28 +55,62 @@ double expected_over_detection_patterns(const DivergenceForm& form, int k, const
       probability[s] *= 1.0 - pd[i];
     }
   }
-  principal_minors(k, psi, stride, 1.0, work.one);
+}
+
+// sum over first <= s < last of P(s - offset) f(s): the probabilities are of
+// the patterns without the measurement that `offset` adds.
+double weighted_divergences(const DivergenceForm& form, unsigned first, unsigned last, unsigned offset,
+                            const DetectionPatternWorkspace& work) {
+  const auto& probability = work.probability;
+  const Minors &one = work.one, &a = work.alpha;
   double total = 0.0;
   if (form.kind == DivergenceForm::Kind::kKullbackLeibler) {
-    for (unsigned s = 1; s < patterns; ++s) total += probability[s] * work.one.log_det[s];
+    for (unsigned s = first; s < last; ++s) total += probability[s - offset] * one.log_det[s];
     return 0.5 * total;
   }
   const double alpha = form.alpha, scale = 1.0 / (2.0 * (1.0 - alpha));
-  principal_minors(k, psi, stride, alpha, work.alpha);
-  const Minors &one = work.one, &a = work.alpha;
-  for (unsigned s = 1; s < patterns; ++s) {
-    if (probability[s] == 0.0) continue;
+  for (unsigned s = first; s < last; ++s) {
+    const double p = probability[s - offset];
+    if (p == 0.0) continue;
     // |S| - tr (I + alpha Psi_S)^-1 = sum_{i in S} (det(S) - det(S \ i)) / det(S),
     // each difference taken between the det - 1's (no cancellation against 1).
     double trace = 0.0;
     for (unsigned rest = s; rest != 0; rest &= rest - 1) {
       trace += a.det_minus_one[s] - a.det_minus_one[s & ~(rest & (0u - rest))];
     }
-    const double value =
-        (a.log_det[s] - alpha * one.log_det[s]) * scale + 0.5 * trace / (1.0 + a.det_minus_one[s]);
-    total += probability[s] * value;
+    total += p * ((a.log_det[s] - alpha * one.log_det[s]) * scale + 0.5 * trace / (1.0 + a.det_minus_one[s]));
   }
   return total;
+}
+
+void minors_for(const DivergenceForm& form, unsigned first, unsigned last, const double* psi, int stride,
+                DetectionPatternWorkspace& work) {
+  principal_minors(first, last, psi, stride, 1.0, work.one);
+  if (form.kind == DivergenceForm::Kind::kRenyi) principal_minors(first, last, psi, stride, form.alpha, work.alpha);
+}
+
+}  // namespace
+
+double fixed_patterns(const DivergenceForm& form, int fixed, const double* psi, int stride, const double* pd,
+                      DetectionPatternWorkspace& work) {
+  const unsigned patterns = 1u << fixed;
+  pattern_probabilities(fixed, pd, work);
+  minors_for(form, 0, patterns, psi, stride, work);
+  return weighted_divergences(form, 1, patterns, 0, work);
+}
+
+double with_one_more(const DivergenceForm& form, int fixed, const double* psi, int stride,
+                     DetectionPatternWorkspace& work) {
+  const unsigned patterns = 1u << fixed;
+  minors_for(form, patterns, 2 * patterns, psi, stride, work);
+  return weighted_divergences(form, patterns, 2 * patterns, patterns, work);
+}
+
+double expected_over_detection_patterns(const DivergenceForm& form, int k, const double* psi, int stride,
+                                        const double* pd, DetectionPatternWorkspace& work) {
+  const double without = fixed_patterns(form, k - 1, psi, stride, pd, work);
+  const double with = with_one_more(form, k - 1, psi, stride, work);
+  return (1.0 - pd[k - 1]) * without + pd[k - 1] * with;
 }
 
 }  // namespace infosched

@@ -63,12 +63,12 @@ policies:
     actions:
       - {platform: C1, velocities: {directions: 8, speeds: 2}}
   - name: renyi
-    reward: {plugin: renyi, params: {alpha: 0.5}}
+    reward: {plugin: renyi, params: {alpha: 0.5, mode: separable}}
     search: {plugin: coordinate}
     actions:
       - {platform: C1, velocities: {directions: 8, speeds: 2}}
   - name: renyi_stand_off
-    reward: {plugin: renyi, params: {alpha: 0.5}}
+    reward: {plugin: renyi, params: {alpha: 0.5, mode: separable}}
     search: {plugin: coordinate}
     stand_off_m: 300
     actions:

@@ -25,6 +25,9 @@ CheckResult check_reward_deterministic(const Reward& reward, const RewardCheckOp
 // If separable: the value of a two-platform plan is the mean of the values of
 // its two measurements, each evaluated as a plan of one (reward.hpp).
 CheckResult check_reward_separable(const Reward& reward, const RewardCheckOptions& o = {});
+// evaluate_alternatives gives, for each candidate, what evaluate() gives for
+// the plan with that candidate in place.
+CheckResult check_reward_alternatives(const Reward& reward, const RewardCheckOptions& o = {});
 // One measurement received with probability P_D is worth P_D times the same
 // measurement received surely (a miss teaches nothing).
 CheckResult check_reward_detection_probability(const Reward& reward, const RewardCheckOptions& o = {});

@@ -25,7 +25,8 @@ class RewardObjective final : public Objective {
   int platform_count() const override { return static_cast<int>(platforms_.size()); }
   double evaluate(std::span<const PlatformAction> joint) const override;
   // For a separable reward, the other platforms' terms are computed once and
-  // each candidate costs one sensor's term.
+  // each candidate costs one sensor's term; any other reward is asked for
+  // all candidates at once (Reward::evaluate_alternatives).
   void evaluate_platform(int platform, std::span<const PlatformAction> base,
                          std::span<const PlatformAction> candidates,
                          std::span<double> rewards) const override;
@@ -50,6 +51,8 @@ class RewardObjective final : public Objective {
   };
   mutable std::vector<std::vector<RememberedTerm>> terms_;  // per platform
   mutable std::vector<PlannedMeasurement> plan_;  // reused: no allocation per evaluation
+  mutable std::vector<PlannedMeasurement> candidates_;
+  mutable std::vector<RewardEstimate> estimates_;
 };
 
 // For policies without a reward: every action scores zero.

@@ -65,6 +65,12 @@ class ClosedFormReward : public Reward {
   std::optional<DivergenceForm> divergence_form() const override;
   RewardEstimate evaluate(const BeliefView& belief, std::span<const PlannedMeasurement> plan,
                           RandomGenerator& rng) const override;
+  // Joint mode with scalar measurements: the unchanged entries' linearisations,
+  // Psi entries and detection patterns once, then per candidate only the
+  // patterns it is in (detection_patterns.hpp). Otherwise the default.
+  void evaluate_alternatives(const BeliefView& belief, std::span<const PlannedMeasurement> plan,
+                             std::size_t changing, std::span<const PlannedMeasurement> candidates,
+                             RandomGenerator& rng, std::span<RewardEstimate> out) const override;
 
  private:
   double separable(const BeliefView& belief, std::span<const PlannedMeasurement> plan) const;

@@ -45,4 +45,18 @@ class DetectionPatternWorkspace {
 double expected_over_detection_patterns(const DivergenceForm& form, int k, const double* psi, int stride,
                                         const double* pd, DetectionPatternWorkspace& work);
 
+// The same sum split for a coordinate step, where the first `fixed`
+// measurements stay and the last one changes: with p the last one's
+// probability, the sum is (1 - p) * fixed_patterns(...) + p * with_one_more(...).
+// fixed_patterns: sum over the patterns of the first `fixed` measurements
+// (0 <= fixed < kMaxPatternMeasurements), which it leaves in `work`;
+// with_one_more: sum over the same patterns of P(S) f(Psi_{S + last}), for
+// `psi` holding the fixed measurements' rows and columns and the last's as
+// row and column `fixed`. Any number of with_one_more calls may follow one
+// fixed_patterns on the same `work`.
+double fixed_patterns(const DivergenceForm& form, int fixed, const double* psi, int stride, const double* pd,
+                      DetectionPatternWorkspace& work);
+double with_one_more(const DivergenceForm& form, int fixed, const double* psi, int stride,
+                     DetectionPatternWorkspace& work);
+
 }  // namespace infosched

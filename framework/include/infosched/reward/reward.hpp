@@ -73,6 +73,15 @@ class Reward {
   // The closed form of evaluate() if it is one the framework knows, so that a
   // planner can differentiate it; empty (the default) otherwise.
   virtual std::optional<DivergenceForm> divergence_form() const;
+
+  // evaluate() of `plan` with its entry `changing` replaced by each of
+  // `candidates` in turn, into `out` (one per candidate): what a coordinate
+  // step of a search asks. The default calls evaluate() once per candidate;
+  // a reward that can compute the unchanged entries' part once overrides it,
+  // and must return what evaluate() would (the conformance kit checks).
+  virtual void evaluate_alternatives(const BeliefView& belief, std::span<const PlannedMeasurement> plan,
+                                     std::size_t changing, std::span<const PlannedMeasurement> candidates,
+                                     RandomGenerator& rng, std::span<RewardEstimate> out) const;
 };
 
 }  // namespace infosched

@@ -12,9 +12,10 @@ namespace infosched {
 inline const Parameter<std::string>& reward_mode_parameter() {
   static const Parameter<std::string> mode =
       Parameter<std::string>("mode",
-                             "separable: the paper's sum over sensors; joint: stacked measurements of all "
-                             "planned sensors per component")
-          .defaults_to("separable")
+                             "joint: the planned sensors' measurements stacked per component, in expectation "
+                             "over which arrive (redundant sensors are worth less together); separable: the "
+                             "paper's mean over sensors, each scored alone (needed by the horizon planner)")
+          .defaults_to("joint")
           .one_of({"separable", "joint"});
   return mode;
 }

@@ -109,6 +109,9 @@ TYPED_TEST_P(RewardConformance, Deterministic) {
 TYPED_TEST_P(RewardConformance, SeparableWhenDeclared) {
   INFOSCHED_EXPECT_CHECK(check_reward_separable(*this->reward_, this->options_));
 }
+TYPED_TEST_P(RewardConformance, AlternativesMatchEvaluate) {
+  INFOSCHED_EXPECT_CHECK(check_reward_alternatives(*this->reward_, this->options_));
+}
 TYPED_TEST_P(RewardConformance, DetectionProbabilityScalesAMeasurement) {
   INFOSCHED_EXPECT_CHECK(check_reward_detection_probability(*this->reward_, this->options_));
 }
@@ -117,7 +120,7 @@ TYPED_TEST_P(RewardConformance, ValueIsPerTarget) {
 }
 REGISTER_TYPED_TEST_SUITE_P(RewardConformance, FiniteAndNonnegative,
                             UninformativeMeasurementGivesZero, MonotoneInNoise, Deterministic,
-                            SeparableWhenDeclared, DetectionProbabilityScalesAMeasurement,
+                            SeparableWhenDeclared, AlternativesMatchEvaluate, DetectionProbabilityScalesAMeasurement,
                             ValueIsPerTarget);
 
 template <typename Factory>
