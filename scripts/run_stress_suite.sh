@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Runs the stress suite (configs/stress) and the two paper experiments with
-# the tracker in the loop and writes docs/data/stress_results.md: per scenario
-# and policy the figures of issue 10 (number of targets right at the end,
+# the tracker in the loop and writes docs/data/stress_results.md: the scheduling
+# gain of every scheduled policy against random, then per scenario and policy
+# the belief's figures (number of targets right at the end,
 # NEES, RMS against the bound, GOSPA and its paired difference to the first
 # policy, uncovered share, breaks, switches, decision latency).
 #   RUNS=N   realisations per scenario (default: each config's own)

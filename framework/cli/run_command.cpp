@@ -2,9 +2,11 @@
 // policy of the config over N realisations on common random numbers, with the
 // tracker in the loop; summary.json, timeseries.csv and plots.
 
+#include <algorithm>
 #include <sys/resource.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -153,10 +155,17 @@ int run_experiment(const RunOptions& o, std::filesystem::path* written_to) {
   // Everything is aggregated or streamed as realisations finish, in
   // realisation order: memory does not grow with the number of realisations.
   std::vector<PolicyAccumulator> accumulators;
-  std::vector<std::vector<PairedAccumulator>> paired(policies.size());
+  // Paired against the first policy and, if one is named "random" and is not
+  // the first, against it too: the scheduling gain is quoted against random.
+  std::vector<std::vector<PairedAccumulator>> paired(policies.size()), paired_random(policies.size());
+  const auto random_at = static_cast<std::size_t>(std::find(names.begin(), names.end(), "random") - names.begin());
+  const bool random_too = random_at > 0 && random_at < names.size();
   for (std::size_t p = 0; p < policies.size(); ++p) {
     accumulators.emplace_back(names[p], times, runs, config.metrics.average_from_s, config.metrics.ospa_order);
-    for (const auto& w : windows) paired[p].emplace_back(w.name, w.from_s, w.to_s, times);
+    for (const auto& w : windows) {
+      paired[p].emplace_back(w.name, w.from_s, w.to_s, times);
+      if (random_too) paired_random[p].emplace_back(w.name, w.from_s, w.to_s, times);
+    }
   }
   ActionTable actions(scenario, names, times, runs);
   RunsCsv runs_csv(out / "runs.csv", names, times, config.metrics.average_from_s);
@@ -195,6 +204,7 @@ int run_experiment(const RunOptions& o, std::filesystem::path* written_to) {
         for (std::size_t p = 0; p < policies.size(); ++p) {
           accumulators[p].add(realisation[p]);
           for (auto& c : paired[p]) c.add(realisation[p], realisation[0]);
+          for (auto& c : paired_random[p]) c.add(realisation[p], realisation[random_at]);
         }
         actions.add(realisation);
         runs_csv.add(r, realisation);
@@ -208,6 +218,7 @@ int run_experiment(const RunOptions& o, std::filesystem::path* written_to) {
   for (std::size_t p = 0; p < policies.size(); ++p) {
     summaries.push_back(accumulators[p].summary());
     for (const auto& c : paired[p]) summaries[p].comparisons.push_back(c.result());
+    for (const auto& c : paired_random[p]) summaries[p].comparisons_vs_random.push_back(c.result());
   }
   const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
 

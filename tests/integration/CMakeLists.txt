@@ -86,6 +86,13 @@ add_test(NAME run.tracker_quality_type_orientation
           baseline rms_over_pcrlb_paired "<" 1.2  baseline rms_over_pcrlb_paired ">" 0.8
           baseline final_cardinality_correct ">=" 0.95)
 set_tests_properties(run.tracker_quality_type_orientation PROPERTIES DEPENDS cli.run_type_orientation)
+# Random is not A's first policy: the summary pairs every policy against it
+# too (S2's gain over random is large: about -1500 m^2 in MSE).
+add_test(NAME run.paired_against_random_when_it_is_not_first
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_summary.py ${RUN_OUT}/run_a
+          S2 paired_vs_random.all.mse_difference_m2 "<" -100  S2 paired_vs_random.all.realisations ">=" 60
+          random paired_vs_random.all.gospa_difference_m "<=" 0  random paired_vs_random.all.gospa_difference_m ">=" 0)
+set_tests_properties(run.paired_against_random_when_it_is_not_first PROPERTIES DEPENDS cli.run_type_orientation)
 # NEES of a 4-D state: the mean of the realisations' time-averaged NEES within
 # 3 standard errors (from their own spread) of 4, for every policy of A and B.
 foreach(policy baseline S1 S2 random)

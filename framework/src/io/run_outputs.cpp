@@ -235,6 +235,7 @@ std::string summary_json(const RunDescription& run, const std::vector<PolicySumm
     p["decision_time_us"] = {{"median", number(s.decision_time_median_us)}, {"p99", number(s.decision_time_p99_us)}};
     p["cpu_s"] = number(s.cpu_s);
     p["paired_vs_" + policies.front().name] = paired_json(s.comparisons);
+    if (!s.comparisons_vs_random.empty()) p["paired_vs_random"] = paired_json(s.comparisons_vs_random);
     list.push_back(std::move(p));
   }
   summary["policies"] = list;

@@ -451,38 +451,10 @@ bool ClosedFormReward::joint_in_arrays(std::span<const PlannedMeasurement> plan)
 }
 
 double ClosedFormReward::joint_scalar_kernel(const BeliefView& belief, std::span<const PlannedMeasurement> plan) const {
-  gather(belief);
-  KernelScratch& k = scratch;
-  const std::size_t n = k.means.size();
-  if (n == 0) return 0.0;
-  const int m = static_cast<int>(plan.size());
-  k.planned.resize(plan.size());
-  bool position_block_only = true;
-  for (int i = 0; i < m; ++i) {
-    plan[i].model->linearise_scalar(k.means, plan[i].pose, plan[i].setting, k.planned[i]);
-    position_block_only = position_block_only && position_only(k.planned[i]);
-  }
-  gather_for(k, position_block_only);
-  // Psi's entries for every pair, as arrays over the components (vectorised);
-  // then each component's expectation over the detection patterns. Where a
-  // sensor cannot detect a component its linearisation is 0, so are its Psi
-  // entries, and its patterns carry probability 0.
-  k.pair_psi.resize(static_cast<std::size_t>(m * (m + 1) / 2));
-  for (int i = 0, e = 0; i < m; ++i) {
-    for (int j = i; j < m; ++j, ++e) whitened_form(k, k.planned[i], k.planned[j], position_block_only, k.pair_psi[e]);
-  }
-  thread_local DetectionPatternWorkspace work;
-  std::array<double, kMaxPatternMeasurements * kMaxPatternMeasurements> psi{};
-  std::array<double, kMaxPatternMeasurements> pd{};
-  double total = 0.0;
-  for (std::size_t c = 0; c < n; ++c) {
-    for (int i = 0, e = 0; i < m; ++i) {
-      pd[i] = k.planned[i].detection[c];
-      for (int j = i; j < m; ++j, ++e) psi[i * m + j] = psi[j * m + i] = k.pair_psi[e][c];
-    }
-    total += k.weight[c] * expected_over_detection_patterns(*form_, m, psi.data(), m, pd.data(), work);
-  }
-  return total;
+  // The whole plan as its last entry added to the others.
+  RewardEstimate e;
+  joint_alternatives(belief, plan, plan.size() - 1, plan.last(1), std::span(&e, 1));
+  return e.value;
 }
 
 void ClosedFormReward::evaluate_alternatives(const BeliefView& belief, std::span<const PlannedMeasurement> plan,
@@ -494,9 +466,19 @@ void ClosedFormReward::evaluate_alternatives(const BeliefView& belief, std::span
     Reward::evaluate_alternatives(belief, plan, changing, candidates, rng, out);
     return;
   }
+  joint_alternatives(belief, plan, changing, candidates, out);
+}
+
+void ClosedFormReward::joint_alternatives(const BeliefView& belief, std::span<const PlannedMeasurement> plan,
+                                          std::size_t changing, std::span<const PlannedMeasurement> candidates,
+                                          std::span<RewardEstimate> out) const {
   gather(belief);
   KernelScratch& k = scratch;
   const std::size_t n = k.means.size(), count = candidates.size();
+  if (n == 0) {
+    std::fill(out.begin(), out.end(), RewardEstimate{0.0, 0.0});
+    return;
+  }
   const int m = static_cast<int>(plan.size()), fixed = m - 1;
   // The unchanged entries first, in plan order; the candidate last.
   k.planned.resize(static_cast<std::size_t>(fixed));
@@ -513,6 +495,11 @@ void ClosedFormReward::evaluate_alternatives(const BeliefView& belief, std::span
     position_block_only = position_block_only && position_only(k.candidates[c]);
   }
   gather_for(k, position_block_only);
+  // Psi's entries for every pair, as arrays over the components (vectorised);
+  // then each component's expectation over the detection patterns, the
+  // unchanged entries' once. Where a sensor cannot detect a component its
+  // linearisation is 0, so are its Psi entries, and its patterns carry
+  // probability 0.
   k.pair_psi.resize(static_cast<std::size_t>(fixed * (fixed + 1) / 2));
   for (int i = 0, e = 0; i < fixed; ++i) {
     for (int j = i; j < fixed; ++j, ++e) whitened_form(k, k.planned[i], k.planned[j], position_block_only, k.pair_psi[e]);

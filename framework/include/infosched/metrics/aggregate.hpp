@@ -99,6 +99,8 @@ struct PolicySummary {
   double decision_time_p99_us = 0.0;
   double cpu_s = 0.0;
   std::vector<PairedComparison> comparisons;  // against the first policy
+  // Against the policy named "random" when it is not the first; else empty.
+  std::vector<PairedComparison> comparisons_vs_random;
 };
 
 // One window's paired comparison, realisation by realisation.

@@ -90,6 +90,10 @@ class ClosedFormReward : public Reward {
   // (detection_patterns.hpp).
   bool joint_in_arrays(std::span<const PlannedMeasurement> plan) const;
   double joint_scalar_kernel(const BeliefView& belief, std::span<const PlannedMeasurement> plan) const;
+  // evaluate_alternatives' hot path, for a plan joint_in_arrays accepts and
+  // scalar candidates.
+  void joint_alternatives(const BeliefView& belief, std::span<const PlannedMeasurement> plan, std::size_t changing,
+                          std::span<const PlannedMeasurement> candidates, std::span<RewardEstimate> out) const;
   // Psi of `plan` (stacked, P_D not applied) for one component by the
   // unscented transform; no blocks if no planned sensor can measure it.
   StackedPsi unscented_psi(const BeliefComponent& c, std::span<const PlannedMeasurement> plan) const;
