@@ -236,6 +236,12 @@ cli_test(csv_non_number 2 "non_number\\.csv:3:3: x_m: expected a finite number, 
 cli_test(csv_backwards 2 "backwards\\.csv:4:1: time_s: time goes backwards" ARGS validate ${CSV}/backwards.yaml)
 cli_test(csv_empty 2 "empty\\.csv: the trajectory file is empty" ARGS validate ${CSV}/empty.yaml)
 cli_test(tutorial_turning_target 0 "both_aoa .*realisations in" ARGS run ${PROJECT_SOURCE_DIR}/configs/tutorial/turning_target.yaml --runs 10 --out ${RUN_OUT}/turning --no-plot)
+# The README's first run: the starter config as a newcomer runs it, with plots.
+cli_test(tutorial_starter 0 "renyi .*realisations in" ARGS run ${PROJECT_SOURCE_DIR}/configs/tutorial/starter.yaml --out ${RUN_OUT}/starter)
+add_test(NAME run.starter_schedules_better_than_random
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_summary.py ${RUN_OUT}/starter
+          renyi paired_vs_random.all.gospa_difference_m "<" -5  renyi final_cardinality_correct ">=" 0.9)
+set_tests_properties(run.starter_schedules_better_than_random PROPERTIES DEPENDS cli.tutorial_starter)
 
 # Replay: `track` on `simulate`'s measurements reproduces the closed-loop estimates.
 add_test(NAME track.round_trip_type_orientation
