@@ -423,6 +423,22 @@ TEST(ClosedFormRewards, TheJointRewardsAlternativesEqualEachWholePlan) {
   }
 }
 
+TEST(ClosedFormRewards, AlternativesRefuseAnEntryOutsideThePlanAndAMismatchedOutput) {
+  // The default (here a separable reward's) and the joint kernel alike.
+  auto rng = make_keyed_generator(59);
+  const test::BearingSensor bearing(0.02);
+  const BeliefView b = target_at((StateVector() << 1000.0, 0.0, 800.0, 0.0).finished(), 200.0);
+  const std::vector<PlannedMeasurement> plan{planned(bearing), planned(bearing, {1.0, 0.0})};
+  const std::vector<PlannedMeasurement> candidates{planned(bearing, {0.0, 50.0})};
+  for (const std::string mode : {"separable", "joint"}) {
+    const auto rw = reward("renyi", {{"mode", mode}});
+    std::vector<RewardEstimate> one(1), two(2);
+    EXPECT_THROW(rw->evaluate_alternatives(b, plan, 2, candidates, rng, one), ParameterError) << mode;
+    EXPECT_THROW(rw->evaluate_alternatives(b, plan, 0, candidates, rng, two), ParameterError) << mode;
+    EXPECT_NO_THROW(rw->evaluate_alternatives(b, plan, 1, candidates, rng, one)) << mode;
+  }
+}
+
 TEST(ClosedFormRewards, DetectionProbabilityIsTheExpectationOverWhichSensorsDetect) {
   // The reward contract (reward.hpp): a measurement arrives with its P_D and a
   // miss teaches nothing. Against the state-space computation per detection
