@@ -4,11 +4,11 @@ tracker's unscented update against the best a single Gaussian can do (the
 exact posterior's mean and covariance), over the joint distribution of the
 truth (drawn from the prior) and the bearing (drawn given the truth).
 
-    close_range_update_study.py [TRIALS [DISTANCE_M...]]
+    close_range_update_study.py [--sigma-deg S] [TRIALS [DISTANCE_M...]]
 
 Position only (the bearing depends on position alone): prior N(m, 4.4^2 I)
-with m at a distance d from the receiver at the origin, bearing noise 1 deg,
-as paper B's tracks within 10 m of a receiver. The unscented update uses the
+with m at a distance d from the receiver at the origin, bearing noise 1 deg
+(or S), as paper B's tracks within 10 m of a receiver. The unscented update uses the
 tracker's sigma points (alpha 1, beta 0, kappa 1 over the 4-D state, whose
 velocity points sit at the mean's position: weight 0.6 at the mean, 0.1 at
 +-sqrt(5) sigma along each axis). The exact moments integrate the posterior
@@ -80,4 +80,8 @@ def main(trials="300", *distances):
 
 
 if __name__ == "__main__":
-    sys.exit(main(*sys.argv[1:]))
+    args = sys.argv[1:]
+    if args[:1] == ["--sigma-deg"]:
+        SIGMA_BEARING = np.deg2rad(float(args[1]))
+        args = args[2:]
+    sys.exit(main(*args))

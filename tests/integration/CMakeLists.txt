@@ -330,5 +330,5 @@ cli_test(run_team_m16 0 "2 realisations in" ARGS run ${PROJECT_SOURCE_DIR}/confi
 # tracker stands against it.
 add_test(NAME reference.toolbox_bearings
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/../references/toolbox_bearings/check.py
-          --infosched $<TARGET_FILE:infosched> --runs 200 --rmse-at-most 0.135)
+          --infosched $<TARGET_FILE:infosched> --runs 200 --rmse-at-most 0.115)
 set_tests_properties(reference.toolbox_bearings PROPERTIES LABELS reference ENVIRONMENT "INFOSCHED_PLUGIN_PATH=")

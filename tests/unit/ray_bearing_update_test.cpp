@@ -48,12 +48,12 @@ struct GridPosterior {
 };
 
 // p(z), mean and covariance of the position posterior by the trapezoid rule
-// on a polar grid about the receiver: theta over z +- 10 sigma, r over
+// on a polar grid about the receiver: theta over z +- half_width_sigmas, r over
 // [0, r_max] (the prior's mass must end well inside) in radial_nodes steps.
 // Plain scalars in the inner loop: the suite also runs unoptimised under the
 // sanitizers, where fixed-size Eigen temporaries cost a hundredfold.
 GridPosterior grid_posterior(const GaussianComponent& c, double z, double sigma, const Vector2& s,
-                             double r_max = 60.0, int radial_nodes = 6001) {
+                             double r_max = 60.0, int radial_nodes = 6001, double half_width_sigmas = 10.0) {
   const double mx = c.mean[kX] - s.x(), my = c.mean[kY] - s.y();
   Matrix2 p;
   p << c.covariance(kX, kX), c.covariance(kX, kY), c.covariance(kY, kX), c.covariance(kY, kY);
@@ -61,11 +61,11 @@ GridPosterior grid_posterior(const GaussianComponent& c, double z, double sigma,
   const double ixx = info(0, 0), ixy = info(0, 1), iyy = info(1, 1);
   const double norm = 1.0 / (2.0 * kPi * std::sqrt(p.determinant()));
   const int nt = 4001, nr = radial_nodes;
-  const double dt = 20.0 * sigma / (nt - 1), dr = r_max / (nr - 1);
+  const double dt = 2.0 * half_width_sigmas * sigma / (nt - 1), dr = r_max / (nr - 1);
   // Moments about the receiver, shifted back at the end.
   double mass = 0.0, fx = 0.0, fy = 0.0, sxx = 0.0, sxy = 0.0, syy = 0.0;
   for (int i = 0; i < nt; ++i) {
-    const double theta = z - 10.0 * sigma + i * dt;
+    const double theta = z - half_width_sigmas * sigma + i * dt;
     const double wt = (i == 0 || i == nt - 1 ? 0.5 : 1.0) * dt * std::exp(-0.5 * std::pow((theta - z) / sigma, 2)) /
                       (std::sqrt(2.0 * kPi) * sigma);
     const double ct = std::cos(theta), st = std::sin(theta);
@@ -265,16 +265,16 @@ TEST(RayBearingUpdate, TheTrackerUsesItWhereAComponentHoldsADeclaredReceiver) {
   EXPECT_EQ(run(true, true, outside).first, 0);
 }
 
-TEST(RayBearingUpdate, TheTrackersDefaultUpdateIsTheIntegratedPosteriorOutToTenStd) {
+TEST(RayBearingUpdate, TheTrackersDefaultUpdateIsTheIntegratedPosteriorWhereTheBearingCurvesAcrossIt) {
   // One known target, position std 4.4 m (as paper B's tracks near a
-  // receiver), its receiver 3.5 to 9.5 std away along x, bearing noise 1 deg,
+  // receiver), its receiver 3.5 to 8.5 std away along x, bearing noise 1 deg,
   // bearings across the component. With the default reach of the ray update
-  // the track's posterior is the grid's, within 1e-4 of the posterior's std
-  // in its mean and 1e-4 in its variance (16 rays and the grid both resolve
-  // it to about 1e-8); with the earlier reach of 3 std the split unscented
-  // update there misses by 25%
-  // (scripts/close_range_update_study.py: position NEES 66 at 3 std, 6.6 at 5,
-  // 2.5 at 10 against 2).
+  // (8.7 std at 1 deg) the track's posterior is the grid's, within 1e-4 of
+  // the posterior's std in its mean and 1e-4 in its variance (16 rays and the
+  // grid both resolve it to about 1e-8); with a reach of 3 std the split
+  // unscented update there misses by 25%
+  // (scripts/close_range_update_study.py: position NEES 66 at 3 std, 7.3 at 5,
+  // 2.2 at 10 against 2).
   GaussianComponent c;
   c.weight = 1.0;
   c.mean << 0.0, 1.0, 0.0, -1.0;
@@ -287,7 +287,7 @@ TEST(RayBearingUpdate, TheTrackersDefaultUpdateIsTheIntegratedPosteriorOutToTenS
     GridPosterior exact;
   };
   std::vector<Case> cases;
-  for (const double distance_std : {3.5, 6.0, 9.5}) {
+  for (const double distance_std : {3.5, 6.0, 8.5}) {
     const Vector2 receiver(-distance_std * 4.4, 0.0);
     for (const double across_std : {-1.5, 0.5}) {
       const double z = std::atan2(across_std * 4.4, -receiver.x());
@@ -319,6 +319,41 @@ TEST(RayBearingUpdate, TheTrackersDefaultUpdateIsTheIntegratedPosteriorOutToTenS
   TrackerOptions earlier;
   earlier.ray_update.receiver_within_std = 3.0;
   EXPECT_GT(worst_miss(earlier), 0.1);
+}
+
+TEST(RayBearingUpdate, ItsReachFollowsTheBearingsNoise) {
+  // Alike curvature 1 / (d^2 sigma), alike error of the unscented update: the
+  // reach is 1 / sqrt(curvature_at_least sigma), capped by
+  // receiver_within_std, or receiver_within_std alone with curvature 0.
+  RayUpdateOptions o;
+  o.curvature_at_least = 0.75;
+  o.receiver_within_std = 10.0;
+  EXPECT_NEAR(ray_update_reach(o, deg_to_rad(1.0)), 1.0 / std::sqrt(0.75 * deg_to_rad(1.0)), 1e-12);
+  EXPECT_NEAR(ray_update_reach(o, deg_to_rad(3.0)) / ray_update_reach(o, deg_to_rad(1.0)), 1.0 / std::sqrt(3.0), 1e-12);
+  EXPECT_EQ(ray_update_reach(o, deg_to_rad(0.1)), 10.0);
+  o.curvature_at_least = 0.0;
+  EXPECT_EQ(ray_update_reach(o, deg_to_rad(3.0)), 10.0);
+
+  // In the tracker: a receiver 7 std from the component takes the ray update
+  // when its bearings have 1 deg of noise, not with 3 deg (reach 5.0).
+  GaussianComponent c;
+  c.weight = 1.0;
+  c.mean << 0.0, 1.0, 0.0, -1.0;
+  c.covariance = StateMatrix::Identity();
+  c.covariance(kX, kX) = c.covariance(kY, kY) = 4.4 * 4.4;
+  const auto ray_updates = [&](double sigma_deg) {
+    TrackerOptions options;
+    options.birth_rate_hz = 0.0;
+    options.initial_tracks = {GaussianMixture({c})};
+    MhtTracker tracker(options);
+    Measurement m;
+    m.pose.position = Vector2(-7.0 * 4.4, 0.0);
+    m.value = MeasurementVector::Constant(1, 0.01);
+    tracker.update(m, test::BearingSensor(deg_to_rad(sigma_deg), 1.0, true), 0.0);
+    return tracker.counts().ray_updates;
+  };
+  EXPECT_EQ(ray_updates(1.0), 1);
+  EXPECT_EQ(ray_updates(3.0), 0);
 }
 
 // A component of the EKF/UKF toolbox's bearings-only demo (receivers one to
@@ -405,6 +440,40 @@ TEST(RayBearingUpdate, ManyRaysAgreeWithSixteen) {
       EXPECT_NEAR(many.log_likelihood, sixteen.log_likelihood, 1e-6) << n;
       EXPECT_LT((many.posterior.mean - sixteen.posterior.mean).norm(), 1e-6 * std) << n;
       EXPECT_LT((many.posterior.covariance - sixteen.posterior.covariance).norm(), 1e-6 * std * std) << n;
+    }
+  }
+}
+
+TEST(RayBearingUpdate, FindsThePosteriorWhenTheBearingIsFarOutInThePriorsAngle) {
+  // After a manoeuvre the bearing lies many stds of its noise from where a
+  // compact component points: the posterior sits at the prior's angle, far
+  // from the likelihood's own nodes, and a linearised angle misplaces it
+  // where the component is elongated. Against the grid (spanning both) to
+  // 1e-2 of the posterior's std and 2e-2 of its trace; a needle along the
+  // ray (10 : 1), whose angle is heavy-tailed, to 5e-2 and 15e-2.
+  const Vector2 receiver(-1.0, -2.0);
+  const double sigma = 0.05;
+  struct Case {
+    double distance, along, across, off, mean_tolerance, covariance_tolerance;
+  };
+  for (const Case& k : {Case{1.5, 0.07, 0.03, 8.0, 1e-2, 2e-2}, Case{2.0, 0.07, 0.03, 8.0, 1e-2, 2e-2},
+                        Case{2.0, 0.07, 0.03, 12.0, 1e-2, 2e-2}, Case{1.5, 0.07, 0.07, 12.0, 1e-2, 2e-2},
+                        Case{2.0, 0.07, 0.07, -12.0, 1e-2, 2e-2}, Case{2.0, 0.3, 0.03, 6.0, 5e-2, 15e-2}}) {
+    const GaussianComponent c = narrow_across_the_ray(receiver, k.distance, k.along, k.across);
+    const double z = 0.4 + k.off * sigma;
+    const UkfUpdate u = ray_bearing_update(c, z, sigma, receiver);
+    const GridPosterior g = grid_posterior(c, z, sigma, receiver, k.distance + 3.0, 1501, std::abs(k.off) + 6.0);
+    const double std = std::sqrt(g.covariance.trace());
+    const std::string at = "distance " + std::to_string(k.distance) + " along " + std::to_string(k.along) +
+                           " across " + std::to_string(k.across) + " off " + std::to_string(k.off);
+    EXPECT_NEAR(std::exp(u.log_likelihood), g.likelihood, k.mean_tolerance * g.likelihood) << at;
+    EXPECT_LT((Vector2(u.posterior.mean[kX], u.posterior.mean[kY]) - g.mean).norm(), k.mean_tolerance * std) << at;
+    for (int i = 0; i < 2; ++i) {
+      for (int j = 0; j < 2; ++j) {
+        const int si = i == 0 ? kX : kY, sj = j == 0 ? kX : kY;
+        EXPECT_NEAR(u.posterior.covariance(si, sj), g.covariance(i, j), k.covariance_tolerance * g.covariance.trace())
+            << at;
+      }
     }
   }
 }

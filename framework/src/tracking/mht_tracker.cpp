@@ -96,7 +96,7 @@ MhtTracker::Posterior MhtTracker::update_components(const GaussianMixture& densi
   };
   for (const auto& c : density.components()) {
     try {
-      if (bearing && holds_receiver(c, bearing->receiver, options_.ray_update.receiver_within_std)) {
+      if (bearing && holds_receiver(c, bearing->receiver, ray_update_reach(options_.ray_update, bearing->noise_std_rad))) {
         const double pd = sensor.detection_probability(c.mean, m.pose, m.setting);
         if (pd > 0.0) {
           add(c, ray_bearing_update(c, m.value[0], bearing->noise_std_rad, bearing->receiver, options_.ray_update.rays),

@@ -1,6 +1,7 @@
 #include "infosched/tracking/ray_bearing_update.hpp"
 
 #include <Eigen/Eigenvalues>
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <unordered_map>
@@ -87,23 +88,91 @@ RayMoments ray_moments(double alpha) {
 }
 
 // The information (1 / variance) of the prior's angle about the receiver,
-// linearised at its mean d from the receiver, for placing the rays. Its
-// variance is widened by the spread along the ray: nearer parts of the
-// prior subtend wider angles, and a proposal narrower than the posterior
-// loses its tails. It fades to 0 (the likelihood's own nodes) as the bearing
-// leaves the prior's angle (`offset` from it), where the linearisation no
-// longer says where the posterior is (a bearing pointing away from the
-// prior reaches it only through its tail behind the receiver).
-double prior_angle_information(const Matrix2& p_pp, const Vector2& d, double sigma_rad, double offset) {
+// linearised at its mean d from the receiver: where the search for the
+// posterior's angle starts. Its variance is widened by the spread along the
+// ray: nearer parts of the prior subtend wider angles.
+double prior_angle_information(const Matrix2& p_pp, const Vector2& d) {
   const double range2 = d.squaredNorm();
   const Vector2 across(-d.y(), d.x());
   const double across_variance = across.dot(p_pp * across);
   if (!(range2 > 0.0) || !(across_variance > 0.0)) return 0.0;  // the receiver at the mean
   const double along_variance = d.dot(p_pp * d) / range2;
-  const double angle_variance = across_variance / (range2 * range2) * (1.0 + 4.0 * along_variance / range2);
-  const double mismatch = std::abs(offset) / std::sqrt(sigma_rad * sigma_rad + angle_variance);
-  const double fade = mismatch <= 3.0 ? 1.0 : mismatch >= 6.0 ? 0.0 : 0.5 * (1.0 + std::cos(kPi * (mismatch - 3.0) / 3.0));
-  return fade / angle_variance;
+  return 1.0 / (across_variance / (range2 * range2) * (1.0 + 4.0 * along_variance / range2));
+}
+
+// The prior along the ray s + r u at angle theta from the receiver s:
+// exp(-(a r^2 - 2 b r + c) / 2) / (2 pi sqrt|P|), a Gaussian in r of mean
+// mu = b / a and std tau = 1 / sqrt(a). log_mass is the log of its integral
+// over r > 0 with the polar Jacobian r: a density over theta.
+struct Ray {
+  Vector2 direction;
+  double tau;
+  RayMoments along;
+  double log_mass;
+};
+
+struct PositionPrior {
+  Matrix2 information;
+  Vector2 offset;  // the prior's mean from the receiver
+  double c;        // offset' information offset
+  double log_det;
+};
+
+Ray ray_at(double theta, const PositionPrior& prior) {
+  Ray ray;
+  ray.direction = Vector2(std::cos(theta), std::sin(theta));
+  const double a = ray.direction.dot(prior.information * ray.direction);
+  const double b = ray.direction.dot(prior.information * prior.offset);
+  const double mu = b / a;
+  ray.tau = 1.0 / std::sqrt(a);
+  ray.along = ray_moments(mu / ray.tau);
+  // The Gaussian's constant, exp(-(c - b^2/a) / 2), sqrt(2 pi) tau from the
+  // r-Gaussian, and tau m1 from the Jacobian.
+  ray.log_mass = -std::log(2.0 * kPi) - 0.5 * prior.log_det - 0.5 * (prior.c - b * mu) + 0.5 * std::log(2.0 * kPi) +
+                 2.0 * std::log(ray.tau) + ray.along.log_m1;
+  return ray;
+}
+
+// Where the rays go: a Gaussian N(centre, spread^2) fitted at the mode of
+// the posterior over the ray's angle (the bearing's likelihood times the
+// prior's mass along each ray), the spread from its curvature there. The
+// search is Newton's on central differences from `start`, each step uphill
+// (halved until it is) and at most a few spreads long, so a bearing far out
+// in the prior's angle, as after a manoeuvre, still finds the posterior: a
+// proposal that stays on the likelihood steps over a prior narrower than the
+// bearing's noise, and one that stays on the prior's linearised angle loses
+// the posterior where the receiver is inside the spread.
+struct AngleProposal {
+  double centre, spread, log_density;
+};
+
+template <class LogDensity>
+AngleProposal fitted_angle_proposal(const LogDensity& log_density, double start, double start_spread) {
+  double theta = start, spread = start_spread, f = log_density(theta);
+  for (int iteration = 0; iteration < 40; ++iteration) {
+    const double h = 0.1 * spread;
+    const double ahead = log_density(theta + h), behind = log_density(theta - h);
+    const double slope = (ahead - behind) / (2.0 * h);
+    const double curvature = (ahead - 2.0 * f + behind) / (h * h);
+    double step;
+    if (curvature < 0.0) {
+      spread = 1.0 / std::sqrt(-curvature);
+      step = std::clamp(-slope / curvature, -4.0 * spread, 4.0 * spread);
+    } else {
+      step = slope > 0.0 ? spread : -spread;  // not concave here: walk uphill a spread
+    }
+    if (curvature < 0.0 && std::abs(step) < 1e-3 * spread) break;
+    double next = theta + step, at_next = log_density(next);
+    for (int halving = 0; !(at_next >= f) && halving < 30; ++halving) {
+      step *= 0.5;
+      next = theta + step;
+      at_next = log_density(next);
+    }
+    if (!(at_next >= f)) break;
+    theta = next;
+    f = at_next;
+  }
+  return {theta, spread, f};
 }
 
 Matrix2 position_block(const StateMatrix& p) {
@@ -113,6 +182,11 @@ Matrix2 position_block(const StateMatrix& p) {
 }
 
 }  // namespace
+
+double ray_update_reach(const RayUpdateOptions& options, double noise_std_rad) {
+  if (!(options.curvature_at_least > 0.0)) return options.receiver_within_std;
+  return std::min(options.receiver_within_std, 1.0 / std::sqrt(options.curvature_at_least * noise_std_rad));
+}
 
 bool holds_receiver(const GaussianComponent& c, const Vector2& receiver, double within_std) {
   const Eigen::LLT<Matrix2> llt(position_block(c.covariance));
@@ -130,48 +204,48 @@ UkfUpdate ray_bearing_update(const GaussianComponent& prior, double bearing, dou
   const Vector2 mean_p = position_of(prior.mean);
   const Matrix2 p_pp = position_block(prior.covariance);
   const auto llt = checked_cholesky(p_pp, "position covariance");
-  const Matrix2 information = llt.solve(Matrix2::Identity());
-  const double log_det = 2.0 * std::log(llt.matrixL()(0, 0) * llt.matrixL()(1, 1));
-  const Vector2 d = mean_p - receiver;
-  const double c = d.dot(information * d);
+  PositionPrior position;
+  position.information = llt.solve(Matrix2::Identity());
+  position.log_det = 2.0 * std::log(llt.matrixL()(0, 0) * llt.matrixL()(1, 1));
+  position.offset = mean_p - receiver;
+  position.c = position.offset.dot(position.information * position.offset);
 
-  // The rays are placed where the posterior over their angle lies: the
-  // Gauss-Hermite nodes of N(theta; centre, spread^2), the product of the
-  // bearing's likelihood and the prior's angle seen from the receiver
-  // (linearised), each node weighted by likelihood x prior mass / proposal.
-  // Where the receiver is inside the spread the prior's angle is wide, the
-  // product is the likelihood and the weights are the prior masses. Where
-  // the prior is narrow across the ray (many across-ray stds from the
-  // receiver) the likelihood's own nodes would step over it.
-  const double centre_angle = bearing + wrap_angle(std::atan2(d.y(), d.x()) - bearing);
+  // The posterior over the ray's angle, up to p(z)'s constant: the
+  // likelihood N(theta; z, sigma^2) over angles unwrapped about z, times the
+  // prior's mass along the ray.
+  const auto log_density = [&](double theta) {
+    const double off = (theta - bearing) / sigma_rad;
+    return -0.5 * off * off - std::log(std::sqrt(2.0 * kPi) * sigma_rad) + ray_at(theta, position).log_mass;
+  };
+  // The search starts at the product of the likelihood and the prior's
+  // linearised angle, and again at the bearing if that is likelier.
+  const Vector2& d = position.offset;
+  const double prior_angle = bearing + wrap_angle(std::atan2(d.y(), d.x()) - bearing);
   const double likelihood_information = 1.0 / (sigma_rad * sigma_rad);
-  const double angle_information = prior_angle_information(p_pp, d, sigma_rad, centre_angle - bearing);
-  const double spread = 1.0 / std::sqrt(likelihood_information + angle_information);
-  const double centre = spread * spread * (likelihood_information * bearing + angle_information * centre_angle);
+  const double angle_information = prior_angle_information(p_pp, d);
+  const double start_spread = 1.0 / std::sqrt(likelihood_information + angle_information);
+  const double start =
+      start_spread * start_spread * (likelihood_information * bearing + angle_information * prior_angle);
+  AngleProposal proposal = fitted_angle_proposal(log_density, start, start_spread);
+  if (log_density(bearing) > proposal.log_density) {
+    const AngleProposal from_bearing = fitted_angle_proposal(log_density, bearing, sigma_rad);
+    if (from_bearing.log_density > proposal.log_density) proposal = from_bearing;
+  }
 
+  // Each ray a Gauss-Hermite node of the proposal, weighted by the
+  // posterior's density over the proposal's.
   const HermiteRule& rule = hermite_rule(nodes);
   std::vector<double> log_weight(static_cast<std::size_t>(nodes));
-  std::vector<Vector2> direction(static_cast<std::size_t>(nodes));
-  std::vector<RayMoments> along(static_cast<std::size_t>(nodes));
-  std::vector<double> tau(static_cast<std::size_t>(nodes));
+  std::vector<Ray> rays(static_cast<std::size_t>(nodes));
   double largest = -std::numeric_limits<double>::infinity();
   for (int k = 0; k < nodes; ++k) {
     const auto i = static_cast<std::size_t>(k);
-    const double theta = centre + spread * rule.nodes[k];
-    const Vector2 u(std::cos(theta), std::sin(theta));
-    // The prior along the ray s + r u: exp(-(a r^2 - 2 b r + c) / 2) / (2 pi sqrt|P|).
-    const double a = u.dot(information * u), b = u.dot(information * d);
-    const double mu = b / a;
-    tau[i] = 1.0 / std::sqrt(a);
-    along[i] = ray_moments(mu / tau[i]);
-    direction[i] = u;
-    // log likelihood(theta) / proposal(theta); 0 where the proposal is the likelihood.
+    const double xi = rule.nodes[k];
+    const double theta = proposal.centre + proposal.spread * xi;
+    rays[i] = ray_at(theta, position);
     const double off = (theta - bearing) / sigma_rad;
-    const double log_ratio = -0.5 * off * off + 0.5 * rule.nodes[k] * rule.nodes[k] + std::log(spread / sigma_rad);
-    // Prior mass along the ray with its Jacobian r: the Gaussian's constant,
-    // exp(-(c - b^2/a) / 2), sqrt(2 pi) tau from the r-Gaussian, and tau m1.
-    log_weight[i] = std::log(rule.weights[k]) + log_ratio - std::log(2.0 * kPi) - 0.5 * log_det -
-                    0.5 * (c - b * mu) + 0.5 * std::log(2.0 * kPi) + 2.0 * std::log(tau[i]) + along[i].log_m1;
+    const double log_over_proposal = -0.5 * off * off + 0.5 * xi * xi + std::log(proposal.spread / sigma_rad);
+    log_weight[i] = std::log(rule.weights[k]) + log_over_proposal + rays[i].log_mass;
     largest = std::max(largest, log_weight[i]);
   }
   if (!std::isfinite(largest)) throw NumericalError("ray bearing update: no ray carries prior mass");
@@ -183,8 +257,9 @@ UkfUpdate ray_bearing_update(const GaussianComponent& prior, double bearing, dou
     const auto i = static_cast<std::size_t>(k);
     const double w = std::exp(log_weight[i] - largest) / total;
     if (w == 0.0) continue;
-    mean_r += w * tau[i] * along[i].m2_over_m1 * direction[i];
-    second += w * tau[i] * tau[i] * along[i].m3_over_m1 * direction[i] * direction[i].transpose();
+    const Ray& ray = rays[i];
+    mean_r += w * ray.tau * ray.along.m2_over_m1 * ray.direction;
+    second += w * ray.tau * ray.tau * ray.along.m3_over_m1 * ray.direction * ray.direction.transpose();
   }
   const Matrix2 sigma_pp = symmetrised(Matrix2(second - mean_r * mean_r.transpose()));
   const Vector2 mean_post_p = receiver + mean_r;
@@ -194,7 +269,7 @@ UkfUpdate ray_bearing_update(const GaussianComponent& prior, double bearing, dou
   p_vp << prior.covariance(kVx, kX), prior.covariance(kVx, kY), prior.covariance(kVy, kX), prior.covariance(kVy, kY);
   p_vv << prior.covariance(kVx, kVx), prior.covariance(kVx, kVy), prior.covariance(kVy, kVx),
       prior.covariance(kVy, kVy);
-  const Matrix2 gain = p_vp * information;
+  const Matrix2 gain = p_vp * position.information;
   const Vector2 mean_post_v = velocity_of(prior.mean) + gain * (mean_post_p - mean_p);
   const Matrix2 sigma_vv = symmetrised(Matrix2(p_vv - gain * p_vp.transpose() + gain * sigma_pp * gain.transpose()));
   const Matrix2 sigma_vp = gain * sigma_pp;

@@ -116,12 +116,20 @@ std::vector<Key> declare() {
                           "bearing geometry)"),
           [](auto& o) -> auto& { return o.ray_update.enabled; }),
       key("ray_update",
+          Real("curvature_at_least", "",
+               "a component takes the ray update where 1 / (d^2 sigma) is at least this (d: the receiver's "
+               "Mahalanobis distance from its position, sigma: the bearing's noise in rad); 0: by "
+               "receiver_within_std alone")
+              .at_least(0.0)
+              .at_most(1e6),
+          [](auto& o) -> auto& { return o.ray_update.curvature_at_least; }),
+      key("ray_update",
           Real("receiver_within_std", "",
-               "a component holds the receiver when the receiver is within this Mahalanobis distance of its position")
+               "at most this Mahalanobis distance between the receiver and a component's position for the ray update")
               .greater_than(0.0)
               .at_most(100.0),
           [](auto& o) -> auto& { return o.ray_update.receiver_within_std; }),
-      key("ray_update", Integer("rays", "", "Gauss-Hermite rays over the bearing's likelihood").at_least(2).at_most(200),
+      key("ray_update", Integer("rays", "", "Gauss-Hermite rays over the posterior's angle").at_least(2).at_most(200),
           [](auto& o) -> auto& { return o.ray_update.rays; }),
       key("scan_timing",
           Parameter<bool>("enabled",

@@ -9,8 +9,9 @@
 // The bearing z = atan2(y - y_s, x - x_s) + noise fixes the ray from the
 // receiver s up to the noise. Along the ray at angle theta the position prior
 // times the polar Jacobian r is r times a Gaussian in r, whose moments over
-// r > 0 have a closed form; the rays are the Gauss-Hermite nodes of the
-// bearing's likelihood, weighted by the prior mass along each. The velocity
+// r > 0 have a closed form; the rays are the Gauss-Hermite nodes of a
+// Gaussian fitted to the posterior over the ray's angle, each weighted by
+// that posterior over the fit. The velocity
 // follows from the position by the component's linear-Gaussian conditional.
 //
 // The tracker updates with it, instead of splitting and the unscented
@@ -24,16 +25,27 @@ namespace infosched {
 
 struct RayUpdateOptions {
   bool enabled = true;
-  // A component holds the receiver when the receiver lies within this
-  // Mahalanobis distance of its position (in its position covariance). Out
-  // to about 10 the split unscented update is still overconfident (position
-  // NEES 66 at 3, 6.6 at 5, 2.5 at 10 against 2); 10 against 3 in paper B,
-  // scheduled: MSE -3.0 +- 1.0 m^2 at the same run time
-  // (docs/data/ray_update_reach.md, scripts/measure_ray_update_reach.sh).
+  // A component takes the ray update where its receiver is close enough for
+  // the unscented update to go wrong. That depends on the bearing's noise as
+  // well as on the distance: the bearing's curvature across the component,
+  // in units of its noise, is about 1 / (d^2 sigma) for a receiver d
+  // Mahalanobis distances away and a noise of sigma rad. One update by the
+  // split unscented update (scripts/close_range_update_study.py) has a
+  // position NEES of 66 at 3 std, 7.3 at 5, 3.0 at 7.5 and 2.2 at 10 with a
+  // noise of 1 deg, and 9.3 at 3, 3.3 at 4 and 2.4 at 5 with 2.9 deg, against
+  // 2: alike at alike curvature. So the reach is where the curvature falls
+  // to curvature_at_least (0.75: 8.7 std at 1 deg, 5.2 at 2.9 deg, 5.0 at 3),
+  // at most receiver_within_std; curvature_at_least 0 leaves
+  // receiver_within_std alone.
+  double curvature_at_least = 0.75;
   double receiver_within_std = 10.0;
-  int rays = 16;  // Gauss-Hermite nodes over the bearing's likelihood
+  int rays = 16;  // Gauss-Hermite nodes over the posterior's angle
   // Ranges: tracker_option_keys.hpp (the ray_update section).
 };
+
+// The Mahalanobis distance within which a receiver whose bearings have the
+// noise `noise_std_rad` (> 0) takes the ray update under `options`.
+double ray_update_reach(const RayUpdateOptions& options, double noise_std_rad);
 
 // Whether `receiver` lies within `within_std` Mahalanobis distances of the
 // position of `c`. False where the position block is not SPD.
