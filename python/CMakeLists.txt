@@ -1,4 +1,4 @@
-# The Python module `infosched` (issue 16), built when pybind11 is found
+# The Python module `infosched`, built when pybind11 is found
 # (Debian: pybind11-dev, python3-pybind11). In the build tree it sits in
 # <build>/python, importable with PYTHONPATH=<build>/python; the tests there
 # run under ctest with pytest (python3-pytest). The asan preset leaves it out:

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Issue 10's figures of two builds side by side, on the hard cases.
+"""The tracking figures of two builds side by side, on the hard cases.
 
     scripts/compare_builds.py BASE_INFOSCHED NEW_INFOSCHED [--out DIR] [--case CONFIG:RUNS[:SEED]]...
         [--base-set KEY=VALUE]... [--new-set KEY=VALUE]...

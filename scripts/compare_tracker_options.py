@@ -1,6 +1,7 @@
 #!/usr/bin/python3
 """Runs configs under tracker option variants and prints one markdown table
-per config: per variant and policy the figures of issue 10 and the wall time.
+per config: per variant and policy the tracking figures (RMS / PCRLB, NEES,
+RMS, GOSPA, cardinality) and the wall time.
 
     compare_tracker_options.py [--runs N] [--from-s T] [--bin BIN] [--out DIR]
         --variant NAME=KEY:VALUE,KEY:VALUE ... CONFIG...

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The long-horizon planner's documented runs (issue 12), written to
+# The long-horizon planner's documented runs, written to
 # docs/data/horizon_results.md with the plots under results/horizon/:
 # - configs/horizon/single_observer.yaml: one bearings-only observer, the
 #   planner with h = 1, 3, 5, 8 (paired against h = 1), 200 realisations;

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The tracker options of issue 10's close-range and hypothesis-budget work,
+# The tracker's close-range and hypothesis-budget options,
 # switched off one at a time, on the stress scenarios and paper B (100
 # realisations each, averages from t = 20 s): writes
 # docs/data/tracker_options.md. Variants:

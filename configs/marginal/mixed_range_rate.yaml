@@ -3,7 +3,7 @@
 # the two controlled platforms also carry a range-rate receiver and measure
 # with one of their two per scan. Policies: the Renyi divergence of the whole
 # state and of the position marginal. Everything else is configs/stress/mixed.yaml.
-# Stress case: a new user's own scenario (issue 10). Three emitters with
+# Stress case: a new user's own scenario. Three emitters with
 # their own scan periods (T2 appears at 25 s, T3 disappears at 60 s), four
 # platforms of mixed kinds (two velocity-controlled AOA, one static AOA/TDOA,
 # one scripted AOA), P_D 0.9 and 0.1 false alarms per second per receiver.

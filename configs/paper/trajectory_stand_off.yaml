@@ -4,7 +4,7 @@
 # Paper experiment B (Hanselmann et al., Fig. 6-8): trajectory control. Two
 # targets, three AOA sensors (1 deg): two velocity-controlled (p = 8
 # directions, q = 3 speeds, v_max = 100 m/s), one flying a scripted straight
-# path from (3000, 3000) to (600, 500) over the 80 s run. SPEC leaves q open
+# path from (3000, 3000) to (600, 500) over the 80 s run. The paper leaves q open
 # here: q = 0.25 m^2/s^3 for truth and tracker keeps the targets near the
 # paper's straight paths (about 200 m spread at the end) and the bound valid.
 #
@@ -28,7 +28,7 @@ scenario:
       initial_state: [2500, 0, 500, 25]
       process_noise_q: 0.25
 tracker:
-  process_noise_q: 0.25          # m^2/s^3, the CV model of SPEC 1 (as the truth's)
+  process_noise_q: 0.25          # m^2/s^3, the CV model of paper §II (as the truth's)
   birth:
     components: 12            # N_r: C_r about 0.1 over [r_min, r_max]
     min_range_m: 100

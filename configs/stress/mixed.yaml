@@ -1,4 +1,4 @@
-# Stress case: a new user's own scenario (issue 10). Three emitters with
+# Stress case: a new user's own scenario. Three emitters with
 # their own scan periods (T2 appears at 25 s, T3 disappears at 60 s), four
 # platforms of mixed kinds (two velocity-controlled AOA, one static AOA/TDOA,
 # one scripted AOA), P_D 0.9 and 0.1 false alarms per second per receiver.

@@ -4,7 +4,7 @@ add_library(infosched_commands STATIC plugin_commands.cpp validate_command.cpp r
   simulate_command.cpp run_command.cpp reward_command.cpp track_command.cpp cli_support.cpp plot_script.cpp
   plugin_templates.cpp sweep_command.cpp changed_config.cpp distributed_run.cpp process_group_common.cpp)
 add_executable(infosched main.cpp)
-# MPI (issue 15): `mpirun -n K infosched run` spreads realisations over the
+# MPI: `mpirun -n K infosched run` spreads realisations over the
 # ranks. On when Open MPI is found; a build without it runs as one process.
 option(INFOSCHED_WITH_MPI "Build `infosched run` with MPI when an MPI library is found" ON)
 if(INFOSCHED_WITH_MPI)

@@ -17,7 +17,7 @@ scenario:
       initial_state: [2500, 0, 500, 25]
       process_noise_q: 0.25
 tracker:
-  process_noise_q: 0.25          # m^2/s^3, the CV model of SPEC 1 (as the truth's)
+  process_noise_q: 0.25          # m^2/s^3, the CV model of paper §II (as the truth's)
   birth:
     components: 12            # N_r: C_r about 0.1 over [r_min, r_max]
     min_range_m: 100

@@ -15,3 +15,8 @@ infosched_add_plugin(infosched_guide_sensor SOURCES ${SNIPPETS}/my_sensor.cpp
   OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 infosched_add_plugin_test(infosched_guide_sensor SOURCES ${SNIPPETS}/my_conformance_test.cpp
   PARAMS sigma_deg=0.5)
+
+# README, CHANGELOG, docs/, configs and sources say what the software is, not
+# how it was made (tests/docs/check_words.py lists the words it refuses).
+add_test(NAME docs.no_words_of_the_making
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_words.py ${PROJECT_SOURCE_DIR})

@@ -158,7 +158,7 @@ add_test(NAME run.looking_ahead_beats_myopic
 set_tests_properties(run.looking_ahead_beats_myopic PROPERTIES DEPENDS cli.run_single_observer)
 
 # The stress suite (configs/stress), short versions. Clutter only: the share
-# of realisations with any reported track; docs/results.md asks <= 1% and the
+# of realisations with any reported track, at most 1%; the
 # 1000 realisations here resolve that to about +-0.3% (binomial).
 set(STRESS ${PROJECT_SOURCE_DIR}/configs/stress)
 cli_test(run_stress_clutter_only 0 "fixed .*realisations in" ARGS run ${STRESS}/clutter_only.yaml --runs 1000 --out ${RUN_OUT}/stress_clutter_only --no-plot)
@@ -168,8 +168,7 @@ set_tests_properties(run.stress_clutter_only_reports_no_track PROPERTIES DEPENDS
 # Mixed platforms, targets that come and go, P_D 0.9, 0.1 false alarms/s per
 # receiver: the number of targets right at the end, the scheduled policy's
 # GOSPA below random's (paired over 30 realisations), and both policies' mean
-# NEES inside issue 10's [3, 6] (6.4 for renyi before the reported covariance
-# counted the association uncertainty and components were merged; 4.4-4.7 now).
+# NEES inside [3, 6].
 cli_test(run_stress_mixed 0 "renyi .*realisations in" ARGS run ${STRESS}/mixed.yaml --runs 30 --policy random --policy renyi --out ${RUN_OUT}/stress_mixed --no-plot)
 add_test(NAME run.stress_mixed_holds_the_targets
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_summary.py ${RUN_OUT}/stress_mixed
@@ -213,7 +212,7 @@ add_test(NAME run.resume_after_kill
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/resume_test.py $<TARGET_FILE:infosched>
           ${PAPER}/trajectory.yaml ${RUN_OUT}/resume 16)
 
-# MPI runs (issue 15): byte-identical to a single-process run for any rank
+# MPI runs: byte-identical to a single-process run for any rank
 # and thread count, resume after a killed rank, and a failing realisation
 # reported on rank 0. Only in a build with MPI and a launcher to run it.
 if(INFOSCHED_HAVE_MPI AND MPIEXEC_EXECUTABLE)
@@ -321,7 +320,7 @@ add_test(NAME cli.simulate_track_set
           -DCONFIG=${PROJECT_SOURCE_DIR}/configs/paper/trajectory.yaml
           -P ${CMAKE_CURRENT_SOURCE_DIR}/simulate_track_set.cmake)
 
-# A team of 16 controlled platforms and 8 targets runs end to end (issue 15).
+# A team of 16 controlled platforms and 8 targets runs end to end.
 cli_test(run_team_m16 0 "2 realisations in" ARGS run ${PROJECT_SOURCE_DIR}/configs/scale/team_m16.yaml --runs 2
          --out ${CMAKE_CURRENT_BINARY_DIR}/team_m16 --no-plot)
 

@@ -181,7 +181,7 @@ TEST(TentativeTrack, KeepsEveryMeasurementItTookForTheTakeBackHoweverSmallItsSha
 // another one's track as from anything else. Every child that associates
 // them is lighter than its unexplained sibling, so a budget spent on the
 // clutter's combinations never keeps one: the target is not tracked. This is
-// how heavy clutter delays a track (docs/results.md, heavy clutter).
+// how heavy clutter delays a track.
 std::vector<TrackEstimate> track_after_clutter(const std::string& tentative_update, int max_hypotheses) {
   const LinearPositionSensor sensor(10.0);
   TrackerOptions o;

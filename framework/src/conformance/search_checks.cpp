@@ -18,7 +18,7 @@ using detail::uniform;
 
 namespace {
 
-// p directions x q speeds plus zero (SPEC section 4).
+// p directions x q speeds plus zero (paper §V-B).
 std::vector<Vector2> velocity_set(int directions, int speeds, double v_max) {
   std::vector<Vector2> out{Vector2::Zero()};
   for (int i = 1; i <= directions; ++i)

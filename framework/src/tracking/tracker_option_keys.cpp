@@ -17,7 +17,7 @@ std::vector<Key> declare() {
   return {
       key("", Real("process_noise_q", "m^2/s^3", "q of the constant-velocity model").at_least(0.0),
           [](auto& o) -> auto& { return o.process_noise_q; }),
-      key("birth", Integer("components", "", "N_r: components of the range-parameterised birth (SPEC 2)").at_least(1).at_most(1000),
+      key("birth", Integer("components", "", "N_r: components of the range-parameterised birth (paper §III)").at_least(1).at_most(1000),
           [](auto& o) -> auto& { return o.birth.components; }),
       key("birth", Real("min_range_m", "m", "r_min of the birth").greater_than(0.0),
           [](auto& o) -> auto& { return o.birth.min_range_m; }),

@@ -1,5 +1,5 @@
 // Reward plugin `renyi`: the expected Renyi divergence of order alpha between
-// posterior and prior, in closed form per Gaussian component (SPEC 3).
+// posterior and prior, in closed form per Gaussian component (paper §III).
 
 #include "infosched/plugin/manifest.hpp"
 #include "infosched/reward/closed_form_reward.hpp"

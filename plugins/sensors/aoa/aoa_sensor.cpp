@@ -1,6 +1,6 @@
 // Sensor plugin `aoa`: a passive bearings (angle-of-arrival) receiver,
 //   h(x) = atan2(y - zeta, x - xi),  noise std sigma_phi,
-// with range-parameterised birth along the bearing ray (SPEC sections 1-2).
+// with range-parameterised birth along the bearing ray (paper §II–III).
 
 #include <algorithm>
 #include <cmath>

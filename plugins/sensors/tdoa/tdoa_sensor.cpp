@@ -3,7 +3,7 @@
 // the per-measurement setting `orientation_deg`) measure
 //   h(x) = (||p - rho_1|| - ||p - rho_2||) / c,  noise std sigma_dt.
 // Birth places range-parameterised components along both arms of the
-// hyperbola branch that matches the measurement (SPEC sections 1-2).
+// hyperbola branch that matches the measurement (paper §II–III).
 
 #include <array>
 #include <cmath>

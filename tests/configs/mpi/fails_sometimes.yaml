@@ -17,7 +17,7 @@ scenario:
       initial_state: [500, 50, 3500, -40]   # [x, vx, y, vy] m, m/s
       process_noise_q: 1
 tracker:
-  process_noise_q: 1          # m^2/s^3, the CV model of SPEC 1 (as the truth's)
+  process_noise_q: 1          # m^2/s^3, the CV model of paper §II (as the truth's)
   birth:
     components: 12            # N_r: C_r about 0.1 over [r_min, r_max]
     min_range_m: 100

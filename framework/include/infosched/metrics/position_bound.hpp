@@ -1,7 +1,7 @@
 #pragma once
 // The posterior Cramer-Rao bound on a target's position, evaluated along its
 // true trajectory with the pulses actually received (times, receivers,
-// sensors, settings). Information recursion (SPEC; Tichavsky et al. 1998):
+// sensors, settings). Information recursion (Tichavsky et al. 1998):
 //   J_k^- = (Q + F J_{k-1}^-1 F')^-1,   J_k = J_k^- + P_D H' R^-1 H,
 // with H the sensor's Jacobian at the true state. A receiver's missed
 // detections and false alarms enter through the information reduction

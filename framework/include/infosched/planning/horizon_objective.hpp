@@ -196,7 +196,7 @@ T scalar_divergence(const DivergenceForm& form, const T& psi) {
 }
 
 // f of a measurement with noise R and predicted measurement covariance S
-// (d = 1 or 2), through the similarity-invariant forms of SPEC 3:
+// (d = 1 or 2), through the similarity-invariant forms of paper §III:
 // |I + a Psi| = |R + a S| / |R|, tr (I + a Psi)^-1 = tr (R + a S)^-1 R.
 template <typename T>
 T divergence(const DivergenceForm& form, const Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic, 0, 2, 2>& r,

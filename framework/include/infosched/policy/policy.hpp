@@ -1,5 +1,5 @@
 #pragma once
-// A policy = reward + search + action space + look-ahead (SPEC sections 4-5).
+// A policy = reward + search + action space + look-ahead (paper §IV–V).
 
 #include <memory>
 #include <string>
@@ -14,7 +14,7 @@ namespace infosched {
 // What one platform may choose under the policy.
 struct PlatformChoices {
   std::vector<SensorChoice> sensors;  // non-empty
-  // Velocity grid for controlled platforms: p directions x q speeds (SPEC 4),
+  // Velocity grid for controlled platforms: p directions x q speeds (paper §V-B),
   // v = (j v_max / q) [cos(2 pi i / p), sin(2 pi i / p)]. 0 directions: hold
   // the platform still (a controlled platform) or follow its script.
   int directions = 0;
@@ -35,7 +35,7 @@ struct Policy {
   std::vector<PlatformChoices> platforms;  // one per scenario platform
 };
 
-// The p x q velocity grid of SPEC section 4.
+// The p x q velocity grid of paper §V-B.
 std::vector<Vector2> velocity_grid(int directions, int speeds, double max_speed_mps);
 
 }  // namespace infosched

@@ -1,6 +1,6 @@
 #pragma once
 // Closed forms of the expected information divergence between the posterior
-// after a linear-Gaussian measurement and the prior (SPEC section 3). With
+// after a linear-Gaussian measurement and the prior (paper §III). With
 // Psi = R^-1/2 H P H' R^-1/2 (formed symmetrically):
 //   E[I_alpha] = 1/(2(1-alpha)) log(|alpha Psi + I| / |Psi + I|^alpha)
 //              + 1/2 tr(I - (alpha Psi + I)^-1)

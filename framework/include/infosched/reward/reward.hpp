@@ -49,7 +49,7 @@ struct RewardProperties {
 };
 
 // The closed form a reward computes, for planners that differentiate it
-// along a plan (Jacobian linearisation, SPEC section 3).
+// along a plan (Jacobian linearisation, paper §III).
 struct DivergenceForm {
   enum class Kind { kRenyi, kKullbackLeibler };
   Kind kind = Kind::kRenyi;
@@ -64,7 +64,7 @@ class Reward {
   virtual RewardProperties properties() const = 0;
 
   // Expected reward of taking all of `plan` at belief.time_s. `plan` holds one
-  // entry per platform that measures (its size is the m of SPEC section 3).
+  // entry per platform that measures (its size is the m of paper §III).
   // Returns a finite value >= 0; throws NumericalError on non-finite input.
   virtual RewardEstimate evaluate(const BeliefView& belief,
                                   std::span<const PlannedMeasurement> plan,

@@ -1,6 +1,6 @@
 #pragma once
 // How a sensor should spawn a new target's density from one measurement:
-// range-parameterised components (SPEC section 2).
+// range-parameterised components (paper §III).
 
 #include <string>
 

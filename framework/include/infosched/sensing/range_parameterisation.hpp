@@ -1,5 +1,5 @@
 #pragma once
-// Range-parameterised birth (SPEC section 2): N_r ranges geometrically spaced
+// Range-parameterised birth (paper §III): N_r ranges geometrically spaced
 // between r_min and r_max, each with the same coefficient of variation:
 //   rho = (r_max / r_min)^(1 / N_r),  r_i = r_min / 2 (rho^i + rho^(i-1)),
 //   std_i = C_r r_i,  C_r = 2 (rho - 1) / ((rho + 1) sqrt(12)).

@@ -1,7 +1,7 @@
 #pragma once
 // When a bearing arrives says whether it can be the emitter's. A target's
 // beam turns at a constant rate and a receiver gets its pulse when the beam
-// points at it (SPEC 1), so the bearing z measured then is the beam's angle
+// points at it (paper §II), so the bearing z measured then is the beam's angle
 // turned by pi:
 //   z = theta(t) + pi + noise,   theta(t) = angle + rate (t - time_s),
 // whatever the target's position. A track learns its emitter's beam from the

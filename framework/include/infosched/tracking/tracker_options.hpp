@@ -1,5 +1,5 @@
 #pragma once
-// Settings of the multi-Bernoulli mixture tracker (SPEC 2, extended with
+// Settings of the multi-Bernoulli mixture tracker (paper §III, extended with
 // track existence: docs/architecture.md, "The tracker").
 
 #include <string>
