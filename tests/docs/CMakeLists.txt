@@ -20,3 +20,8 @@ infosched_add_plugin_test(infosched_guide_sensor SOURCES ${SNIPPETS}/my_conforma
 # how it was made (tests/docs/check_words.py lists the words it refuses).
 add_test(NAME docs.no_words_of_the_making
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_words.py ${PROJECT_SOURCE_DIR})
+
+# Every figure docs/results.md and docs/performance.md quote is in a generated
+# table of docs/data (or a reference's, or a config's parameter).
+add_test(NAME docs.figures_from_generated_tables
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_figures.py ${PROJECT_SOURCE_DIR})
