@@ -45,8 +45,7 @@ HermiteRule computed_hermite_rule(int n) {
 }
 
 // The rule for n nodes, computed once per thread: its eigen-decomposition
-// cost 9 times the rest of the update with 16 nodes, 60 times with 64
-// (bench: BM_RayBearingUpdate).
+// costs many times the rest of the update (bench: BM_RayBearingUpdate).
 const HermiteRule& hermite_rule(int n) {
   thread_local std::unordered_map<int, HermiteRule> rules;
   auto found = rules.find(n);
@@ -161,7 +160,8 @@ AngleProposal fitted_angle_proposal(const LogDensity& log_density, double start,
     } else {
       step = slope > 0.0 ? spread : -spread;  // not concave here: walk uphill a spread
     }
-    if (curvature < 0.0 && std::abs(step) < 1e-3 * spread) break;
+    // Near enough: the weights correct a proposal a little off the mode.
+    if (curvature < 0.0 && std::abs(step) < 0.1 * spread) break;
     double next = theta + step, at_next = log_density(next);
     for (int halving = 0; !(at_next >= f) && halving < 30; ++halving) {
       step *= 0.5;
