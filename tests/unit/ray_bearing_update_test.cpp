@@ -267,9 +267,9 @@ TEST(RayBearingUpdate, TheTrackerUsesItWhereAComponentHoldsADeclaredReceiver) {
 
 TEST(RayBearingUpdate, TheTrackersDefaultUpdateIsTheIntegratedPosteriorWhereTheBearingCurvesAcrossIt) {
   // One known target, position std 4.4 m (as paper B's tracks near a
-  // receiver), its receiver 3.5 to 8.5 std away along x, bearing noise 1 deg,
+  // receiver), its receiver 3.5 to 9.5 std away along x, bearing noise 1 deg,
   // bearings across the component. With the default reach of the ray update
-  // (8.7 std at 1 deg) the track's posterior is the grid's, within 1e-4 of
+  // (10 std at 1 deg) the track's posterior is the grid's, within 1e-4 of
   // the posterior's std in its mean and 1e-4 in its variance (16 rays and the
   // grid both resolve it to about 1e-8); with a reach of 3 std the split
   // unscented update there misses by 25%
@@ -287,7 +287,7 @@ TEST(RayBearingUpdate, TheTrackersDefaultUpdateIsTheIntegratedPosteriorWhereTheB
     GridPosterior exact;
   };
   std::vector<Case> cases;
-  for (const double distance_std : {3.5, 6.0, 8.5}) {
+  for (const double distance_std : {3.5, 6.0, 9.5}) {
     const Vector2 receiver(-distance_std * 4.4, 0.0);
     for (const double across_std : {-1.5, 0.5}) {
       const double z = std::atan2(across_std * 4.4, -receiver.x());
@@ -326,16 +326,16 @@ TEST(RayBearingUpdate, ItsReachFollowsTheBearingsNoise) {
   // reach is 1 / sqrt(curvature_at_least sigma), capped by
   // receiver_within_std, or receiver_within_std alone with curvature 0.
   RayUpdateOptions o;
-  o.curvature_at_least = 0.75;
+  o.curvature_at_least = 0.573;
   o.receiver_within_std = 10.0;
-  EXPECT_NEAR(ray_update_reach(o, deg_to_rad(1.0)), 1.0 / std::sqrt(0.75 * deg_to_rad(1.0)), 1e-12);
+  EXPECT_NEAR(ray_update_reach(o, deg_to_rad(1.0)), 1.0 / std::sqrt(0.573 * deg_to_rad(1.0)), 1e-12);
   EXPECT_NEAR(ray_update_reach(o, deg_to_rad(3.0)) / ray_update_reach(o, deg_to_rad(1.0)), 1.0 / std::sqrt(3.0), 1e-12);
   EXPECT_EQ(ray_update_reach(o, deg_to_rad(0.1)), 10.0);
   o.curvature_at_least = 0.0;
   EXPECT_EQ(ray_update_reach(o, deg_to_rad(3.0)), 10.0);
 
   // In the tracker: a receiver 7 std from the component takes the ray update
-  // when its bearings have 1 deg of noise, not with 3 deg (reach 5.0).
+  // when its bearings have 1 deg of noise, not with 3 deg (reach 5.8).
   GaussianComponent c;
   c.weight = 1.0;
   c.mean << 0.0, 1.0, 0.0, -1.0;

@@ -34,10 +34,11 @@ struct RayUpdateOptions {
   // position NEES of 66 at 3 std, 7.3 at 5, 3.0 at 7.5 and 2.2 at 10 with a
   // noise of 1 deg, and 9.3 at 3, 3.3 at 4 and 2.4 at 5 with 2.9 deg, against
   // 2: alike at alike curvature. So the reach is where the curvature falls
-  // to curvature_at_least (0.75: 8.7 std at 1 deg, 5.2 at 2.9 deg, 5.0 at 3),
-  // at most receiver_within_std; curvature_at_least 0 leaves
-  // receiver_within_std alone.
-  double curvature_at_least = 0.75;
+  // to curvature_at_least, at most receiver_within_std; the default, 0.573,
+  // is the 10 std at 1 deg that paper B and the single observer were
+  // measured with (5.9 std at 2.9 deg, 5.8 at 3); curvature_at_least 0
+  // leaves receiver_within_std alone.
+  double curvature_at_least = 0.573;
   double receiver_within_std = 10.0;
   int rays = 16;  // Gauss-Hermite nodes over the posterior's angle
   // Ranges: tracker_option_keys.hpp (the ray_update section).
