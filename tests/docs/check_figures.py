@@ -11,6 +11,9 @@ import os
 import re
 import sys
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from report import report  # noqa: E402
+
 PAGES = [os.path.join("docs", "results.md"), os.path.join("docs", "performance.md")]
 SOURCES = [os.path.join("docs", "data"), os.path.join("tests", "references"), "configs"]
 # A figure: an optional sign, digits, a decimal part; or a signed integer
@@ -50,11 +53,7 @@ def main(root):
                 for figure in sorted(figures_of(without_code(line))):
                     if figure not in known:
                         problems.append(f"{page}:{number}: {figure} is in no table of docs/data or tests/references")
-    for p in problems:
-        print(p)
-    if problems:
-        print(f"{len(problems)} figures not from a generated table", file=sys.stderr)
-    return 1 if problems else 0
+    return report(problems, "figures not from a generated table")
 
 
 if __name__ == "__main__":

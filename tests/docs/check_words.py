@@ -10,6 +10,9 @@ import os
 import re
 import sys
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from report import report  # noqa: E402
+
 # (pattern, what it is); each a whole word, any case unless it says otherwise.
 RULES = [
     (re.compile(r"\bsessions?\b", re.I), "a work session"),
@@ -55,11 +58,7 @@ def main(root):
                     found = pattern.search(line)
                     if found:
                         problems.append(f"{rel}:{number}: {what}: \"{found.group(0)}\"")
-    for p in problems:
-        print(p)
-    if problems:
-        print(f"{len(problems)} words of the making; say what the software is and does instead", file=sys.stderr)
-    return 1 if problems else 0
+    return report(problems, "words of the making; say what the software is and does instead")
 
 
 if __name__ == "__main__":

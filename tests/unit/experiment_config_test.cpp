@@ -280,10 +280,11 @@ TEST(ExperimentConfig, CloseRangeAndHypothesisOptionsAreReadAndChecked) {
   auto r = registry();
   const ExperimentConfig c = load_experiment_config_from_string(
       std::string(kGood) +
-          "tracker:\n  ray_update: {enabled: false, receiver_within_std: 4, rays: 8}\n"
+          "tracker:\n  ray_update: {enabled: false, curvature_at_least: 0.2, receiver_within_std: 4, rays: 8}\n"
           "  uncontested_update: branch\n  hypothesis_merge_distance: 0.5\n  hypothesis_merge_existence: 0.2\n",
       "good.yaml", r);
   EXPECT_FALSE(c.tracker.ray_update.enabled);
+  EXPECT_EQ(c.tracker.ray_update.curvature_at_least, 0.2);
   EXPECT_EQ(c.tracker.ray_update.receiver_within_std, 4.0);
   EXPECT_EQ(c.tracker.ray_update.rays, 8);
   EXPECT_EQ(c.tracker.uncontested_update, "branch");
@@ -294,6 +295,8 @@ TEST(ExperimentConfig, CloseRangeAndHypothesisOptionsAreReadAndChecked) {
   EXPECT_NE(rays.problem().find("[2, 200]"), std::string::npos) << rays.problem();
   const auto within = error_of(std::string(kGood) + "tracker:\n  ray_update: {receiver_within_std: 0}\n");
   EXPECT_EQ(within.where().key_path, "tracker.ray_update.receiver_within_std");
+  const auto curvature = error_of(std::string(kGood) + "tracker:\n  ray_update: {curvature_at_least: -1}\n");
+  EXPECT_EQ(curvature.where().key_path, "tracker.ray_update.curvature_at_least");
   const auto uncontested = error_of(std::string(kGood) + "tracker:\n  uncontested_update: sometimes\n");
   EXPECT_EQ(uncontested.where().key_path, "tracker.uncontested_update");
   EXPECT_NE(uncontested.problem().find("marginal, branch"), std::string::npos) << uncontested.problem();
