@@ -128,7 +128,9 @@ int run_experiment(const RunOptions& o, std::filesystem::path* written_to) {
     if (policy.reward) key += plugin_line(*policy.reward);
     key += plugin_line(policy.search);
   }
-  key += "\nframework=" + std::string(library_version()) + "\nrecord_format=5";
+  // The record format changes when a record holds something older ones lack
+  // and cannot default (6: each appearing target's time to first track).
+  key += "\nframework=" + std::string(library_version()) + "\nrecord_format=6";
   const std::string print = fingerprint(key);
 
   // Under MPI the realisations run over the ranks first; rank 0 then

@@ -43,6 +43,7 @@ PolicyEvaluation evaluate_policy(const Scenario& scenario, const Truth& truth, c
     out.platforms.push_back(std::move(snapshot));
   }
   count_track_continuity(truth, probe.times, out);
+  time_to_first_track(truth, probe.times, out);
   out.rejected_updates = tracker.rejected_updates();
   out.tracker_counts = tracker.counts();
   out.degenerate_pulses = record.degenerate_pulses;

@@ -1,6 +1,8 @@
 #include "infosched/io/realisation_record.hpp"
 
+#include <cmath>
 #include <cstdio>
+#include <limits>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -16,6 +18,15 @@ namespace infosched {
 namespace {
 
 using nlohmann::json;
+
+constexpr double kNoDelay = std::numeric_limits<double>::quiet_NaN();
+
+// A target never tracked is null (JSON has no NaN).
+json delays_json(const std::vector<double>& delays) {
+  json out = json::array();
+  for (const double d : delays) out.push_back(std::isfinite(d) ? json(d) : json(nullptr));
+  return out;
+}
 
 json to_json(const PolicyEvaluation& e) {
   json bins = json::array();
@@ -40,6 +51,7 @@ json to_json(const PolicyEvaluation& e) {
           {"final_true_cardinality", e.final_true_cardinality},
           {"track_breaks", e.track_breaks},
           {"label_switches", e.label_switches},
+          {"first_track_delay_s", delays_json(e.first_track_delay_s)},
           {"rejected_updates", e.rejected_updates},
           {"degenerate_pulses", e.degenerate_pulses},
           {"stand_off_corrections", e.stand_off_corrections},
@@ -66,6 +78,10 @@ PolicyEvaluation from_json(const json& j) {
   e.final_true_cardinality = j.at("final_true_cardinality").get<int>();
   e.track_breaks = j.at("track_breaks").get<int>();
   e.label_switches = j.at("label_switches").get<int>();
+  // Records written before the delays existed hold none.
+  if (const auto d = j.find("first_track_delay_s"); d != j.end()) {
+    for (const auto& v : *d) e.first_track_delay_s.push_back(v.is_number() ? v.get<double>() : kNoDelay);
+  }
   e.rejected_updates = j.at("rejected_updates").get<std::int64_t>();
   e.degenerate_pulses = j.at("degenerate_pulses").get<int>();
   e.stand_off_corrections = j.at("stand_off_corrections").get<int>();

@@ -16,7 +16,7 @@ RunsCsv::RunsCsv(const std::filesystem::path& path, std::vector<std::string> nam
     : file_(path), names_(std::move(names)), times_(std::move(times)), from_s_(from_s) {
   file_.write(
       "realisation,policy,mean_squared_position_error_m2,final_squared_position_error_m2,ospa_m,"
-      "final_cardinality_correct,gospa_m,track_breaks,label_switches,nees_mean\n");
+      "final_cardinality_correct,gospa_m,track_breaks,label_switches,nees_mean,first_track_delay_s\n");
 }
 
 void RunsCsv::add(std::size_t r, const std::vector<PolicyEvaluation>& policies) {
@@ -40,6 +40,17 @@ void RunsCsv::add(std::size_t r, const std::vector<PolicyEvaluation>& policies) 
       << ',';
     const double nees = realisation_nees(e, times_, from_s_, times_.back());
     if (std::isfinite(nees)) s << nees;
+    s << ',';
+    // The mean over this realisation's targets that appear after the start
+    // and were tracked; empty if there are none.
+    double delay = 0.0;
+    int tracked = 0;
+    for (const double d : e.first_track_delay_s) {
+      if (!std::isfinite(d)) continue;
+      delay += d;
+      ++tracked;
+    }
+    if (tracked) s << delay / tracked;
     s << '\n';
   }
   file_.write(s.str());
@@ -203,7 +214,11 @@ nlohmann::json tracking_figures(const PolicySummary& s) {
                            {"false", number(s.gospa_false)}}},
           {"uncovered_share", number(s.uncovered_share)},
           {"track_breaks_per_run", number(s.track_breaks)},
-          {"label_switches_per_run", number(s.label_switches)}};
+          {"label_switches_per_run", number(s.label_switches)},
+          {"time_to_first_track", {{"appearing_targets", s.appearing_targets},
+                                   {"mean_s", number(s.first_track_delay_s)},
+                                   {"ci95_s", number(s.first_track_delay_ci95_s)},
+                                   {"never_tracked_share", number(s.never_tracked_share)}}}};
 }
 
 }  // namespace

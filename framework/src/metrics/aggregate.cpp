@@ -156,6 +156,13 @@ void PolicyAccumulator::add(const PolicyEvaluation& run) {
   totals_.degenerate_pulses += run.degenerate_pulses;
   totals_.stand_off_corrections += run.stand_off_corrections;
   totals_.tracker_counts += run.tracker_counts;
+  for (const double d : run.first_track_delay_s) {
+    ++totals_.appearing_targets;
+    if (!std::isfinite(d)) continue;
+    delay_sum_ += d;
+    delay_sq_ += d * d;
+    ++delays_;
+  }
   final_correct_ += run.final_cardinality == run.final_true_cardinality;
   ++added_;
 }
@@ -200,6 +207,13 @@ PolicySummary PolicyAccumulator::summary() const {
   s.gospa_false = time_average(times_, s.series.gospa_false, from_s_);
   s.uncovered_share = time_average(times_, s.series.uncovered_share, from_s_);
   s.final_cardinality_correct = added_ == 0 ? kNaN : final_correct_ / r;
+  s.first_track_delay_s = delays_ ? delay_sum_ / delays_ : kNaN;
+  s.first_track_delay_ci95_s =
+      delays_ > 1 ? 1.96 * std::sqrt(std::max(0.0, (delay_sq_ - delays_ * s.first_track_delay_s * s.first_track_delay_s) /
+                                                       (delays_ - 1)) / delays_)
+                  : kNaN;
+  s.never_tracked_share =
+      s.appearing_targets ? 1.0 - static_cast<double>(delays_) / s.appearing_targets : kNaN;
   s.decision_time_median_us = latencies_.quantile(0.5);
   s.decision_time_p99_us = latencies_.quantile(0.99);
   return s;

@@ -2,6 +2,7 @@
 
 #include <Eigen/Cholesky>
 #include <Eigen/LU>
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -110,6 +111,25 @@ void count_track_continuity(const Truth& truth, const std::vector<double>& times
       }
       last[i] = now;
     }
+  }
+}
+
+void time_to_first_track(const Truth& truth, const std::vector<double>& times, PolicyEvaluation& run) {
+  run.first_track_delay_s.clear();
+  for (std::size_t i = 0; i < truth.targets().size(); ++i) {
+    const auto& target = truth.targets()[i];
+    const double appear = target.spec().appear_s;
+    // Only targets that appear after the start and are there at some metric time.
+    if (!(appear > 0.0) || std::none_of(times.begin(), times.end(), [&](double t) { return target.present(t); }))
+      continue;
+    double delay = std::numeric_limits<double>::quiet_NaN();
+    for (std::size_t k = 0; k < run.bins.size() && k < times.size(); ++k) {
+      if (target.present(times[k]) && run.bins[k].assigned_track[i] >= 0) {
+        delay = times[k] - appear;
+        break;
+      }
+    }
+    run.first_track_delay_s.push_back(delay);
   }
 }
 

@@ -87,6 +87,12 @@ struct PolicySummary {
   double gospa_m = 0.0, gospa_localisation_m = 0.0, gospa_missed = 0.0, gospa_false = 0.0;
   double uncovered_share = 0.0;
   double track_breaks = 0.0, label_switches = 0.0;  // means per realisation
+  // Targets that appear after the start, over all realisations: how many,
+  // the mean time to their first reported track with its 95% interval (over
+  // those tracked at all), and the share never tracked while present.
+  int appearing_targets = 0;
+  double first_track_delay_s = 0.0, first_track_delay_ci95_s = 0.0;
+  double never_tracked_share = 0.0;
   // Over all realisations: component updates refused, pulses not measured
   // (degenerate geometry), search results moved to keep the stand-off.
   std::int64_t rejected_updates = 0, degenerate_pulses = 0, stand_off_corrections = 0;
@@ -145,6 +151,8 @@ class PolicyAccumulator {
   LatencyHistogram latencies_;
   RatioOfTotals paired_ratio_;  // realisations' paired squared error over bound
   PolicySummary totals_;        // the counters, summed as realisations come
+  double delay_sum_ = 0.0, delay_sq_ = 0.0;
+  int delays_ = 0;
   int final_correct_ = 0;
   std::size_t added_ = 0;
 };

@@ -70,6 +70,11 @@ struct PolicyEvaluation {
   // (break), or whose track changes to another id (label switch).
   int track_breaks = 0;
   int label_switches = 0;
+  // Per target that appears after the start (appear_s > 0) and is there at
+  // some metric time, in the scenario's order: the time from its appearance to the first metric time
+  // at which a reported track is assigned to it; NaN if none ever is while
+  // it is present (metrics/score.hpp).
+  std::vector<double> first_track_delay_s;
   std::int64_t rejected_updates = 0;  // component updates the tracker refused
   int degenerate_pulses = 0;          // pulses not measured: degenerate geometry (target at the receiver)
   int stand_off_corrections = 0;      // search results moved to keep the policy's stand-off

@@ -23,4 +23,10 @@ void add_position_bound(const std::vector<std::vector<double>>& bound, std::vect
 // from the bins' assigned tracks.
 void count_track_continuity(const Truth& truth, const std::vector<double>& times, PolicyEvaluation& run);
 
+// How long each target that appears after the start went untracked: from its
+// appear_s to the first metric time with an assigned reported track (the
+// bins' assigned tracks), NaN if none while it is present. A target there at
+// no metric time (one that appears after the run) is not counted.
+void time_to_first_track(const Truth& truth, const std::vector<double>& times, PolicyEvaluation& run);
+
 }  // namespace infosched
