@@ -3,9 +3,15 @@
 // own folder (DIR/point_NN, with the config it ran), every point validated
 // before any runs; DIR/sweep.csv holds every point's headline metrics per
 // policy with 95% intervals, and DIR/sweep_<metric>.png plots one against the
-// first swept value. `--resume` resumes every point from its records; under
-// `mpirun -n K` each point's realisations are spread over the ranks.
+// first swept value. `--variant NAME:key=v;key=v` names a set of changes made
+// together (a study's "without splitting", "every piece"); the points are
+// every variant crossed with every combination of the swept values, and a
+// variant's folder is its name. `--resume` resumes every point from its
+// records; under `mpirun -n K` each point's realisations are spread over the
+// ranks.
 
+#include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <fstream>
 #include <iostream>
@@ -28,6 +34,8 @@ namespace {
 struct SweepOptions {
   std::string config;
   std::vector<std::string> sets;
+  std::vector<std::string> variants;
+  std::vector<std::string> policies;  // empty: all
   std::string out;
   int runs = 0;
   int threads = 0;
@@ -37,10 +45,60 @@ struct SweepOptions {
   bool resume = false;
 };
 
-std::string point_name(std::size_t i) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "point_%02zu", i);
-  return buffer;
+// A named set of changes made together (`--variant NAME:key=v;key=v`).
+struct Variant {
+  std::string name;
+  std::vector<ConfigOverride> changes;
+};
+
+Variant parse_variant(const std::string& text) {
+  const auto colon = text.find(':');
+  const std::string name = text.substr(0, colon);
+  const bool name_ok = !name.empty() && std::all_of(name.begin(), name.end(), [](unsigned char c) {
+    return std::isalnum(c) || c == '_' || c == '-' || c == '.';
+  });
+  if (colon == std::string::npos || !name_ok)
+    throw ParameterError("--variant '" + text +
+                         "': expected NAME:key.path=value;key.path=value (NAME of letters, digits, '_', '-', '.'; "
+                         "nothing after ':' runs the config as it is)");
+  Variant v{name, {}};
+  std::stringstream items(text.substr(colon + 1));
+  for (std::string item; std::getline(items, item, ';');) {
+    if (item.empty()) continue;
+    const auto eq = item.find('=');
+    if (eq == std::string::npos || eq == 0 || eq + 1 == item.size())
+      throw ParameterError("--variant " + name + ": '" + item + "' is not key.path=value");
+    v.changes.push_back({item.substr(0, eq), item.substr(eq + 1)});
+  }
+  return v;
+}
+
+// The points: every variant (or none) crossed with every combination of the
+// swept values, named for their folder.
+struct Point {
+  std::string name;
+  std::string variant;
+  std::vector<ConfigOverride> changes;
+  std::vector<ConfigOverride> swept;  // the swept values alone, for sweep.csv
+};
+
+std::vector<Point> make_points(const std::vector<Variant>& variants,
+                               const std::vector<std::pair<std::string, std::vector<std::string>>>& options) {
+  const auto combinations = options.empty() ? std::vector<std::vector<ConfigOverride>>{{}} : sweep_points(options);
+  const std::vector<Variant> each = variants.empty() ? std::vector<Variant>{Variant{}} : variants;
+  std::vector<Point> points;
+  for (const auto& v : each) {
+    for (std::size_t i = 0; i < combinations.size(); ++i) {
+      char number[32];
+      std::snprintf(number, sizeof number, "%02zu", options.empty() ? 0 : i);
+      std::string name = v.name.empty() ? "point_" + std::string(number) : v.name;
+      if (!v.name.empty() && !options.empty()) name += "_" + std::string(number);
+      Point p{name, v.name, v.changes, combinations[i]};
+      p.changes.insert(p.changes.end(), combinations[i].begin(), combinations[i].end());
+      points.push_back(std::move(p));
+    }
+  }
+  return points;
 }
 
 // Mean and 95% half-width of a column of runs.csv for one policy.
@@ -92,7 +150,16 @@ std::string quoted(const std::string& s) {
 int sweep(const SweepOptions& o) {
   std::vector<std::pair<std::string, std::vector<std::string>>> options;
   for (const auto& s : o.sets) options.push_back(parse_sweep_option(s));
-  const auto points = sweep_points(options);
+  std::vector<Variant> variants;
+  for (const auto& v : o.variants) {
+    variants.push_back(parse_variant(v));
+    for (std::size_t i = 0; i + 1 < variants.size(); ++i)
+      if (variants[i].name == variants.back().name)
+        throw ParameterError("--variant " + variants.back().name + " is given twice");
+  }
+  if (options.empty() && variants.empty())
+    throw ParameterError("sweep needs at least one --set key.path=v1,v2,... or --variant NAME:key=value");
+  const auto points = make_points(variants, options);
   read_text(o.config);  // an unreadable config is one error, not one per point
   const std::filesystem::path out(o.out);
   // Under MPI every rank validates every point and takes part in each
@@ -107,18 +174,20 @@ int sweep(const SweepOptions& o) {
   std::vector<std::string> problems;
   for (std::size_t i = 0; i < points.size(); ++i) {
     std::string label;
-    for (const auto& p : points[i]) label += (label.empty() ? "" : ", ") + p.path + "=" + p.value;
-    std::filesystem::path file = private_dir.folder(out, point_name(i)) / "config.yaml";
+    for (const auto& p : points[i].changes) label += (label.empty() ? "" : ", ") + p.path + "=" + p.value;
+    if (label.empty()) label = "the config as it is";
+    std::filesystem::path file = private_dir.folder(out, points[i].name) / "config.yaml";
     try {
-      file = write_changed_config(o.config, points[i], file.parent_path(),
-                                  "# Sweep point " + std::to_string(i) + " of " + o.config + ": " + label + "\n" +
+      file = write_changed_config(o.config, points[i].changes, file.parent_path(),
+                                  "# Sweep point " + points[i].name + " of " + o.config + ": " + label + "\n" +
                                       "# (written by infosched sweep; the sweep reads the original, not this copy)\n");
       PluginRegistry registry = default_registry();
       const ExperimentConfig config = load_experiment_config(file, registry);
       instantiate_plugins(config);
-      build_policies(config);
+      const std::vector<Policy> policies = build_policies(config);
+      for (const auto& name : o.policies) find_policy(policies, name, file.string());
     } catch (const Error& e) {
-      problems.push_back(point_name(i) + " (" + label + "): " + e.what());
+      problems.push_back(points[i].name + " (" + label + "): " + e.what());
     }
     configs.push_back(file);
   }
@@ -132,13 +201,14 @@ int sweep(const SweepOptions& o) {
 
   for (std::size_t i = 0; i < points.size(); ++i) {
     if (lead) {
-      std::cout << "== " << point_name(i) << ":";
-      for (const auto& p : points[i]) std::cout << " " << p.path << "=" << p.value;
+      std::cout << "== " << points[i].name << ":";
+      for (const auto& p : points[i].changes) std::cout << " " << p.path << "=" << p.value;
       std::cout << "\n" << std::flush;
     }
     RunOptions run;
     run.config = configs[i].string();
-    run.out = (out / point_name(i)).string();
+    run.out = (out / points[i].name).string();
+    run.policies = o.policies;
     run.resume = o.resume;
     run.runs = o.runs;
     run.threads = o.threads;
@@ -152,6 +222,7 @@ int sweep(const SweepOptions& o) {
   // The table: one row per point and policy.
   std::ostringstream csv;
   csv << "point";
+  if (!variants.empty()) csv << ",variant";
   for (const auto& [path, values] : options) csv << "," << quoted(path);
   csv << ",policy,realisations,rms_position_m,rms_ci95_low_m,rms_ci95_high_m,gospa_m,gospa_ci95_m,nees_mean,"
          "final_cardinality_correct,rms_over_pcrlb_paired\n";
@@ -170,8 +241,9 @@ int sweep(const SweepOptions& o) {
       const auto json_number = [&](const char* key) {
         return policy.contains(key) && policy[key].is_number() ? policy[key].get<double>() : std::nan("");
       };
-      csv << i;
-      for (const auto& p : points[i]) csv << "," << quoted(p.value);
+      csv << (variants.empty() ? std::to_string(i) : quoted(points[i].name));
+      if (!variants.empty()) csv << "," << quoted(points[i].variant);
+      for (const auto& p : points[i].swept) csv << "," << quoted(p.value);
       csv << "," << quoted(name) << "," << mse.n << "," << cell(std::sqrt(mse.mean)) << ","
           << cell(std::sqrt(std::max(0.0, mse.mean - mse.half_width))) << ","
           << cell(std::sqrt(mse.mean + mse.half_width)) << "," << cell(gospa.mean) << "," << cell(gospa.half_width)
@@ -181,7 +253,7 @@ int sweep(const SweepOptions& o) {
   }
   write_file_atomically(out / "sweep.csv", csv.str());
   std::cout << points.size() << " sweep points; table in " << (out / "sweep.csv").string() << "\n";
-  if (o.plot) {
+  if (o.plot && !options.empty()) {
     const int status = run_plot_script({"sweep", (out / "sweep.csv").string(), options.front().first, o.metric,
                                         (out / ("sweep_" + o.metric + ".png")).string()});
     if (status != 0) std::cerr << "infosched: warning: plotting failed (exit " << status << "); the table is complete\n";
@@ -198,17 +270,20 @@ void add_sweep_command(CLI::App& app, Command& selected) {
   cmd->add_option("CONFIG", o->config, "experiment config (YAML)")->required();
   cmd->add_option("--set", o->sets,
                   "key.path=v1,v2,...: values of one config entry (lists by [name] or [index], e.g. "
-                  "policies[S2].reward.params.alpha=0.1,0.5); repeatable, the points are every combination")
-      ->required();
+                  "policies[S2].reward.params.alpha=0.1,0.5); repeatable, the points are every combination");
+  cmd->add_option("--variant", o->variants,
+                  "NAME:key.path=value;key.path=value: changes made together, run as one point in DIR/NAME "
+                  "(nothing after ':' is the config as it is); repeatable, crossed with the --set combinations");
+  cmd->add_option("--policy", o->policies, "run only this policy (repeatable; default: all)");
   cmd->add_option("--out", o->out, "output directory: one folder per point, sweep.csv, the plot")->required();
   cmd->add_option("--runs", o->runs, "realisations per point (default: the config's)")->check(CLI::Range(1, 1000000));
   cmd->add_option("--threads", o->threads, "threads (default: the config's)")->check(CLI::Range(1, 256));
   cmd->add_option("--seed", o->seed, "seed (default: the config's)")->check(CLI::NonNegativeNumber);
-  cmd->add_option("--metric", o->metric, "sweep.csv column to plot against the first swept value")
+  cmd->add_option("--metric", o->metric, "sweep.csv column to plot against the first swept value (no --set: no plot)")
       ->check(CLI::IsMember({"rms_position_m", "gospa_m", "nees_mean", "final_cardinality_correct",
                              "rms_over_pcrlb_paired"}));
   cmd->add_flag("!--no-plot", o->plot, "skip the plot");
-  cmd->add_flag("--resume", o->resume, "reuse each point's realisations already recorded under DIR/point_NN/records");
+  cmd->add_flag("--resume", o->resume, "reuse each point's realisations already recorded under its folder's records");
   cmd->callback([&selected, o] { selected = [o] { return sweep(*o); }; });
 }
 

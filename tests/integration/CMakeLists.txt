@@ -280,7 +280,9 @@ add_test(NAME cli.plugins_new
           -P ${CMAKE_CURRENT_SOURCE_DIR}/plugins_new.cmake)
 
 # Sweeps: a bad point stops the sweep before anything runs, naming the point;
-# a small sweep writes one row per point and policy.
+# a small sweep writes one row per point and policy; named variants run in
+# their own folders; a malformed variant or an unknown policy is refused
+# before anything runs.
 cli_test(sweep_bad_point 2 "sweep point_01 \\(policies\\[S2\\]\\.reward\\.params\\.alpha=1\\.5\\): .*alpha.*1 of 2 sweep points are invalid; nothing was run"
   ARGS sweep ${PROJECT_SOURCE_DIR}/configs/paper/type_orientation.yaml --set "policies[S2].reward.params.alpha=0.5,1.5"
        --out ${CMAKE_CURRENT_BINARY_DIR}/sweep_bad --runs 2 --no-plot)
@@ -288,6 +290,16 @@ add_test(NAME cli.sweep_table
   COMMAND ${CMAKE_COMMAND} -DINFOSCHED=$<TARGET_FILE:infosched> -DDIR=${CMAKE_CURRENT_BINARY_DIR}/sweep_table
           -DCONFIG=${PROJECT_SOURCE_DIR}/configs/paper/type_orientation.yaml
           -P ${CMAKE_CURRENT_SOURCE_DIR}/sweep_table.cmake)
+add_test(NAME cli.sweep_variants
+  COMMAND ${CMAKE_COMMAND} -DINFOSCHED=$<TARGET_FILE:infosched> -DDIR=${CMAKE_CURRENT_BINARY_DIR}/sweep_variants
+          -DCONFIG=${PROJECT_SOURCE_DIR}/configs/paper/type_orientation.yaml
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/sweep_variants.cmake)
+cli_test(sweep_bad_variant 2 "--variant a: 'alpha' is not key.path=value"
+  ARGS sweep ${PROJECT_SOURCE_DIR}/configs/paper/type_orientation.yaml --variant "a:alpha"
+       --out ${CMAKE_CURRENT_BINARY_DIR}/sweep_bad_variant --runs 2 --no-plot)
+cli_test(sweep_unknown_policy 2 "sweep a \\(the config as it is\\): .*no policy named 'S3'.*nothing was run"
+  ARGS sweep ${PROJECT_SOURCE_DIR}/configs/paper/type_orientation.yaml --variant "a:" --policy S3
+       --out ${CMAKE_CURRENT_BINARY_DIR}/sweep_unknown_policy --runs 2 --no-plot)
 
 # A run with config values changed (--set): the value takes effect (one
 # realisation where the config has more), a section the config lacks is
