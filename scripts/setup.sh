@@ -16,7 +16,7 @@ packages=(
   googletest libgtest-dev libgmock-dev  # tests and the conformance suites
   libbenchmark-dev               # benchmarks
   python3-matplotlib             # plots
-  python3-yaml                   # scripts/reference_particle_filter.py reads configs
+  python3-yaml                   # the studies' registry and python/infosched_tools read YAML
   pybind11-dev python3-pybind11 python3-numpy python3-pytest  # the Python module and its tests
   libopenmpi-dev openmpi-bin     # `mpirun -n K infosched run` (optional: without it, single-process runs only)
 )

@@ -12,6 +12,7 @@ its bearing with N(0, 0.05^2) noise.
 import argparse
 import csv
 import math
+import os
 
 import numpy as np
 
@@ -54,6 +55,7 @@ def main():
     parser.add_argument("--out", required=True, help="folder for measurements.csv and truth.csv")
     args = parser.parse_args()
     rng = np.random.default_rng(args.seed)
+    os.makedirs(args.out, exist_ok=True)
     with open(f"{args.out}/measurements.csv", "w", newline="") as mf, \
          open(f"{args.out}/truth.csv", "w", newline="") as tf:
         measurements, truth = csv.writer(mf), csv.writer(tf)

@@ -1,22 +1,14 @@
-#!/usr/bin/python3
 """Which measurements one track took, from `infosched track --associations`:
-a table of receiver x origin counts over a time window, then the list.
-docs/results.md's account of heavy_clutter's worst realisation (from before
-tentative tracks were shared: CONFIG is configs/stress/heavy_clutter.yaml
-with `tentative_update: branch` added under `tracker:`) comes from
-
-    infosched simulate CONFIG --policy renyi \\
-        --runs 327 --tracks --no-plot --out OUT
-    (keep realisation 326's rows of OUT/measurements.csv in LOG)
-    infosched track CONFIG --measurements LOG \\
-        --associations --out REPLAY
-    association_summary.py REPLAY 326 3 60 81
-    association_summary.py REPLAY 326 origin=T2 25 60
-
-    association_summary.py REPLAY_DIR REALISATION (TRACK | origin=TARGET) [FROM_S TO_S]
-
-With origin=TARGET: what became of that target's measurements, by receiver
+a table of receiver x origin counts over a time window, then the list; or,
+with origin=TARGET, what became of that target's measurements by receiver
 (taken by an existing track, starting a track, or taken for a false alarm).
+To look at one realisation of a simulated run:
+
+    infosched simulate CONFIG --policy P --runs K --tracks --no-plot --out OUT
+    (keep realisation K-1's rows of OUT/measurements.csv in LOG)
+    infosched track CONFIG --measurements LOG --associations --out REPLAY
+    python3 -m infosched_tools.associations REPLAY K-1 TRACK [FROM_S TO_S]
+    python3 -m infosched_tools.associations REPLAY K-1 origin=TARGET [FROM_S TO_S]
 """
 import collections
 import csv

@@ -1,4 +1,3 @@
-#!/usr/bin/python3
 """A reference estimate of what a tracker could reach on logged bearings.
 
 Runs a large bootstrap particle filter over `infosched simulate` output of a
@@ -14,7 +13,7 @@ will reach it. The filter starts at the target's first detection (the log's
 that bearing and the birth velocity spread: where the bound starts.
 
 Usage:
-  reference_particle_filter.py CONFIG SIMULATE_DIR [--particles N]
+  python3 -m infosched_tools.reference_particle_filter CONFIG SIMULATE_DIR [--particles N]
       [--realisations K] [--skip S] [--from-s T] [--to-s T] [--seed S]
       [--known-origins]
 

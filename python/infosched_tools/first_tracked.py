@@ -1,29 +1,18 @@
-#!/usr/bin/python3
 """The first metric time after FROM_S at which a reported track is within
-DIST_M of a target: how long a target went untracked. docs/results.md's
-start times of T2 in heavy_clutter's realisation 326 (and 1267) come from
-replaying its logged measurements (LOG, as in association_summary.py) with
+DIST_M (default 100) of a target: how long a target went untracked. TRUTH_DIR
+holds a simulate run's truth.csv, TRACKS_DIR the tracks.csv of that run or of
+a replay of its measurements (`infosched track CONFIG --measurements LOG`),
+so that tracker options can be compared on the same data.
 
-    infosched track CONFIG --measurements LOG --out REPLAY
-    first_tracked.py OUT REPLAY 326 T2 100 25
-
-where OUT holds the simulate run's truth.csv (the simulate run of
-association_summary.py, with `tentative_update: branch`) and CONFIG is
-configs/stress/heavy_clutter.yaml (35 s: tentative tracks shared), or that
-file with `tentative_update: branch` added under `tracker:` (88 s), and with
-one line changed besides: `max_hypotheses: 2000` (58 s), or `rate_hz: 0.02`
-/ `0.05` under `birth:` (37 s / 35 s).
-
-    first_tracked.py TRUTH_DIR TRACKS_DIR REALISATION TARGET [DIST_M [FROM_S]]
+    python3 -m infosched_tools.first_tracked TRUTH_DIR TRACKS_DIR REALISATION TARGET [DIST_M [FROM_S]]
 """
 import collections
-import csv
 import math
 import sys
 
 import numpy as np
 
-from trace_realisation import STATE, interpolated, rows
+from .trace_realisation import STATE, interpolated, rows
 
 
 def main(truth_dir, tracks_dir, realisation, target, dist_m=100.0, from_s=0.0):

@@ -1,13 +1,10 @@
-#!/usr/bin/python3
 """One realisation of `infosched simulate --tracks` output, second by second:
 the true targets, each reported track (position, position std, the target
 nearest to it, its distance and NEES against that target) and the platform
-nearest to the track. docs/results.md's trace of heavy_clutter's worst
-realisation comes from
+nearest to the track.
 
-    infosched simulate configs/stress/heavy_clutter.yaml --policy renyi \\
-        --runs 327 --tracks --no-plot --out OUT
-    trace_realisation.py OUT 326 [FROM_S TO_S]
+    infosched simulate CONFIG --policy P --runs K --tracks --no-plot --out OUT
+    python3 -m infosched_tools.trace_realisation OUT K-1 [FROM_S TO_S]
 """
 import collections
 import csv

@@ -1,10 +1,9 @@
-#!/usr/bin/python3
 """One bearing update of one Gaussian component whose receiver is close: the
 tracker's unscented update against the best a single Gaussian can do (the
 exact posterior's mean and covariance), over the joint distribution of the
 truth (drawn from the prior) and the bearing (drawn given the truth).
 
-    close_range_update_study.py [--sigma-deg S] [TRIALS [DISTANCE_M...]]
+    python3 -m infosched_tools.close_range_update [--sigma-deg S] [TRIALS [DISTANCE_M...]]
 
 Position only (the bearing depends on position alone): prior N(m, 4.4^2 I)
 with m at a distance d from the receiver at the origin, bearing noise 1 deg

@@ -1,8 +1,7 @@
-#!/usr/bin/python3
 """Where a tracker's covariance is too large or too small: NEES of the
 reported tracks by the range from the track to its nearest receiver.
 
-    nees_by_range.py [--by-truth] SIMULATE_OUT [FROM_S] [MATCH_M]
+    python3 -m infosched_tools.nees_by_range [--by-truth] SIMULATE_OUT [FROM_S] [MATCH_M]
 
 SIMULATE_OUT is the folder of `infosched simulate CONFIG --tracks --out ...`
 (truth.csv, platforms.csv, tracks.csv). From FROM_S (default 20) on, each
