@@ -69,8 +69,10 @@ BENCHMARK_CAPTURE(BM_ClosedFormComponentEvaluations, renyi_separable_pd_4, "reny
 BENCHMARK_CAPTURE(BM_ClosedFormComponentEvaluations, renyi_joint_pd_4, "renyi", "joint", 4, 0.85);
 BENCHMARK_CAPTURE(BM_ClosedFormComponentEvaluations, kl_joint_pd_4, "kl", "joint", 4, 0.85);
 
-// The state of a decision mid-run: the tracker after `until_s` of the first
-// policy's measurements, and the platforms there.
+// The state of a decision mid-run: the tracker after `until_s` of the
+// policy's measurements, and the platforms there. With `belief_config`, the
+// tracker is instead the one that config's run of the same policy has then
+// (same targets and tracker, other platforms): one belief for every team.
 struct Decision {
   ExperimentConfig config;
   Scenario scenario;
@@ -81,7 +83,8 @@ struct Decision {
   JointAction previous;
 };
 
-std::unique_ptr<Decision> decision_at(const char* config_name, const char* policy, double until_s) {
+std::unique_ptr<Decision> decision_at(const char* config_name, const char* policy, double until_s,
+                                      const char* belief_config = nullptr) {
   auto d = std::make_unique<Decision>();
   PluginRegistry registry = PluginRegistry::with_default_paths();
   d->config = load_experiment_config(std::string(INFOSCHED_SOURCE_DIR) + "/configs/" + config_name, registry);
@@ -102,6 +105,10 @@ std::unique_ptr<Decision> decision_at(const char* config_name, const char* polic
     d->time_s = m.time_s;
   }
   const auto poses = platform_poses(d->scenario, record.decisions, d->time_s);
+  if (belief_config != nullptr) {
+    const auto source = decision_at(belief_config, policy, until_s);
+    d->tracker = std::move(source->tracker);
+  }
   for (std::size_t j = 0; j < d->scenario.platforms.size(); ++j) {
     PlatformAtDecision a;
     a.now = poses[j];
@@ -147,8 +154,8 @@ DecisionContext context_for(const Decision& d, const Policy& p, const BeliefView
 // One decision of `policy_name` on the belief `belief_policy`'s run has at
 // `until_s` (the same belief for every search compared on it).
 void BM_DecisionOn(benchmark::State& state, const char* config_name, const char* belief_policy,
-                   const char* policy_name, double until_s) {
-  const auto d = decision_at(config_name, belief_policy, until_s);
+                   const char* policy_name, double until_s, const char* belief_config = nullptr) {
+  const auto d = decision_at(config_name, belief_policy, until_s, belief_config);
   const Policy* p = nullptr;
   for (const auto& candidate : d->policies)
     if (candidate.name == policy_name) p = &candidate;
@@ -188,8 +195,9 @@ void BM_DecisionOn(benchmark::State& state, const char* config_name, const char*
       static_cast<double>(d->tracker->belief(d->time_s + p->lookahead_s).components.size());
 }
 
-void BM_Decision(benchmark::State& state, const char* config_name, const char* policy_name, double until_s) {
-  BM_DecisionOn(state, config_name, policy_name, policy_name, until_s);
+void BM_Decision(benchmark::State& state, const char* config_name, const char* policy_name, double until_s,
+                 const char* belief_config = nullptr) {
+  BM_DecisionOn(state, config_name, policy_name, policy_name, until_s, belief_config);
 }
 BENCHMARK_CAPTURE(BM_Decision, scenario_a_S2, "paper/type_orientation.yaml", "S2", 30.0)->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(BM_Decision, scenario_b_coordinate, "paper/trajectory.yaml", "scheduled", 30.0)->Unit(benchmark::kMicrosecond);
@@ -204,13 +212,27 @@ BENCHMARK_CAPTURE(BM_Decision, moving_sensor_choice_separable, "stress/moving_se
                   40.0)
     ->Unit(benchmark::kMicrosecond);
 // One coordinate-search decision for teams of m platforms on the same 8
-// targets and grid (configs/scale/team_mNN.yaml); scripts/measure_team_scaling.sh
-// fits the log-log slope of its median against m.
-BENCHMARK_CAPTURE(BM_Decision, team_m02, "scale/team_m02.yaml", "renyi", 30.0)->Unit(benchmark::kMicrosecond);
-BENCHMARK_CAPTURE(BM_Decision, team_m04, "scale/team_m04.yaml", "renyi", 30.0)->Unit(benchmark::kMicrosecond);
-BENCHMARK_CAPTURE(BM_Decision, team_m08, "scale/team_m08.yaml", "renyi", 30.0)->Unit(benchmark::kMicrosecond);
-BENCHMARK_CAPTURE(BM_Decision, team_m16, "scale/team_m16.yaml", "renyi", 30.0)->Unit(benchmark::kMicrosecond);
-BENCHMARK_CAPTURE(BM_Decision, team_m32, "scale/team_m32.yaml", "renyi", 30.0)->Unit(benchmark::kMicrosecond);
+// targets and grid (configs/scale/team_mNN.yaml), all on one belief (the
+// 32-platform team's at 30 s), so that only the team size changes; the
+// team_scaling study (scripts/studies.yaml) fits the log-log slope of its
+// median against m.
+BENCHMARK_CAPTURE(BM_Decision, team_m02, "scale/team_m02.yaml", "renyi", 30.0, "scale/team_m32.yaml")
+    ->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_Decision, team_m04, "scale/team_m04.yaml", "renyi", 30.0, "scale/team_m32.yaml")
+    ->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_Decision, team_m08, "scale/team_m08.yaml", "renyi", 30.0, "scale/team_m32.yaml")
+    ->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_Decision, team_m16, "scale/team_m16.yaml", "renyi", 30.0, "scale/team_m32.yaml")
+    ->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_Decision, team_m32, "scale/team_m32.yaml", "renyi", 30.0, "scale/team_m32.yaml")
+    ->Unit(benchmark::kMicrosecond);
+// A dense scene (configs/dense/dense.yaml: six emitters, four receivers,
+// clutter) at 40 s: the planner and the joint reward's coordinate search on
+// the coordinate policy's belief.
+BENCHMARK_CAPTURE(BM_DecisionOn, dense_horizon_h3, "dense/dense.yaml", "renyi", "horizon3", 40.0)
+    ->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_DecisionOn, dense_coordinate_joint, "dense/dense.yaml", "renyi", "renyi", 40.0)
+    ->Unit(benchmark::kMicrosecond);
 // The planner on the coordinate policy's belief at 30 s (two controlled
 // platforms, the scripted one measuring too), and the grid on the same.
 BENCHMARK_CAPTURE(BM_DecisionOn, scenario_b_planner_belief_coordinate, "horizon/paper_b_planner.yaml", "scheduled",
