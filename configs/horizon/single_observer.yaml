@@ -14,7 +14,7 @@
 # of the planner (search plugin `horizon`, steps of T = 2 s), each from the
 # grid's best action, the previous plan and 3 random plans (the problem has
 # several local optima: from the myopic start alone L-BFGS stays in the
-# myopic basin); h1 is the reference of the paired comparisons. Run by scripts/run_horizon_experiment.sh.
+# myopic basin); h1 is the reference of the paired comparisons. Run by `scripts/study.py run horizon`.
 description: "Single observer, bearings only: looking ahead h = 1, 3, 5, 8 steps"
 experiment:
   name: single_observer
