@@ -272,9 +272,8 @@ TEST(RayBearingUpdate, TheTrackersDefaultUpdateIsTheIntegratedPosteriorWhereTheB
   // (10 std at 1 deg) the track's posterior is the grid's, within 1e-4 of
   // the posterior's std in its mean and 1e-4 in its variance (16 rays and the
   // grid both resolve it to about 1e-8); with a reach of 3 std the split
-  // unscented update there misses by 25%
-  // (scripts/close_range_update_study.py: position NEES 66 at 3 std, 7.3 at 5,
-  // 2.2 at 10 against 2).
+  // unscented update there misses by 25% (its NEES at each distance:
+  // docs/data/ray_update_reach.md).
   GaussianComponent c;
   c.weight = 1.0;
   c.mean << 0.0, 1.0, 0.0, -1.0;

@@ -151,8 +151,7 @@ TEST(TentativeTrack, AMeasurementIsItsLastUpdateOnlyIfItMoreLikelyCameFromItThan
 TEST(TentativeTrack, KeepsEveryMeasurementItTookForTheTakeBackHoweverSmallItsShare) {
   // Until its beam is fitted a track keeps what it took (early_updates.hpp),
   // to take it again on the fit; a measurement it took with a small share is
-  // kept with that share (leaving it out measured no better:
-  // docs/data/early_links_all.md). The first hand case, with the second
+  // kept with that share. The first hand case, with the second
   // measurement at increasing distances, at the same time (so the existence
   // before the update is r1): p = (r' - r1) / (1 - r1), the share p / r'.
   const LinearPositionSensor sensor(kSigma);

@@ -59,8 +59,8 @@ void KernelScratch::gather_covariance(std::initializer_list<std::size_t> entries
 // log(1 + x) for x > -1 from libm's log: log(u) - ((u - 1) - x) / u with
 // u = 1 + x, the first-order correction for the rounding of u (within a few
 // ulps of log1p, and x itself where u rounds to 1). `inverse_u` is 1 / u,
-// which the Renyi divergence needs anyway: with it shared, the kernel
-// measured faster than with log1p and a separate division. `log_u` is
+// which the Renyi divergence needs anyway: shared, it is cheaper than log1p
+// and a separate division. `log_u` is
 // log(u), taken by the caller: the kernels take their logs in a pass of
 // their own, so the rest vectorises.
 inline double log1p_by_log(double log_u, double x, double u, double inverse_u) {

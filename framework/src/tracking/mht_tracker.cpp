@@ -426,8 +426,8 @@ void MhtTracker::update(const Measurement& m, const SensorModel& sensor, double 
     out->existence = existence;
     // A confirmed track stays confirmed (and held per hypothesis).
     out->confirmed = prior->confirmed || existence >= options_.existence_report_threshold;
-    // Kept whatever its share: leaving out shares below 1% measured no
-    // better (docs/data/early_links_all.md).
+    // Kept whatever its share, so that the run again on the fit sees all the
+    // track took, each measurement with its share.
     if (prior->early) {
       out->early = appended(prior->early, m, sensor, false_alarm_rate_hz, updated_share, detection.log_position);
     }

@@ -7,7 +7,7 @@
 // (realisation, target, receiver, pulse, ...), so starting a stream must be
 // cheap: the key is hashed with SplitMix64 into the 256-bit state of
 // xoshiro256** (Blackman and Vigna 2018), four words, where a Mersenne Twister
-// needed 312 and a seed_seq pass (8% of a paper-B run).
+// needs 312 and a seed_seq pass.
 
 #include <array>
 #include <cstdint>

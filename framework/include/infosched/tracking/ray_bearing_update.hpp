@@ -1,10 +1,8 @@
 #pragma once
 // The bearing update of a component whose spread holds its receiver, from the
 // posterior itself rather than a linearisation. There the unscented update is
-// overconfident and learns almost nothing (scripts/close_range_update_study.py:
-// position NEES 3.3-4.0 where 2 is consistent, squared error 34-39 m^2 against
-// the prior's 39); the posterior's own moments are consistent with a quarter
-// to two fifths of that error.
+// overconfident and learns almost nothing, where the posterior's own moments
+// are consistent with a fraction of the error (docs/data/ray_update_reach.md).
 //
 // The bearing z = atan2(y - y_s, x - x_s) + noise fixes the ray from the
 // receiver s up to the noise. Along the ray at angle theta the position prior
@@ -29,15 +27,12 @@ struct RayUpdateOptions {
   // the unscented update to go wrong. That depends on the bearing's noise as
   // well as on the distance: the bearing's curvature across the component,
   // in units of its noise, is about 1 / (d^2 sigma) for a receiver d
-  // Mahalanobis distances away and a noise of sigma rad. One update by the
-  // split unscented update (scripts/close_range_update_study.py) has a
-  // position NEES of 66 at 3 std, 7.3 at 5, 3.0 at 7.5 and 2.2 at 10 with a
-  // noise of 1 deg, and 9.3 at 3, 3.3 at 4 and 2.4 at 5 with 2.9 deg, against
-  // 2: alike at alike curvature. So the reach is where the curvature falls
-  // to curvature_at_least, at most receiver_within_std; the default, 0.573,
-  // is the 10 std at 1 deg that paper B and the single observer were
-  // measured with (5.9 std at 2.9 deg, 5.8 at 3); curvature_at_least 0
-  // leaves receiver_within_std alone.
+  // Mahalanobis distances away and a noise of sigma rad, and the split
+  // unscented update's consistency is alike at alike curvature whatever the
+  // noise (docs/data/ray_update_reach.md). So the reach is where the
+  // curvature falls to curvature_at_least, at most receiver_within_std; the
+  // default, 0.573, keeps the reach of 10 std at 1 deg (5.9 std at 2.9 deg);
+  // curvature_at_least 0 leaves receiver_within_std alone.
   double curvature_at_least = 0.573;
   double receiver_within_std = 10.0;
   int rays = 16;  // Gauss-Hermite nodes over the posterior's angle
