@@ -14,6 +14,7 @@
 #include "infosched/policy/policy.hpp"
 #include "infosched/policy/reward_objective.hpp"
 #include "infosched/search/action_search.hpp"
+#include "infosched/search/coordinate_step.hpp"
 #include "infosched/sensing/sensor_model.hpp"
 #include "infosched/sim/stand_off.hpp"
 
@@ -263,6 +264,74 @@ TEST(HorizonObjective, RefusesWhatItCannotPlan) {
     ADD_FAILURE() << "a space without continuous velocities was accepted";
   } catch (const ParameterError& e) {
     EXPECT_NE(std::string(e.what()).find("continuous velocities"), std::string::npos) << e.what();
+  }
+}
+
+// Held, the sensor choices stay those of the plan prepared before the hold,
+// wherever the plan moves; released, they are chosen anew.
+TEST(HorizonObjective, HeldChoicesStayWhereThePlanMoves) {
+  Decision d(13);
+  HorizonObjective f(d.context, d.space(), d.base(), {.steps = 2});
+  auto rng = make_keyed_generator(14, 0);
+  auto random_plan = [&] {
+    std::vector<double> x(static_cast<std::size_t>(f.parameter_count()));
+    for (auto& v : x) v = 1.5 * standard_normal(rng);
+    return x;
+  };
+  // The TDOA platform (1) chooses between two orientations.
+  const std::vector<double> first = random_plan();
+  f.prepare(first);
+  const double chosen = f.first_action()[1].setting[0];
+  std::vector<double> other;
+  for (int attempt = 0; attempt < 200 && other.empty(); ++attempt) {
+    std::vector<double> x = random_plan();
+    f.prepare(x);
+    if (f.first_action()[1].setting[0] != chosen) other = x;
+  }
+  ASSERT_FALSE(other.empty()) << "no plan changed the TDOA platform's choice";
+  f.prepare(first);
+  f.hold_choices(true);
+  const double held_value = f.prepare(other);
+  EXPECT_EQ(f.first_action()[1].setting[0], chosen);
+  f.hold_choices(false);
+  const double free_value = f.prepare(other);
+  EXPECT_NE(f.first_action()[1].setting[0], chosen);
+  EXPECT_NE(held_value, free_value);
+}
+
+// The planner refines the best of its starts: whatever the previous plan,
+// the plan it returns is worth at least every start it had (the grid's
+// action held, the previous plan moved on), and refining one start costs
+// fewer evaluations than refining all of them. One L-BFGS iteration a start,
+// so that a refined start stays near where it began.
+TEST(HorizonPlanner, RefinesTheBestOfItsStarts) {
+  Decision d(11);
+  auto rng = make_keyed_generator(12, 0);
+  const RewardObjective objective(*d.reward, d.belief, d.platforms, 2.0, rng, &d.context);
+  const ActionSpace space = d.space();
+  const JointAction base = d.base();
+  JointAction grid = starting_point(space, base);
+  int grid_evaluations = 0;
+  coordinate_pass(objective, space, grid, grid_evaluations);
+  auto one = conformance::load_search_plugin(kBuiltins / "infosched_search_horizon.so", "horizon",
+                                             {{"steps", std::int64_t{3}}, {"refined_starts", std::int64_t{1}}, {"max_iterations", std::int64_t{1}}});
+  auto all = conformance::load_search_plugin(kBuiltins / "infosched_search_horizon.so", "horizon",
+                                             {{"steps", std::int64_t{3}}, {"refined_starts", std::int64_t{0}}, {"max_iterations", std::int64_t{1}}});
+  for (int trial = 0; trial < 6; ++trial) {
+    HorizonObjective f(d.context, space, grid, {.steps = 3, .stand_off_weight = 10.0});
+    std::vector<double> previous(static_cast<std::size_t>(f.parameter_count()));
+    for (auto& v : previous) v = 1.5 * standard_normal(rng);
+    DecisionContext context = d.context;
+    context.previous_plan = previous;
+    const RewardObjective with_previous(*d.reward, d.belief, d.platforms, 2.0, rng, &context);
+    const SearchResult r = one->search(with_previous, space, base, rng);
+    const SearchResult r_all = all->search(with_previous, space, base, rng);
+    HorizonObjective g(context, space, grid, {.steps = 3, .stand_off_weight = 10.0});
+    const double held = g.prepare(g.parameters_holding(grid));
+    const double shifted = g.prepare(g.parameters_shifted(previous));
+    const double returned = g.prepare(r.plan);
+    EXPECT_GE(returned, std::max(held, shifted) - 1e-12) << "trial " << trial;
+    EXPECT_LT(r.evaluations, r_all.evaluations) << "trial " << trial;
   }
 }
 

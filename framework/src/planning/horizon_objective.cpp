@@ -93,6 +93,12 @@ HorizonObjective::HorizonObjective(const DecisionContext& context, const ActionS
     components_.push_back(std::move(component));
   }
   measured_.resize(static_cast<std::size_t>(steps_) * n);
+  fixed_.resize(static_cast<std::size_t>(steps_) * n);
+  for (int step = 0; step < steps_; ++step) {
+    for (std::size_t k = 0; k < n; ++k) {
+      if (planned_index_[k] < 0) fixed_[static_cast<std::size_t>(step) * n + k].resize(choices_[k].size());
+    }
+  }
 }
 
 std::vector<double> HorizonObjective::parameters_holding(std::span<const PlatformAction> joint) const {
@@ -131,12 +137,36 @@ PlatformPose HorizonObjective::pose_at(int platform, int step, const Vector2& po
   return pose;
 }
 
-double HorizonObjective::score(int platform, const Choice& choice, const PlatformPose& pose, int step,
-                               const std::vector<StateMatrix>& cov) const {
+double HorizonObjective::score(int platform, std::size_t index, const PlatformPose& pose, int step,
+                               const std::vector<StateMatrix>& cov) {
+  const Choice& choice = choices_[static_cast<std::size_t>(platform)][index];
   const SensorModel& sensor =
       *context_.platforms[static_cast<std::size_t>(platform)].sensors.at(static_cast<std::size_t>(choice.sensor));
+  const bool fixed = planned_index_[static_cast<std::size_t>(platform)] < 0;
+  FixedView* view = fixed ? &fixed_[static_cast<std::size_t>(step) * context_.platforms.size() +
+                                    static_cast<std::size_t>(platform)][index]
+                          : nullptr;
+  if (view != nullptr && !view->scored) {
+    view->sensor.resize(components_.size());
+    view->sensor_valid.assign(components_.size(), 0);
+    for (std::size_t c = 0; c < components_.size(); ++c) {
+      const StateVector& mean = components_[c].mean[static_cast<std::size_t>(step)];
+      try {
+        view->sensor[c] = {sensor.jacobian(mean, pose, choice.setting), sensor.noise_covariance(mean, pose, choice.setting),
+                           sensor.detection_probability(mean, pose, choice.setting)};
+        view->sensor_valid[c] = 1;
+      } catch (const DegenerateGeometryError&) {
+        // nothing to learn of this component from here
+      }
+    }
+    view->scored = true;
+  }
   double total = 0.0;
   for (std::size_t c = 0; c < components_.size(); ++c) {
+    if (view != nullptr) {
+      if (view->sensor_valid[c]) total += components_[c].weight * gain<double>(view->sensor[c], cov[c]);
+      continue;
+    }
     const StateVector& mean = components_[c].mean[static_cast<std::size_t>(step)];
     try {
       const Lifted<double> m{sensor.jacobian(mean, pose, choice.setting),
@@ -150,6 +180,56 @@ double HorizonObjective::score(int platform, const Choice& choice, const Platfor
   return total;
 }
 
+void HorizonObjective::linearise(Measured& m, int platform, const PlatformPose& pose, int step) {
+  const auto k = static_cast<std::size_t>(platform);
+  const Choice& chosen = choices_[k][static_cast<std::size_t>(m.choice)];
+  const bool fixed = planned_index_[k] < 0;
+  if (fixed && m.linearised_choice == m.choice) return;
+  FixedView* view = fixed ? &fixed_[static_cast<std::size_t>(step) * context_.platforms.size() + k]
+                                   [static_cast<std::size_t>(m.choice)]
+                          : nullptr;
+  if (view == nullptr || !view->linearised) {
+    const SensorModel& sensor = *context_.platforms[k].sensors.at(static_cast<std::size_t>(chosen.sensor));
+    m.linearisation.resize(components_.size());
+    m.valid.assign(components_.size(), 0);
+    for (std::size_t c = 0; c < components_.size(); ++c) {
+      try {
+        m.linearisation[c] = linearise_with_position_derivatives(
+            sensor, components_[c].mean[static_cast<std::size_t>(step)], pose, chosen.setting);
+        m.valid[c] = 1;
+      } catch (const DegenerateGeometryError&) {
+        // the sensor cannot measure this component from here: it teaches nothing
+      }
+    }
+    if (view != nullptr) {
+      view->linearisation = m.linearisation;
+      view->valid = m.valid;
+      view->linearised = true;
+    }
+  } else {
+    m.linearisation = view->linearisation;
+    m.valid = view->valid;
+  }
+  m.linearised_choice = m.choice;
+  std::array<bool, 4> used{};
+  m.scalar = true;
+  for (std::size_t c = 0; c < components_.size(); ++c) {
+    if (!m.valid[c]) continue;
+    const LinearisationAtPose& l = m.linearisation[c];
+    m.scalar = m.scalar && l.jacobian.rows() == 1;
+    for (int row = 0; row < l.jacobian.rows(); ++row) {
+      for (int col = 0; col < 4; ++col) {
+        used[static_cast<std::size_t>(col)] = used[static_cast<std::size_t>(col)] || l.jacobian(row, col) != 0.0 ||
+                                              l.d_jacobian[0](row, col) != 0.0 || l.d_jacobian[1](row, col) != 0.0;
+      }
+    }
+  }
+  m.column_count = 0;
+  for (int col = 0; col < 4; ++col) {
+    if (used[static_cast<std::size_t>(col)]) m.columns[static_cast<std::size_t>(m.column_count++)] = col;
+  }
+}
+
 double HorizonObjective::prepare(std::span<const double> parameters) {
   if (static_cast<int>(parameters.size()) != parameter_count()) {
     throw ParameterError("a plan of " + std::to_string(parameter_count()) + " parameters was expected, not " +
@@ -158,6 +238,7 @@ double HorizonObjective::prepare(std::span<const double> parameters) {
   const std::size_t n = context_.platforms.size();
   bool choosing = false;
   for (const auto& c : choices_) choosing = choosing || c.size() > 1;
+  choosing = choosing && !hold_choices_;
   std::vector<StateMatrix> cov;
   for (const auto& c : components_) cov.push_back(c.covariance);
   std::vector<Vector2> running(n);
@@ -170,47 +251,26 @@ double HorizonObjective::prepare(std::span<const double> parameters) {
       const PlatformPose pose = pose_at(static_cast<int>(k), step, at);
       Measured& m = measured_[static_cast<std::size_t>(step) * n + k];
       m.position = at;
+      if (hold_choices_) {
+        linearise(m, static_cast<int>(k), pose, step);
+        continue;
+      }
       m.choice = 0;
       if (choices_[k].size() > 1) {
         double best = -1.0;
         for (std::size_t i = 0; i < choices_[k].size(); ++i) {
-          const double value = score(static_cast<int>(k), choices_[k][i], pose, step, cov);
+          const double value = score(static_cast<int>(k), i, pose, step, cov);
           if (value > best) {
             best = value;
             m.choice = static_cast<int>(i);
           }
         }
       }
-      const Choice& chosen = choices_[k][static_cast<std::size_t>(m.choice)];
-      const SensorModel& sensor = *context_.platforms[k].sensors.at(static_cast<std::size_t>(chosen.sensor));
-      m.linearisation.resize(components_.size());
-      m.valid.assign(components_.size(), 0);
-      for (std::size_t c = 0; c < components_.size(); ++c) {
-        try {
-          m.linearisation[c] = linearise_with_position_derivatives(
-              sensor, components_[c].mean[static_cast<std::size_t>(step)], pose, chosen.setting);
-          m.valid[c] = 1;
-        } catch (const DegenerateGeometryError&) {
-          // the sensor cannot measure this component from here: it teaches nothing
+      linearise(m, static_cast<int>(k), pose, step);
+      if (choosing) {
+        for (std::size_t c = 0; c < components_.size(); ++c) {
+          if (m.valid[c]) update<double>(lift<double>(m.linearisation[c], zero), next[c]);
         }
-        if (choosing && m.valid[c]) update<double>(lift<double>(m.linearisation[c], zero), next[c]);
-      }
-      std::array<bool, 4> used{};
-      m.scalar = true;
-      for (std::size_t c = 0; c < components_.size(); ++c) {
-        if (!m.valid[c]) continue;
-        const LinearisationAtPose& l = m.linearisation[c];
-        m.scalar = m.scalar && l.jacobian.rows() == 1;
-        for (int row = 0; row < l.jacobian.rows(); ++row) {
-          for (int col = 0; col < 4; ++col) {
-            used[static_cast<std::size_t>(col)] = used[static_cast<std::size_t>(col)] || l.jacobian(row, col) != 0.0 ||
-                                                  l.d_jacobian[0](row, col) != 0.0 || l.d_jacobian[1](row, col) != 0.0;
-          }
-        }
-      }
-      m.column_count = 0;
-      for (int col = 0; col < 4; ++col) {
-        if (used[static_cast<std::size_t>(col)]) m.columns[static_cast<std::size_t>(m.column_count++)] = col;
       }
     }
     if (choosing) {

@@ -13,6 +13,7 @@
 #include <ceres/gradient_problem.h>
 #include <ceres/gradient_problem_solver.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -32,6 +33,10 @@ const Parameter<std::int64_t> kMaxIterations =
     Parameter<std::int64_t>("max_iterations", "", "L-BFGS iterations per start").defaults_to(10).at_least(1);
 const Parameter<std::int64_t> kRandomStarts =
     Parameter<std::int64_t>("random_starts", "", "random plans tried besides the grid's and the previous plan")
+        .defaults_to(0)
+        .at_least(0);
+const Parameter<std::int64_t> kRefinedStarts =
+    Parameter<std::int64_t>("refined_starts", "", "L-BFGS runs from this many of the starts, the best by their objective (0: all)")
         .defaults_to(0)
         .at_least(0);
 const Parameter<double> kStandOffWeight =
@@ -113,7 +118,8 @@ class HorizonSearch final : public ActionSearch {
       : ActionSearch({.optimises = true, .exhaustive = false, .continuous_velocity = true, .plans_ahead = true}),
         options_{static_cast<int>(p[kSteps]), p[kStandOffWeight], static_cast<int>(p[kMaxComponents])},
         max_iterations_(static_cast<int>(p[kMaxIterations])),
-        random_starts_(static_cast<int>(p[kRandomStarts])) {}
+        random_starts_(static_cast<int>(p[kRandomStarts])),
+        refined_starts_(static_cast<int>(p[kRefinedStarts])) {}
 
   SearchResult search(const Objective& objective, const ActionSpace& space, std::span<const PlatformAction> previous,
                       RandomGenerator& rng) const override {
@@ -133,12 +139,33 @@ class HorizonSearch final : public ActionSearch {
       for (auto& v : x) v = 1.5 * standard_normal(rng);
       starts.push_back(std::move(x));
     }
+    // Each L-BFGS run costs tens of gradients: with refined_starts, only the
+    // most promising starts are refined.
+    std::vector<std::size_t> order(starts.size());
+    for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+    if (refined_starts_ > 0 && static_cast<std::size_t>(refined_starts_) < starts.size()) {
+      std::vector<double> cost(starts.size());
+      for (std::size_t i = 0; i < starts.size(); ++i) {
+        const double value = plan.prepare(starts[i]);
+        ++r.evaluations;
+        cost[i] = std::isfinite(value) ? -value : std::numeric_limits<double>::infinity();
+      }
+      std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return cost[a] < cost[b]; });
+      order.resize(static_cast<std::size_t>(refined_starts_));
+    }
     std::vector<double> best;
     double best_value = -std::numeric_limits<double>::infinity();
-    for (auto& x : starts) {
+    for (const std::size_t i : order) {
+      std::vector<double>& x = starts[i];
+      // The sensor choices are those of the start, held while L-BFGS runs
+      // (the objective is smooth only while they hold), then chosen anew.
+      plan.prepare(x);
+      ++r.evaluations;
+      plan.hold_choices(true);
       ceres::GradientProblem problem(new PlanCost(plan));
       ceres::GradientProblemSolver::Summary summary;
       ceres::Solve(solver_options(), problem, x.data(), &summary);
+      plan.hold_choices(false);
       r.evaluations += summary.num_cost_evaluations + summary.num_gradient_evaluations;
       const double value = plan.prepare(x);
       ++r.evaluations;
@@ -207,12 +234,13 @@ class HorizonSearch final : public ActionSearch {
   HorizonOptions options_;
   int max_iterations_;
   int random_starts_;
+  int refined_starts_;
 };
 
 std::vector<PluginDescriptor> plugins() {
   return {search_plugin<HorizonSearch>(
-      "horizon", "1.0.0", "Velocity plan h steps ahead by Ceres L-BFGS with automatic differentiation; flies the first step",
-      {kSteps, kMaxIterations, kRandomStarts, kStandOffWeight, kMaxComponents})};
+      "horizon", "1.1.0", "Velocity plan h steps ahead by Ceres L-BFGS with automatic differentiation; flies the first step",
+      {kSteps, kMaxIterations, kRandomStarts, kRefinedStarts, kStandOffWeight, kMaxComponents})};
 }
 
 }  // namespace

@@ -89,6 +89,11 @@ class HorizonObjective {
   double prepare(std::span<const double> parameters);
   // The first step of the plan prepared last: velocities and sensor choices.
   JointAction first_action() const;
+  // While held, prepare() keeps each step's sensor choices from the last
+  // prepare() before the hold instead of choosing them anew. J jumps where
+  // a choice switches (the later steps see another update), so a line search
+  // over free choices meets cliffs; with the choices held J is smooth.
+  void hold_choices(bool hold) { hold_choices_ = hold; }
 
   // J with the choices and linearisations of the last prepare(), for a scalar
   // type T whose values equal the prepared parameters (derivatives are then
@@ -119,6 +124,7 @@ class HorizonObjective {
     // zero (a bearing or a time difference sees only the position).
     std::array<int, 4> columns{};
     int column_count = 0;
+    int linearised_choice = -1;  // the choice the linearisations are of (-1: none yet)
   };
 
   template <typename T>
@@ -139,9 +145,23 @@ class HorizonObjective {
   // The expected update of p by the measurement.
   template <typename T>
   static void update(const Lifted<T>& m, Eigen::Matrix<T, 4, 4>& p);
-  // The gain of `choice` on `platform` at `step` (prepare's choice of sensor).
-  double score(int platform, const Choice& choice, const PlatformPose& pose, int step,
-               const std::vector<StateMatrix>& cov) const;
+  // What a platform the plan does not steer measures at a step with one of
+  // its choices: the same whatever the plan, so each is computed once, when
+  // first needed. [step * platforms + platform][choice]
+  struct FixedView {
+    bool scored = false;
+    std::vector<Lifted<double>> sensor;  // its jacobian, noise and P_D per component
+    std::vector<char> sensor_valid;
+    bool linearised = false;
+    std::vector<LinearisationAtPose> linearisation;
+    std::vector<char> valid;
+  };
+  // The gain of choice `index` on `platform` at `step` (prepare's choice of sensor).
+  double score(int platform, std::size_t index, const PlatformPose& pose, int step,
+               const std::vector<StateMatrix>& cov);
+  // Fills m's linearisations of choice m.choice at `pose` (from the cache
+  // where the platform is not planned).
+  void linearise(Measured& m, int platform, const PlatformPose& pose, int step);
   PlatformPose pose_at(int platform, int step, const Vector2& position) const;
   bool keeps_stand_off(const Vector2& position) const;
   // The position within `reach` of `from`, nearest to `to`, that keeps the stand-off.
@@ -160,6 +180,8 @@ class HorizonObjective {
   StateMatrix transition_;
   StateMatrix process_noise_;
   std::vector<Measured> measured_;  // [step * platforms + platform]
+  std::vector<std::vector<FixedView>> fixed_;  // empty for planned platforms
+  bool hold_choices_ = false;
   JointAction base_;
 };
 
