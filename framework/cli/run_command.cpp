@@ -25,6 +25,7 @@
 #include "infosched/io/realisation_record.hpp"
 #include "infosched/io/run_outputs.hpp"
 #include "infosched/metrics/aggregate.hpp"
+#include "infosched/plugin/build_identity.hpp"
 #include "infosched/sim/parallel_runner.hpp"
 #include "infosched/version.hpp"
 #include "plot_script.hpp"
@@ -117,10 +118,11 @@ int run_experiment(const RunOptions& o, std::filesystem::path* written_to) {
   config_text << config_in.rdbuf();
   std::string key = config_text.str() + "\nseed=" + std::to_string(seed);
   for (const auto& p : policies) key += "\npolicy=" + p.name;
-  // A new version of a plugin may compute other numbers: its records are stale.
+  // Another build of a plugin or of the core may compute other numbers, its
+  // declared version the same: the libraries' bytes tell the builds apart.
   const auto plugin_line = [](const PluginReference& r) {
     return "\nplugin=" + std::string(to_string(r.plugin.descriptor->kind)) + ":" + r.plugin.descriptor->name + "@" +
-           r.plugin.descriptor->version;
+           r.plugin.descriptor->version + "#" + file_digest(r.plugin.library->path());
   };
   for (const auto& platform : config.sensor_plugins)
     for (const auto& sensor : platform) key += plugin_line(sensor);
@@ -130,7 +132,8 @@ int run_experiment(const RunOptions& o, std::filesystem::path* written_to) {
   }
   // The record format changes when a record holds something older ones lack
   // and cannot default (6: each appearing target's time to first track).
-  key += "\nframework=" + std::string(library_version()) + "\nrecord_format=6";
+  key += "\nframework=" + std::string(library_version()) + "#" + file_digest(core_library_file()) +
+         "\nrecord_format=6";
   const std::string print = fingerprint(key);
 
   // Under MPI the realisations run over the ranks first; rank 0 then

@@ -290,6 +290,11 @@ add_test(NAME cli.sweep_table
   COMMAND ${CMAKE_COMMAND} -DINFOSCHED=$<TARGET_FILE:infosched> -DDIR=${CMAKE_CURRENT_BINARY_DIR}/sweep_table
           -DCONFIG=${PROJECT_SOURCE_DIR}/configs/paper/type_orientation.yaml
           -P ${CMAKE_CURRENT_SOURCE_DIR}/sweep_table.cmake)
+# --resume refuses records made with another build of a plugin.
+add_test(NAME cli.resume_refuses_another_build
+  COMMAND ${CMAKE_COMMAND} -DINFOSCHED=$<TARGET_FILE:infosched> -DDIR=${CMAKE_CURRENT_BINARY_DIR}/resume_another_build
+          -DTESTLIB=${TESTLIB} -DCONFIG=${CONFIGS}/good.yaml
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/resume_changed_plugin.cmake)
 add_test(NAME cli.sweep_variants
   COMMAND ${CMAKE_COMMAND} -DINFOSCHED=$<TARGET_FILE:infosched> -DDIR=${CMAKE_CURRENT_BINARY_DIR}/sweep_variants
           -DCONFIG=${PROJECT_SOURCE_DIR}/configs/paper/type_orientation.yaml

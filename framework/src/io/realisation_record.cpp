@@ -123,7 +123,7 @@ RealisationRecord parse_record(const std::string& text, const std::string& finge
     RealisationRecord r;
     r.fingerprint = j.at("fingerprint").get<std::string>();
     if (r.fingerprint != fingerprint) {
-      throw Error(where + " belongs to another run (config text, seed, policies, plugin or framework versions differ); remove the output directory or choose another --out");
+      throw Error(where + " belongs to another run (config text, seed, policies, or the build or version of a plugin or the core differ); remove the output directory or choose another --out");
     }
     for (const auto& p : j.at("policies")) r.policies.push_back(from_json(p));
     return r;
