@@ -156,6 +156,16 @@ class HorizonObjective {
     std::vector<LinearisationAtPose> linearisation;
     std::vector<char> valid;
   };
+  // A 1-D measurement with h on m's columns, noise r and detection
+  // probability pd: adds its gain against `prior` to `total` and its
+  // expected update to p (`updated`: p no longer equals the prior).
+  template <typename T, typename H>
+  void scalar_update(const Measured& m, const H* h, const H& r, const H& pd, const Eigen::Matrix<T, 4, 4>& prior,
+                     bool updated, Eigen::Matrix<T, 4, 4>& p, T& total) const;
+  // p = F p F' + Q for the constant-velocity F of one step, written out
+  // (F is the identity but for T in the position-velocity entries).
+  template <typename T>
+  void predict(Eigen::Matrix<T, 4, 4>& p, Eigen::Matrix<T, 4, 4>& scratch) const;
   // The gain of choice `index` on `platform` at `step` (prepare's choice of sensor).
   double score(int platform, std::size_t index, const PlatformPose& pose, int step,
                const std::vector<StateMatrix>& cov);
@@ -294,6 +304,57 @@ void HorizonObjective::update(const Lifted<T>& m, Eigen::Matrix<T, 4, 4>& p) {
   p -= m.pd * ph * inverse * ph.transpose();
 }
 
+template <typename T, typename H>
+void HorizonObjective::scalar_update(const Measured& m, const H* h, const H& r, const H& pd,
+                                     const Eigen::Matrix<T, 4, 4>& prior, bool updated, Eigen::Matrix<T, 4, 4>& p,
+                                     T& total) const {
+  auto project = [&](const Eigen::Matrix<T, 4, 4>& cov, T* u) {
+    T s_value(0.0);
+    for (int i = 0; i < 4; ++i) {
+      u[i] = T(0.0);
+      for (int j = 0; j < m.column_count; ++j) u[i] += cov(i, m.columns[static_cast<std::size_t>(j)]) * h[j];
+    }
+    for (int j = 0; j < m.column_count; ++j) s_value += h[j] * u[m.columns[static_cast<std::size_t>(j)]];
+    return s_value;
+  };
+  T u[4];
+  const T s_prior = project(prior, u);
+  total += pd * horizon_detail::scalar_divergence<T>(form_, s_prior / r);
+  const T s_now = updated ? project(p, u) : s_prior;
+  // P+ = P - P_D P h' h P / (P_D s + r): the Kalman update with r / P_D
+  // (T's own division: a plain number over T rounds otherwise)
+  const T gain_factor = T(pd) / (pd * s_now + r);
+  for (int i = 0; i < 4; ++i) {
+    const T cu = gain_factor * u[i];
+    for (int j = i; j < 4; ++j) {
+      p(i, j) -= cu * u[j];
+      if (j != i) p(j, i) = p(i, j);
+    }
+  }
+}
+
+template <typename T>
+void HorizonObjective::predict(Eigen::Matrix<T, 4, 4>& p, Eigen::Matrix<T, 4, 4>& fp) const {
+  // State order [x, vx, y, vy]: F adds t times row v to row x and row vy to
+  // row y. fp = F p, then p = fp F' + Q, on the upper triangle.
+  const double t = transition_(kX, kVx);
+  for (int j = 0; j < 4; ++j) {
+    fp(kX, j) = p(kX, j) + t * p(kVx, j);
+    fp(kVx, j) = p(kVx, j);
+    fp(kY, j) = p(kY, j) + t * p(kVy, j);
+    fp(kVy, j) = p(kVy, j);
+  }
+  for (int i = 0; i < 4; ++i) {
+    for (int j = i; j < 4; ++j) {
+      T sum = process_noise_(i, j) + fp(i, j);
+      if (j == kX) sum += fp(i, kVx) * t;
+      if (j == kY) sum += fp(i, kVy) * t;
+      p(i, j) = sum;
+      p(j, i) = sum;
+    }
+  }
+}
+
 template <typename T>
 T HorizonObjective::value(const T* parameters) const {
   using Vec2 = Eigen::Matrix<T, 2, 1>;
@@ -345,60 +406,28 @@ T HorizonObjective::value(const T* parameters) const {
           updated = true;
           continue;
         }
-        // The 1-D measurement, on H's non-zero columns only.
+        // The 1-D measurement, on H's non-zero columns only. A platform the
+        // plan does not steer measures from where prepare() linearised
+        // (offset zero): its h, r and P_D are plain numbers.
         const LinearisationAtPose& l = m.linearisation[c];
-        T h[4];
-        for (int i = 0; i < m.column_count; ++i) {
-          const int col = m.columns[static_cast<std::size_t>(i)];
-          h[i] = l.jacobian(0, col) + l.d_jacobian[0](0, col) * off[0] + l.d_jacobian[1](0, col) * off[1];
-        }
-        const T r = l.noise(0, 0) + l.d_noise[0](0, 0) * off[0] + l.d_noise[1](0, 0) * off[1];
-        const T pd = l.detection + l.d_detection[0] * off[0] + l.d_detection[1] * off[1];
-        auto project = [&](const Mat4& cov, T* u) {
-          T s_value(0.0);
-          for (int i = 0; i < 4; ++i) {
-            u[i] = T(0.0);
-            for (int j = 0; j < m.column_count; ++j) u[i] += cov(i, m.columns[static_cast<std::size_t>(j)]) * h[j];
+        if (planned_index_[k] < 0) {
+          double h[4];
+          for (int i = 0; i < m.column_count; ++i) h[i] = l.jacobian(0, m.columns[static_cast<std::size_t>(i)]);
+          scalar_update<T, double>(m, h, l.noise(0, 0), l.detection, prior, updated, p, component_total);
+        } else {
+          T h[4];
+          for (int i = 0; i < m.column_count; ++i) {
+            const int col = m.columns[static_cast<std::size_t>(i)];
+            h[i] = l.jacobian(0, col) + l.d_jacobian[0](0, col) * off[0] + l.d_jacobian[1](0, col) * off[1];
           }
-          for (int j = 0; j < m.column_count; ++j) s_value += h[j] * u[m.columns[static_cast<std::size_t>(j)]];
-          return s_value;
-        };
-        T u[4];
-        T s_prior = project(prior, u);
-        component_total += pd * horizon_detail::scalar_divergence<T>(form_, s_prior / r);
-        const T s_now = updated ? project(p, u) : s_prior;
-        // P+ = P - P_D P h' h P / (P_D s + r): the Kalman update with r / P_D
-        const T gain_factor = pd / (pd * s_now + r);
-        for (int i = 0; i < 4; ++i) {
-          const T cu = gain_factor * u[i];
-          for (int j = i; j < 4; ++j) {
-            p(i, j) -= cu * u[j];
-            if (j != i) p(j, i) = p(i, j);
-          }
+          const T r = l.noise(0, 0) + l.d_noise[0](0, 0) * off[0] + l.d_noise[1](0, 0) * off[1];
+          const T pd = l.detection + l.d_detection[0] * off[0] + l.d_detection[1] * off[1];
+          scalar_update<T, T>(m, h, r, pd, prior, updated, p, component_total);
         }
         updated = true;
       }
       if (n + 1 == steps) break;
-      // p = F p F' + Q, F's zeros skipped (the constant-velocity F is sparse)
-      for (int i = 0; i < 4; ++i) {
-        for (int j = 0; j < 4; ++j) {
-          T sum(0.0);
-          for (int a = 0; a < 4; ++a) {
-            if (transition_(i, a) != 0.0) sum += transition_(i, a) * p(a, j);
-          }
-          predicted(i, j) = sum;
-        }
-      }
-      for (int i = 0; i < 4; ++i) {
-        for (int j = i; j < 4; ++j) {
-          T sum(process_noise_(i, j));
-          for (int b = 0; b < 4; ++b) {
-            if (transition_(j, b) != 0.0) sum += predicted(i, b) * transition_(j, b);
-          }
-          p(i, j) = sum;
-          p(j, i) = sum;
-        }
-      }
+      predict(p, predicted);
     }
     total += components_[c].weight * component_total;
   }
