@@ -75,11 +75,11 @@ studies:
       single_observer/paths_h8.png: horizon_single_observer_paths_h8.png
 
   dense:
-    about: A dense scene of six emitters (a close pair, a weaving one, one appearing, one vanishing) and four receivers under clutter - the scheduled policy at 60 realisations, the planner at 10
+    about: A dense scene of six emitters (a close pair, a weaving one, one appearing, one vanishing) and four receivers under clutter - the scheduled policy and the planner at 60 realisations each
     page: docs/data/dense_results.md
     steps:
       - {sweep: configs/dense/dense.yaml, name: scheduled, policies: [random, renyi]}
-      - {sweep: configs/dense/dense.yaml, name: planner, runs: 10, policies: [random, horizon3]}
+      - {sweep: configs/dense/dense.yaml, name: planner, policies: [random, horizon3]}
     table: stress
 
   heavy_clutter_long:
