@@ -12,7 +12,6 @@
 #include "infosched/math/log_sum_exp.hpp"
 #include "infosched/math/spd.hpp"
 #include "infosched/model/constant_velocity.hpp"
-#include "infosched/tracking/association_gate.hpp"
 #include "infosched/tracking/belief_reduction.hpp"
 #include "infosched/tracking/component_split.hpp"
 #include "infosched/tracking/hypothesis_merge.hpp"
@@ -21,26 +20,14 @@
 #include "infosched/tracking/silent_interval.hpp"
 #include "infosched/tracking/timed_bearing.hpp"
 #include "infosched/tracking/ukf_update.hpp"
+#include "measurement_step.hpp"
+#include "taken_with_share.hpp"
 
 namespace infosched {
 
 namespace {
 
 constexpr double kMinusInfinity = -std::numeric_limits<double>::infinity();
-
-// A Bernoulli that took a measurement with probability `share` (given that
-// it exists): its update's components weighted by share, its own by 1 - share.
-GaussianMixture taken_with_share(std::vector<GaussianComponent> updated, const GaussianMixture& prior, double share) {
-  for (auto& c : updated) c.weight *= share;
-  if (share < 1.0) {
-    updated.reserve(updated.size() + prior.size());
-    for (auto c : prior.components()) {
-      c.weight *= 1.0 - share;
-      updated.push_back(std::move(c));
-    }
-  }
-  return GaussianMixture(std::move(updated));
-}
 
 TrackerOptions validated(TrackerOptions options) {
   const std::string problem = options.validate();
@@ -304,304 +291,20 @@ void MhtTracker::update(const Measurement& m, const SensorModel& sensor, double 
   if (m.time_s < time_s_) throw ParameterError("tracker: measurements must come in time order");
   if (!m.value.allFinite()) throw NumericalError("tracker: measurement value is not finite");
   time_s_ = m.time_s;
-  const MeasurementSpace space = sensor.measurement_space(m.pose, m.setting);
-  const double log_uniform = -std::log(space.volume());
-  const double pulse_rate = options_.pulse_rate_at(m.platform, m.sensor);
-  // The bearing's reading of an emitter's beam, where its arrival time is the
-  // beam's (scan_timing.hpp).
-  const std::optional<BeamObservation> beam_reading = beam_reading_of(m, sensor);
-  const double min_beam_rate = options_.min_beam_rate(), max_beam_rate = options_.max_beam_rate();
-  const auto beam_after = [&](const BeamEstimate& beam) {
-    return beam_reading ? beam.observed(*beam_reading, min_beam_rate, max_beam_rate, options_.scan_timing) : beam;
-  };
-
-  // A measurement not from a tracked target starts a track whose existence is
-  // the odds of a new target against a false alarm (and against the
-  // tentative tracks that may have produced it).
-  // A sensor that does not initiate tracks only updates existing ones: what no
-  // track explains is a false alarm.
-  std::optional<GaussianMixture> birth_density;
-  int birth_id = -1;
-  const bool may_start = options_.birth_rate_hz > 0.0 && sensor.initiates_tracks();
-  const double unexplained_rate = (may_start ? options_.birth_rate_hz : 0.0) + false_alarm_rate_hz;
-  if (may_start && options_.birth_rate_hz / unexplained_rate >= options_.existence_prune_threshold) {
-    birth_id = next_id_++;
-    try {
-      birth_density = sensor.birth_density(m.value, m.pose, m.setting, options_.birth);
-    } catch (const DegenerateGeometryError&) {
-      // The measurement cannot start a target (e.g. beyond a TDOA limit).
-    }
-  }
-  // Rate (per second, per receiver) of the explanations other than a
-  // confirmed track: a new target or a false alarm.
-  const double base_rate = birth_density ? unexplained_rate : false_alarm_rate_hz;
-  const double log_unexplained = std::log(base_rate) + log_uniform;
-  // The measurement's new track: the same density and id wherever it is held.
-  const auto new_track = [&](double existence) {
-    auto t = std::make_shared<Track>();
-    t->id = birth_id;
-    t->existence = existence;
-    t->density = *birth_density;
-    t->time_s = t->last_update_s = m.time_s;
-    t->confirmed = existence >= options_.existence_report_threshold;
-    // A track that can take its birth back on the fit of its beam keeps it out
-    // of the fit, to test it against a beam it did not shape.
-    if (options_.scan_timing.enabled && options_.scan_timing.take_back) {
-      t->early = appended(nullptr, m, sensor, false_alarm_rate_hz, 1.0, 0.0);
-    } else {
-      t->beam = beam_after(BeamEstimate{});
-    }
-    return TrackPtr(std::move(t));
-  };
-
-  // Hypotheses share tracks: each distinct track is advanced and updated once.
-  std::unordered_map<const Track*, Advanced> advanced;
-  struct Detected {
-    TrackPtr track;  // null: this measurement cannot come from the track
-    double log_likelihood = kMinusInfinity;
-    double log_position = kMinusInfinity;  // of the position alone (no timing factor)
-  };
-  std::unordered_map<const Track*, Detected> detected;
-  const auto advance_once = [&](const TrackPtr& t) -> const Advanced& {
-    auto it = advanced.find(t.get());
-    if (it == advanced.end()) it = advanced.emplace(t.get(), advance(t, m.time_s)).first;
-    return it->second;
-  };
-  // A track whose child would fall far below the hypothesis ratio of its
-  // unexplained sibling (the parent's weight cancels in that ratio) is not
-  // updated at all.
-  const double log_gate = options_.hypothesis_ratio > 0.0 ? std::log(options_.hypothesis_ratio) : kMinusInfinity;
-  const bool gating = base_rate > 0.0 && options_.gate_margin > 0.0 && std::isfinite(log_gate);
-  const double log_gated_below = log_unexplained + log_gate + std::log(options_.gate_margin);
-  // A bearing's receiver, for the exact update of components that hold it.
-  const std::optional<BearingGeometry> bearing = ray_receiver(m, sensor);
-  const auto detect_once = [&](const TrackPtr& t) -> const Detected& {
-    auto it = detected.find(t.get());
-    if (it != detected.end()) return it->second;
-    Detected d;
-    const double log_timing =
-        beam_reading ? t->beam.log_timing_factor(*beam_reading, options_.scan_timing.outlier_share) : 0.0;
-    if (gating) {
-      const std::optional<double> log_detect = linearised_log_detection(
-          t->density, m.value, sensor, m.pose, m.setting, options_.split.nonlinearity_threshold);
-      if (log_detect && std::log(t->existence) + std::log(pulse_rate) + *log_detect + log_timing < log_gated_below) {
-        ++gated_updates_;
-        return detected.emplace(t.get(), std::move(d)).first->second;
-      }
-    }
-    Posterior posterior = update_components(t->density, m, sensor, bearing);
-    const double log_detect = posterior.log_position + log_timing;
-    if (std::isfinite(log_detect)) {
-      auto updated = std::make_shared<Track>(*t);
-      updated->density = GaussianMixture(std::move(posterior.components));
-      tidy(updated->density);
-      updated->existence = 1.0;
-      updated->confirmed = true;
-      updated->last_update_s = m.time_s;
-      updated->beam = beam_after(t->beam);
-      if (t->early) updated->early = appended(t->early, m, sensor, false_alarm_rate_hz, 1.0, posterior.log_position);
-      if (updated->beam.locked() && !t->beam.locked()) {
-        ++counts_.beams_fitted;
-        take_back_off_beam(*updated);
-      }
-      d.track = std::move(updated);
-      d.log_likelihood = log_detect;
-      d.log_position = posterior.log_position;
-    }
-    return detected.emplace(t.get(), std::move(d)).first->second;
-  };
-  // A tentative track that produced the measurement with probability p: one
-  // Bernoulli, the mixture of its update (weight p) and of itself had the
-  // measurement come from elsewhere.
-  const auto absorb = [&](const TrackPtr& prior, const Detected& detection, double p) -> TrackPtr {
-    const Track& updated = *detection.track;
-    const double existence = p + (1.0 - p) * prior->existence;
-    const double updated_share = p / existence;
-    // The update's components would be pruned, and the existence moves by
-    // less than that share of itself.
-    if (!(updated_share >= options_.component_prune_weight)) return prior;
-    auto out = std::make_shared<Track>(*prior);
-    out->density = taken_with_share(updated.density.components(), prior->density, updated_share);
-    tidy(out->density);
-    out->existence = existence;
-    // A confirmed track stays confirmed (and held per hypothesis).
-    out->confirmed = prior->confirmed || existence >= options_.existence_report_threshold;
-    // Kept whatever its share, so that the run again on the fit sees all the
-    // track took, each measurement with its share.
-    if (prior->early) {
-      out->early = appended(prior->early, m, sensor, false_alarm_rate_hz, updated_share, detection.log_position);
-    }
-    // The measurement is its last update if it more likely came from it than not.
-    if (p >= 0.5) {
-      out->last_update_s = m.time_s;
-      out->beam = updated.beam;
-      if (out->beam.locked() && !prior->beam.locked()) take_back_off_beam(*out);
-    }
-    return out;
-  };
-
-  // A parent's tracks after the silent interval since the last measurement,
-  // without those that end, and the parent's weight times that interval's
-  // likelihood.
-  const auto surviving = [&](const Hypothesis& parent, double& log_parent) {
-    log_parent = parent.log_weight;
-    std::vector<TrackPtr> tracks;
-    tracks.reserve(parent.tracks.size() + 1);
-    for (const auto& t : parent.tracks) {
-      const Advanced& a = advance_once(t);
-      log_parent += a.log_likelihood;
-      if (a.track->existence < options_.existence_prune_threshold) continue;
-      if (m.time_s - a.track->last_update_s > options_.death_after_s) continue;
-      tracks.push_back(a.track);
-    }
-    return tracks;
-  };
-
-  // Tentative tracks are the same objects in every hypothesis: a multi-
-  // Bernoulli all hypotheses share, updated once below. So their rates, and
-  // the total rate of the explanations other than a confirmed track, are the
-  // same for every parent: they are read from the first.
-  struct Tentative {
-    TrackPtr prior;
-    const Detected* detection;
-    double rate;  // r * pulse rate * likelihood, relative to the uniform density
-  };
-  std::vector<Tentative> tentative;
-  double unexplained_total = base_rate;
-  double log_first_parent = 0.0;
-  for (const auto& t : surviving(hypotheses_.front(), log_first_parent)) {
-    if (!is_tentative(*t)) continue;
-    const Detected& d = detect_once(t);
-    if (!d.track) continue;
-    const double rate = std::exp(std::log(t->existence) + std::log(pulse_rate) + d.log_likelihood - log_uniform);
-    tentative.push_back({t, &d, rate});
-    unexplained_total += rate;
-  }
-  const bool unexplained_possible = unexplained_total > 0.0;
-  // The new track's existence where the measurement came from no confirmed
-  // track: a new target against every other explanation. Confirmed from the
-  // start (no clutter), it is held by those children; tentative, it is shared
-  // by every hypothesis, added below.
-  const double birth_existence_unexplained = birth_density ? options_.birth_rate_hz / unexplained_total : 0.0;
-  const bool tentative_birth =
-      birth_density && marginal_tentative_ && birth_existence_unexplained < options_.existence_report_threshold;
-  const TrackPtr branching_birth =
-      birth_density && !tentative_birth && birth_existence_unexplained >= options_.existence_prune_threshold
-          ? new_track(birth_existence_unexplained)
-          : nullptr;
-
-  std::vector<Hypothesis> children;
-  std::vector<bool> unexplained_children;
-  // A parent whose only explanations are one confirmed track and no track:
-  // its two children, and the track's place in them.
-  struct Uncontested {
-    std::size_t track_child, unexplained_child, track;
-  };
-  std::vector<Uncontested> uncontested;
-  for (const Hypothesis& parent : hypotheses_) {
-    double log_parent = 0.0;
-    std::vector<TrackPtr> tracks = surviving(parent, log_parent);
-    const double log_unexplained_child = log_parent + (std::log(unexplained_total) + log_uniform);
-    const std::size_t first_child = children.size();
-    std::size_t taker = 0;
-    for (std::size_t i = 0; i < tracks.size(); ++i) {
-      if (is_tentative(*tracks[i])) continue;
-      const Detected& d = detect_once(tracks[i]);
-      if (!d.track) continue;
-      const double log_child = log_parent + std::log(tracks[i]->existence) + std::log(pulse_rate) + d.log_likelihood;
-      // A child below the ratio of its unexplained sibling would be dropped anyway.
-      if (unexplained_possible && log_child < log_unexplained_child + log_gate) continue;
-      Hypothesis h{log_child, tracks};
-      h.tracks[i] = d.track;
-      children.push_back(std::move(h));
-      unexplained_children.push_back(false);
-      taker = i;
-    }
-    const bool one_taker = children.size() == first_child + 1;
-    if (unexplained_possible) {
-      if (marginal_uncontested_ && one_taker && !branching_birth) {
-        uncontested.push_back({first_child, children.size(), taker});
-      }
-      Hypothesis h{log_unexplained_child, std::move(tracks)};
-      if (branching_birth) h.tracks.push_back(branching_birth);
-      children.push_back(std::move(h));
-      unexplained_children.push_back(true);
-    }
-  }
-  if (!tentative.empty() || tentative_birth) {
-    // The shared tentative tracks take the measurement with its probability
-    // over all hypotheses: P(no confirmed track produced it) x their share
-    // of the rest (the track-oriented multi-Bernoulli approximation).
-    std::vector<double> all, unexplained;
-    for (std::size_t c = 0; c < children.size(); ++c) {
-      all.push_back(children[c].log_weight);
-      if (unexplained_children[c]) unexplained.push_back(children[c].log_weight);
-    }
-    const double p_unexplained = std::exp(log_sum_exp(unexplained) - log_sum_exp(all));
-    std::unordered_map<const Track*, TrackPtr> absorbed;
-    for (const Tentative& t : tentative) {
-      TrackPtr now = absorb(t.prior, *t.detection, p_unexplained * t.rate / unexplained_total);
-      if (now != t.prior) absorbed.emplace(t.prior.get(), std::move(now));
-    }
-    const double birth_existence = p_unexplained * birth_existence_unexplained;
-    const TrackPtr birth =
-        tentative_birth && birth_existence >= options_.existence_prune_threshold ? new_track(birth_existence) : nullptr;
-    for (Hypothesis& h : children) {
-      for (TrackPtr& t : h.tracks) {
-        if (const auto it = absorbed.find(t.get()); it != absorbed.end()) t = it->second;
-      }
-      if (birth) h.tracks.push_back(birth);
-    }
-  }
-  if (!uncontested.empty()) {
-    // Where one confirmed track is the only one that may have produced the
-    // measurement, its two children become one: the track is the mixture of
-    // its update and itself, weighted by the probability that it produced
-    // the measurement, and every other track is the same in both. That is
-    // exact for the parent (the new target, if any, is the tentative track
-    // all hypotheses share), and false alarms near a track no longer
-    // multiply hypotheses.
-    std::vector<bool> merged_away(children.size(), false);
-    for (const Uncontested& u : uncontested) {
-      Hypothesis& with_track = children[u.track_child];
-      Hypothesis& without = children[u.unexplained_child];
-      const double high = std::max(with_track.log_weight, without.log_weight);
-      const double log_total =
-          high + std::log1p(std::exp(std::min(with_track.log_weight, without.log_weight) - high));
-      const double p = std::exp(with_track.log_weight - log_total);
-      // The track's share of not having produced it is dropped where its
-      // child would have been (below the hypothesis ratio of its sibling).
-      const bool certain = options_.hypothesis_ratio > 0.0 && 1.0 - p < options_.hypothesis_ratio * p;
-      // The sibling without it holds the track as it was (confirmed tracks
-      // are not among the shared tentative ones replaced above).
-      TrackPtr& held = without.tracks[u.track];
-      held = certain ? with_track.tracks[u.track] : absorb(held, detected.at(held.get()), p);
-      without.log_weight = log_total;
-      merged_away[u.track_child] = true;
-      ++counts_.uncontested_mixtures;
-    }
-    std::vector<Hypothesis> kept;
-    kept.reserve(children.size() - uncontested.size());
-    for (std::size_t c = 0; c < children.size(); ++c) {
-      if (!merged_away[c]) kept.push_back(std::move(children[c]));
-    }
-    children = std::move(kept);
-  }
+  MeasurementStep step(*this, m, sensor, false_alarm_rate_hz);
+  const MeasurementStep::SharedTentative shared = step.shared_tentative();
+  const MeasurementStep::Birth birth = step.birth(shared);
+  MeasurementStep::Children children = step.children(shared, birth);
+  step.share_tentative(children, shared, birth);
+  step.merge_uncontested(children);
   remember_receiver(m, sensor);
-  if (children.empty()) {
+  if (children.hypotheses.empty()) {
     // Nothing can explain it (no birth, no clutter, no reachable track): keep
     // the prediction and ignore the measurement.
-    for (auto& h : hypotheses_) {
-      for (auto& t : h.tracks) {
-        const Advanced& a = advance_once(t);
-        h.log_weight += a.log_likelihood;
-        t = a.track;
-      }
-    }
-    prune_hypotheses();
-    return;
+    step.keep_prediction();
+  } else {
+    hypotheses_ = std::move(children.hypotheses);
   }
-  hypotheses_ = std::move(children);
   prune_hypotheses();
 }
 

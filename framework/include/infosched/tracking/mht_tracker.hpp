@@ -85,6 +85,8 @@ class MhtTracker final : public Estimator {
     TrackPtr track;
     double log_likelihood = 0.0;  // of the silent interval
   };
+  // One measurement's update as named stages (measurement_step.hpp).
+  class MeasurementStep;
 
   // The measurement's reading of its emitter's beam, where the timing applies
   // (timed_bearing.hpp).
