@@ -19,7 +19,7 @@
 #include "bindings.hpp"
 #include "commands.hpp"
 #include "infosched/math/random.hpp"
-#include "infosched/reward/belief_view.hpp"
+#include "infosched/belief/belief_view.hpp"
 #include "infosched/reward/planned_measurement.hpp"
 #include "infosched/policy/reward_objective.hpp"
 #include "infosched/reward/reward.hpp"

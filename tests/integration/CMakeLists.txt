@@ -271,6 +271,10 @@ add_test(NAME abi.fingerprint_matches_version
           ${PROJECT_SOURCE_DIR}/tests/abi/fingerprint.txt)
 
 # The plugin SDK's header list is closed under #include (plugins compile against it alone).
+# The framework's directories include only those below them (no cycle;
+# tracking does not include reward; tests/architecture/layers.py).
+add_test(NAME architecture.layers
+  COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/architecture/layers.py ${PROJECT_SOURCE_DIR})
 add_test(NAME abi.sdk_headers_closed
   COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/abi/sdk_headers.py ${PROJECT_SOURCE_DIR}/framework/include
           ${PROJECT_SOURCE_DIR}/framework/sdk_headers.txt)

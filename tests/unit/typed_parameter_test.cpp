@@ -7,7 +7,7 @@
 #include <type_traits>
 
 #include "infosched/errors.hpp"
-#include "infosched/plugin/parameter.hpp"
+#include "infosched/parameters/parameter.hpp"
 
 namespace infosched {
 namespace {

@@ -16,8 +16,8 @@
 #include <vector>
 
 #include "infosched/errors.hpp"
-#include "infosched/plugin/parameter.hpp"
-#include "infosched/util/option_keys.hpp"
+#include "infosched/parameters/parameter.hpp"
+#include "infosched/parameters/option_keys.hpp"
 
 namespace infosched::config {
 

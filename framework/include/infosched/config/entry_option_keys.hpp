@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "infosched/config/experiment_config.hpp"
-#include "infosched/util/option_keys.hpp"
+#include "infosched/parameters/option_keys.hpp"
 
 namespace infosched {
 

@@ -13,7 +13,7 @@
 #include "infosched/metrics/metric_options.hpp"
 #include "infosched/model/platform_motion.hpp"
 #include "infosched/model/target_trajectory.hpp"
-#include "infosched/plugin/parameter.hpp"
+#include "infosched/parameters/parameter.hpp"
 #include "infosched/plugin/plugin_registry.hpp"
 #include "infosched/policy/policy.hpp"
 #include "infosched/sim/scenario.hpp"

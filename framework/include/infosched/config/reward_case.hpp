@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "infosched/plugin/plugin_registry.hpp"
-#include "infosched/reward/belief_view.hpp"
+#include "infosched/belief/belief_view.hpp"
 #include "infosched/reward/planned_measurement.hpp"
 #include "infosched/reward/reward.hpp"
 #include "infosched/sensing/sensor_model.hpp"

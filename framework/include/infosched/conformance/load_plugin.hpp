@@ -7,7 +7,7 @@
 #include <memory>
 #include <string_view>
 
-#include "infosched/plugin/parameter.hpp"
+#include "infosched/parameters/parameter.hpp"
 
 namespace infosched {
 class SensorModel;

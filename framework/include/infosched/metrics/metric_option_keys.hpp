@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "infosched/metrics/metric_options.hpp"
-#include "infosched/util/option_keys.hpp"
+#include "infosched/parameters/option_keys.hpp"
 
 namespace infosched {
 

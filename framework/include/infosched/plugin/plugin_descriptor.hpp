@@ -8,7 +8,7 @@
 #include <string_view>
 #include <vector>
 
-#include "infosched/plugin/parameter.hpp"
+#include "infosched/parameters/parameter.hpp"
 
 namespace infosched {
 

@@ -29,7 +29,7 @@
 #include <span>
 
 #include "infosched/math/random.hpp"
-#include "infosched/reward/belief_view.hpp"
+#include "infosched/belief/belief_view.hpp"
 #include "infosched/reward/planned_measurement.hpp"
 
 namespace infosched {

@@ -4,7 +4,7 @@
 // marginal scored (whole state, position or velocity). Each is a typed
 // handle, put in the schema as it is and read back with the function below it.
 
-#include "infosched/plugin/parameter.hpp"
+#include "infosched/parameters/parameter.hpp"
 #include "infosched/reward/closed_form_reward.hpp"
 
 namespace infosched {

@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "infosched/model/platform_pose.hpp"
-#include "infosched/reward/belief_view.hpp"
+#include "infosched/belief/belief_view.hpp"
 #include "infosched/reward/reward.hpp"
 
 namespace infosched {

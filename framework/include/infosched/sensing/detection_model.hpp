@@ -6,7 +6,7 @@
 
 #include <span>
 
-#include "infosched/plugin/parameter.hpp"
+#include "infosched/parameters/parameter.hpp"
 
 namespace infosched {
 

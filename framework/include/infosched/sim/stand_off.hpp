@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "infosched/math/types.hpp"
-#include "infosched/reward/belief_view.hpp"
+#include "infosched/belief/belief_view.hpp"
 #include "infosched/search/decision_context.hpp"
 
 namespace infosched {

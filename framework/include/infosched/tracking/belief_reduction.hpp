@@ -9,7 +9,7 @@
 
 #include <cstddef>
 
-#include "infosched/reward/belief_view.hpp"
+#include "infosched/belief/belief_view.hpp"
 
 namespace infosched {
 

@@ -2,7 +2,7 @@
 // What the engine feeds measurements to and asks for a belief: the tracker
 // implements it. A scheduling decision reads belief(t_k + T).
 
-#include "infosched/reward/belief_view.hpp"
+#include "infosched/belief/belief_view.hpp"
 #include "infosched/sensing/measurement.hpp"
 
 namespace infosched {

@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "infosched/tracking/tracker_options.hpp"
-#include "infosched/util/option_keys.hpp"
+#include "infosched/parameters/option_keys.hpp"
 
 namespace infosched {
 

@@ -12,7 +12,7 @@
 #include <utility>
 #include <vector>
 
-#include "infosched/plugin/parameter.hpp"
+#include "infosched/parameters/parameter.hpp"
 
 namespace infosched {
 

@@ -1,4 +1,4 @@
-#include "infosched/plugin/parameter.hpp"
+#include "infosched/parameters/parameter.hpp"
 
 #include <cmath>
 #include <sstream>

@@ -1,4 +1,4 @@
-#include "infosched/util/option_keys.hpp"
+#include "infosched/parameters/option_keys.hpp"
 
 namespace infosched {
 
