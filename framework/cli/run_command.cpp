@@ -23,28 +23,15 @@
 #include "infosched/evaluation/evaluate_policy.hpp"
 #include "infosched/io/atomic_file.hpp"
 #include "infosched/io/realisation_record.hpp"
+#include "infosched/io/run_fingerprint.hpp"
 #include "infosched/io/run_outputs.hpp"
 #include "infosched/metrics/aggregate.hpp"
-#include "infosched/plugin/build_identity.hpp"
 #include "infosched/sim/parallel_runner.hpp"
-#include "infosched/version.hpp"
 #include "plot_script.hpp"
 
 namespace infosched::cli {
 
 namespace {
-
-// FNV-1a: a stable fingerprint of what a run's records depend on.
-std::string fingerprint(const std::string& text) {
-  std::uint64_t h = 1469598103934665603ull;
-  for (unsigned char c : text) {
-    h ^= c;
-    h *= 1099511628211ull;
-  }
-  char out[17];
-  std::snprintf(out, sizeof out, "%016llx", static_cast<unsigned long long>(h));
-  return out;
-}
 
 // Progress on stderr: a bar with ETA on a terminal, a line per tenth otherwise.
 class Progress {
@@ -112,29 +99,12 @@ int run_experiment(const RunOptions& o, std::filesystem::path* written_to) {
   if (written_to) *written_to = out;
   const std::vector<double> times = config.metrics.times(scenario.duration_s);
 
-  // Records depend on the config text, the seed and the policies run.
   std::ifstream config_in(o.config);
   std::stringstream config_text;
   config_text << config_in.rdbuf();
-  std::string key = config_text.str() + "\nseed=" + std::to_string(seed);
-  for (const auto& p : policies) key += "\npolicy=" + p.name;
-  // Another build of a plugin or of the core may compute other numbers, its
-  // declared version the same: the libraries' bytes tell the builds apart.
-  const auto plugin_line = [](const PluginReference& r) {
-    return "\nplugin=" + std::string(to_string(r.plugin.descriptor->kind)) + ":" + r.plugin.descriptor->name + "@" +
-           r.plugin.descriptor->version + "#" + file_digest(r.plugin.library->path());
-  };
-  for (const auto& platform : config.sensor_plugins)
-    for (const auto& sensor : platform) key += plugin_line(sensor);
-  for (const auto& policy : config.policies) {
-    if (policy.reward) key += plugin_line(*policy.reward);
-    key += plugin_line(policy.search);
-  }
-  // The record format changes when a record holds something older ones lack
-  // and cannot default (6: each appearing target's time to first track).
-  key += "\nframework=" + std::string(library_version()) + "#" + file_digest(core_library_file()) +
-         "\nrecord_format=6";
-  const std::string print = fingerprint(key);
+  std::vector<std::string> policy_names;
+  for (const auto& p : policies) policy_names.push_back(p.name);
+  const std::string print = run_fingerprint(config_text.str(), seed, policy_names, config);
 
   // Under MPI the realisations run over the ranks first; rank 0 then
   // aggregates their records below exactly as a resumed run does.
