@@ -2,25 +2,12 @@
 # one row per point and policy (4 points x 4 policies), every point folder
 # holds its config and summary, and the swept values appear in the table.
 file(REMOVE_RECURSE ${DIR})
-execute_process(COMMAND ${INFOSCHED} sweep ${CONFIG} --set "policies[S2].reward.params.alpha=0.3,0.7"
-                        --set "tracker.max_hypotheses=10,20" --out ${DIR} --runs 3 --no-plot
-                RESULT_VARIABLE code OUTPUT_VARIABLE out ERROR_VARIABLE err)
-if(NOT code EQUAL 0)
-  message(FATAL_ERROR "sweep: exit ${code}\n${out}\n${err}")
-endif()
-file(STRINGS ${DIR}/sweep.csv lines)
-list(LENGTH lines n)
-if(NOT n EQUAL 17)
-  message(FATAL_ERROR "sweep.csv has ${n} lines, expected 17")
-endif()
-list(GET lines 0 header)
-if(NOT header MATCHES "^point,policies\\[S2\\]\\.reward\\.params\\.alpha,tracker\\.max_hypotheses,policy,realisations,rms_position_m")
-  message(FATAL_ERROR "sweep.csv header: ${header}")
-endif()
-list(GET lines 16 last)
-if(NOT last MATCHES "^3,0\\.7,20,random,3,")
-  message(FATAL_ERROR "sweep.csv last row: ${last}")
-endif()
+include(${CMAKE_CURRENT_LIST_DIR}/sweep_checks.cmake)
+run_sweep(${CONFIG} --set "policies[S2].reward.params.alpha=0.3,0.7" --set "tracker.max_hypotheses=10,20"
+          --out ${DIR} --runs 3 --no-plot)
+check_sweep_table(${DIR}/sweep.csv 17
+                  "^point,policies\\[S2\\]\\.reward\\.params\\.alpha,tracker\\.max_hypotheses,policy,realisations,rms_position_m"
+                  "^3,0\\.7,20,random,3,")
 foreach(p point_00 point_01 point_02 point_03)
   if(NOT EXISTS ${DIR}/${p}/config.yaml OR NOT EXISTS ${DIR}/${p}/summary.json)
     message(FATAL_ERROR "${p} lacks its config or summary")

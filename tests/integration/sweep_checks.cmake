@@ -1,0 +1,26 @@
+# What the sweep tests share: run `infosched sweep` with the given arguments
+# (failing on a non-zero exit), and check sweep.csv's line count, header and
+# last row against regular expressions.
+function(run_sweep)
+  execute_process(COMMAND ${INFOSCHED} sweep ${ARGN} RESULT_VARIABLE code OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(NOT code EQUAL 0)
+    message(FATAL_ERROR "sweep: exit ${code}\n${out}\n${err}")
+  endif()
+endfunction()
+
+function(check_sweep_table table expected_lines header_pattern last_pattern)
+  file(STRINGS ${table} lines)
+  list(LENGTH lines n)
+  if(NOT n EQUAL expected_lines)
+    message(FATAL_ERROR "sweep.csv has ${n} lines, expected ${expected_lines}")
+  endif()
+  list(GET lines 0 header)
+  if(NOT header MATCHES "${header_pattern}")
+    message(FATAL_ERROR "sweep.csv header: ${header}")
+  endif()
+  math(EXPR last_index "${n} - 1")
+  list(GET lines ${last_index} last)
+  if(NOT last MATCHES "${last_pattern}")
+    message(FATAL_ERROR "sweep.csv last row: ${last}")
+  endif()
+endfunction()
