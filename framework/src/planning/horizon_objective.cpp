@@ -146,36 +146,27 @@ double HorizonObjective::score(int platform, std::size_t index, const PlatformPo
   FixedView* view = fixed ? &fixed_[static_cast<std::size_t>(step) * context_.platforms.size() +
                                     static_cast<std::size_t>(platform)][index]
                           : nullptr;
-  if (view != nullptr && !view->scored) {
-    view->sensor.resize(components_.size());
-    view->sensor_valid.assign(components_.size(), 0);
+  // A planned platform's view moves with the plan: computed anew, not kept.
+  FixedView fresh;
+  FixedView& v = view != nullptr ? *view : fresh;
+  if (!v.scored) {
+    v.sensor.resize(components_.size());
+    v.sensor_valid.assign(components_.size(), 0);
     for (std::size_t c = 0; c < components_.size(); ++c) {
       const StateVector& mean = components_[c].mean[static_cast<std::size_t>(step)];
       try {
-        view->sensor[c] = {sensor.jacobian(mean, pose, choice.setting), sensor.noise_covariance(mean, pose, choice.setting),
-                           sensor.detection_probability(mean, pose, choice.setting)};
-        view->sensor_valid[c] = 1;
+        v.sensor[c] = {sensor.jacobian(mean, pose, choice.setting), sensor.noise_covariance(mean, pose, choice.setting),
+                       sensor.detection_probability(mean, pose, choice.setting)};
+        v.sensor_valid[c] = 1;
       } catch (const DegenerateGeometryError&) {
         // nothing to learn of this component from here
       }
     }
-    view->scored = true;
+    v.scored = view != nullptr;
   }
   double total = 0.0;
   for (std::size_t c = 0; c < components_.size(); ++c) {
-    if (view != nullptr) {
-      if (view->sensor_valid[c]) total += components_[c].weight * gain<double>(view->sensor[c], cov[c]);
-      continue;
-    }
-    const StateVector& mean = components_[c].mean[static_cast<std::size_t>(step)];
-    try {
-      const Lifted<double> m{sensor.jacobian(mean, pose, choice.setting),
-                             sensor.noise_covariance(mean, pose, choice.setting),
-                             sensor.detection_probability(mean, pose, choice.setting)};
-      total += components_[c].weight * gain<double>(m, cov[c]);
-    } catch (const DegenerateGeometryError&) {
-      // nothing to learn of this component from here
-    }
+    if (v.sensor_valid[c]) total += components_[c].weight * gain<double>(v.sensor[c], cov[c]);
   }
   return total;
 }
