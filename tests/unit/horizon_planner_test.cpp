@@ -209,6 +209,38 @@ TEST(HorizonObjective, OneStepEqualsTheRewardOfTheFirstAction) {
   }
 }
 
+// The undetected cells are planned as components weighted by
+// undetected_weight: one step scores what the one-step objective does with
+// the undetected term, and without the weight the cells are ignored.
+TEST(HorizonObjective, OneStepScoresTheUndetectedCellsAsTheObjectiveDoes) {
+  Decision d(13);
+  for (int c = 0; c < 3; ++c) {
+    BeliefComponent cell;
+    cell.weight = 0.2 + 0.3 * c;
+    cell.mean << 4000.0 - 1500.0 * c, 0.0, 500.0 + 1200.0 * c, 0.0;
+    cell.covariance = Eigen::Vector4d(500.0 * 500.0 / 12.0, 900.0, 500.0 * 500.0 / 12.0, 900.0).asDiagonal();
+    cell.target = c;
+    d.belief.undetected.push_back(cell);
+  }
+  auto rng = make_keyed_generator(14, 0);
+  std::vector<double> x(8);
+  for (auto& v : x) v = standard_normal(rng);
+  const auto one_step = [&](double weight, std::vector<double> at) {
+    DecisionContext context = d.context;
+    context.undetected_weight = weight;
+    HorizonObjective f(context, d.space(), d.base(), {.steps = 1});
+    at.resize(static_cast<std::size_t>(f.parameter_count()));
+    const double value = f.prepare(at);
+    const RewardObjective objective(*d.reward, d.belief, d.platforms, context.step_s, rng, &context);
+    return std::pair{value, objective.evaluate(f.first_action())};
+  };
+  const auto [tracked, tracked_reward] = one_step(0.0, x);
+  const auto [both, both_reward] = one_step(2.5, x);
+  EXPECT_NEAR(tracked, tracked_reward, 1e-12 * tracked_reward);
+  EXPECT_NEAR(both, both_reward, 1e-12 * both_reward);
+  EXPECT_GT(both - tracked, 1e-3 * tracked) << "the cells add to the objective";
+}
+
 // max_components merges each target's components (West's, moments kept):
 // a cap at or above the belief's size changes nothing; one component per
 // target keeps each target's share and its mean, so the one-step value stays

@@ -68,6 +68,12 @@ std::vector<OptionKey<PolicyConfig>> declare_policy() {
                             .at_least(0.0)
                             .at_most(1e7),
                         [](auto& o) -> auto& { return o.stand_off_m; }),
+      key<PolicyConfig>(Real("undetected_weight", "",
+                             "what finding targets not yet detected is worth against the tracked belief: the reward "
+                             "of the tracker's undetected intensity (tracker.undetected) times this is added; 0: off")
+                            .at_least(0.0)
+                            .at_most(1e6),
+                        [](auto& o) -> auto& { return o.undetected_weight; }),
   };
 }
 

@@ -155,6 +155,15 @@ TrackerOptions read_tracker(const std::optional<ConfigNode>& node, double scan_p
               std::to_string(2.0 * kPi / t.max_beam_rate()) + " s to " + std::to_string(2.0 * kPi / t.min_beam_rate()) +
               " s; 0 for either: from the scan period)");
   }
+  if (auto undetected = node->get("undetected"); undetected && !t.undetected.validate().empty()) {
+    // The key the message names, else the section.
+    const std::string problem = t.undetected.validate();
+    std::optional<ConfigNode> at;
+    for (const char* key : {"x_max_m", "y_max_m", "cell_m", "expected_targets", "appearance_rate_hz"}) {
+      if (!at && problem.find(std::string(key)) != std::string::npos) at = undetected->get(key);
+    }
+    at.value_or(*undetected).fail(problem);
+  }
   if (auto tracks = node->get("initial_tracks")) {
     for (const auto& track : tracks->items()) t.initial_tracks.push_back(read_mixture(track));
   }
@@ -388,6 +397,13 @@ ExperimentConfig read(const ConfigNode& root, const std::filesystem::path& file,
   for (const auto& p : policy_items) {
     cfg.policies.push_back(read_policy(p, policy_names, cfg.scenario.platforms, registry, base));
     const PolicyConfig& policy = cfg.policies.back();
+    if (policy.undetected_weight > 0.0 && !cfg.tracker.undetected.enabled()) {
+      p.require("undetected_weight").fail("needs the tracker's undetected intensity: give tracker.undetected a "
+                                          "region (x_min_m < x_max_m, y_min_m < y_max_m)");
+    }
+    if (policy.undetected_weight > 0.0 && !policy.reward) {
+      p.require("undetected_weight").fail("needs a reward (this policy has none)");
+    }
     if (policy.stand_off_m <= 0.0) continue;
     bool steers = false;
     for (std::size_t i = 0; i < cfg.scenario.platforms.size(); ++i) {
@@ -485,6 +501,7 @@ std::vector<Policy> build_policies(const ExperimentConfig& config) {
     p.name = pc.name;
     p.lookahead_s = pc.lookahead_s;
     p.stand_off_m = pc.stand_off_m;
+    p.undetected_weight = pc.undetected_weight;
     p.platforms = pc.platforms;
     if (pc.reward) p.reward = try_create(*pc.reward, &PluginRegistry::create_reward);
     p.search = try_create(pc.search, &PluginRegistry::create_search);

@@ -81,16 +81,26 @@ HorizonObjective::HorizonObjective(const DecisionContext& context, const ActionS
   }
   transition_ = cv_transition(context_.step_s);
   process_noise_ = cv_process_noise(context_.belief->process_noise_q, context_.step_s);
-  for (const GaussianComponent& c : planning_components(*context_.belief, options.max_components)) {
+  const auto add = [&](double weight, const StateVector& start, const StateMatrix& covariance) {
     Component component;
-    component.weight = c.weight;
-    component.covariance = c.covariance;
-    StateVector mean = c.mean;
+    component.weight = weight;
+    component.covariance = covariance;
+    StateVector mean = start;
     for (int step = 0; step < steps_; ++step) {
       component.mean.push_back(mean);
       mean = transition_ * mean;
     }
     components_.push_back(std::move(component));
+  };
+  for (const GaussianComponent& c : planning_components(*context_.belief, options.max_components)) {
+    add(c.weight, c.mean, c.covariance);
+  }
+  // The undetected cells are planned as further components, with their
+  // weight in the objective (DecisionContext::undetected_weight).
+  if (context_.undetected_weight > 0.0) {
+    for (const BeliefComponent& c : context_.belief->undetected) {
+      add(context_.undetected_weight * c.weight, c.mean, c.covariance);
+    }
   }
   measured_.resize(static_cast<std::size_t>(steps_) * n);
   fixed_.resize(static_cast<std::size_t>(steps_) * n);

@@ -17,6 +17,19 @@ RewardObjective::RewardObjective(const Reward& reward, const BeliefView& belief,
   plan_.resize(platforms_.size());
   separable_ = reward_.properties().separable && reward_.properties().deterministic;
   terms_.resize(platforms_.size());
+  if (context_ != nullptr && context_->undetected_weight > 0.0 && !belief_.undetected.empty()) {
+    undetected_weight_ = context_->undetected_weight;
+    undetected_.time_s = belief_.time_s;
+    undetected_.process_noise_q = belief_.process_noise_q;
+    undetected_.hypothesis_probabilities = {1.0};
+    undetected_.components = belief_.undetected;
+  }
+}
+
+double RewardObjective::value_of(std::span<const PlannedMeasurement> plan) const {
+  double value = reward_.evaluate(belief_, plan, rng_).value;
+  if (undetected_weight_ > 0.0) value += undetected_weight_ * reward_.evaluate(undetected_, plan, rng_).value;
+  return value;
 }
 
 namespace {
@@ -32,7 +45,7 @@ double RewardObjective::single_term(std::size_t p, const PlatformAction& a) cons
     if (t.action == a) return t.value;
   }
   const PlannedMeasurement single = planned(p, a);
-  const double value = reward_.evaluate(belief_, std::span(&single, 1), rng_).value;
+  const double value = value_of(std::span(&single, 1));
   if (remembered.size() < kMaxRememberedTerms) remembered.push_back({a, value});
   return value;
 }
@@ -66,7 +79,7 @@ double RewardObjective::evaluate(std::span<const PlatformAction> joint) const {
     return total / static_cast<double>(joint.size());
   }
   for (std::size_t p = 0; p < joint.size(); ++p) plan_[p] = planned(p, joint[p]);
-  return reward_.evaluate(belief_, plan_, rng_).value;
+  return value_of(plan_);
 }
 
 void RewardObjective::evaluate_platform(int platform, std::span<const PlatformAction> base,
@@ -81,6 +94,13 @@ void RewardObjective::evaluate_platform(int platform, std::span<const PlatformAc
     for (std::size_t i = 0; i < candidates.size(); ++i) candidates_[i] = planned(p, candidates[i]);
     reward_.evaluate_alternatives(belief_, plan_, p, candidates_, rng_, estimates_);
     for (std::size_t i = 0; i < candidates.size(); ++i) rewards[i] = estimates_[i].value;
+    if (undetected_weight_ > 0.0) {
+      undetected_estimates_.resize(candidates.size());
+      reward_.evaluate_alternatives(undetected_, plan_, p, candidates_, rng_, undetected_estimates_);
+      for (std::size_t i = 0; i < candidates.size(); ++i) {
+        rewards[i] += undetected_weight_ * undetected_estimates_[i].value;
+      }
+    }
     return;
   }
   // Separable: value(plan) = (1/m) sum_j value({j}) with value({j}) the single

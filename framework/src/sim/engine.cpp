@@ -229,6 +229,7 @@ class Run {
       context.step_s = policy_.lookahead_s;
       context.stand_off_m = stand_off ? policy_.stand_off_m : 0.0;
       context.stand_off_targets = tracks;
+      context.undetected_weight = policy_.undetected_weight;
       context.previous_plan = plan_;
       const RewardObjective objective(*policy_.reward, belief, at, policy_.lookahead_s, rng, &context);
       result = policy_.search->search(objective, space, current_, rng);

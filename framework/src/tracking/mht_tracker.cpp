@@ -42,6 +42,7 @@ MhtTracker::MhtTracker(TrackerOptions options)
       ut_(options_.unscented),
       marginal_tentative_(options_.tentative_update == "marginal"),
       marginal_uncontested_(options_.uncontested_update == "marginal"),
+      undetected_(options_.undetected, options_.target_lifetime_s),
       report_(options_.existence_report_threshold) {
   Hypothesis start{0.0, {}};
   for (const auto& mixture : options_.initial_tracks) {
@@ -245,23 +246,62 @@ MhtTracker::Advanced MhtTracker::advance(const TrackPtr& track, double t) const 
   rates.reserve(components.size());
   for (std::size_t a = 0; a < components.size(); ++a) {
     weights.push_back(track->density.components()[a].weight);
-    const StateVector x = to_mid * track->density.components()[a].mean;
-    double rate = 0.0;
-    for (const Receiver& r : receivers_) {
-      if (r.model == nullptr) continue;
-      try {
-        rate += r.pulse_rate_hz * r.model->detection_probability(x, r.pose, r.setting);
-      } catch (const NumericalError&) {
-        // A component at the receiver: it cannot be detected there.
-      }
-    }
-    rates.push_back(rate);
+    rates.push_back(detection_rate_at(to_mid * track->density.components()[a].mean));
   }
   const SilentIntervalResult silent =
       silent_interval(track->existence, 1.0 / options_.target_lifetime_s, weights, rates, tau, posterior);
   for (std::size_t a = 0; a < components.size(); ++a) components[a].weight = posterior[a];
   out->existence = silent.existence;
   return {out, silent.log_likelihood};
+}
+
+double MhtTracker::detection_rate_at(const StateVector& x) const {
+  double rate = 0.0;
+  for (const Receiver& r : receivers_) {
+    if (r.model == nullptr) continue;
+    try {
+      rate += r.pulse_rate_hz * r.model->detection_probability(x, r.pose, r.setting);
+    } catch (const NumericalError&) {
+      // A target at the receiver: it cannot be detected there.
+    }
+  }
+  return rate;
+}
+
+std::vector<double> MhtTracker::undetected_detection_rates() const {
+  std::vector<double> rates;
+  rates.reserve(undetected_.cells());
+  for (const Vector2& centre : undetected_.centres()) {
+    StateVector x = StateVector::Zero();
+    x[kX] = centre.x();
+    x[kY] = centre.y();
+    rates.push_back(detection_rate_at(x));
+  }
+  return rates;
+}
+
+void MhtTracker::add_undetected(BeliefView& view, double t) const {
+  std::vector<double> expected(undetected_.cells());
+  undetected_.predicted(t - time_s_, undetected_detection_rates(), expected);
+  const double velocity_variance = options_.birth.velocity_std_mps * options_.birth.velocity_std_mps;
+  for (std::size_t c = 0; c < expected.size(); ++c) {
+    if (!(expected[c] > 0.0)) continue;
+    BeliefComponent b;
+    b.weight = expected[c];
+    b.mean[kX] = undetected_.centres()[c].x();
+    b.mean[kY] = undetected_.centres()[c].y();
+    // Uniform over the cell, at rest on average with the birth's velocity
+    // spread.
+    const Vector2 size = undetected_.sizes()[c];
+    b.covariance = StateMatrix::Zero();
+    b.covariance(kX, kX) = size.x() * size.x() / 12.0;
+    b.covariance(kY, kY) = size.y() * size.y() / 12.0;
+    b.covariance(kVx, kVx) = velocity_variance;
+    b.covariance(kVy, kVy) = velocity_variance;
+    b.target = static_cast<int>(c);
+    b.existence = -std::expm1(-expected[c]);
+    view.undetected.push_back(b);
+  }
 }
 
 void MhtTracker::tidy(GaussianMixture& density) const {
@@ -290,6 +330,7 @@ void MhtTracker::remember_receiver(const Measurement& m, const SensorModel& sens
 void MhtTracker::update(const Measurement& m, const SensorModel& sensor, double false_alarm_rate_hz) {
   if (m.time_s < time_s_) throw ParameterError("tracker: measurements must come in time order");
   if (!m.value.allFinite()) throw NumericalError("tracker: measurement value is not finite");
+  if (undetected_.cells() > 0) undetected_.advance(m.time_s - time_s_, undetected_detection_rates());
   time_s_ = m.time_s;
   MeasurementStep step(*this, m, sensor, false_alarm_rate_hz);
   const MeasurementStep::SharedTentative shared = step.shared_tentative();
@@ -385,6 +426,7 @@ BeliefView MhtTracker::belief(double t) const {
   // clutter (the rewards are sums over components): negligible components
   // left out above, then each target's merged down to its share of the cap.
   reduce_belief(view, static_cast<std::size_t>(options_.belief_max_components));
+  if (undetected_.cells() > 0) add_undetected(view, t);
   return view;
 }
 

@@ -36,6 +36,7 @@ std::string TrackerOptions::validate() const {
   // what relates two of them and what a config does not set.
   if (auto problem = check_options(tracker_option_keys(), *this); !problem.empty()) return problem;
   if (auto b = birth.validate(); !b.empty()) return "birth: " + b;
+  if (auto u = undetected.validate(); !u.empty()) return u;
   if (existence_report_threshold < existence_prune_threshold) {
     return "existence_report_threshold must be at least existence_prune_threshold";
   }

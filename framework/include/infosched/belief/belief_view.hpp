@@ -30,6 +30,13 @@ struct BeliefView {
   double process_noise_q = 0.0;
   std::vector<double> hypothesis_probabilities;
   std::vector<BeliefComponent> components;
+  // Targets not yet detected, one entry per cell of the tracker's undetected
+  // intensity (empty unless it keeps one): weight the expected number of
+  // undetected targets in the cell (not normalised), the mean at its centre
+  // at rest, the covariance the cell's spread in position and the birth's
+  // in velocity, target the cell's index, existence the chance that the cell
+  // holds at least one.
+  std::vector<BeliefComponent> undetected;
 };
 
 }  // namespace infosched

@@ -43,6 +43,7 @@ struct PolicyConfig {
   PluginReference search;
   double lookahead_s = 2.0;
   double stand_off_m = 0.0;  // 0: off
+  double undetected_weight = 0.0;  // 0: off
   std::vector<PlatformChoices> platforms;  // one per platform, resolved from `actions`
 };
 

@@ -32,6 +32,10 @@ struct Policy {
   // every target position the belief holds (each retained hypothesis' track
   // means); 0: off. See stand_off.hpp.
   double stand_off_m = 0.0;
+  // The reward of the belief's undetected cells (BeliefView::undetected),
+  // times this, is added to that of its tracks: what finding a target not
+  // yet detected is worth; 0: off. See DecisionContext::undetected_weight.
+  double undetected_weight = 0.0;
   std::vector<PlatformChoices> platforms;  // one per scenario platform
 };
 

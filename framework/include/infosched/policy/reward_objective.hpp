@@ -1,7 +1,9 @@
 #pragma once
 // The objective a search maximises at one decision: the policy's reward of the
 // measurements a joint action would plan, each taken from the platform's pose
-// at t_k + T (a controlled platform moves to rho + v T).
+// at t_k + T (a controlled platform moves to rho + v T). With the context's
+// undetected_weight w > 0, w times the reward of the same plan against the
+// belief's undetected cells is added.
 
 #include <span>
 #include <vector>
@@ -40,6 +42,13 @@ class RewardObjective final : public Objective {
   RandomGenerator& rng_;
   const DecisionContext* context_;
   PlannedMeasurement planned(std::size_t platform, const PlatformAction& a) const;
+  // The reward of `plan` with the undetected term.
+  double value_of(std::span<const PlannedMeasurement> plan) const;
+  // The belief's undetected cells as a belief of their own, and their weight
+  // (0: no term).
+  BeliefView undetected_;
+  double undetected_weight_ = 0.0;
+  mutable std::vector<RewardEstimate> undetected_estimates_;
   // A separable reward's term of one platform's action, remembered for this
   // decision: searches revisit the same actions (coordinate passes, the joint
   // product), and each term is a sum over the whole belief.

@@ -46,6 +46,12 @@ struct DecisionContext {
   // target of `stand_off_targets` at every planned position.
   double stand_off_m = 0.0;
   std::vector<StandOffTarget> stand_off_targets;
+  // The objective is reward(belief's tracks) + undetected_weight x
+  // reward(belief's undetected cells, each weighted by its expected number
+  // of targets): the second term is the information the first detections of
+  // targets not yet tracked would bring, taken as the same closed form of a
+  // cell-sized Gaussian at each cell (BeliefView::undetected). 0: off.
+  double undetected_weight = 0.0;
   // The search's SearchResult::plan from this run's previous decision (empty
   // at the first).
   std::span<const double> previous_plan;

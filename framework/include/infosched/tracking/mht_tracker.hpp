@@ -71,6 +71,9 @@ class MhtTracker final : public Estimator {
   std::int64_t gated_updates() const { return gated_updates_; }
   // What the tracker did since construction (tracker_counts.hpp).
   const TrackerCounts& counts() const { return counts_; }
+  // The targets not yet detected, at the last measurement's time (no cells
+  // unless options.undetected has a region).
+  const UndetectedDensity& undetected() const { return undetected_; }
 
  private:
   struct Receiver {
@@ -120,6 +123,13 @@ class MhtTracker final : public Estimator {
   void tidy(GaussianMixture& density) const;
   bool is_tentative(const Track& track) const;
   void remember_receiver(const Measurement& m, const SensorModel& sensor);
+  // Lambda(x): the rate at which the known receivers detect a target at x
+  // (the sum of pulse rate x P_D).
+  double detection_rate_at(const StateVector& x) const;
+  // detection_rate_at each of the undetected density's cells.
+  std::vector<double> undetected_detection_rates() const;
+  // The undetected density predicted to t, as view.undetected.
+  void add_undetected(BeliefView& view, double t) const;
 
   TrackerOptions options_;
   UnscentedTransform ut_;
@@ -127,6 +137,7 @@ class MhtTracker final : public Estimator {
   bool marginal_uncontested_ = true;  // TrackerOptions::uncontested_update
   std::vector<Hypothesis> hypotheses_;
   std::vector<Receiver> receivers_;
+  UndetectedDensity undetected_;
   double time_s_ = 0.0;
   int next_id_ = 0;
   std::int64_t rejected_updates_ = 0;

@@ -12,7 +12,7 @@
 namespace infosched {
 
 // In the order of docs/config.md; sections "", "birth", "split", "belief",
-// "unscented".
+// "undetected", "unscented".
 const std::vector<OptionKey<TrackerOptions>>& tracker_option_keys();
 
 }  // namespace infosched

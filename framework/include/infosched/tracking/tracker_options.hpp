@@ -12,6 +12,7 @@
 #include "infosched/tracking/component_split.hpp"
 #include "infosched/tracking/ray_bearing_update.hpp"
 #include "infosched/tracking/scan_timing.hpp"
+#include "infosched/tracking/undetected_density.hpp"
 
 namespace infosched {
 
@@ -94,6 +95,10 @@ struct TrackerOptions {
   // Targets known at t = 0 (each a mixture, existence 1), besides or instead
   // of birth (birth_rate_hz = 0 switches birth off).
   std::vector<GaussianMixture> initial_tracks;
+  // The intensity of targets not yet detected (undetected_density.hpp),
+  // exported with the belief for rewards that value finding them; no region:
+  // none is kept.
+  UndetectedOptions undetected;
 
   // The pulse rate the tracker assumes at receiver (platform, sensor).
   double pulse_rate_at(int platform, int sensor) const;
