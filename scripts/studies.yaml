@@ -138,6 +138,24 @@ studies:
           no_take_back: {tracker.scan_timing.take_back: false, metrics.average_from_s: 20}
     table: variants
 
+  undetected_weight:
+    about: What a policy's undetected_weight buys, swept on a target appearing far away and on targets appearing near the platforms, Renyi against random, 100 realisations per point
+    page: docs/data/undetected_weight.md
+    steps:
+      - sweep: configs/stress/far_appearance.yaml
+        policies: [random, renyi]
+        set: {"policies[renyi].undetected_weight": [0, 20, 50, 100, 300, 1000]}
+      - sweep: configs/stress/moving_sensor_choice.yaml
+        runs: 100
+        policies: [random, renyi]
+        variants:
+          region: {tracker.undetected.x_min_m: -1000, tracker.undetected.x_max_m: 5000,
+                   tracker.undetected.y_min_m: -1000, tracker.undetected.y_max_m: 5000,
+                   tracker.undetected.cell_m: 2000, tracker.undetected.expected_targets: 1,
+                   tracker.undetected.appearance_rate_hz: 0.01}
+        set: {"policies[renyi].undetected_weight": [0, 20, 50, 100, 300, 1000]}
+    table: undetected_weight
+
   split_cost:
     about: What component splitting costs and buys in paper B (pieces by weight, every piece, none), the grid and NLopt policies
     page: docs/data/split_cost.md

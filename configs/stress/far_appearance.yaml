@@ -3,8 +3,12 @@
 # switches on at 20 s about 6 km away, where P_D has fallen to a quarter
 # (P_D halves at 4 km), so it is found sooner by a platform that goes looking.
 # A static and a scripted receiver measure too. P_D 0.9 at short range and
-# 0.1 false alarms per second on every receiver. Policies: random, Renyi and
-# KL with coordinate search in each reward's default mode, Renyi separable.
+# 0.1 false alarms per second on every receiver. The tracker keeps the
+# intensity of targets not yet detected over the 8 km square. Policies:
+# random; Renyi and KL with coordinate search in each reward's default mode
+# and Renyi separable, each also rewarded for finding targets not yet
+# detected (scripts/study.py run undetected_weight compares the same policy
+# on its tracks alone).
 description: "Stress: a target appearing far from the platforms, range-dependent P_D, clutter"   # shown in run headers and summary.json
 experiment:
   name: stress_far_appearance   # names the default output folder, results/<name>
@@ -35,6 +39,14 @@ tracker:                        # the tracker's settings; every other key at its
     max_range_m: 12000          # ... to this one
     velocity_std_mps: 30        # a new track's velocity prior, per axis
     rate_hz: 0.005              # measurements from untracked targets per receiver
+  undetected:                   # where targets not yet detected may be (docs/config.md)
+    x_min_m: 0                  # the region, 8 km square: from this x
+    x_max_m: 8000               # ... to this x
+    y_min_m: 0                  # ... and from this y
+    y_max_m: 8000               # ... to this one
+    cell_m: 2000                # 16 cells
+    expected_targets: 1         # undetected in the region at t = 0
+    appearance_rate_hz: 0.01    # one new target per 100 s, anywhere in it
   max_hypotheses: 20            # association hypotheses kept
   hypothesis_ratio: 0.001       # ... and none below this share of the best
 metrics:
@@ -79,12 +91,15 @@ policies:
   - name: renyi
     reward: {plugin: renyi, params: {alpha: 0.5}}  # the paper's order; every planned measurement at once
     search: {plugin: coordinate}  # platforms in turn until no choice changes
+    undetected_weight: 100      # finding a target not yet detected counts too
     actions: *actions
   - name: kl
     reward: {plugin: kl}        # expected KL divergence, every planned measurement at once
     search: {plugin: coordinate}  # platforms in turn until no choice changes
+    undetected_weight: 100      # ... and finding targets not yet detected
     actions: *actions
   - name: renyi_separable
     reward: {plugin: renyi, params: {alpha: 0.5, mode: separable}}   # the paper's order; one platform's term at a time
     search: {plugin: coordinate}  # platforms in turn until no choice changes
+    undetected_weight: 100      # ... and finding targets not yet detected
     actions: *actions

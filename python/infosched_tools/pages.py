@@ -137,6 +137,34 @@ def variants(study):
     return "Wall times on 2 threads.\n\n" + "\n".join(out)
 
 
+def undetected_weight(study):
+    """Per swept config and weight, the weighted policy's gain over random
+    (paired, summary.json's whole averaging window), its first track of a
+    target appearing mid-run and its decision time."""
+    key = "policies[renyi].undetected_weight"
+    lines = []
+    for step in study.sweeps():
+        with open(os.path.join(step.path, "sweep.csv")) as f:
+            weights = [r[key] for r in csv.DictReader(f) if r["policy"] == "renyi"]
+        first = summary(step.points()[0][0])
+        lines += [f"### {step.target} ({first['runs']} realisations, seed {first['seed']})", "",
+                  "| undetected_weight | GOSPA − random (m, 95%) | MSE − random (m², 95%) | first track (s, 95%) "
+                  "| GOSPA missed part | decision median / p99 (µs) |", "|---|---|---|---|---|---|"]
+        for (point, _), weight in zip(step.points(), weights):
+            s = summary(point)
+            p = policy_summary(s, "renyi")
+            paired = p["paired_vs_random"]["all"]
+            first_track = p["time_to_first_track"]
+            delay = (f"{first_track['mean_s']:.1f} ± {first_track['ci95_s']:.1f}"
+                     if first_track.get("appearing_targets") else "–")
+            lines.append(f"| {weight} | {paired['gospa_difference_m']:.1f} ± "
+                         f"{paired['gospa_difference_ci95_m']:.1f} | {paired['mse_difference_m2']:.0f} ± "
+                         f"{paired['mse_difference_ci95_m2']:.0f} | {delay} | {p['gospa_parts']['missed']:.3f} | "
+                         f"{p['decision_time_us']['median']:.0f} / {p['decision_time_us']['p99']:.0f} |")
+        lines.append("")
+    return "\n".join(lines)
+
+
 def split_cost(study):
     first = summary(study.sweeps()[0].points()[0][0])
     lines = [f"Paper B, {first['runs']} realisations, {first['threads']} threads (wall and figures from summary.json): "

@@ -49,7 +49,11 @@ class Step:
 
     def points(self):
         """A sweep's point folders in order: [(folder, variant)]."""
-        return [(os.path.join(self.path, p), v) for p, v in sweep_points(self.path)]
+        # sweep.csv numbers the points of a sweep without variants, whose
+        # folders are point_NN.
+        def folder(point):
+            return f"point_{int(point):02d}" if point.isdigit() else point
+        return [(os.path.join(self.path, folder(p)), v) for p, v in sweep_points(self.path)]
 
     def output(self):
         """A command's standard output."""

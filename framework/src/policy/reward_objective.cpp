@@ -1,5 +1,7 @@
 #include "infosched/policy/reward_objective.hpp"
 
+#include <algorithm>
+
 #include "infosched/errors.hpp"
 
 namespace infosched {
@@ -9,7 +11,7 @@ RewardObjective::RewardObjective(const Reward& reward, const BeliefView& belief,
                                  double lookahead_s, RandomGenerator& rng,
                                  const DecisionContext* context)
     : reward_(reward),
-      belief_(belief),
+      belief_(with_undetected(belief, context)),
       platforms_(platforms),
       lookahead_s_(lookahead_s),
       rng_(rng),
@@ -17,19 +19,27 @@ RewardObjective::RewardObjective(const Reward& reward, const BeliefView& belief,
   plan_.resize(platforms_.size());
   separable_ = reward_.properties().separable && reward_.properties().deterministic;
   terms_.resize(platforms_.size());
-  if (context_ != nullptr && context_->undetected_weight > 0.0 && !belief_.undetected.empty()) {
-    undetected_weight_ = context_->undetected_weight;
-    undetected_.time_s = belief_.time_s;
-    undetected_.process_noise_q = belief_.process_noise_q;
-    undetected_.hypothesis_probabilities = {1.0};
-    undetected_.components = belief_.undetected;
-  }
 }
 
-double RewardObjective::value_of(std::span<const PlannedMeasurement> plan) const {
-  double value = reward_.evaluate(belief_, plan, rng_).value;
-  if (undetected_weight_ > 0.0) value += undetected_weight_ * reward_.evaluate(undetected_, plan, rng_).value;
-  return value;
+const BeliefView& RewardObjective::with_undetected(const BeliefView& belief, const DecisionContext* context) {
+  const double weight = context != nullptr ? context->undetected_weight : 0.0;
+  if (!(weight > 0.0) || belief.undetected.empty()) return belief;
+  // Rewards are sums over components linear in their weights, so one belief
+  // holding the tracks and the cells (as further targets, weighted by
+  // undetected_weight) scores the sum of the two terms in one evaluation.
+  int targets = 0;
+  for (const BeliefComponent& c : belief.components) targets = std::max(targets, c.target + 1);
+  combined_ = belief;
+  combined_.undetected.clear();
+  if (combined_.hypothesis_probabilities.empty()) combined_.hypothesis_probabilities = {1.0};
+  for (const BeliefComponent& cell : belief.undetected) {
+    BeliefComponent c = cell;
+    c.weight = weight * cell.weight;
+    c.hypothesis = 0;
+    c.target = targets + cell.target;
+    combined_.components.push_back(c);
+  }
+  return combined_;
 }
 
 namespace {
@@ -45,7 +55,7 @@ double RewardObjective::single_term(std::size_t p, const PlatformAction& a) cons
     if (t.action == a) return t.value;
   }
   const PlannedMeasurement single = planned(p, a);
-  const double value = value_of(std::span(&single, 1));
+  const double value = reward_.evaluate(belief_, std::span(&single, 1), rng_).value;
   if (remembered.size() < kMaxRememberedTerms) remembered.push_back({a, value});
   return value;
 }
@@ -79,7 +89,7 @@ double RewardObjective::evaluate(std::span<const PlatformAction> joint) const {
     return total / static_cast<double>(joint.size());
   }
   for (std::size_t p = 0; p < joint.size(); ++p) plan_[p] = planned(p, joint[p]);
-  return value_of(plan_);
+  return reward_.evaluate(belief_, plan_, rng_).value;
 }
 
 void RewardObjective::evaluate_platform(int platform, std::span<const PlatformAction> base,
@@ -94,13 +104,6 @@ void RewardObjective::evaluate_platform(int platform, std::span<const PlatformAc
     for (std::size_t i = 0; i < candidates.size(); ++i) candidates_[i] = planned(p, candidates[i]);
     reward_.evaluate_alternatives(belief_, plan_, p, candidates_, rng_, estimates_);
     for (std::size_t i = 0; i < candidates.size(); ++i) rewards[i] = estimates_[i].value;
-    if (undetected_weight_ > 0.0) {
-      undetected_estimates_.resize(candidates.size());
-      reward_.evaluate_alternatives(undetected_, plan_, p, candidates_, rng_, undetected_estimates_);
-      for (std::size_t i = 0; i < candidates.size(); ++i) {
-        rewards[i] += undetected_weight_ * undetected_estimates_[i].value;
-      }
-    }
     return;
   }
   // Separable: value(plan) = (1/m) sum_j value({j}) with value({j}) the single

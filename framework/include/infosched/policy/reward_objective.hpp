@@ -24,6 +24,9 @@ class RewardObjective final : public Objective {
                   std::span<const PlatformAtDecision> platforms, double lookahead_s,
                   RandomGenerator& rng, const DecisionContext* context = nullptr);
 
+  RewardObjective(const RewardObjective&) = delete;  // it may refer to its own member
+  RewardObjective& operator=(const RewardObjective&) = delete;
+
   int platform_count() const override { return static_cast<int>(platforms_.size()); }
   double evaluate(std::span<const PlatformAction> joint) const override;
   // For a separable reward, the other platforms' terms are computed once and
@@ -36,19 +39,16 @@ class RewardObjective final : public Objective {
 
  private:
   const Reward& reward_;
+  BeliefView combined_;  // declared before belief_, which may refer to it
   const BeliefView& belief_;
   std::span<const PlatformAtDecision> platforms_;
   double lookahead_s_;
   RandomGenerator& rng_;
   const DecisionContext* context_;
   PlannedMeasurement planned(std::size_t platform, const PlatformAction& a) const;
-  // The reward of `plan` with the undetected term.
-  double value_of(std::span<const PlannedMeasurement> plan) const;
-  // The belief's undetected cells as a belief of their own, and their weight
-  // (0: no term).
-  BeliefView undetected_;
-  double undetected_weight_ = 0.0;
-  mutable std::vector<RewardEstimate> undetected_estimates_;
+  // `belief`, or with an undetected term the belief and the cells in one
+  // (held in combined_).
+  const BeliefView& with_undetected(const BeliefView& belief, const DecisionContext* context);
   // A separable reward's term of one platform's action, remembered for this
   // decision: searches revisit the same actions (coordinate passes, the joint
   // product), and each term is a sum over the whole belief.

@@ -13,7 +13,10 @@
 //   weights (BeliefComponent::weight, P(theta) w e / sum(e): in total 1) times
 //   the component's term, so it is the expected gain of measuring one target
 //   drawn from the belief, not a total over targets; it does not grow with
-//   the number of targets.
+//   the number of targets. A policy that values finding targets not yet
+//   detected appends the belief's undetected cells as further components
+//   (weights undetected_weight x their expected number of targets, on top
+//   of the tracks' 1): a reward scores them as any other component.
 // - Detection: a planned measurement is received with its sensor's P_D at the
 //   component; a miss teaches nothing. For one measurement the term is
 //   P_D x (its term at P_D = 1); for several measured jointly, the expectation
