@@ -43,6 +43,7 @@ target_link_libraries(infosched_core
 # GoogleTest suites are header-only (conformance/gtest/); the checks themselves
 # are plain functions in the core library.
 
+add_subdirectory(app)
 add_subdirectory(cli)
 
 install(TARGETS infosched_core EXPORT infoschedTargets

@@ -33,13 +33,13 @@ endif()
 message(STATUS "infosched: Python module on (pybind11 ${pybind11_VERSION})")
 # One process: the single-process group of a build without MPI.
 pybind11_add_module(infosched_python MODULE infosched_module.cpp evaluation_bindings.cpp
-                    ${PROJECT_SOURCE_DIR}/framework/cli/process_group_single.cpp)
+                    ${PROJECT_SOURCE_DIR}/framework/app/src/process_group_single.cpp)
 set_target_properties(infosched_python PROPERTIES
   OUTPUT_NAME infosched
   LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/python
   BUILD_RPATH "${PROJECT_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}"
   INSTALL_RPATH "$ORIGIN/../..")
-target_link_libraries(infosched_python PRIVATE infosched_commands infosched_warnings)
+target_link_libraries(infosched_python PRIVATE infosched_app infosched_warnings)
 # Installed next to the interpreter's other packages under the prefix.
 set(INFOSCHED_PYTHON_INSTALL_DIR ${CMAKE_INSTALL_LIBDIR}/python3/dist-packages)
 install(TARGETS infosched_python LIBRARY DESTINATION ${INFOSCHED_PYTHON_INSTALL_DIR})

@@ -17,7 +17,7 @@
 #include <vector>
 
 #include "bindings.hpp"
-#include "commands.hpp"
+#include "infosched/app/loaded_experiment.hpp"
 #include "infosched/math/random.hpp"
 #include "infosched/belief/belief_view.hpp"
 #include "infosched/reward/planned_measurement.hpp"
@@ -44,7 +44,7 @@ constexpr double kSumTolerance = 1e-6;
 // Plugins stay loaded for the life of the process: the objects made from them
 // may outlive any Python reference to the registry.
 PluginRegistry& registry() {
-  static auto* r = new PluginRegistry(cli::default_registry());
+  static auto* r = new PluginRegistry(app::default_registry());
   return *r;
 }
 

@@ -13,7 +13,10 @@
 #include <thread>
 
 #include "bindings.hpp"
-#include "commands.hpp"
+#include "infosched/app/experiment_runner.hpp"
+#include "infosched/app/loaded_experiment.hpp"
+#include "infosched/app/plugin_catalogue.hpp"
+#include "infosched/app/reward_case_evaluation.hpp"
 #include "infosched/config/reward_case.hpp"
 #include "infosched/errors.hpp"
 #include "infosched/math/random.hpp"
@@ -45,7 +48,7 @@ py::object read_table(const fs::path& file) {
 }
 
 py::dict validate(const std::string& path) {
-  PluginRegistry registry = cli::default_registry();
+  PluginRegistry registry = app::default_registry();
   const ExperimentConfig config = load_experiment_config(path, registry);
   instantiate_plugins(config);
   py::list policies;
@@ -65,7 +68,7 @@ py::object value_object(const ParameterValue& v) {
 
 // The config as read and validated: what a run would use, defaults filled in.
 py::dict load_config(const std::string& path) {
-  PluginRegistry registry = cli::default_registry();
+  PluginRegistry registry = app::default_registry();
   const ExperimentConfig config = load_experiment_config(path, registry);
   instantiate_plugins(config);
   const auto plugin = [](const PluginReference& r) {
@@ -108,7 +111,7 @@ py::dict load_config(const std::string& path) {
 
 py::dict run(const std::string& config, int runs, int threads, long long seed, const std::string& out,
              const std::vector<std::string>& policies, bool resume, const py::dict& set) {
-  cli::RunOptions o;
+  app::RunOptions o;
   o.config = config;
   // {path: value}: a str is YAML text as on the command line; anything else
   // is written as JSON, which YAML reads (False -> false, [1, 2], {"a": 1}).
@@ -122,10 +125,7 @@ py::dict run(const std::string& config, int runs, int threads, long long seed, c
   o.seed = seed;
   o.policies = policies;
   o.resume = resume;
-  o.plot = false;
-  o.quiet = true;
   o.out = out;  // empty: the config's output_dir, as the CLI
-  fs::path dir;
   // Ctrl-C: Python's handler only sets a flag; the thread that called run()
   // (which runs realisations too) takes the GIL between realisations to
   // ask whether a signal arrived, and every thread then stops starting new
@@ -139,10 +139,11 @@ py::dict run(const std::string& config, int runs, int threads, long long seed, c
     }
     return interrupted.load();
   };
+  fs::path dir;
   try {
     py::gil_scoped_release released;
-    cli::run_experiment(o, &dir);
-  } catch (const cli::RunInterrupted&) {
+    dir = app::run_experiment(o).out;
+  } catch (const app::RunInterrupted&) {
     throw py::error_already_set();  // the KeyboardInterrupt PyErr_CheckSignals raised
   }
   py::dict result;
@@ -153,7 +154,7 @@ py::dict run(const std::string& config, int runs, int threads, long long seed, c
   return result;
 }
 
-py::object plugins() { return json_loads(cli::plugins_json().dump()); }
+py::object plugins() { return json_loads(app::plugins_json().dump()); }
 
 py::list describe(const std::string& name) {
   py::list matches;
@@ -167,8 +168,8 @@ py::list describe(const std::string& name) {
 }
 
 py::object reward_case(const std::string& path) {
-  PluginRegistry registry = cli::default_registry();
-  return json_loads(cli::evaluate_reward_case(load_reward_case(path, registry)).dump());
+  PluginRegistry registry = app::default_registry();
+  return json_loads(app::evaluate_reward_case(load_reward_case(path, registry)).dump());
 }
 
 }  // namespace

@@ -1,8 +1,6 @@
-# The commands as a library, so the program and the Python module (python/)
-# run the same code; the process group (MPI or single) is each one's own.
+# The command line: front-ends over the application layer (framework/app).
 add_library(infosched_commands STATIC plugin_commands.cpp validate_command.cpp reference_command.cpp
-  simulate_command.cpp run_command.cpp reward_command.cpp track_command.cpp cli_support.cpp plot_script.cpp
-  plugin_templates.cpp sweep_command.cpp changed_config.cpp distributed_run.cpp process_group_common.cpp)
+  simulate_command.cpp run_command.cpp reward_command.cpp track_command.cpp plot_script.cpp sweep_command.cpp)
 add_executable(infosched main.cpp)
 # MPI: `mpirun -n K infosched run` spreads realisations over the
 # ranks. On when Open MPI is found; a build without it runs as one process.
@@ -11,32 +9,18 @@ if(INFOSCHED_WITH_MPI)
   find_package(MPI COMPONENTS CXX)
 endif()
 if(INFOSCHED_WITH_MPI AND MPI_CXX_FOUND)
-  target_sources(infosched PRIVATE process_group_mpi.cpp)
+  target_sources(infosched PRIVATE ../app/src/process_group_mpi.cpp)
   target_link_libraries(infosched PRIVATE MPI::MPI_CXX)
   set(INFOSCHED_HAVE_MPI ON CACHE INTERNAL "infosched is built with MPI")
   message(STATUS "infosched: MPI runs on (${MPI_CXX_LIBRARIES})")
 else()
-  target_sources(infosched PRIVATE process_group_single.cpp)
+  target_sources(infosched PRIVATE ../app/src/process_group_single.cpp)
   set(INFOSCHED_HAVE_MPI OFF CACHE INTERNAL "infosched is built with MPI")
   message(STATUS "infosched: MPI runs off (no MPI library found, or INFOSCHED_WITH_MPI=OFF)")
 endif()
-# `plugins new sensor` writes the plugin guide's sensor: extracted from
-# docs/writing-a-plugin.md (again whenever the guide changes) into a header.
-find_package(Python3 REQUIRED COMPONENTS Interpreter)
-set(INFOSCHED_GUIDE ${PROJECT_SOURCE_DIR}/docs/writing-a-plugin.md)
-set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${INFOSCHED_GUIDE})
-execute_process(COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/extract_snippets.py ${INFOSCHED_GUIDE}
-                        ${CMAKE_CURRENT_BINARY_DIR}/guide
-                RESULT_VARIABLE extracted ERROR_VARIABLE problem OUTPUT_QUIET)
-if(NOT extracted EQUAL 0)
-  message(FATAL_ERROR "docs/writing-a-plugin.md: ${problem}")
-endif()
-file(READ ${CMAKE_CURRENT_BINARY_DIR}/guide/my_sensor.cpp GUIDE_SENSOR)
-configure_file(guide_sensor.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/guide_sensor.hpp @ONLY)
-target_include_directories(infosched_commands PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_include_directories(infosched_commands PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(infosched_commands PRIVATE INFOSCHED_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-target_link_libraries(infosched_commands PUBLIC infosched::internal CLI11::CLI11 nlohmann_json::nlohmann_json
+target_link_libraries(infosched_commands PUBLIC infosched_app infosched::internal CLI11::CLI11 nlohmann_json::nlohmann_json
                                                 Boost::filesystem
                                          PRIVATE infosched_warnings)
 target_link_libraries(infosched PRIVATE infosched_commands infosched_warnings)

@@ -7,10 +7,10 @@
 #include <set>
 
 #include "commands.hpp"
-#include "plugin_templates.hpp"
+#include "infosched/app/plugin_catalogue.hpp"
+#include "infosched/app/plugin_templates.hpp"
 #include "infosched/conformance/plugin_checks.hpp"
 #include "infosched/errors.hpp"
-#include "infosched/io/atomic_file.hpp"
 #include "infosched/plugin/abi.hpp"
 #include "infosched/plugin/plugin_registry.hpp"
 #include "infosched/util/suggest.hpp"
@@ -18,29 +18,6 @@
 namespace infosched::cli {
 
 namespace {
-
-nlohmann::json value_json(const ParameterValue& v) {
-  return std::visit([](const auto& x) { return nlohmann::json(x); }, v);
-}
-
-nlohmann::json plugin_json(const PluginInfo& p) {
-  const auto& d = *p.descriptor;
-  nlohmann::json params = nlohmann::json::array();
-  for (const auto& s : d.parameters) {
-    nlohmann::json j{{"name", s.name},       {"type", to_string(s.type)},
-                     {"required", s.required()}, {"unit", s.unit},
-                     {"doc", s.doc},         {"allowed", s.allowed()}};
-    if (s.default_value) j["default"] = value_json(*s.default_value);
-    if (s.min) j[s.min_exclusive ? "exclusive_min" : "min"] = *s.min;
-    if (s.max) j[s.max_exclusive ? "exclusive_max" : "max"] = *s.max;
-    if (!s.choices.empty()) j["choices"] = s.choices;
-    params.push_back(j);
-  }
-  return {{"kind", to_string(d.kind)},       {"name", d.name},
-          {"version", d.version},            {"description", d.description},
-          {"library", p.library->path().string()}, {"optimised", p.library->optimised()},
-          {"parameters", params}};
-}
 
 // An -O0 plugin gives the same results many times slower; nothing else
 // would tell its author.
@@ -52,10 +29,10 @@ std::string unoptimised_warning(const PluginLibrary& lib) {
 
 int list(bool json) {
   if (json) {
-    std::cout << plugins_json().dump(2) << "\n";
+    std::cout << app::plugins_json().dump(2) << "\n";
     return 0;
   }
-  PluginRegistry registry = default_registry();
+  PluginRegistry registry = app::default_registry();
   const auto plugins = registry.plugins();
   if (plugins.empty()) std::cout << "no plugins found\n";
   std::set<const PluginLibrary*> warned;
@@ -92,7 +69,7 @@ void print_schema(const PluginDescriptor& d, const std::string& library) {
 }
 
 int describe(const std::string& name, const std::string& kind_name, bool json) {
-  PluginRegistry registry = default_registry();
+  PluginRegistry registry = app::default_registry();
   std::vector<PluginInfo> matches;
   std::vector<std::string> names;
   for (const auto& p : registry.plugins()) {
@@ -108,7 +85,7 @@ int describe(const std::string& name, const std::string& kind_name, bool json) {
   }
   if (json) {
     nlohmann::json out = nlohmann::json::array();
-    for (const auto& p : matches) out.push_back(plugin_json(p));
+    for (const auto& p : matches) out.push_back(app::plugin_json(p));
     std::cout << out.dump(2) << "\n";
     return 0;
   }
@@ -178,16 +155,8 @@ int check(const std::string& library, const std::vector<std::string>& params) {
 }
 
 int new_plugin(const std::string& kind, const std::string& name, const std::string& dir) {
-  const auto files = plugin_template(kind, name);
   const std::filesystem::path folder = dir.empty() ? std::filesystem::path(name) : std::filesystem::path(dir);
-  // Nothing is overwritten: an author's edits are not lost to a second run.
-  for (const auto& f : files) {
-    if (std::filesystem::exists(folder / f.path)) {
-      throw ParameterError("plugins new: " + (folder / f.path).string() + " exists; nothing was written");
-    }
-  }
-  std::filesystem::create_directories(folder);
-  for (const auto& f : files) write_file_atomically(folder / f.path, f.text);
+  const auto files = app::write_plugin_project(kind, name, folder);
   std::cout << "wrote " << kind << " plugin '" << name << "' in " << folder.string() << ":";
   for (const auto& f : files) std::cout << " " << f.path;
   std::cout << "\nbuild and check it against the installed infosched:\n"
@@ -199,13 +168,6 @@ int new_plugin(const std::string& kind, const std::string& name, const std::stri
 }
 
 }  // namespace
-
-nlohmann::json plugins_json() {
-  PluginRegistry registry = default_registry();
-  nlohmann::json out = nlohmann::json::array();
-  for (const auto& p : registry.plugins()) out.push_back(plugin_json(p));
-  return out;
-}
 
 void add_plugin_commands(CLI::App& app, Command& selected) {
   auto* plugins = app.add_subcommand("plugins", "list, describe and check plugins");

@@ -13,7 +13,7 @@ void add_validate_command(CLI::App& app, Command& selected) {
   cmd->add_option("CONFIG", *file, "experiment config (YAML)")->required();
   cmd->callback([&selected, file] {
     selected = [file] {
-      PluginRegistry registry = default_registry();
+      PluginRegistry registry = app::default_registry();
       const ExperimentConfig config = load_experiment_config(*file, registry);
       instantiate_plugins(config);
       std::cout << *file << ": OK (" << config.scenario.platforms.size() << " platform(s), "

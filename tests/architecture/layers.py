@@ -6,8 +6,9 @@ naming the file, where
   - the directories under framework/ include one another in a cycle;
   - tracking includes reward (the tracker's output type lives in belief/,
     below both);
-  - the Python module includes framework/cli (it is a front-end over the
-    library, as the command line is);
+  - the Python module or the application layer (framework/app) includes
+    framework/cli (the command line and the Python module are front-ends
+    over the application layer);
   - a plugin includes tracking (plugins see the SDK's interfaces, not the
     tracker).
 
@@ -24,9 +25,6 @@ INCLUDE = re.compile(r'#include\s+"([^"]+)"')
 
 # (rule, file) pairs that break a rule today.
 KNOWN = {
-    ("python includes cli", "python/infosched_module.cpp"),
-    ("python includes cli", "python/evaluation_bindings.cpp"),
-    ("python includes cli", "python/CMakeLists.txt"),
     ("plugins include tracking", "plugins/rewards/montecarlo/montecarlo_reward.cpp"),
 }
 
@@ -35,6 +33,8 @@ def layer_of(path):
     m = re.match(r"framework/(?:include/infosched|src)/([a-z_]+)/", path)
     if m:
         return m.group(1)
+    if path.startswith("framework/app/"):
+        return "app"
     if path.startswith("framework/cli/"):
         return "cli"
     return None
@@ -91,6 +91,9 @@ def main(root):
                 where.setdefault((layer, other), path)
                 if layer == "tracking" and other == "reward":
                     broken.add(("tracking includes reward", path))
+    for path, text in sources(root, os.path.join("framework", "app")):
+        if "framework/cli" in text or 'include "commands.hpp"' in text or "cli::" in text:
+            broken.add(("app includes cli", path))
     for path, text in sources(root, "python"):
         if "framework/cli" in text or 'include "commands.hpp"' in text or "cli::" in text:
             broken.add(("python includes cli", path))

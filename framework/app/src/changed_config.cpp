@@ -1,4 +1,4 @@
-#include "changed_config.hpp"
+#include "infosched/app/changed_config.hpp"
 
 #include <unistd.h>
 
@@ -9,7 +9,7 @@
 #include "infosched/errors.hpp"
 #include "infosched/io/atomic_file.hpp"
 
-namespace infosched::cli {
+namespace infosched::app {
 
 PrivateConfigDir::PrivateConfigDir(int rank) {
   if (rank == 0) return;
@@ -73,4 +73,4 @@ std::string config_to_read(const std::string& config_file, const std::vector<std
   return write_changed_config(config_file, changes, private_dir.folder(out), header).string();
 }
 
-}  // namespace infosched::cli
+}  // namespace infosched::app

@@ -1,4 +1,4 @@
-#include "distributed_run.hpp"
+#include "infosched/app/distributed_run.hpp"
 
 #include <atomic>
 #include <chrono>
@@ -14,7 +14,7 @@
 #include "infosched/sim/parallel_runner.hpp"
 #include "infosched/sim/rank_partition.hpp"
 
-namespace infosched::cli {
+namespace infosched::app {
 
 namespace {
 
@@ -146,4 +146,4 @@ std::size_t run_over_ranks(ProcessGroup& group, std::size_t runs, bool resume, c
   return runs - pending.size();
 }
 
-}  // namespace infosched::cli
+}  // namespace infosched::app

@@ -1,10 +1,11 @@
+#include "infosched/app/loaded_experiment.hpp"
+
 #include <iostream>
 
-#include "commands.hpp"
 #include "infosched/errors.hpp"
 #include "infosched/util/suggest.hpp"
 
-namespace infosched::cli {
+namespace infosched::app {
 
 PluginRegistry default_registry() {
   PluginRegistry registry = PluginRegistry::with_default_paths();
@@ -31,4 +32,4 @@ LoadedExperiment::LoadedExperiment(const std::string& config_file)
       scenario(config.scenario),
       policies(build_policies(config)) {}
 
-}  // namespace infosched::cli
+}  // namespace infosched::app

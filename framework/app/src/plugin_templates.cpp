@@ -1,12 +1,13 @@
-#include "plugin_templates.hpp"
+#include "infosched/app/plugin_templates.hpp"
 
 #include <cctype>
 #include <regex>
 
 #include "guide_sensor.hpp"
 #include "infosched/errors.hpp"
+#include "infosched/io/atomic_file.hpp"
 
-namespace infosched::cli {
+namespace infosched::app {
 
 namespace {
 
@@ -173,4 +174,18 @@ std::vector<TemplateFile> plugin_template(const std::string& kind, const std::st
           {"CMakeLists.txt", fill(kCMake, name, cls, upper_kind)}};
 }
 
-}  // namespace infosched::cli
+std::vector<TemplateFile> write_plugin_project(const std::string& kind, const std::string& name,
+                                               const std::filesystem::path& folder) {
+  const auto files = plugin_template(kind, name);
+  // Nothing is overwritten: an author's edits are not lost to a second run.
+  for (const auto& f : files) {
+    if (std::filesystem::exists(folder / f.path)) {
+      throw ParameterError("plugins new: " + (folder / f.path).string() + " exists; nothing was written");
+    }
+  }
+  std::filesystem::create_directories(folder);
+  for (const auto& f : files) write_file_atomically(folder / f.path, f.text);
+  return files;
+}
+
+}  // namespace infosched::app

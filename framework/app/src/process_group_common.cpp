@@ -1,9 +1,9 @@
 #include <cstdlib>
 #include <string>
 
-#include "process_group.hpp"
+#include "infosched/app/process_group.hpp"
 
-namespace infosched::cli {
+namespace infosched::app {
 
 int launcher_job_size() {
   for (const char* name : {"OMPI_COMM_WORLD_SIZE", "PMI_SIZE", "SLURM_STEP_NUM_TASKS"}) {
@@ -17,4 +17,4 @@ int launcher_job_size() {
   return std::getenv("PMIX_RANK") != nullptr ? 1 : 0;
 }
 
-}  // namespace infosched::cli
+}  // namespace infosched::app

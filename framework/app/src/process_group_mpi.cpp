@@ -9,9 +9,9 @@
 #include <string>
 
 #include "infosched/errors.hpp"
-#include "process_group.hpp"
+#include "infosched/app/process_group.hpp"
 
-namespace infosched::cli {
+namespace infosched::app {
 
 namespace {
 
@@ -110,4 +110,4 @@ void ProcessGroup::abort(int status) {
   std::exit(status);  // not reached
 }
 
-}  // namespace infosched::cli
+}  // namespace infosched::app

@@ -5,9 +5,9 @@
 #include <string>
 
 #include "infosched/errors.hpp"
-#include "process_group.hpp"
+#include "infosched/app/process_group.hpp"
 
-namespace infosched::cli {
+namespace infosched::app {
 
 ProcessGroup::ProcessGroup() {
   const int job = launcher_job_size();
@@ -32,4 +32,4 @@ void ProcessGroup::send_done() {}
 std::optional<ProcessGroup::Message> ProcessGroup::poll() { return std::nullopt; }
 void ProcessGroup::abort(int status) { std::exit(status); }
 
-}  // namespace infosched::cli
+}  // namespace infosched::app

@@ -9,7 +9,7 @@
 
 #include "infosched/config/config_override.hpp"
 
-namespace infosched::cli {
+namespace infosched::app {
 
 // Where a rank other than 0 of an MPI job keeps its copies of the changed
 // configs (rank 0 writes them under OUT; the others must not write the same
@@ -46,4 +46,4 @@ std::filesystem::path write_changed_config(const std::filesystem::path& config_f
 std::string config_to_read(const std::string& config_file, const std::vector<std::string>& sets,
                            const std::string& out, const PrivateConfigDir& private_dir, const std::string& command);
 
-}  // namespace infosched::cli
+}  // namespace infosched::app

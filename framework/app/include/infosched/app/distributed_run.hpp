@@ -19,9 +19,9 @@
 #include <vector>
 
 #include "infosched/metrics/policy_evaluation.hpp"
-#include "process_group.hpp"
+#include "infosched/app/process_group.hpp"
 
-namespace infosched::cli {
+namespace infosched::app {
 
 // Runs the unrecorded realisations of [0, runs) over `group`; on rank 0 it
 // returns once all `runs` records are written, with how many were recorded
@@ -31,4 +31,4 @@ std::size_t run_over_ranks(ProcessGroup& group, std::size_t runs, bool resume, c
                            const std::string& fingerprint, int threads,
                            const std::function<std::vector<PolicyEvaluation>(std::size_t)>& compute);
 
-}  // namespace infosched::cli
+}  // namespace infosched::app

@@ -3,10 +3,11 @@
 // (source, conformance test, CMakeLists.txt) that build against the installed
 // package and pass `infosched plugins check` as written.
 
+#include <filesystem>
 #include <string>
 #include <vector>
 
-namespace infosched::cli {
+namespace infosched::app {
 
 struct TemplateFile {
   std::string path;  // relative to the project folder
@@ -18,4 +19,10 @@ struct TemplateFile {
 // an unknown kind or a bad name.
 std::vector<TemplateFile> plugin_template(const std::string& kind, const std::string& name);
 
-}  // namespace infosched::cli
+// plugin_template's files written under `folder` (created if need be), each
+// atomically; returns them. Nothing is overwritten: if any file exists,
+// ParameterError and nothing is written.
+std::vector<TemplateFile> write_plugin_project(const std::string& kind, const std::string& name,
+                                               const std::filesystem::path& folder);
+
+}  // namespace infosched::app

@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-namespace infosched::cli {
+namespace infosched::app {
 
 class ProcessGroup {
  public:
@@ -59,4 +59,4 @@ class ProcessGroup {
 // PMI/Slurm), or 0 if none did.
 int launcher_job_size();
 
-}  // namespace infosched::cli
+}  // namespace infosched::app
