@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include "support/config_error.hpp"
+
 #include <filesystem>
 #include <fstream>
 
@@ -48,16 +50,7 @@ scenario:
     - {name: t1, initial_state: [1000, 5, 2000, -5]}
 )";
 
-ConfigError error_of(const std::string& text) {
-  auto r = registry();
-  try {
-    load_experiment_config_from_string(text, "bad.yaml", r);
-  } catch (const ConfigError& e) {
-    return e;
-  }
-  ADD_FAILURE() << "no ConfigError for:\n" << text;
-  return ConfigError({}, "none");
-}
+ConfigError error_of(const std::string& text) { return test::config_error_of(text, registry()); }
 
 // Replace the first occurrence of `from` in the good config.
 std::string good_with(const std::string& from, const std::string& to) {

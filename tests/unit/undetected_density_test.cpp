@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include "support/config_error.hpp"
+
 #include <cmath>
 
 #include "infosched/config/experiment_config.hpp"
@@ -344,16 +346,7 @@ std::string config_with(const std::string& from, const std::string& to) {
   return s.replace(at, from.size(), to);
 }
 
-ConfigError error_of(const std::string& text) {
-  auto r = registry();
-  try {
-    load_experiment_config_from_string(text, "bad.yaml", r);
-  } catch (const ConfigError& e) {
-    return e;
-  }
-  ADD_FAILURE() << "no ConfigError for:\n" << text;
-  return ConfigError({}, "none");
-}
+ConfigError error_of(const std::string& text) { return test::config_error_of(text, registry()); }
 
 TEST(UndetectedConfig, IsReadAndEachBadValueIsAnErrorAtItsKey) {
   auto r = registry();
