@@ -13,7 +13,7 @@
 #include "infosched/config/experiment_config.hpp"
 #include "infosched/conformance/load_plugin.hpp"
 #include "infosched/policy/reward_objective.hpp"
-#include "infosched/sim/stand_off.hpp"
+#include "infosched/sim/decision_problem.hpp"
 #include "infosched/search/action_search.hpp"
 #include "infosched/sim/engine.hpp"
 #include "infosched/tracking/mht_tracker.hpp"
@@ -79,8 +79,8 @@ struct Decision {
   std::vector<Policy> policies;
   std::unique_ptr<MhtTracker> tracker;
   double time_s = 0.0;
-  std::vector<PlatformAtDecision> platforms;
-  JointAction previous;
+  // The platforms' motions with the run's commands up to time_s.
+  std::vector<PlatformMotion> motions;
 };
 
 std::unique_ptr<Decision> decision_at(const char* config_name, const char* policy, double until_s,
@@ -104,51 +104,12 @@ std::unique_ptr<Decision> decision_at(const char* config_name, const char* polic
     d->tracker->update(m, *sensor.model, sensor.false_alarm_rate_hz);
     d->time_s = m.time_s;
   }
-  const auto poses = platform_poses(d->scenario, record.decisions, d->time_s);
+  d->motions = platform_motions(d->scenario, record.decisions, d->time_s);
   if (belief_config != nullptr) {
     const auto source = decision_at(belief_config, policy, until_s);
     d->tracker = std::move(source->tracker);
   }
-  for (std::size_t j = 0; j < d->scenario.platforms.size(); ++j) {
-    PlatformAtDecision a;
-    a.now = poses[j];
-    a.scripted_future = d->scenario.platforms[j].motion.pose(d->time_s + p->lookahead_s);
-    a.controlled = d->scenario.platforms[j].motion.controllable();
-    if (!a.controlled) {
-      for (int step = 1; step <= kMaxPlanSteps; ++step) {
-        a.scripted_path.push_back(d->scenario.platforms[j].motion.pose(d->time_s + step * p->lookahead_s));
-      }
-    }
-    for (const auto& s : d->scenario.platforms[j].sensors) a.sensors.push_back(s.model.get());
-    d->platforms.push_back(a);
-  }
   return d;
-}
-
-ActionSpace space_for(const Decision& d, const Policy& p) {
-  std::vector<PlatformActionSpace> spaces;
-  for (std::size_t j = 0; j < d.platforms.size(); ++j) {
-    const PlatformChoices& c = p.platforms[j];
-    const auto& motion = d.scenario.platforms[j].motion;
-    std::vector<Vector2> velocities = motion.controllable() && c.directions > 0
-                                          ? velocity_grid(c.directions, c.speeds, motion.max_speed_mps())
-                                          : std::vector<Vector2>{d.platforms[j].now.velocity};
-    spaces.emplace_back(c.sensors, velocities, c.continuous_velocity ? motion.max_speed_mps() : 0.0);
-  }
-  return ActionSpace(std::move(spaces));
-}
-
-DecisionContext context_for(const Decision& d, const Policy& p, const BeliefView& belief,
-                            const std::vector<double>& previous_plan) {
-  DecisionContext context;
-  context.belief = &belief;
-  context.reward = p.reward.get();
-  context.platforms = d.platforms;
-  context.step_s = p.lookahead_s;
-  context.stand_off_m = p.stand_off_m;
-  if (p.stand_off_m > 0.0) context.stand_off_targets = stand_off_tracks(belief);
-  context.previous_plan = previous_plan;
-  return context;
 }
 
 // One decision of `policy_name` on the belief `belief_policy`'s run has at
@@ -159,27 +120,28 @@ void BM_DecisionOn(benchmark::State& state, const char* config_name, const char*
   const Policy* p = nullptr;
   for (const auto& candidate : d->policies)
     if (candidate.name == policy_name) p = &candidate;
-  const ActionSpace space = space_for(*d, *p);
+  const BeliefView first = d->tracker->belief(d->time_s + p->lookahead_s);
+  const ActionSpace start_space = decision_problem(d->scenario, d->motions, *p, d->time_s, &first).space();
   JointAction previous;
-  for (int j = 0; j < space.platform_count(); ++j) previous.push_back(space.platform(j).action(0));
+  for (int j = 0; j < start_space.platform_count(); ++j) previous.push_back(start_space.platform(j).action(0));
   auto rng = make_keyed_generator(2);
   double evaluations = 0.0;
   std::vector<double> times_us;
   // A planner's previous plan, as at every decision of a run after the first
-  // (its shifted copy is one of the starts).
+  // (its shifted copy is one of the starts). Each decision is built as the
+  // engine builds it (sim/decision_problem.hpp), in the time measured.
   std::vector<double> previous_plan;
-  for (int warm = 0; warm < 2; ++warm) {
+  const auto decide = [&] {
     const BeliefView belief = d->tracker->belief(d->time_s + p->lookahead_s);
-    DecisionContext context = context_for(*d, *p, belief, previous_plan);
-    const RewardObjective objective(*p->reward, belief, d->platforms, p->lookahead_s, rng, &context);
-    previous_plan = p->search->search(objective, space, previous, rng).plan;
-  }
+    const DecisionProblem problem = decision_problem(d->scenario, d->motions, *p, d->time_s, &belief);
+    const DecisionContext context = problem.context(*p, belief, previous_plan);
+    const RewardObjective objective(*p->reward, belief, problem.platforms, p->lookahead_s, rng, &context);
+    return p->search->search(objective, problem.space(), previous, rng);
+  };
+  for (int warm = 0; warm < 2; ++warm) previous_plan = decide().plan;
   for (auto _ : state) {
     const auto started = std::chrono::steady_clock::now();
-    const BeliefView belief = d->tracker->belief(d->time_s + p->lookahead_s);
-    const DecisionContext context = context_for(*d, *p, belief, previous_plan);
-    const RewardObjective objective(*p->reward, belief, d->platforms, p->lookahead_s, rng, &context);
-    const SearchResult r = p->search->search(objective, space, previous, rng);
+    const SearchResult r = decide();
     benchmark::DoNotOptimize(r.reward);
     times_us.push_back(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - started).count());
     evaluations += r.evaluations;
@@ -254,13 +216,14 @@ void BM_RewardOnADecision(benchmark::State& state, const char* reward_name, std:
   const auto reward =
       conformance::load_reward_plugin(kPlugins + "/infosched_reward_" + reward_name + ".so", reward_name, params);
   const BeliefView belief = d->tracker->belief(d->time_s + 2.0);
+  const DecisionProblem problem = decision_problem(d->scenario, d->motions, d->policies.front(), d->time_s, &belief);
   std::vector<PlannedMeasurement> plan(2);
   for (std::size_t j = 0; j < 2; ++j) {
     plan[j].platform = static_cast<int>(j);
     plan[j].sensor = j == 0 ? 1 : 0;
-    plan[j].model = d->platforms[j].sensors[static_cast<std::size_t>(plan[j].sensor)];
+    plan[j].model = problem.platforms[j].sensors[static_cast<std::size_t>(plan[j].sensor)];
     plan[j].setting = j == 0 ? SensorSetting{127.0} : SensorSetting{};
-    plan[j].pose = d->platforms[j].scripted_future;
+    plan[j].pose = problem.platforms[j].scripted_future;
   }
   auto rng = make_keyed_generator(3);
   RewardEstimate e;

@@ -18,6 +18,7 @@
 
 #include "bindings.hpp"
 #include "infosched/app/loaded_experiment.hpp"
+#include "infosched/belief/target_share.hpp"
 #include "infosched/math/random.hpp"
 #include "infosched/belief/belief_view.hpp"
 #include "infosched/reward/planned_measurement.hpp"
@@ -197,7 +198,7 @@ PyBelief make_belief(const Array& weights, const Array& means, const Array& cova
     }
     const auto h = static_cast<std::size_t>(hyp[i]);
     const double e = exist[i];
-    c.weight = expected_targets[h] > 0.0 ? probability[h] * weights.at(static_cast<py::ssize_t>(i)) * e / expected_targets[h] : 0.0;
+    c.weight = weights.at(static_cast<py::ssize_t>(i)) * target_share(probability[h], e, expected_targets[h]);
     c.hypothesis = static_cast<int>(hyp[i]);
     c.target = static_cast<int>(tgt[i]);
     c.existence = e;

@@ -6,6 +6,7 @@
 
 #include "config/config_node.hpp"
 #include "config/shared_readers.hpp"
+#include "infosched/belief/target_share.hpp"
 #include "infosched/policy/policy.hpp"
 #include "infosched/tracking/ukf_update.hpp"
 
@@ -57,7 +58,7 @@ void read_belief(const ConfigNode& root, RewardCase& out) {
       for (const auto& c : mixture.components()) {
         const GaussianComponent predicted = predict_component(c, out.process_noise, out.lookahead_s);
         BeliefComponent b;
-        b.weight = expected_targets > 0.0 ? p * c.weight * existence[i] / expected_targets : 0.0;
+        b.weight = c.weight * target_share(p, existence[i], expected_targets);
         b.mean = predicted.mean;
         b.covariance = predicted.covariance;
         b.hypothesis = static_cast<int>(h);

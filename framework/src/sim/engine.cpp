@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "infosched/sim/decision_problem.hpp"
 #include "infosched/sim/stand_off.hpp"
 
 #include <chrono>
@@ -177,60 +178,25 @@ class Run {
   void decide(double t) {
     const auto started = std::chrono::steady_clock::now();
     const std::size_t n = motions_.size();
-    std::vector<PlatformActionSpace> spaces;
-    std::vector<PlatformAtDecision> at;
     // The belief at t + T: what the rewards score and the stand-off avoids.
     const bool uses_belief = policy_.reward && estimator_ != nullptr;
     const bool stand_off = policy_.stand_off_m > 0.0 && estimator_ != nullptr;
     BeliefView belief;
     if (uses_belief || stand_off) belief = estimator_->belief(t + policy_.lookahead_s);
-    const std::vector<StandOffTarget> tracks = stand_off ? stand_off_tracks(belief) : std::vector<StandOffTarget>{};
+    const DecisionProblem problem =
+        decision_problem(scenario_, motions_, policy_, t, uses_belief || stand_off ? &belief : nullptr);
+    const std::vector<PlatformAtDecision>& at = problem.platforms;
+    const std::vector<std::vector<Vector2>>& allowed = problem.allowed;
     std::vector<Vector2> targets;
-    for (const auto& track : tracks) targets.push_back(track.position);
-    std::vector<std::vector<Vector2>> allowed(n);  // per platform, with the stand-off
-    for (std::size_t p = 0; p < n; ++p) {
-      const PlatformChoices& choices = policy_.platforms[p];
-      const PlatformMotion& motion = motions_[p];
-      PlatformAtDecision a;
-      a.now = motion.pose(t);
-      a.scripted_future = motion.pose(t + policy_.lookahead_s);
-      a.controlled = motion.controllable();
-      if (!a.controlled) {
-        for (int step = 1; step <= kMaxPlanSteps; ++step) a.scripted_path.push_back(motion.pose(t + step * policy_.lookahead_s));
-      }
-      for (const auto& s : scenario_.platforms[p].sensors) a.sensors.push_back(s.model.get());
-      std::vector<Vector2> velocities;
-      double continuous = 0.0;
-      if (motion.controllable() && choices.directions > 0) {
-        velocities = velocity_grid(choices.directions, choices.speeds, motion.max_speed_mps());
-        if (!targets.empty()) {
-          velocities = velocities_keeping_stand_off(velocities, a.now.position, policy_.lookahead_s, targets,
-                                                    policy_.stand_off_m);
-        }
-        allowed[p] = velocities;
-        if (choices.continuous_velocity) continuous = motion.max_speed_mps();
-      } else {
-        velocities = {motion.controllable() ? Vector2::Zero() : a.now.velocity};
-      }
-      spaces.emplace_back(choices.sensors, std::move(velocities), continuous);
-      at.push_back(std::move(a));
-    }
-    const ActionSpace space(std::move(spaces));
+    for (const auto& track : problem.stand_off_targets) targets.push_back(track.position);
+    const ActionSpace space = problem.space();
     if (current_.empty()) {
       for (std::size_t p = 0; p < n; ++p) current_.push_back(space.platform(static_cast<int>(p)).action(0));
     }
     auto rng = truth_.generator(Stream::kSearch, record_.decisions.size());
     SearchResult result;
     if (uses_belief) {
-      DecisionContext context;
-      context.belief = &belief;
-      context.reward = policy_.reward.get();
-      context.platforms = at;
-      context.step_s = policy_.lookahead_s;
-      context.stand_off_m = stand_off ? policy_.stand_off_m : 0.0;
-      context.stand_off_targets = tracks;
-      context.undetected_weight = policy_.undetected_weight;
-      context.previous_plan = plan_;
+      const DecisionContext context = problem.context(policy_, belief, plan_);
       const RewardObjective objective(*policy_.reward, belief, at, policy_.lookahead_s, rng, &context);
       result = policy_.search->search(objective, space, current_, rng);
       plan_ = std::move(result.plan);
@@ -295,9 +261,9 @@ RunRecord run_policy(const Scenario& scenario, const Truth& truth, const Policy&
   return Run(scenario, truth, policy, estimator, probe).execute();
 }
 
-std::vector<PlatformPose> platform_poses(const Scenario& scenario,
-                                         const std::vector<Decision>& decisions, double t) {
-  std::vector<PlatformPose> out;
+std::vector<PlatformMotion> platform_motions(const Scenario& scenario, const std::vector<Decision>& decisions,
+                                             double t) {
+  std::vector<PlatformMotion> out;
   for (std::size_t p = 0; p < scenario.platforms.size(); ++p) {
     PlatformMotion motion = scenario.platforms[p].motion;
     if (motion.controllable()) {
@@ -306,8 +272,15 @@ std::vector<PlatformPose> platform_poses(const Scenario& scenario,
         motion.command_velocity(d.time_s, d.action[p].velocity);
       }
     }
-    out.push_back(motion.pose(t));
+    out.push_back(std::move(motion));
   }
+  return out;
+}
+
+std::vector<PlatformPose> platform_poses(const Scenario& scenario,
+                                         const std::vector<Decision>& decisions, double t) {
+  std::vector<PlatformPose> out;
+  for (const PlatformMotion& motion : platform_motions(scenario, decisions, t)) out.push_back(motion.pose(t));
   return out;
 }
 

@@ -12,6 +12,7 @@
 #include "infosched/math/log_sum_exp.hpp"
 #include "infosched/math/spd.hpp"
 #include "infosched/model/constant_velocity.hpp"
+#include "infosched/belief/target_share.hpp"
 #include "infosched/tracking/belief_reduction.hpp"
 #include "infosched/tracking/component_split.hpp"
 #include "infosched/tracking/hypothesis_merge.hpp"
@@ -402,7 +403,7 @@ BeliefView MhtTracker::belief(double t) const {
     for (const auto& track_ptr : hyp.tracks) {
       const Track* track = track_ptr.get();
       if (track->existence < options_.belief_min_existence) continue;
-      const double share = p * track->existence / expected_targets;
+      const double share = target_share(p, track->existence, expected_targets);
       const int index = target++;
       const auto [it, first] = index_of.try_emplace(track, seen.size());
       if (first) {

@@ -58,8 +58,10 @@ struct RunRecord {
 RunRecord run_policy(const Scenario& scenario, const Truth& truth, const Policy& policy,
                      Estimator* estimator, const Probe& probe = {});
 
-// The platforms' poses at time t given the decisions of a run (replays the
-// velocity commands).
+// The platforms' motions with the velocity commands of a run's decisions up
+// to time t replayed, and their poses at t.
+std::vector<PlatformMotion> platform_motions(const Scenario& scenario, const std::vector<Decision>& decisions,
+                                             double t);
 std::vector<PlatformPose> platform_poses(const Scenario& scenario,
                                          const std::vector<Decision>& decisions, double t);
 
