@@ -120,10 +120,17 @@ void BM_DecisionOn(benchmark::State& state, const char* config_name, const char*
   const Policy* p = nullptr;
   for (const auto& candidate : d->policies)
     if (candidate.name == policy_name) p = &candidate;
+  // The search starts, as in a run, from the platforms flying as commanded
+  // (each with its first sensor choice).
   const BeliefView first = d->tracker->belief(d->time_s + p->lookahead_s);
-  const ActionSpace start_space = decision_problem(d->scenario, d->motions, *p, d->time_s, &first).space();
+  const DecisionProblem start = decision_problem(d->scenario, d->motions, *p, d->time_s, &first);
+  const ActionSpace start_space = start.space();
   JointAction previous;
-  for (int j = 0; j < start_space.platform_count(); ++j) previous.push_back(start_space.platform(j).action(0));
+  for (int j = 0; j < start_space.platform_count(); ++j) {
+    previous.push_back(start_space.platform(j).action(0));
+    const PlatformAtDecision& at = start.platforms[static_cast<std::size_t>(j)];
+    if (at.controlled) previous.back().velocity = at.now.velocity;
+  }
   auto rng = make_keyed_generator(2);
   double evaluations = 0.0;
   std::vector<double> times_us;
