@@ -138,6 +138,15 @@ TEST(UndetectedDensity, RefusesABadRegion) {
   o = region(1000, 1000, 100, -1.0, 0.0);
   EXPECT_NE(problem(o).find("expected_targets"), std::string::npos);
   EXPECT_THROW(UndetectedDensity(region(1000, 1000, 100, 1.0, 0.0), 0.0), ParameterError);
+  // Rates and outputs one per cell, an interval >= 0, rates >= 0.
+  UndetectedDensity d(region(1000, 1000, 500, 1.0, 0.0), 100.0);
+  std::vector<double> out(4);
+  EXPECT_THROW(d.predicted(1.0, std::vector<double>(3, 0.1), out), ParameterError);
+  EXPECT_THROW(d.advance(1.0, std::vector<double>(5, 0.1)), ParameterError);
+  EXPECT_THROW(d.predicted(-1.0, std::vector<double>(4, 0.1), out), ParameterError);
+  EXPECT_THROW(d.advance(1.0, std::vector<double>{0.1, std::nan(""), 0.1, 0.1}), NumericalError);
+  EXPECT_THROW(d.advance(1.0, std::vector<double>{0.1, -0.2, 0.1, 0.1}), NumericalError);
+  EXPECT_NEAR(d.total(), 1.0, 1e-15) << "a refused advance leaves the density as it was";
 }
 
 Measurement position_measurement(double t, Vector2 receiver, Vector2 target) {

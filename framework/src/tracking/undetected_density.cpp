@@ -64,8 +64,12 @@ void UndetectedDensity::predicted(double tau_s, std::span<const double> detectio
     throw ParameterError("undetected density: one detection rate and one output per cell");
   }
   if (!(tau_s >= 0.0)) throw ParameterError("undetected density: the interval must be >= 0");
+  // Every rate checked before any is used: advance() writes in place, and a
+  // refused interval must leave the density as it was.
+  for (const double rate : detection_rates_hz) {
+    if (!(rate >= 0.0)) throw NumericalError("undetected density: a detection rate is not >= 0");
+  }
   for (std::size_t c = 0; c < expected_.size(); ++c) {
-    if (!(detection_rates_hz[c] >= 0.0)) throw NumericalError("undetected density: a detection rate is not >= 0");
     // lambda e^{-h tau} + b / h (1 - e^{-h tau}), h = mu + Lambda > 0.
     const double hazard = death_rate_hz_ + detection_rates_hz[c];
     const double gone = -std::expm1(-hazard * tau_s);
