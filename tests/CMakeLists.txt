@@ -4,12 +4,8 @@ add_subdirectory(plugins)
 set(TEST_PLUGIN_DIR ${PROJECT_BINARY_DIR}/test_plugins)
 file(GLOB UNIT_SOURCES CONFIGURE_DEPENDS unit/*.cpp conformance/*.cpp)
 add_executable(infosched_tests ${UNIT_SOURCES})
-# horizon_planner_test differentiates the planner's objective with its own
-# Jet gradient (plugins/search/horizon/horizon_gradient.hpp).
-find_package(Ceres 2.1 REQUIRED)
 # yaml-cpp: config_override_test reads the overridden config back.
-target_link_libraries(infosched_tests PRIVATE infosched::internal GTest::gtest_main infosched_warnings Ceres::ceres yaml-cpp)
-target_include_directories(infosched_tests PRIVATE ${PROJECT_SOURCE_DIR}/plugins/search/horizon)
+target_link_libraries(infosched_tests PRIVATE infosched::internal GTest::gtest_main infosched_warnings yaml-cpp)
 target_compile_definitions(infosched_tests PRIVATE
   INFOSCHED_TEST_PLUGIN_DIR="${TEST_PLUGIN_DIR}"
   INFOSCHED_BUILTIN_PLUGIN_DIR="${INFOSCHED_PLUGIN_OUTPUT_DIR}"

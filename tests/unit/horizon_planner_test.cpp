@@ -6,7 +6,6 @@
 
 #include <cmath>
 
-#include "horizon_gradient.hpp"
 #include "infosched/conformance/load_plugin.hpp"
 #include "infosched/errors.hpp"
 #include "infosched/math/random.hpp"
@@ -61,6 +60,55 @@ class WithoutDerivatives final : public SensorModel {
   std::shared_ptr<const SensorModel> s_;
 };
 
+// A bearing and a range at once (2-D), with noise that grows with range and
+// is correlated between the two, and P_D falling with range: every term of
+// the planner's 2-D update and gain moves with the platform.
+class BearingAndRange final : public SensorModel {
+ public:
+  MeasurementSpace measurement_space(const PlatformPose&, const SensorSetting&) const override {
+    MeasurementSpace m;
+    m.dimension = 2;
+    m.components[0] = {true, -kPi, kPi};
+    m.components[1] = {false, 0.0, 20000.0};
+    return m;
+  }
+  MeasurementVector measure(const StateVector& x, const PlatformPose& p, const SensorSetting&) const override {
+    const Vector2 gap(x[kX] - p.position.x(), x[kY] - p.position.y());
+    MeasurementVector z(2);
+    z << std::atan2(gap.y(), gap.x()), gap.norm();
+    return z;
+  }
+  // Analytic: the planner differentiates the Jacobian in the platform position
+  // by central differences, which differences of differences would blur.
+  MeasurementJacobian jacobian(const StateVector& x, const PlatformPose& p, const SensorSetting&) const override {
+    const Vector2 gap(x[kX] - p.position.x(), x[kY] - p.position.y());
+    const double r2 = gap.squaredNorm();
+    const double r = std::sqrt(r2);
+    MeasurementJacobian h = MeasurementJacobian::Zero(2, 4);
+    h(0, kX) = -gap.y() / r2;
+    h(0, kY) = gap.x() / r2;
+    h(1, kX) = gap.x() / r;
+    h(1, kY) = gap.y() / r;
+    return h;
+  }
+  MeasurementMatrix noise_covariance(const StateVector& x, const PlatformPose& p, const SensorSetting& s) const override {
+    const double range = measure(x, p, s)[1];
+    const double sigma_bearing = 0.02;
+    const double sigma_range = 20.0 + 0.02 * range;
+    MeasurementMatrix r(2, 2);
+    r << sigma_bearing * sigma_bearing, 0.3 * sigma_bearing * sigma_range, 0.3 * sigma_bearing * sigma_range,
+        sigma_range * sigma_range;
+    return r;
+  }
+  double detection_probability(const StateVector& x, const PlatformPose& p, const SensorSetting& s) const override {
+    const double range = measure(x, p, s)[1] / 4000.0;
+    return 0.95 / (1.0 + range * range);
+  }
+
+ private:
+  static constexpr double kPi = 3.14159265358979323846;
+};
+
 // A decision: two targets of several components each, two controlled
 // platforms (one AOA, one TDOA with two orientations, P_D falling with range),
 // a scripted AOA platform and a controlled one whose AOA offers no
@@ -72,14 +120,18 @@ struct Decision {
       kBuiltins / "infosched_sensor_tdoa.so", "tdoa",
       {{"detection_probability", 0.9}, {"detection_half_range_m", 3000.0}});
   std::shared_ptr<const SensorModel> plain = std::make_shared<WithoutDerivatives>(aoa);
-  std::shared_ptr<Reward> reward = conformance::load_reward_plugin(kBuiltins / "infosched_reward_renyi.so", "renyi",
-                                                                        {{"mode", std::string("separable")}});
+  std::shared_ptr<Reward> reward;
   BeliefView belief;
   std::vector<PlatformAtDecision> platforms;
   std::vector<PlatformActionSpace> spaces;
   DecisionContext context;
 
-  explicit Decision(std::uint64_t seed, bool all_kinds = true) {
+  // `first_sensor`: the first platform's (the AOA by default); `reward_name`:
+  // renyi or kl, separable.
+  explicit Decision(std::uint64_t seed, bool all_kinds = true, const SensorModel* first_sensor = nullptr,
+                    const std::string& reward_name = "renyi")
+      : reward(conformance::load_reward_plugin(kBuiltins / ("infosched_reward_" + reward_name + ".so"), reward_name,
+                                               {{"mode", std::string("separable")}})) {
     auto rng = make_keyed_generator(seed, 1);
     belief.time_s = 2.0;
     belief.process_noise_q = 0.25;
@@ -104,7 +156,7 @@ struct Decision {
       a.sensors = std::move(sensors);
       platforms.push_back(a);
     };
-    controlled({0.0, 0.0}, {aoa.get()});
+    controlled({0.0, 0.0}, {first_sensor != nullptr ? first_sensor : aoa.get()});
     spaces.emplace_back(std::vector<SensorChoice>{{0, {{}}}}, std::vector<Vector2>{{100.0, 0.0}}, 100.0);
     controlled({1500.0, 300.0}, {tdoa.get()});
     spaces.emplace_back(std::vector<SensorChoice>{{0, {SensorSetting{0.0}, SensorSetting{90.0}}}},
@@ -166,9 +218,9 @@ void expect_gradient_matches(const Decision& d, int steps, std::uint64_t seed, b
   for (auto& v : x) v = 1.2 * standard_normal(rng);
   const std::vector<double> numeric = gradient_by_central_differences(f, x);
   const double value = f.prepare(x);
-  EXPECT_NEAR(f.value<double>(x.data()), value, 1e-12 * std::abs(value)) << "value<double> is prepare()'s";
+  EXPECT_EQ(f.value(x), value) << "value() is prepare()'s";
   std::vector<double> analytic(x.size());
-  horizon_gradient(f, x.data(), analytic.data());
+  EXPECT_EQ(f.gradient(x, analytic), value) << "gradient() returns the value too";
   double scale = 0.0;
   for (double g : numeric) scale = std::max(scale, std::abs(g));
   ASSERT_GT(scale, 0.0);
@@ -189,6 +241,21 @@ TEST(HorizonObjective, GradientMatchesCentralDifferencesAtRandomPlans) {
     expect_gradient_matches(d, 4, seed, false);
     expect_gradient_matches(d, 7, seed, seed % 2 == 0);
   }
+}
+
+TEST(HorizonObjective, GradientMatchesWithTwoDimensionalMeasurements) {
+  const BearingAndRange sensor;
+  for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+    for (const char* reward : {"renyi", "kl"}) {
+      const Decision d(seed, true, &sensor, reward);
+      expect_gradient_matches(d, 1, seed, false);
+      expect_gradient_matches(d, 4, seed, true);
+    }
+  }
+}
+
+TEST(HorizonObjective, GradientMatchesForTheKullbackLeiblerReward) {
+  for (std::uint64_t seed = 1; seed <= 3; ++seed) expect_gradient_matches(Decision(seed, true, nullptr, "kl"), 4, seed, false);
 }
 
 TEST(HorizonObjective, StandOffPenaltyGradientMatches) {

@@ -3,8 +3,8 @@
 // the first step (receding horizon). The objective is HorizonObjective (the
 // policy's closed-form reward summed along the plan, on a belief propagated
 // with each planned measurement's expected update); it is maximised by
-// ceres::GradientProblemSolver (L-BFGS) with gradients by automatic
-// differentiation (ceres::Jet), from several starts: the best grid action held
+// ceres::GradientProblemSolver (L-BFGS) with the objective's own
+// reverse-mode gradient, from several starts: the best grid action held
 // over the horizon, the previous decision's plan moved on by one step, and
 // optionally random plans. Without a decision context (an objective that is
 // not a reward of the belief) it optimises the objective itself one step
@@ -17,8 +17,8 @@
 #include <cmath>
 #include <limits>
 
-#include "horizon_gradient.hpp"
 #include "infosched/errors.hpp"
+#include "infosched/planning/horizon_objective.hpp"
 #include "infosched/plugin/manifest.hpp"
 #include "infosched/search/action_search.hpp"
 #include "infosched/search/coordinate_step.hpp"
@@ -55,11 +55,12 @@ class PlanCost final : public ceres::FirstOrderFunction {
   int NumParameters() const override { return f_.parameter_count(); }
   bool Evaluate(const double* x, double* cost, double* gradient) const override {
     const int n = f_.parameter_count();
-    const double value = f_.prepare(std::span<const double>(x, static_cast<std::size_t>(n)));
+    const std::span<const double> plan(x, static_cast<std::size_t>(n));
+    const double value = f_.prepare(plan);
     if (!std::isfinite(value)) return false;
     *cost = -value;
     if (gradient != nullptr) {
-      horizon_gradient(f_, x, gradient);
+      f_.gradient(plan, std::span<double>(gradient, static_cast<std::size_t>(n)));
       for (int i = 0; i < n; ++i) {
         gradient[i] = -gradient[i];
         if (!std::isfinite(gradient[i])) return false;
@@ -82,7 +83,7 @@ class OneStepCost final : public ceres::FirstOrderFunction {
   JointAction action(const double* x) const {
     JointAction a = base_;
     for (std::size_t i = 0; i < platforms_.size(); ++i) {
-      a[static_cast<std::size_t>(platforms_[i])].velocity = horizon_detail::squash(x[2 * i], x[2 * i + 1], speeds_[i]);
+      a[static_cast<std::size_t>(platforms_[i])].velocity = squashed_velocity(x[2 * i], x[2 * i + 1], speeds_[i]);
     }
     return a;
   }
@@ -208,7 +209,7 @@ class HorizonSearch final : public ActionSearch {
       if (!s.continuous_velocity()) continue;
       platforms.push_back(p);
       speeds.push_back(s.max_speed_mps());
-      const Vector2 q = horizon_detail::unsquash(grid[static_cast<std::size_t>(p)].velocity, s.max_speed_mps());
+      const Vector2 q = unsquashed_velocity(grid[static_cast<std::size_t>(p)].velocity, s.max_speed_mps());
       x.push_back(q.x());
       x.push_back(q.y());
     }
@@ -239,7 +240,7 @@ class HorizonSearch final : public ActionSearch {
 
 std::vector<PluginDescriptor> plugins() {
   return {search_plugin<HorizonSearch>(
-      "horizon", "1.1.0", "Velocity plan h steps ahead by Ceres L-BFGS with automatic differentiation; flies the first step",
+      "horizon", "1.2.0", "Velocity plan h steps ahead by Ceres L-BFGS on the reverse-mode gradient of the plan objective; flies the first step",
       {kSteps, kMaxIterations, kRandomStarts, kRefinedStarts, kStandOffWeight, kMaxComponents})};
 }
 
