@@ -21,13 +21,12 @@
 #include "infosched/belief/target_share.hpp"
 #include "infosched/math/random.hpp"
 #include "infosched/belief/belief_view.hpp"
-#include "infosched/reward/planned_measurement.hpp"
-#include "infosched/policy/reward_objective.hpp"
 #include "infosched/reward/reward.hpp"
+#include "infosched/policy/reward_objective.hpp"
 #include "infosched/search/action_search.hpp"
 #include "infosched/search/action_space.hpp"
 #include "infosched/sensing/sensor_model.hpp"
-#include "infosched/tracking/ukf_update.hpp"
+#include "infosched/sensing/ukf_update.hpp"
 
 namespace py = pybind11;
 

@@ -5,7 +5,6 @@
 #include "infosched/errors.hpp"
 #include "infosched/reward/reward.hpp"
 #include "infosched/search/action_search.hpp"
-#include "infosched/search/objective.hpp"
 #include "infosched/sensing/sensor_model.hpp"
 
 #include <string>

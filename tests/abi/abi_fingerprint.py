@@ -17,7 +17,7 @@ import re
 import sys
 
 ENTRY = ["infosched/plugin/manifest.hpp", "infosched/sensing/sensor_model.hpp", "infosched/reward/reward.hpp",
-         "infosched/reward/closed_form_reward.hpp", "infosched/reward/reward_mode_parameter.hpp",
+         "infosched/reward/closed_form.hpp",
          "infosched/search/action_search.hpp", "infosched/conformance/gtest/conformance_suites.hpp",
          "infosched/conformance/load_plugin.hpp", "infosched/search/decision_context.hpp",
          "infosched/planning/horizon_objective.hpp"]

@@ -24,9 +24,7 @@ import sys
 INCLUDE = re.compile(r'#include\s+"([^"]+)"')
 
 # (rule, file) pairs that break a rule today.
-KNOWN = {
-    ("plugins include tracking", "plugins/rewards/montecarlo/montecarlo_reward.cpp"),
-}
+KNOWN = set()
 
 
 def layer_of(path):

@@ -13,7 +13,7 @@
 #include "infosched/math/random.hpp"
 #include "infosched/tracking/component_split.hpp"
 #include "infosched/tracking/mht_tracker.hpp"
-#include "infosched/tracking/ukf_update.hpp"
+#include "infosched/sensing/ukf_update.hpp"
 #include "support/bearing_sensor.hpp"
 
 namespace infosched {

@@ -21,7 +21,7 @@
 #include "infosched/model/constant_velocity.hpp"
 #include "infosched/tracking/mht_tracker.hpp"
 #include "infosched/tracking/ray_bearing_update.hpp"
-#include "infosched/tracking/ukf_update.hpp"
+#include "infosched/sensing/ukf_update.hpp"
 #include "support/bearing_sensor.hpp"
 
 namespace infosched {

@@ -8,7 +8,7 @@
 #include <cmath>
 #include <set>
 
-#include "infosched/conformance/reward_checks.hpp"
+#include "infosched/conformance/checks.hpp"
 #include "infosched/sensing/sensor_model.hpp"
 #include "support/check_report_expectations.hpp"
 

@@ -13,7 +13,7 @@
 #include <map>
 
 #include "infosched/conformance/load_plugin.hpp"
-#include "infosched/conformance/sensor_checks.hpp"
+#include "infosched/conformance/checks.hpp"
 #include "infosched/errors.hpp"
 #include "infosched/math/angles.hpp"
 #include "infosched/sensing/range_parameterisation.hpp"

@@ -8,8 +8,7 @@
 #include <limits>
 
 #include "infosched/conformance/linear_position_sensor.hpp"
-#include "infosched/conformance/search_checks.hpp"
-#include "infosched/conformance/sensor_checks.hpp"
+#include "infosched/conformance/checks.hpp"
 #include "infosched/errors.hpp"
 #include "support/check_report_expectations.hpp"
 

@@ -17,7 +17,7 @@
 #include "infosched/sensing/range_parameterisation.hpp"
 #include "infosched/tracking/mht_tracker.hpp"
 #include "infosched/tracking/silent_interval.hpp"
-#include "infosched/tracking/ukf_update.hpp"
+#include "infosched/sensing/ukf_update.hpp"
 
 namespace infosched {
 namespace {

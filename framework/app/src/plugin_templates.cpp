@@ -33,31 +33,28 @@ std::string sensor_source() {
 }
 
 constexpr const char* kReward = R"TEMPLATE(// Reward plugin `@NAME@`, from `infosched plugins new reward`: a closed-form
-// expected divergence to start from. ClosedFormReward does the linearisation,
-// the detection probabilities and the sum over belief components; you give
-// the divergence as a function of the information matrix
+// expected divergence to start from. The core's closed-form reward does the
+// linearisation, the detection probabilities and the sum over belief
+// components; you give the divergence as a function of the information matrix
 // Psi = R^-1/2 H P H' R^-1/2 (here the mutual information 1/2 log|I + Psi|),
 // for a stacked measurement and for a scalar one.
 #include <cmath>
 
 #include "infosched/plugin/manifest.hpp"
-#include "infosched/reward/closed_form_reward.hpp"
-#include "infosched/reward/reward_mode_parameter.hpp"
+#include "infosched/reward/closed_form.hpp"
 
 namespace {
 using namespace infosched;
 
-class @CLASS@ final : public ClosedFormReward {
- public:
-  explicit @CLASS@(const ParameterSet& p)
-      : ClosedFormReward(
-            reward_mode(p), [](const StackedMatrix& psi) { return expected_kl(psi); },
-            [](double psi) { return 0.5 * std::log1p(psi); }, linearisation(p)) {}
-};
+std::unique_ptr<Reward> make_@NAME@(const ParameterSet& p) {
+  return make_closed_form_reward({[](const StackedMatrix& psi) { return expected_kl(psi); },
+                                  [](double psi) { return 0.5 * std::log1p(psi); }},
+                                 closed_form_options(p));
+}
 
 std::vector<PluginDescriptor> plugins() {
-  return {reward_plugin<@CLASS@>("@NAME@", "0.1.0", "an expected divergence (from the template)",
-                                 {reward_mode_parameter(), linearisation_parameter()})};
+  return {reward_plugin("@NAME@", "0.1.0", "an expected divergence (from the template)",
+                        {reward_mode_parameter(), linearisation_parameter()}, make_@NAME@)};
 }
 }  // namespace
 

@@ -8,7 +8,7 @@
 #include "config/shared_readers.hpp"
 #include "infosched/belief/target_share.hpp"
 #include "infosched/policy/policy.hpp"
-#include "infosched/tracking/ukf_update.hpp"
+#include "infosched/sensing/ukf_update.hpp"
 
 namespace infosched {
 

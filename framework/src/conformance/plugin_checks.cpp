@@ -2,9 +2,7 @@
 
 #include <cmath>
 
-#include "infosched/conformance/reward_checks.hpp"
-#include "infosched/conformance/search_checks.hpp"
-#include "infosched/conformance/sensor_checks.hpp"
+#include "infosched/conformance/checks.hpp"
 #include "infosched/errors.hpp"
 #include "infosched/reward/reward.hpp"
 #include "infosched/search/action_search.hpp"

@@ -1,4 +1,4 @@
-#include "infosched/conformance/reward_checks.hpp"
+#include "infosched/conformance/checks.hpp"
 
 #include <algorithm>
 #include <cmath>

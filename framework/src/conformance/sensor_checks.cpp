@@ -1,4 +1,4 @@
-#include "infosched/conformance/sensor_checks.hpp"
+#include "infosched/conformance/checks.hpp"
 
 #include <cmath>
 #include <limits>
@@ -9,6 +9,7 @@
 #include "conformance/geometry_sampler.hpp"
 #include "infosched/errors.hpp"
 #include "infosched/math/spd.hpp"
+#include "infosched/sensing/position_derivatives.hpp"
 
 namespace infosched::conformance {
 

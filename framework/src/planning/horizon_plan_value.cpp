@@ -18,9 +18,15 @@ using Small = MeasurementMatrix;
 
 bool is_kl(const DivergenceForm& form) { return form.kind == DivergenceForm::Kind::kKullbackLeibler; }
 
-// f of a 1-D measurement with psi = S / R: the rewards' own scalar forms.
+// f of a 1-D measurement with psi = S / R. Renyi's trace term is written
+// 1/2 (1 - 1/(1 + alpha psi)) here (expected_renyi's alpha psi / (2 (1 +
+// alpha psi)) keeps more digits at small psi): the planner's values and
+// choices stay those it has always made.
 double scalar_divergence(const DivergenceForm& form, double psi) {
-  return is_kl(form) ? expected_kl_of(psi) : expected_renyi_of(psi, form.alpha);
+  if (is_kl(form)) return 0.5 * std::log1p(psi);
+  const double alpha = form.alpha;
+  return (std::log1p(alpha * psi) - alpha * std::log1p(psi)) / (2.0 * (1.0 - alpha)) +
+         0.5 * (1.0 - 1.0 / (1.0 + alpha * psi));
 }
 
 // df/dpsi of scalar_divergence.

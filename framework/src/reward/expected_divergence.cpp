@@ -47,7 +47,7 @@ double expected_renyi(double psi, double alpha) {
   return (std::log1p(a) - alpha * std::log1p(psi)) / (2.0 * (1.0 - alpha)) + 0.5 * a / (1.0 + a);
 }
 
-double expected_kl(double psi) { return expected_kl_of(psi); }
+double expected_kl(double psi) { return 0.5 * std::log1p(psi); }
 
 int append_whitened(const MeasurementJacobian& h, const MeasurementMatrix& r, double scale,
                     StackedJacobian& out, int row) {

@@ -1,10 +1,11 @@
-#include "infosched/tracking/ukf_update.hpp"
+#include "infosched/sensing/ukf_update.hpp"
 
 #include <cmath>
 
 #include "infosched/errors.hpp"
 #include "infosched/math/gaussian.hpp"
 #include "infosched/math/spd.hpp"
+#include "infosched/math/unscented_transform.hpp"
 #include "infosched/model/constant_velocity.hpp"
 
 namespace infosched {
@@ -46,6 +47,12 @@ UkfUpdate ukf_update(const GaussianComponent& prior, const MeasurementVector& z,
   out.log_likelihood = log_normal_density(innovation, llt);
   if (!out.posterior.mean.allFinite()) throw NumericalError("UKF update produced a non-finite mean");
   return out;
+}
+
+UkfUpdate ukf_update(const GaussianComponent& prior, const MeasurementVector& z, const SensorModel& sensor,
+                     const PlatformPose& pose, const SensorSetting& setting) {
+  static const UnscentedTransform default_transform;
+  return ukf_update(prior, z, sensor, pose, setting, default_transform);
 }
 
 }  // namespace infosched

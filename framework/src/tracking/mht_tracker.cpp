@@ -20,7 +20,7 @@
 #include "infosched/tracking/retrodict_component.hpp"
 #include "infosched/tracking/silent_interval.hpp"
 #include "infosched/tracking/timed_bearing.hpp"
-#include "infosched/tracking/ukf_update.hpp"
+#include "infosched/sensing/ukf_update.hpp"
 #include "measurement_step.hpp"
 #include "taken_with_share.hpp"
 

@@ -28,9 +28,9 @@
 #include "infosched/math/gaussian_mixture.hpp"
 #include "infosched/plugin/manifest.hpp"
 #include "infosched/reward/reward.hpp"
-#include "infosched/reward/reward_mode_parameter.hpp"
+#include "infosched/reward/closed_form.hpp"
 #include "infosched/sensing/sensor_model.hpp"
-#include "infosched/tracking/ukf_update.hpp"
+#include "infosched/sensing/ukf_update.hpp"
 
 namespace {
 
@@ -89,7 +89,7 @@ class MonteCarloReward final : public Reward {
  public:
   explicit MonteCarloReward(const ParameterSet& p)
       : alpha_(p[kAlpha]),
-        mode_(reward_mode(p)),
+        mode_(closed_form_options(p).mode),
         samples_(static_cast<int>(p[kSamples])),
         inner_samples_(static_cast<int>(p[kInnerSamples])) {}
 
@@ -115,7 +115,6 @@ class MonteCarloReward final : public Reward {
       targets.push_back(std::move(mixture));
     }
     if (targets.empty()) return {0.0, 0.0};
-    const UnscentedTransform ut;
     Eigen::MatrixXd design(samples_, kControls + 1);
     Eigen::VectorXd values(samples_);
     for (int s = 0; s < samples_; ++s) {
@@ -123,7 +122,7 @@ class MonteCarloReward final : public Reward {
       std::size_t g = 0;
       while (g + 1 < targets.size() && (u -= shares[g]) > 0.0) ++g;
       Controls c;
-      values[s] = one_draw(targets[g], plan, ut, rng, c);
+      values[s] = one_draw(targets[g], plan, rng, c);
       design(s, 0) = 1.0;
       design.row(s).tail<kControls>() = c.transpose();
     }
@@ -195,7 +194,7 @@ class MonteCarloReward final : public Reward {
 
   // The divergence for one draw of (component, state, detections, noise).
   double one_draw(const GaussianMixture& prior, std::span<const PlannedMeasurement> plan,
-                  const UnscentedTransform& ut, RandomGenerator& rng, Controls& c) const {
+                  RandomGenerator& rng, Controls& c) const {
     StateVector u;
     const StateVector x = draw(pick(prior, rng), rng, &u);
     std::vector<Received> received;
@@ -209,7 +208,7 @@ class MonteCarloReward final : public Reward {
         std::vector<double> logs;
         for (const auto& c : proposal.components()) {
           try {
-            const UkfUpdate up = ukf_update(c, z, *m.model, m.pose, m.setting, ut);
+            const UkfUpdate up = ukf_update(c, z, *m.model, m.pose, m.setting);
             next.add(up.posterior);
             logs.push_back(std::log(c.weight) + up.log_likelihood);
           } catch (const NumericalError&) {

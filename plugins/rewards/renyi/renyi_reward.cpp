@@ -2,8 +2,7 @@
 // posterior and prior, in closed form per Gaussian component (paper §III).
 
 #include "infosched/plugin/manifest.hpp"
-#include "infosched/reward/closed_form_reward.hpp"
-#include "infosched/reward/reward_mode_parameter.hpp"
+#include "infosched/reward/closed_form.hpp"
 
 namespace {
 
@@ -12,20 +11,18 @@ using namespace infosched;
 const Parameter<double> kAlpha =
     Parameter<double>("alpha", "", "order of the divergence").defaults_to(0.5).greater_than(0.0).less_than(1.0);
 
-class RenyiReward final : public ClosedFormReward {
- public:
-  explicit RenyiReward(const ParameterSet& p)
-      : ClosedFormReward(
-            reward_mode(p), [alpha = p[kAlpha]](const StackedMatrix& psi) { return expected_renyi(psi, alpha); },
-            [alpha = p[kAlpha]](double psi) { return expected_renyi(psi, alpha); },
-            linearisation(p), DivergenceForm{.kind = DivergenceForm::Kind::kRenyi, .alpha = p[kAlpha]},
-            marginal(p)) {}
-};
+std::unique_ptr<Reward> make_renyi(const ParameterSet& p) {
+  const double alpha = p[kAlpha];
+  return make_closed_form_reward({[alpha](const StackedMatrix& psi) { return expected_renyi(psi, alpha); },
+                                  [alpha](double psi) { return expected_renyi(psi, alpha); },
+                                  DivergenceForm{.kind = DivergenceForm::Kind::kRenyi, .alpha = alpha}},
+                                 closed_form_options(p));
+}
 
 std::vector<PluginDescriptor> plugins() {
-  return {reward_plugin<RenyiReward>(
-      "renyi", "1.0.0", "Expected Renyi divergence (closed form per Gaussian component)",
-      {kAlpha, reward_mode_parameter(), linearisation_parameter(), marginal_parameter()})};
+  return {reward_plugin("renyi", "1.0.0", "Expected Renyi divergence (closed form per Gaussian component)",
+                        {kAlpha, reward_mode_parameter(), linearisation_parameter(), marginal_parameter()},
+                        make_renyi)};
 }
 
 }  // namespace

@@ -6,7 +6,7 @@
 
 #include <string>
 
-#include "infosched/conformance/check_result.hpp"
+#include "infosched/conformance/checks.hpp"
 
 namespace infosched::test {
 

@@ -13,7 +13,6 @@
 
 #include "infosched/plugin/plugin_registry.hpp"
 #include "infosched/belief/belief_view.hpp"
-#include "infosched/reward/planned_measurement.hpp"
 #include "infosched/reward/reward.hpp"
 #include "infosched/sensing/sensor_model.hpp"
 

@@ -6,7 +6,7 @@
 #include <map>
 #include <string>
 
-#include "infosched/conformance/check_result.hpp"
+#include "infosched/conformance/checks.hpp"
 #include "infosched/plugin/plugin_registry.hpp"
 
 namespace infosched::conformance {

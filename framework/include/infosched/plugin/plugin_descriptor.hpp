@@ -53,6 +53,16 @@ PluginDescriptor reward_plugin(std::string name, std::string version, std::strin
   d.make_reward = [](const ParameterSet& p) { return std::make_unique<T>(p); };
   return d;
 }
+// A reward plugin made by a function (one that wraps a reward the core
+// offers, say make_closed_form_reward).
+inline PluginDescriptor reward_plugin(std::string name, std::string version, std::string description,
+                                      ParameterSchema parameters,
+                                      std::function<std::unique_ptr<Reward>(const ParameterSet&)> make) {
+  PluginDescriptor d{PluginKind::kReward, std::move(name), std::move(version),
+                     std::move(description), std::move(parameters), {}, {}, {}};
+  d.make_reward = std::move(make);
+  return d;
+}
 template <typename T>
 PluginDescriptor search_plugin(std::string name, std::string version, std::string description,
                                ParameterSchema parameters) {

@@ -11,7 +11,7 @@
 #include "infosched/model/platform_pose.hpp"
 #include "infosched/reward/reward.hpp"
 #include "infosched/search/decision_context.hpp"
-#include "infosched/search/objective.hpp"
+#include "infosched/search/action_search.hpp"
 
 namespace infosched {
 

@@ -1,32 +1,18 @@
 #pragma once
-// The closed-form expected-divergence reward shared by the `renyi` and `kl`
-// plugins, following the contract of reward.hpp: a sum over the belief's
-// components with their weights, of
-//   separable: the paper's mean over the m planned sensors (P(j) = 1/m) of
-//              P_D f(Psi_j), each with its own scalar or 2-D Psi;
-//   joint:     the expectation over which planned sensors detect (each
-//              independently with its P_D) of f of the detected sensors'
-//              measurements stacked into one (block-diagonal R, stacked H);
-//              not separable. With every P_D = 1: f of the whole stack.
-// Psi comes from the sensor's Jacobian at the component mean (the paper's
-// linearisation), or, with Linearisation::kUnscented, from the unscented
-// transform's predicted measurement covariance of the component (statistical
-// linearisation: it stays bounded where the Jacobian's grows without limit,
-// e.g. a bearing at short range).
+// The closed-form expected-divergence reward behind the `renyi` and `kl`
+// plugins (make_closed_form_reward, closed_form.hpp, says what it computes).
+// Inside the framework: plugins reach it through the factory.
+//
 // With a Marginal, the divergence is of the position's or the velocity's
 // marginal instead of the whole state's.
-// A component a sensor cannot measure (degenerate geometry) contributes 0.
 
 #include <array>
 #include <functional>
 
 #include "infosched/math/unscented_transform.hpp"
-#include "infosched/reward/expected_divergence.hpp"
-#include "infosched/reward/reward.hpp"
+#include "infosched/reward/closed_form.hpp"
 
 namespace infosched {
-
-enum class RewardMode { kSeparable, kJoint };
 
 // The stacked Psi of a plan for one component and where each sensor's rows
 // sit in it, with its detection probability.
@@ -40,16 +26,6 @@ struct StackedPsi {
   std::array<Block, kMaxStackedDim> block{};
   int blocks = 0;
 };
-enum class Linearisation { kJacobian, kUnscented };
-
-// Which part of the state the divergence is of: the whole state (the paper),
-// or the marginal of the position or of the velocity. The whole state also
-// rewards velocity information, which a user who scores positions may not
-// want. A marginal's expected divergence is still closed form: with the
-// marginal's prior and posterior covariances Pm and Pm+ = L L', it is the same
-// function of Psi_m = L^-1 Pm L^-T - I (whose eigenvalues are those of
-// Pm+^-1 Pm - I) as the whole state's is of Psi.
-enum class Marginal { kState, kPosition, kVelocity };
 
 class ClosedFormReward : public Reward {
  public:

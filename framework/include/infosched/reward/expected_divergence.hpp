@@ -31,25 +31,9 @@ double expected_renyi(const StackedMatrix& psi, double alpha);
 // Expected Kullback-Leibler divergence (mutual information).
 double expected_kl(const StackedMatrix& psi);
 
-// Scalar measurement forms (psi >= 0). expected_renyi takes the trace term
-// of expected_renyi_of below as alpha psi / (2 (1 + alpha psi)), which keeps
-// its digits at small psi; expected_renyi_of's form is kept for the planners
-// built against it (a change to it would change the plugin ABI).
+// Scalar measurement forms (psi >= 0).
 double expected_renyi(double psi, double alpha);
 double expected_kl(double psi);
-
-// The same for any scalar type T (an automatic-differentiation type passes
-// through: the horizon planner differentiates them).
-template <typename T>
-T expected_renyi_of(const T& psi, double alpha) {
-  using std::log1p;
-  return (log1p(alpha * psi) - alpha * log1p(psi)) / (2.0 * (1.0 - alpha)) + 0.5 * (1.0 - 1.0 / (1.0 + alpha * psi));
-}
-template <typename T>
-T expected_kl_of(const T& psi) {
-  using std::log1p;
-  return 0.5 * log1p(psi);
-}
 
 // R^-1/2 H for one sensor: H premultiplied by the inverse Cholesky factor of R,
 // appended to `out` at row `row`. Returns the number of rows added. Throws

@@ -31,11 +31,25 @@
 #include <optional>
 #include <span>
 
-#include "infosched/math/random.hpp"
 #include "infosched/belief/belief_view.hpp"
-#include "infosched/reward/planned_measurement.hpp"
+#include "infosched/math/random.hpp"
+#include "infosched/model/platform_pose.hpp"
+#include "infosched/sensing/sensor_setting.hpp"
 
 namespace infosched {
+
+class SensorModel;
+
+// One measurement a candidate action would take: which platform and sensor,
+// with which setting, from where (the platform's pose at t_k + T).
+struct PlannedMeasurement {
+  int platform = 0;
+  int sensor = 0;                        // index of the sensor on its platform
+  const SensorModel* model = nullptr;    // not owned; outlives the evaluation
+  SensorSetting setting;
+  PlatformPose pose;                     // at the evaluation time t_k + T
+};
+
 
 struct RewardEstimate {
   double value = 0.0;

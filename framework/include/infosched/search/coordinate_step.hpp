@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "infosched/search/action_space.hpp"
-#include "infosched/search/objective.hpp"
+#include "infosched/search/action_search.hpp"
 
 namespace infosched {
 

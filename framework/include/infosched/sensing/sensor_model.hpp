@@ -11,22 +11,90 @@
 // at the sensor, NaN input, ...) throw DegenerateGeometryError rather than
 // return NaN.
 
+#include <array>
+#include <cstddef>
 #include <optional>
 #include <span>
 #include <string_view>
+#include <vector>
 
 #include "infosched/math/gaussian_mixture.hpp"
 #include "infosched/math/random.hpp"
 #include "infosched/math/types.hpp"
 #include "infosched/model/platform_pose.hpp"
-#include "infosched/sensing/bearing_geometry.hpp"
 #include "infosched/sensing/birth_options.hpp"
-#include "infosched/sensing/measurement_space.hpp"
-#include "infosched/sensing/position_derivatives.hpp"
-#include "infosched/sensing/scalar_linearisation.hpp"
 #include "infosched/sensing/sensor_setting.hpp"
 
 namespace infosched {
+
+// A scalar measurement's linearisation at many target states at once, in
+// structure-of-arrays form: the reward kernel scores every belief component
+// against each candidate sensor action, and arrays let the compiler
+// vectorise that loop.
+struct ScalarLinearisations {
+  std::vector<double> detection;                        // P_D; 0 where the geometry is degenerate
+  std::array<std::vector<double>, kStateDim> jacobian;  // dh/dx_i (0 where degenerate)
+  std::vector<double> variance;                         // R (1 where degenerate)
+  // True when the sensor knows that the velocity columns are all 0 (a
+  // bearing, a time difference): the kernel then need not look. resize()
+  // sets it false, so a sensor that does not say so is looked at.
+  bool position_only = false;
+
+  void resize(std::size_t n) {
+    position_only = false;
+    detection.resize(n);
+    for (auto& column : jacobian) column.resize(n);
+    variance.resize(n);
+  }
+  std::size_t size() const { return detection.size(); }
+};
+
+// What a sensor's measurements look like: per component whether it is an
+// angle (wrapped to (-pi, pi]) and the interval it lives in. Used to wrap
+// residuals, to draw uniform false alarms and to compute the clutter density.
+struct MeasurementSpace {
+  struct Component {
+    bool is_angle = false;  // wrapped to (-pi, pi]
+    double min = 0.0;       // lower end of the support
+    double max = 0.0;       // upper end of the support
+  };
+  int dimension = 1;
+  std::array<Component, kMaxMeasurementDim> components{};
+
+  // Product of the component intervals; 1 / volume is the clutter density.
+  double volume() const {
+    double v = 1.0;
+    for (int i = 0; i < dimension; ++i) v *= components[i].max - components[i].min;
+    return v;
+  }
+};
+
+// What a sensor declares when its measurement is a plain bearing: the angle
+// from a point of the platform to the target, with additive Gaussian noise
+// whose std does not depend on the target,
+//   h(x) = atan2(y - receiver.y, x - receiver.x),  R = noise_std_rad^2.
+// The tracker then updates a component whose spread holds the receiver along
+// the rays from it (tracking/ray_bearing_update.hpp), where a linearisation
+// of the bearing fails; the conformance kit checks a declaration against
+// measure() and noise_covariance().
+struct BearingGeometry {
+  Vector2 receiver;             // the point the bearing is measured from (m)
+  double noise_std_rad = 0.0;   // > 0
+};
+
+// A sensor's linearisation at a target state and how it changes as the
+// platform moves: derivatives with respect to the platform's position (x, y)
+// of the Jacobian H, the noise covariance R and the detection probability
+// P_D. Gradient-based planners chain them through a plan (the horizon
+// planner); the reward of one step needs only the values.
+struct LinearisationAtPose {
+  MeasurementJacobian jacobian;                   // H (d x 4)
+  MeasurementMatrix noise;                        // R (d x d)
+  double detection = 1.0;                         // P_D
+  std::array<MeasurementJacobian, 2> d_jacobian;  // dH/dx, dH/dy of the platform position
+  std::array<MeasurementMatrix, 2> d_noise;       // dR/dx, dR/dy
+  std::array<double, 2> d_detection{};            // dP_D/dx, dP_D/dy
+};
 
 class SensorModel {
  public:

@@ -3,11 +3,12 @@
 // Kalman filter update with one measurement through any sensor plugin.
 
 #include "infosched/math/gaussian_mixture.hpp"
-#include "infosched/math/unscented_transform.hpp"
 #include "infosched/model/platform_pose.hpp"
 #include "infosched/sensing/sensor_model.hpp"
 
 namespace infosched {
+
+class UnscentedTransform;  // math/unscented_transform.hpp, inside the framework
 
 // The component predicted over tau_s >= 0 (weight unchanged).
 GaussianComponent predict_component(const GaussianComponent& c, double q, double tau_s);
@@ -25,5 +26,10 @@ struct UkfUpdate {
 UkfUpdate ukf_update(const GaussianComponent& prior, const MeasurementVector& z,
                      const SensorModel& sensor, const PlatformPose& pose,
                      const SensorSetting& setting, const UnscentedTransform& ut);
+// The same with the default unscented parameters (UnscentedParameters{}),
+// which the tracker uses unless configured otherwise.
+UkfUpdate ukf_update(const GaussianComponent& prior, const MeasurementVector& z,
+                     const SensorModel& sensor, const PlatformPose& pose,
+                     const SensorSetting& setting);
 
 }  // namespace infosched

@@ -17,7 +17,7 @@
 // sensor that declares a bearing geometry (SensorModel::bearing_geometry).
 
 #include "infosched/math/gaussian_mixture.hpp"
-#include "infosched/tracking/ukf_update.hpp"
+#include "infosched/sensing/ukf_update.hpp"
 
 namespace infosched {
 

@@ -20,9 +20,7 @@
 #include <memory>
 #include <type_traits>
 
-#include "infosched/conformance/reward_checks.hpp"
-#include "infosched/conformance/search_checks.hpp"
-#include "infosched/conformance/sensor_checks.hpp"
+#include "infosched/conformance/checks.hpp"
 #include "infosched/conformance/load_plugin.hpp"
 #include "infosched/reward/reward.hpp"
 #include "infosched/search/action_search.hpp"
