@@ -25,3 +25,8 @@ add_test(NAME docs.no_words_of_the_making
 # table of docs/data (or a reference's, or a config's parameter).
 add_test(NAME docs.figures_from_generated_tables
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_figures.py ${PROJECT_SOURCE_DIR})
+
+# docs/architecture.md's layer inventory names every public header and every
+# header of the application layer, and no directory that is gone.
+add_test(NAME docs.architecture_inventory
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_inventory.py ${PROJECT_SOURCE_DIR})
