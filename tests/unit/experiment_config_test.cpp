@@ -280,7 +280,7 @@ TEST(ExperimentConfig, CloseRangeAndHypothesisOptionsAreReadAndChecked) {
   EXPECT_EQ(c.tracker.ray_update.curvature_at_least, 0.2);
   EXPECT_EQ(c.tracker.ray_update.receiver_within_std, 4.0);
   EXPECT_EQ(c.tracker.ray_update.rays, 8);
-  EXPECT_EQ(c.tracker.uncontested_update, "branch");
+  EXPECT_EQ(c.tracker.uncontested_update, AssociationUpdate::kBranch);
   EXPECT_EQ(c.tracker.hypothesis_merge_distance, 0.5);
   EXPECT_EQ(c.tracker.hypothesis_merge_existence, 0.2);
   const auto rays = error_of(std::string(kGood) + "tracker:\n  ray_update: {rays: 1}\n");
@@ -293,6 +293,9 @@ TEST(ExperimentConfig, CloseRangeAndHypothesisOptionsAreReadAndChecked) {
   const auto uncontested = error_of(std::string(kGood) + "tracker:\n  uncontested_update: sometimes\n");
   EXPECT_EQ(uncontested.where().key_path, "tracker.uncontested_update");
   EXPECT_NE(uncontested.problem().find("marginal, branch"), std::string::npos) << uncontested.problem();
+  const auto tentative = error_of(std::string(kGood) + "tracker:\n  tentative_update: greedy\n");
+  EXPECT_EQ(tentative.where().key_path, "tracker.tentative_update");
+  EXPECT_NE(tentative.problem().find("marginal, branch"), std::string::npos) << tentative.problem();
   const auto distance = error_of(std::string(kGood) + "tracker:\n  hypothesis_merge_distance: -1\n");
   EXPECT_EQ(distance.where().key_path, "tracker.hypothesis_merge_distance");
   const auto existence = error_of(std::string(kGood) + "tracker:\n  hypothesis_merge_existence: 2\n");

@@ -45,7 +45,7 @@ Measurement bearing_at(int j, double t, double off = 0.0) {
 // off two of them).
 TrackerOptions options(bool timing) {
   TrackerOptions o =
-      test_support::known_targets("branch", {test_support::gaussian_track(0, 5.0, -3.0, 20.0)->density});
+      test_support::known_targets(AssociationUpdate::kBranch, {test_support::gaussian_track(0, 5.0, -3.0, 20.0)->density});
   o.process_noise_q = 0.01;
   o.gate_margin = 0.0;
   o.scan_timing.enabled = timing;
@@ -130,7 +130,7 @@ TEST(ScanTimingTracker, ATrackTakingBearingsAsMixturesKeepsItsBeam) {
   // holds the beam its updates learnt.
   const test::BearingSensor sensor(kSigma, 1.0, true);
   TrackerOptions o = options(true);
-  o.uncontested_update = "marginal";
+  o.uncontested_update = AssociationUpdate::kMarginal;
   MhtTracker tracker(o);
   feed_pulses(tracker, sensor, 0.5);
   ASSERT_EQ(tracker.hypotheses().size(), 1u);

@@ -86,7 +86,7 @@ TEST(TentativeTrack, IsSharedByEveryHypothesisAndTakesTheMeasurementWithItsProba
   const LinearPositionSensor sensor(sigma);
   TrackerOptions o = hand_case_options();
   o.existence_prune_threshold = 1e-9;  // keeps the new track, to check it
-  o.uncontested_update = "branch";      // A's two children as hypotheses
+  o.uncontested_update = AssociationUpdate::kBranch;      // A's two children as hypotheses
   GaussianComponent a;
   a.mean << 0.0, 0.0, 0.0, 0.0;
   a.covariance = StateMatrix::Identity() * sigma * sigma;
@@ -181,7 +181,7 @@ TEST(TentativeTrack, KeepsEveryMeasurementItTookForTheTakeBackHoweverSmallItsSha
 // them is lighter than its unexplained sibling, so a budget spent on the
 // clutter's combinations never keeps one: the target is not tracked. This is
 // how heavy clutter delays a track.
-std::vector<TrackEstimate> track_after_clutter(const std::string& tentative_update, int max_hypotheses) {
+std::vector<TrackEstimate> track_after_clutter(AssociationUpdate tentative_update, int max_hypotheses) {
   const LinearPositionSensor sensor(10.0);
   TrackerOptions o;
   o.birth_rate_hz = 0.01;
@@ -204,25 +204,19 @@ std::vector<TrackEstimate> track_after_clutter(const std::string& tentative_upda
 }
 
 TEST(TentativeTrack, WeakEvidenceForANewTargetOutlivesAHypothesisBudgetFilledByClutter) {
-  const auto marginal = track_after_clutter("marginal", 8);
+  const auto marginal = track_after_clutter(AssociationUpdate::kMarginal, 8);
   // Branching loses it within the same budget...
-  EXPECT_TRUE(track_after_clutter("branch", 8).empty());
+  EXPECT_TRUE(track_after_clutter(AssociationUpdate::kBranch, 8).empty());
   // ...and finds it with a budget that holds every combination (80
   // hypotheses): the reference the marginal track is held to. Its error is
   // the multi-Bernoulli approximation's (the measurements' exclusive origins
   // forgotten), small next to the posterior's 6 m standard deviation.
-  const auto full = track_after_clutter("branch", 2000);
+  const auto full = track_after_clutter(AssociationUpdate::kBranch, 2000);
   ASSERT_EQ(full.size(), 1u);
   ASSERT_EQ(marginal.size(), 1u);
   EXPECT_NEAR(marginal[0].existence, full[0].existence, 0.02);
   EXPECT_NEAR(marginal[0].mean[kX], full[0].mean[kX], 1.5);
   EXPECT_NEAR(marginal[0].mean[kY], full[0].mean[kY], 1.5);
-}
-
-TEST(TentativeTrack, TheOptionIsValidated) {
-  TrackerOptions o;
-  o.tentative_update = "greedy";
-  EXPECT_THROW(MhtTracker{o}, ParameterError);
 }
 
 }  // namespace

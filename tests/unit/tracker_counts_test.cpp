@@ -40,7 +40,7 @@ TEST(TrackerCounts, EachCountsWhatItsOptionDoes) {
   off.ray_update.enabled = false;
   EXPECT_EQ(v.counts(off).ray_updates, 0);
   off = v.config.tracker;
-  off.uncontested_update = "branch";
+  off.uncontested_update = AssociationUpdate::kBranch;
   EXPECT_EQ(v.counts(off).uncontested_mixtures, 0);
   off = v.config.tracker;
   off.scan_timing.enabled = false;

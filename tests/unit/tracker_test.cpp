@@ -91,7 +91,7 @@ TEST(MhtTracker, HypothesisProbabilitiesAndExistenceMatchAHandComputation) {
   o.max_hypotheses = 100;
   o.hypothesis_ratio = 0.0;
   o.component_prune_weight = 0.0;
-  o.tentative_update = "branch";  // the first track is tentative (TentativeTrack tests "marginal")
+  o.tentative_update = AssociationUpdate::kBranch;  // the first track is tentative (TentativeTrack tests "marginal")
   MhtTracker tracker(o);
   Measurement m1;
   m1.value = MeasurementVector::Zero(2);

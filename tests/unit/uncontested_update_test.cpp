@@ -61,8 +61,8 @@ TEST(UncontestedUpdate, OneHypothesisHoldsWhatTheTwoBranchesHeld) {
   const double volume = sensor.measurement_space(PlatformPose{}, SensorSetting{}).volume();
   const double s = 400.0 + 1.0 + 1.0 / 3.0 + 100.0;  // predicted over 1 s (unit velocity variance, q = 1) plus R
   const double d = std::sqrt(2.0 * s * std::log(0.5 * volume / (false_alarms * 2.0 * M_PI * s)));
-  MhtTracker branching(known_targets("branch", {target_at(0.0, 0.0)}));
-  MhtTracker marginal(known_targets("marginal", {target_at(0.0, 0.0)}));
+  MhtTracker branching(known_targets(AssociationUpdate::kBranch, {target_at(0.0, 0.0)}));
+  MhtTracker marginal(known_targets(AssociationUpdate::kMarginal, {target_at(0.0, 0.0)}));
   for (MhtTracker* t : {&branching, &marginal}) t->update(position_at(1.0, d, 0.0), sensor, false_alarms);
   ASSERT_EQ(branching.hypotheses().size(), 2u);
   const double p_track = std::exp(branching.hypotheses()[0].log_weight);
@@ -89,7 +89,7 @@ TEST(UncontestedUpdate, OneHypothesisHoldsWhatTheTwoBranchesHeld) {
 
 TEST(UncontestedUpdate, AMeasurementTwoTracksMayHaveProducedStillBranches) {
   const LinearPositionSensor sensor(10.0);
-  MhtTracker marginal(known_targets("marginal", {target_at(-15.0, 0.0), target_at(15.0, 0.0)}));
+  MhtTracker marginal(known_targets(AssociationUpdate::kMarginal, {target_at(-15.0, 0.0), target_at(15.0, 0.0)}));
   marginal.update(position_at(1.0, 0.0, 0.0), sensor, 0.2);
   // The first track took it, the second did, or neither.
   EXPECT_EQ(marginal.hypotheses().size(), 3u);
@@ -100,7 +100,7 @@ TEST(UncontestedUpdate, ABranchingBirthKeepsTheHypothesesApart) {
   // With no false alarms an unexplained measurement is a confirmed new
   // target, held only by its own branch: the two cannot be one hypothesis.
   const LinearPositionSensor sensor(10.0);
-  TrackerOptions o = known_targets("marginal", {target_at(0.0, 0.0)});
+  TrackerOptions o = known_targets(AssociationUpdate::kMarginal, {target_at(0.0, 0.0)});
   o.birth_rate_hz = 0.01;
   MhtTracker tracker(o);
   tracker.update(position_at(1.0, 45.0, 0.0), sensor, 0.0);

@@ -41,8 +41,8 @@ TrackerOptions validated(TrackerOptions options) {
 MhtTracker::MhtTracker(TrackerOptions options)
     : options_(validated(std::move(options))),
       ut_(options_.unscented),
-      marginal_tentative_(options_.tentative_update == "marginal"),
-      marginal_uncontested_(options_.uncontested_update == "marginal"),
+      marginal_tentative_(options_.tentative_update == AssociationUpdate::kMarginal),
+      marginal_uncontested_(options_.uncontested_update == AssociationUpdate::kMarginal),
       undetected_(options_.undetected, options_.target_lifetime_s),
       report_(options_.existence_report_threshold) {
   Hypothesis start{0.0, {}};

@@ -12,6 +12,14 @@ template <typename T, typename Field>
 Key key(std::string section, Parameter<T> parameter, Field field) {
   return bind_option<TrackerOptions>(std::move(section), std::move(parameter), field);
 }
+template <typename Enum, typename Field>
+Key key(std::string section, Parameter<std::string> parameter, Field field,
+        std::vector<std::pair<std::string, Enum>> names) {
+  return bind_enum_option<TrackerOptions>(std::move(section), std::move(parameter), field, std::move(names));
+}
+
+const std::vector<std::pair<std::string, AssociationUpdate>> kAssociationUpdates = {
+    {"marginal", AssociationUpdate::kMarginal}, {"branch", AssociationUpdate::kBranch}};
 
 std::vector<Key> declare() {
   return {
@@ -74,17 +82,15 @@ std::vector<Key> declare() {
           Parameter<std::string>("tentative_update",
                                  "how a measurement updates tracks whose existence has never reached "
                                  "existence_report_threshold: marginal (one Bernoulli per track absorbs the chance the "
-                                 "measurement came from it; no hypotheses) or branch (a hypothesis per association)")
-              .one_of({"marginal", "branch"}),
-          [](auto& o) -> auto& { return o.tentative_update; }),
+                                 "measurement came from it; no hypotheses) or branch (a hypothesis per association)"),
+          [](auto& o) -> auto& { return o.tentative_update; }, kAssociationUpdates),
       key("",
           Parameter<std::string>("uncontested_update",
                                  "how a confirmed track takes a measurement no other confirmed track of its hypothesis "
                                  "may have produced: marginal (the track becomes the mixture of its update and itself, "
                                  "weighted by the probability it produced it; no hypotheses) or branch (a hypothesis "
-                                 "each)")
-              .one_of({"marginal", "branch"}),
-          [](auto& o) -> auto& { return o.uncontested_update; }),
+                                 "each)"),
+          [](auto& o) -> auto& { return o.uncontested_update; }, kAssociationUpdates),
       key("",
           Real("existence_prune_threshold", "", "remove tracks whose existence falls below this")
               .greater_than(0.0)

@@ -10,7 +10,7 @@
 
 namespace infosched::test_support {
 
-inline TrackerOptions known_targets(const std::string& uncontested, std::vector<GaussianMixture> targets) {
+inline TrackerOptions known_targets(AssociationUpdate uncontested, std::vector<GaussianMixture> targets) {
   TrackerOptions o;
   o.birth_rate_hz = 0.0;
   o.pulse_rate_hz = 0.5;

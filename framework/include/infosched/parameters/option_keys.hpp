@@ -57,6 +57,33 @@ OptionKey<Options> bind_option(std::string section, Parameter<T> parameter, Fiel
   return key;
 }
 
+// A key bound to a field of enum type, spelled in the config as one of
+// `names` (which become the declaration's allowed values, in that order).
+template <typename Options, typename Enum, typename Field>
+OptionKey<Options> bind_enum_option(std::string section, Parameter<std::string> parameter, Field field,
+                                    std::vector<std::pair<std::string, Enum>> names) {
+  std::vector<std::string> spelled;
+  for (const auto& [name, value] : names) spelled.push_back(name);
+  parameter.one_of(spelled);
+  const auto name_of = [names](Enum value) {
+    for (const auto& [name, v] : names) {
+      if (v == value) return name;
+    }
+    return std::string("?");
+  };
+  const Options defaults{};
+  parameter.defaults_to(name_of(field(defaults)));
+  OptionKey<Options> key{std::move(section), parameter.spec(), {}, {}, {}};
+  key.get = [field, name_of](const Options& o) { return ParameterValue(name_of(field(o))); };
+  key.set = [field, names](Options& o, const ParameterValue& v) {
+    const std::string& given = std::get<std::string>(v);
+    for (const auto& [name, value] : names) {
+      if (name == given) field(o) = value;
+    }
+  };
+  return key;
+}
+
 // The keys a declare function returns, built once on first use (one list
 // per declare function): `return declared_once<&declare>();`.
 template <auto declare>

@@ -16,6 +16,11 @@
 
 namespace infosched {
 
+// How an association is taken: as a mixture within the hypothesis (the
+// marginal over whether the track produced the measurement) or as a
+// hypothesis of its own.
+enum class AssociationUpdate { kMarginal, kBranch };
+
 struct TrackerOptions {
   double process_noise_q = 1.0;  // q of the CV model (m^2/s^3)
   BirthOptions birth;            // range parameterisation of new targets
@@ -35,20 +40,20 @@ struct TrackerOptions {
   // Tracks with an existence probability at least this are reported. A track
   // whose existence has never reached it is tentative.
   double existence_report_threshold = 0.5;
-  // How a measurement updates tentative tracks. "marginal": they are one
+  // How a measurement updates tentative tracks. kMarginal: they are one
   // multi-Bernoulli every hypothesis shares, each track taking a measurement
   // with its probability over all hypotheses (no hypothesis per tentative
   // association, as in the track-oriented multi-Bernoulli filter), so false
-  // alarms' tracks do not fill the hypothesis budget. "branch": a hypothesis
+  // alarms' tracks do not fill the hypothesis budget. kBranch: a hypothesis
   // per association, as for confirmed tracks.
-  std::string tentative_update = "marginal";
+  AssociationUpdate tentative_update = AssociationUpdate::kMarginal;
   // How a confirmed track takes a measurement that no other confirmed track
   // of its hypothesis may have produced (and that cannot start a confirmed
-  // track). "marginal": the hypothesis does not branch; the track becomes the
+  // track). kMarginal: the hypothesis does not branch; the track becomes the
   // mixture of its update and itself, weighted by the probability that it
-  // produced the measurement (exact for the hypothesis). "branch": a
+  // produced the measurement (exact for the hypothesis). kBranch: a
   // hypothesis each, the track updated in one and not in the other.
-  std::string uncontested_update = "marginal";
+  AssociationUpdate uncontested_update = AssociationUpdate::kMarginal;
   // Tracks whose existence falls below this are removed.
   double existence_prune_threshold = 1e-3;
   int max_hypotheses = 10;          // K
