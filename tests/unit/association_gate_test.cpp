@@ -67,18 +67,18 @@ TEST(AssociationGate, TheTrackerKeepsTheSameHypothesesWithFewerUpdates) {
   const std::array<StateVector, 2> targets = {StateVector(1500, 3, 2500, -2), StateVector(-1800, -4, 1200, 5)};
   const std::array<Vector2, 2> receivers = {Vector2(0, 0), Vector2(600, -900)};
   TrackerOptions options;
-  options.birth_rate_hz = 0.0;
-  options.max_hypotheses = 30;
+  options.model.birth_rate_hz = 0.0;
+  options.budgets.max_hypotheses = 30;
   for (const auto& x : targets) {
     GaussianComponent c;
     c.weight = 1.0;
     c.mean = x + StateVector(30, 0, -20, 0);
     c.covariance = StateMatrix::Identity() * 25.0;
     c.covariance(kX, kX) = c.covariance(kY, kY) = 900.0;
-    options.initial_tracks.push_back(GaussianMixture({c}));
+    options.model.initial_tracks.push_back(GaussianMixture({c}));
   }
   TrackerOptions ungated_options = options;
-  ungated_options.gate_margin = 0.0;
+  ungated_options.association.gate_margin = 0.0;
   MhtTracker gated(options), ungated(ungated_options);
   RandomGenerator rng(17);
   std::uniform_real_distribution<double> uniform(-kPi, kPi);

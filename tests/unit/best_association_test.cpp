@@ -25,8 +25,8 @@ BestAssociation update(MhtTracker& tracker, double t, double x, double y, double
 
 TEST(AssociationProbe, NamesTheTrackThatTookTheMeasurementOrTheOneItStarted) {
   TrackerOptions o;
-  o.birth_rate_hz = 1.0;
-  o.max_hypotheses = 50;
+  o.model.birth_rate_hz = 1.0;
+  o.budgets.max_hypotheses = 50;
   MhtTracker tracker(o);
   // No false alarms: the first measurement starts a track.
   const BestAssociation first = update(tracker, 0.0, 0.0, 0.0, 0.0);
@@ -55,7 +55,7 @@ TEST(AssociationProbe, NamesTheTrackThatTookTheMeasurementOrTheOneItStarted) {
   // prune threshold, so it starts none.
   MhtTracker cluttered([] {
     TrackerOptions c;
-    c.birth_rate_hz = 1e-6;
+    c.model.birth_rate_hz = 1e-6;
     return c;
   }());
   const BestAssociation clutter = update(cluttered, 0.0, 0.0, 0.0, 10.0);

@@ -134,11 +134,11 @@ TEST(FixedRateArrival, SimultaneousSamplesAreEachMeasuredInAFixedOrder) {
 
 TEST(InitialTracks, StartTheTrackerWithoutBirth) {
   TrackerOptions o;
-  o.birth_rate_hz = 0.0;
+  o.model.birth_rate_hz = 0.0;
   GaussianComponent c;
   c.mean << 100, 0, 200, 0;
   c.covariance = StateMatrix::Identity() * 400.0;
-  o.initial_tracks.push_back(GaussianMixture({c}));
+  o.model.initial_tracks.push_back(GaussianMixture({c}));
   MhtTracker tracker(o);
   ASSERT_EQ(tracker.estimates(0.0).size(), 1u);
   const conformance::LinearPositionSensor sensor(10.0);

@@ -137,8 +137,8 @@ TEST(MhtTracker, ARefusedComponentUpdateIsCountedAndTheOthersStillUpdate) {
   away.mean << 1000.0, 0.0, 0.0, 0.0;
   at_receiver.covariance = away.covariance = StateMatrix::Identity() * 100.0;
   TrackerOptions o;
-  o.birth_rate_hz = 0.0;
-  o.initial_tracks = {GaussianMixture({at_receiver, away})};
+  o.model.birth_rate_hz = 0.0;
+  o.model.initial_tracks = {GaussianMixture({at_receiver, away})};
   MhtTracker tracker(o);
   Measurement m;
   m.value = MeasurementVector::Constant(1, 0.001);

@@ -280,9 +280,9 @@ TEST(ExperimentConfig, CloseRangeAndHypothesisOptionsAreReadAndChecked) {
   EXPECT_EQ(c.tracker.ray_update.curvature_at_least, 0.2);
   EXPECT_EQ(c.tracker.ray_update.receiver_within_std, 4.0);
   EXPECT_EQ(c.tracker.ray_update.rays, 8);
-  EXPECT_EQ(c.tracker.uncontested_update, AssociationUpdate::kBranch);
-  EXPECT_EQ(c.tracker.hypothesis_merge_distance, 0.5);
-  EXPECT_EQ(c.tracker.hypothesis_merge_existence, 0.2);
+  EXPECT_EQ(c.tracker.association.uncontested, AssociationUpdate::kBranch);
+  EXPECT_EQ(c.tracker.merge.hypothesis_distance, 0.5);
+  EXPECT_EQ(c.tracker.merge.hypothesis_existence, 0.2);
   const auto rays = error_of(std::string(kGood) + "tracker:\n  ray_update: {rays: 1}\n");
   EXPECT_EQ(rays.where().key_path, "tracker.ray_update.rays");
   EXPECT_NE(rays.problem().find("[2, 200]"), std::string::npos) << rays.problem();

@@ -112,14 +112,14 @@ TEST(PositionBound, EqualsTheKalmanCovarianceFromTheBirthDensityForALinearSensor
   std::vector<PulseRecord> pulses;
   for (double time = 0.5; time < 10; time += 1.5) pulses.push_back({time, 0, 0, 0, {}, {}, true});
   TrackerOptions tracker;
-  tracker.birth.velocity_std_mps = 30;
+  tracker.model.birth.velocity_std_mps = 30;
   const std::vector<double> times{0.0, 3.0, 6.2, 9.9};
   const auto bound = position_bound_mse(s, truth, pulses, times, tracker);
   EXPECT_TRUE(std::isnan(bound[0][0]));  // before the first pulse
   // The recursion starts at the first pulse from the birth density's covariance.
   MeasurementVector z0(2);
   z0 << truth.targets()[0].state(0.5)[kX], truth.targets()[0].state(0.5)[kY];
-  const StateMatrix p0 = sensor->birth_density(z0, {}, {}, tracker.birth).covariance();
+  const StateMatrix p0 = sensor->birth_density(z0, {}, {}, tracker.model.birth).covariance();
   const std::vector<PulseRecord> after_first(pulses.begin() + 1, pulses.end());
   const std::vector<double> later(times.begin() + 1, times.end());
   std::vector<std::vector<double>> later_bound(bound.begin() + 1, bound.end());
@@ -141,21 +141,21 @@ TEST(PositionBound, StartsFromTheTrackersInitialTrackInAUnitScaleScenario) {
   StateMatrix p0 = StateMatrix::Zero();
   p0.diagonal() << 0.01, 1e-4, 0.02, 1e-4;
   TrackerOptions tracker;
-  tracker.birth_rate_hz = 0.0;
-  tracker.initial_tracks.push_back(gaussian_track(x0 + StateVector(0.05, 0.0, -0.05, 0.0), p0));
+  tracker.model.birth_rate_hz = 0.0;
+  tracker.model.initial_tracks.push_back(gaussian_track(x0 + StateVector(0.05, 0.0, -0.05, 0.0), p0));
   const std::vector<double> times{0.0, 0.5, 2.0, 5.05, 9.5};
   const auto bound = position_bound_mse(s, truth, pulses, times, tracker);
   EXPECT_NEAR(bound[0][0], 0.03, 1e-12);  // the prior itself at t = 0
   expect_recursion(s, truth, pulses, times, bound, CovarianceRecursion(p0, 0.0, 1e-4), pd, 1e-9);
   EXPECT_LT(bound.back()[0], 2 * 0.05 * 0.05 / pd);  // ten pulses: below what one pulse gives
 
-  tracker.birth.min_range_m = 5.0;
-  tracker.birth.max_range_m = 50000.0;
-  tracker.birth.velocity_std_mps = 1.0;
+  tracker.model.birth.min_range_m = 5.0;
+  tracker.model.birth.max_range_m = 50000.0;
+  tracker.model.birth.velocity_std_mps = 1.0;
   EXPECT_EQ(position_bound_mse(s, truth, pulses, times, tracker), bound);
 
   // Birth off and no initial track: the tracker can never start the target.
-  tracker.initial_tracks.clear();
+  tracker.model.initial_tracks.clear();
   for (const auto& row : position_bound_mse(s, truth, pulses, times, tracker)) EXPECT_TRUE(std::isnan(row[0]));
 }
 
@@ -170,10 +170,10 @@ TEST(PositionBound, MatchesInitialTracksToTheNearestTargetsOneToOne) {
   const Truth truth(s, 1, 0);
   TrackerOptions tracker;
   const StateMatrix p = StateMatrix::Identity() * 100.0;
-  tracker.initial_tracks.push_back(gaussian_track(StateVector(1990, 0, 5, 0), p));
-  tracker.initial_tracks.push_back(gaussian_track(StateVector(20, 0, 0, 0), p));
-  tracker.initial_tracks.push_back(gaussian_track(StateVector(30, 0, 0, 0), p));  // second nearest to T0
-  tracker.initial_tracks.push_back(gaussian_track(StateVector(-9000, 0, 0, 0), p));  // left over: none
+  tracker.model.initial_tracks.push_back(gaussian_track(StateVector(1990, 0, 5, 0), p));
+  tracker.model.initial_tracks.push_back(gaussian_track(StateVector(20, 0, 0, 0), p));
+  tracker.model.initial_tracks.push_back(gaussian_track(StateVector(30, 0, 0, 0), p));  // second nearest to T0
+  tracker.model.initial_tracks.push_back(gaussian_track(StateVector(-9000, 0, 0, 0), p));  // left over: none
   const std::vector<int> matched = match_initial_tracks(truth, tracker);
   EXPECT_EQ(matched, (std::vector<int>{2, 0, 1, -1}));
 }
@@ -193,7 +193,7 @@ std::vector<PulseRecord> zigzag_observer_pulses() {
 // A tracker whose one initial track is N(x0, p0).
 TrackerOptions tracker_starting_at(const StateVector& x0, const StateMatrix& p0) {
   TrackerOptions tracker;
-  tracker.initial_tracks.push_back(gaussian_track(x0, p0));
+  tracker.model.initial_tracks.push_back(gaussian_track(x0, p0));
   return tracker;
 }
 

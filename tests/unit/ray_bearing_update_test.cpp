@@ -243,8 +243,8 @@ TEST(RayBearingUpdate, TheTrackerUsesItWhereAComponentHoldsADeclaredReceiver) {
   const double sigma = deg_to_rad(1.0);
   const auto run = [&](bool declares, bool enabled, Vector2 receiver) {
     TrackerOptions o;
-    o.birth_rate_hz = 0.0;
-    o.initial_tracks = {GaussianMixture({c})};
+    o.model.birth_rate_hz = 0.0;
+    o.model.initial_tracks = {GaussianMixture({c})};
     o.ray_update.enabled = enabled;
     MhtTracker tracker(o);
     Measurement m;
@@ -297,8 +297,8 @@ TEST(RayBearingUpdate, TheTrackersDefaultUpdateIsTheIntegratedPosteriorWhereTheB
     double worst = 0.0;
     for (const Case& k : cases) {
       TrackerOptions o = base;
-      o.birth_rate_hz = 0.0;
-      o.initial_tracks = {GaussianMixture({c})};
+      o.model.birth_rate_hz = 0.0;
+      o.model.initial_tracks = {GaussianMixture({c})};
       MhtTracker tracker(o);
       Measurement m;
       m.pose.position = k.receiver;
@@ -342,8 +342,8 @@ TEST(RayBearingUpdate, ItsReachFollowsTheBearingsNoise) {
   c.covariance(kX, kX) = c.covariance(kY, kY) = 4.4 * 4.4;
   const auto ray_updates = [&](double sigma_deg) {
     TrackerOptions options;
-    options.birth_rate_hz = 0.0;
-    options.initial_tracks = {GaussianMixture({c})};
+    options.model.birth_rate_hz = 0.0;
+    options.model.initial_tracks = {GaussianMixture({c})};
     MhtTracker tracker(options);
     Measurement m;
     m.pose.position = Vector2(-7.0 * 4.4, 0.0);

@@ -46,8 +46,8 @@ Measurement bearing_at(int j, double t, double off = 0.0) {
 TrackerOptions options(bool timing) {
   TrackerOptions o =
       test_support::known_targets(AssociationUpdate::kBranch, {test_support::gaussian_track(0, 5.0, -3.0, 20.0)->density});
-  o.process_noise_q = 0.01;
-  o.gate_margin = 0.0;
+  o.model.process_noise_q = 0.01;
+  o.association.gate_margin = 0.0;
   o.scan_timing.enabled = timing;
   return o;
 }
@@ -130,7 +130,7 @@ TEST(ScanTimingTracker, ATrackTakingBearingsAsMixturesKeepsItsBeam) {
   // holds the beam its updates learnt.
   const test::BearingSensor sensor(kSigma, 1.0, true);
   TrackerOptions o = options(true);
-  o.uncontested_update = AssociationUpdate::kMarginal;
+  o.association.uncontested = AssociationUpdate::kMarginal;
   MhtTracker tracker(o);
   feed_pulses(tracker, sensor, 0.5);
   ASSERT_EQ(tracker.hypotheses().size(), 1u);
@@ -146,7 +146,7 @@ TEST(ScanTimingTracker, ATrackStartedByABearingKeepsItForTheTakeBackOrElseForIts
       std::filesystem::path(INFOSCHED_BUILTIN_PLUGIN_DIR) / "infosched_sensor_aoa.so", "aoa");
   for (const bool take_back : {true, false}) {
     TrackerOptions o;  // birth on, no initial tracks
-    o.pulse_rate_hz = 1.0 / kPeriod;
+    o.model.pulse_rate_hz = 1.0 / kPeriod;
     o.scan_timing.take_back = take_back;
     MhtTracker tracker(o);
     tracker.update(bearing_at(0, 0.3), *sensor, 0.5);
@@ -165,7 +165,7 @@ TEST(ScanTimingTracker, NoTimingAtAFixedRateReceiverNorForASensorDeclaringNoBear
   const test::BearingSensor declared(kSigma, 1.0, true), undeclared(kSigma, 1.0, false);
   // Fixed-rate receivers: their sampling times say nothing of the beam.
   TrackerOptions fixed = options(true);
-  fixed.receiver_pulse_rate_hz = {{1.0}, {1.0}, {1.0}};
+  fixed.model.receiver_pulse_rate_hz = {{1.0}, {1.0}, {1.0}};
   MhtTracker sampled(fixed);
   feed_pulses(sampled, declared);
   EXPECT_FALSE(sampled.hypotheses()[0].tracks[0]->beam.locked());

@@ -370,7 +370,7 @@ TEST(SensorDefaults, ASensorThatInitiatesTracksMustWriteABirthDensity) {
 
 TEST(SensorDefaults, TheTrackerStartsNoTrackFromASensorThatDoesNotInitiateThem) {
   TrackerOptions options;
-  options.birth_rate_hz = 0.01;
+  options.model.birth_rate_hz = 0.01;
   const RangeRateWithBirth doppler;  // even one that would return a density
   const MinimalBearing bearing;
   const auto feed = [&](const SensorModel& sensor, MhtTracker& tracker) {

@@ -50,8 +50,8 @@ std::vector<Measurement> pulses(int scans) {
 TrackEstimate estimate_after(const SensorModel& sensor, bool take_back, double false_alarm_off,
                              std::int64_t* taken_back = nullptr) {
   TrackerOptions o;  // births on
-  o.pulse_rate_hz = 1.0 / kPeriod;
-  o.process_noise_q = 0.01;
+  o.model.pulse_rate_hz = 1.0 / kPeriod;
+  o.model.process_noise_q = 0.01;
   o.scan_timing.take_back = take_back;
   MhtTracker tracker(o);
   if (false_alarm_off != 0.0) tracker.update(bearing_at(0, 0.02, false_alarm_off), sensor, 0.5);

@@ -1,4 +1,4 @@
-// Tentative tracks (TrackerOptions::tentative_update "marginal"): a track
+// Tentative tracks (TrackerOptions::association.tentative "marginal"): a track
 // whose existence has never reached the report threshold absorbs a
 // measurement as one Bernoulli instead of branching a hypothesis. Against a
 // hand computation, and on a hand case of the failure it exists for: weak
@@ -26,10 +26,10 @@ constexpr double kSigma = 10.0, kBeta = 0.01, kLambda = 0.2, kPulseRate = 0.5;
 
 TrackerOptions hand_case_options() {
   TrackerOptions o;
-  o.birth_rate_hz = kBeta;
-  o.pulse_rate_hz = kPulseRate;
-  o.component_prune_weight = 0.0;
-  o.component_merge_distance = 0.0;
+  o.model.birth_rate_hz = kBeta;
+  o.model.pulse_rate_hz = kPulseRate;
+  o.budgets.component_prune_weight = 0.0;
+  o.merge.component_distance = 0.0;
   return o;
 }
 
@@ -41,7 +41,7 @@ TEST(TentativeTrack, AbsorbsAMeasurementAsOneBernoulliAsComputedByHand) {
   const double sigma = kSigma, beta = kBeta, lambda = kLambda, pulse_rate = kPulseRate;
   const LinearPositionSensor sensor(sigma);
   TrackerOptions o = hand_case_options();
-  o.hypothesis_ratio = 0.0;
+  o.budgets.hypothesis_ratio = 0.0;
   MhtTracker tracker(o);
   tracker.update(position_at(0.0, 0.0, 0.0), sensor, lambda);
   const double r1 = beta / (beta + lambda);
@@ -85,12 +85,12 @@ TEST(TentativeTrack, IsSharedByEveryHypothesisAndTakesTheMeasurementWithItsProba
   const double sigma = kSigma, beta = kBeta, lambda = kLambda, pulse_rate = kPulseRate;
   const LinearPositionSensor sensor(sigma);
   TrackerOptions o = hand_case_options();
-  o.existence_prune_threshold = 1e-9;  // keeps the new track, to check it
-  o.uncontested_update = AssociationUpdate::kBranch;      // A's two children as hypotheses
+  o.budgets.existence_prune_threshold = 1e-9;  // keeps the new track, to check it
+  o.association.uncontested = AssociationUpdate::kBranch;      // A's two children as hypotheses
   GaussianComponent a;
   a.mean << 0.0, 0.0, 0.0, 0.0;
   a.covariance = StateMatrix::Identity() * sigma * sigma;
-  o.initial_tracks = {GaussianMixture({a})};
+  o.model.initial_tracks = {GaussianMixture({a})};
   MhtTracker tracker(o);
   tracker.update(position_at(0.0, 120.0, 0.0), sensor, lambda);
   ASSERT_EQ(tracker.hypotheses().size(), 1u);
@@ -129,10 +129,10 @@ TEST(TentativeTrack, AMeasurementIsItsLastUpdateOnlyIfItMoreLikelyCameFromItThan
   bool saw_likely = false, saw_unlikely = false;
   for (double d = 0.0; d <= 600.0; d += 20.0) {
     TrackerOptions o = hand_case_options();
-    o.pulse_rate_hz = 0.01;
-    o.target_lifetime_s = 1e6;
+    o.model.pulse_rate_hz = 0.01;
+    o.model.target_lifetime_s = 1e6;
     o.existence_report_threshold = 0.99;
-    o.existence_prune_threshold = 1e-6;
+    o.budgets.existence_prune_threshold = 1e-6;
     MhtTracker tracker(o);
     tracker.update(position_at(0.0, 0.0, 0.0), sensor, kLambda);
     const double r1 = tracker.hypotheses()[0].tracks[0]->existence;
@@ -184,10 +184,10 @@ TEST(TentativeTrack, KeepsEveryMeasurementItTookForTheTakeBackHoweverSmallItsSha
 std::vector<TrackEstimate> track_after_clutter(AssociationUpdate tentative_update, int max_hypotheses) {
   const LinearPositionSensor sensor(10.0);
   TrackerOptions o;
-  o.birth_rate_hz = 0.01;
-  o.pulse_rate_hz = 0.5;
-  o.max_hypotheses = max_hypotheses;
-  o.tentative_update = tentative_update;
+  o.model.birth_rate_hz = 0.01;
+  o.model.pulse_rate_hz = 0.5;
+  o.budgets.max_hypotheses = max_hypotheses;
+  o.association.tentative = tentative_update;
   MhtTracker tracker(o);
   const double lambda = 1.0;
   // r pulse_rate N(d; 0, 2 sigma^2) = 0.8 (beta + lambda) / V at d = 55.1 m.

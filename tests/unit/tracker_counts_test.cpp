@@ -40,7 +40,7 @@ TEST(TrackerCounts, EachCountsWhatItsOptionDoes) {
   off.ray_update.enabled = false;
   EXPECT_EQ(v.counts(off).ray_updates, 0);
   off = v.config.tracker;
-  off.uncontested_update = AssociationUpdate::kBranch;
+  off.association.uncontested = AssociationUpdate::kBranch;
   EXPECT_EQ(v.counts(off).uncontested_mixtures, 0);
   off = v.config.tracker;
   off.scan_timing.enabled = false;
@@ -55,7 +55,7 @@ TEST(TrackerCounts, EachCountsWhatItsOptionDoes) {
   ASSERT_EQ(b.policies.at(1).name, "scheduled");
   EXPECT_GT(b.counts(b.config.tracker).merged_hypotheses, 0);
   off = b.config.tracker;
-  off.hypothesis_merge_distance = 0.0;
+  off.merge.hypothesis_distance = 0.0;
   EXPECT_EQ(b.counts(off).merged_hypotheses, 0);
 }
 

@@ -86,12 +86,12 @@ TEST(MhtTracker, HypothesisProbabilitiesAndExistenceMatchAHandComputation) {
   const double sigma = 10.0, beta = 0.01, lambda = 0.2, pulse_rate = 0.5;
   const LinearPositionSensor sensor(sigma);
   TrackerOptions o;
-  o.birth_rate_hz = beta;
-  o.pulse_rate_hz = pulse_rate;
-  o.max_hypotheses = 100;
-  o.hypothesis_ratio = 0.0;
-  o.component_prune_weight = 0.0;
-  o.tentative_update = AssociationUpdate::kBranch;  // the first track is tentative (TentativeTrack tests "marginal")
+  o.model.birth_rate_hz = beta;
+  o.model.pulse_rate_hz = pulse_rate;
+  o.budgets.max_hypotheses = 100;
+  o.budgets.hypothesis_ratio = 0.0;
+  o.budgets.component_prune_weight = 0.0;
+  o.association.tentative = AssociationUpdate::kBranch;  // the first track is tentative (TentativeTrack tests "marginal")
   MhtTracker tracker(o);
   Measurement m1;
   m1.value = MeasurementVector::Zero(2);
@@ -132,8 +132,12 @@ TEST(MhtTracker, ASilentIntervalLowersExistenceAndWeighsHypotheses) {
   // silent until t = 4: its existence follows silent_interval.
   const LinearPositionSensor sensor(10.0);
   // The hypothesis ratio drops the far measurement's association to the track.
-  const TrackerOptions o{.birth_rate_hz = 1.0, .pulse_rate_hz = 0.5, .target_lifetime_s = 20.0,
-                         .hypothesis_ratio = 1e-6, .death_after_s = 100.0};
+  TrackerOptions o;
+  o.model.birth_rate_hz = 1.0;
+  o.model.pulse_rate_hz = 0.5;
+  o.model.target_lifetime_s = 20.0;
+  o.budgets.hypothesis_ratio = 1e-6;
+  o.budgets.death_after_s = 100.0;
   MhtTracker tracker(o);
   Measurement m;
   m.value = MeasurementVector::Zero(2);
@@ -159,7 +163,10 @@ TEST(MhtTracker, AReportedCovarianceCountsTheAssociationUncertainty) {
   // squared error over both, sum_h w_h (P_h + d_h d_h') / sum_h w_h with
   // w_h = P(h) e_h and d_h the offset of hypothesis h's mean.
   const LinearPositionSensor sensor(10.0);
-  const TrackerOptions o{.birth_rate_hz = 0.3, .max_hypotheses = 10, .hypothesis_ratio = 0.0};
+  TrackerOptions o;
+  o.model.birth_rate_hz = 0.3;
+  o.budgets.max_hypotheses = 10;
+  o.budgets.hypothesis_ratio = 0.0;
   MhtTracker tracker(o);
   Measurement m;
   m.value = MeasurementVector::Zero(2);
@@ -168,7 +175,7 @@ TEST(MhtTracker, AReportedCovarianceCountsTheAssociationUncertainty) {
   // target or false alarm does: r pulse_rate N(d; 0, 2 sigma^2) = (beta + lambda) / V.
   const double volume = sensor.measurement_space(PlatformPose{}, SensorSetting{}).volume();
   const double r = 0.3 / 0.31, variance = 2.0 * 100.0;
-  const double d = std::sqrt(-2.0 * variance * std::log(0.31 / volume * 2.0 * kPi * variance / (r * o.pulse_rate_hz)));
+  const double d = std::sqrt(-2.0 * variance * std::log(0.31 / volume * 2.0 * kPi * variance / (r * o.model.pulse_rate_hz)));
   m.value << d, 0.0;
   tracker.update(m, sensor, 0.01);
   ASSERT_EQ(tracker.hypotheses().size(), 2u);
@@ -201,8 +208,8 @@ TEST(MhtTracker, AReportedCovarianceCountsTheAssociationUncertainty) {
 TEST(MhtTracker, KeepsTheBestKAndDropsUnlikelyHypotheses) {
   const LinearPositionSensor sensor(10.0);
   TrackerOptions o;
-  o.max_hypotheses = 3;
-  o.hypothesis_ratio = 0.05;
+  o.budgets.max_hypotheses = 3;
+  o.budgets.hypothesis_ratio = 0.05;
   MhtTracker tracker(o);
   Measurement m;
   m.value = MeasurementVector::Zero(2);
@@ -222,7 +229,7 @@ TEST(MhtTracker, KeepsTheBestKAndDropsUnlikelyHypotheses) {
 TEST(MhtTracker, TracksDieWhenUnobserved) {
   const LinearPositionSensor sensor(10.0);
   TrackerOptions o;
-  o.death_after_s = 5.0;
+  o.budgets.death_after_s = 5.0;
   MhtTracker tracker(o);
   Measurement m;
   m.value = MeasurementVector::Zero(2);
@@ -242,18 +249,18 @@ TEST(TrackerOptions, ExistenceAndBeliefSettingsAreValidated) {
     return o.validate();
   };
   EXPECT_EQ(problem([](TrackerOptions&) {}), "");
-  EXPECT_NE(problem([](TrackerOptions& o) { o.target_lifetime_s = 0.0; }).find("target_lifetime_s"), std::string::npos);
-  EXPECT_NE(problem([](TrackerOptions& o) { o.existence_prune_threshold = 0.0; }).find("existence_prune_threshold"),
+  EXPECT_NE(problem([](TrackerOptions& o) { o.model.target_lifetime_s = 0.0; }).find("target_lifetime_s"), std::string::npos);
+  EXPECT_NE(problem([](TrackerOptions& o) { o.budgets.existence_prune_threshold = 0.0; }).find("existence_prune_threshold"),
             std::string::npos);
   EXPECT_NE(problem([](TrackerOptions& o) { o.existence_report_threshold = 1e-4; }).find("existence_report_threshold"),
             std::string::npos);
-  EXPECT_NE(problem([](TrackerOptions& o) { o.belief_max_components = 0; }).find("belief.max_components"),
+  EXPECT_NE(problem([](TrackerOptions& o) { o.belief.max_components = 0; }).find("belief.max_components"),
             std::string::npos);
-  EXPECT_NE(problem([](TrackerOptions& o) { o.receiver_pulse_rate_hz = {{0.5, -1.0}}; }).find("receiver_pulse_rate_hz"),
+  EXPECT_NE(problem([](TrackerOptions& o) { o.model.receiver_pulse_rate_hz = {{0.5, -1.0}}; }).find("receiver_pulse_rate_hz"),
             std::string::npos);
   EXPECT_THROW(MhtTracker([] {
                  TrackerOptions o;
-                 o.belief_min_existence = 1.0;
+                 o.belief.min_existence = 1.0;
                  return o;
                }()),
                ParameterError);
@@ -263,8 +270,8 @@ TEST(TrackerOptions, ExistenceAndBeliefSettingsAreValidated) {
 // one (a far measurement with 0.2 false alarms/s and birth 0.05/s: existence 0.2).
 BeliefView confirmed_and_tentative(TrackerOptions o) {
   const LinearPositionSensor sensor(10.0);
-  o.birth_rate_hz = 0.05;
-  o.hypothesis_ratio = 1e-6;
+  o.model.birth_rate_hz = 0.05;
+  o.budgets.hypothesis_ratio = 1e-6;
   MhtTracker tracker(o);
   Measurement m;
   m.value = MeasurementVector::Zero(2);
@@ -277,8 +284,8 @@ BeliefView confirmed_and_tentative(TrackerOptions o) {
 TEST(MhtTracker, TheBeliefIsBoundedAndWeighsTracksByExistence) {
   const double r = 0.05 / 0.25;
   TrackerOptions o;
-  o.belief_min_existence = 0.0;
-  o.process_noise_q = 0.37;
+  o.belief.min_existence = 0.0;
+  o.model.process_noise_q = 0.37;
   const BeliefView view = confirmed_and_tentative(o);
   EXPECT_EQ(view.process_noise_q, 0.37);  // planners predict the belief further with it
   ASSERT_EQ(view.components.size(), 2u);
@@ -287,13 +294,13 @@ TEST(MhtTracker, TheBeliefIsBoundedAndWeighsTracksByExistence) {
   EXPECT_NEAR(view.components[1].existence, r, 1e-15);
   // A cap below the number of targets still keeps each target, merged to one
   // component (belief_reduction_test.cpp tests the merge itself).
-  o.belief_max_components = 1;
+  o.belief.max_components = 1;
   const BeliefView one = confirmed_and_tentative(o);
   ASSERT_EQ(one.components.size(), 2u);
   EXPECT_NEAR(one.components[0].weight, 1.0 / (1.0 + r), 1e-12);
   EXPECT_NEAR(one.components[1].weight, r / (1.0 + r), 1e-12);
-  o.belief_max_components = 96;
-  o.belief_min_existence = 0.5;
+  o.belief.max_components = 96;
+  o.belief.min_existence = 0.5;
   const BeliefView confirmed = confirmed_and_tentative(o);
   ASSERT_EQ(confirmed.components.size(), 1u);
   EXPECT_NEAR(confirmed.components[0].weight, 1.0, 1e-12);

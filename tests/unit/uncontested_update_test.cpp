@@ -1,5 +1,5 @@
 // A measurement that one confirmed track alone may have produced
-// (TrackerOptions::uncontested_update "marginal"): the track takes it as the
+// (TrackerOptions::association.uncontested "marginal"): the track takes it as the
 // mixture of its update and itself instead of branching a hypothesis each.
 // That is exact: the one hypothesis holds the same existence and density as
 // the two branches together. A measurement two tracks contest still branches.
@@ -101,7 +101,7 @@ TEST(UncontestedUpdate, ABranchingBirthKeepsTheHypothesesApart) {
   // target, held only by its own branch: the two cannot be one hypothesis.
   const LinearPositionSensor sensor(10.0);
   TrackerOptions o = known_targets(AssociationUpdate::kMarginal, {target_at(0.0, 0.0)});
-  o.birth_rate_hz = 0.01;
+  o.model.birth_rate_hz = 0.01;
   MhtTracker tracker(o);
   tracker.update(position_at(1.0, 45.0, 0.0), sensor, 0.0);
   EXPECT_EQ(tracker.hypotheses().size(), 2u);

@@ -161,16 +161,16 @@ Measurement position_measurement(double t, Vector2 receiver, Vector2 target) {
 
 TEST(MhtTracker, ThinsTheUndetectedIntensityAtItsReceiversAndLeavesTheTracksAlone) {
   TrackerOptions options;
-  options.pulse_rate_hz = 0.5;
-  options.target_lifetime_s = 200.0;
-  options.birth.velocity_std_mps = 20.0;
-  options.birth_rate_hz = 0.0;
+  options.model.pulse_rate_hz = 0.5;
+  options.model.target_lifetime_s = 200.0;
+  options.model.birth.velocity_std_mps = 20.0;
+  options.model.birth_rate_hz = 0.0;
   GaussianMixture track;
   GaussianComponent c;
   c.mean << 500, 0, 500, 0;
   c.covariance = StateMatrix::Identity() * 100.0;
   track.add(c);
-  options.initial_tracks = {track};
+  options.model.initial_tracks = {track};
   TrackerOptions with_undetected = options;
   with_undetected.undetected = region(2000, 1000, 1000, 1.0, 0.0);
   MhtTracker plain(options), tracker(with_undetected);

@@ -126,7 +126,7 @@ ArrivalModel read_arrival(const ConfigNode& node) {
 
 TrackerOptions read_tracker(const std::optional<ConfigNode>& node, double scan_period_s) {
   TrackerOptions t;
-  t.pulse_rate_hz = 1.0 / scan_period_s;
+  t.model.pulse_rate_hz = 1.0 / scan_period_s;
   if (!node) return t;
   // Every scalar option from its one declaration (tracker_option_keys);
   // what relates two options, and the initial tracks, here.
@@ -138,15 +138,15 @@ TrackerOptions read_tracker(const std::optional<ConfigNode>& node, double scan_p
   for (const auto& section : sections) {
     if (auto s = node->get(section)) read_options(*s, keys, section, t);
   }
-  if (t.birth.max_range_m <= t.birth.min_range_m) {  // only a given birth can do this
+  if (t.model.birth.max_range_m <= t.model.birth.min_range_m) {  // only a given birth can do this
     const ConfigNode birth = node->require("birth");
     birth.get("max_range_m").value_or(birth.get("min_range_m").value_or(birth)).fail("must be greater than min_range_m");
   }
-  if (t.existence_report_threshold < t.existence_prune_threshold) {
+  if (t.existence_report_threshold < t.budgets.existence_prune_threshold) {
     node->get("existence_report_threshold")
         .value_or(node->get("existence_prune_threshold").value_or(*node))
         .fail("existence_report_threshold must be at least existence_prune_threshold (" +
-              std::to_string(t.existence_prune_threshold) + ")");
+              std::to_string(t.budgets.existence_prune_threshold) + ")");
   }
   if (!(t.max_beam_rate() > t.min_beam_rate())) {  // only a given scan_timing can do this
     const ConfigNode timing = node->require("scan_timing");
@@ -165,7 +165,7 @@ TrackerOptions read_tracker(const std::optional<ConfigNode>& node, double scan_p
     at.value_or(*undetected).fail(problem);
   }
   if (auto tracks = node->get("initial_tracks")) {
-    for (const auto& track : tracks->items()) t.initial_tracks.push_back(read_mixture(track));
+    for (const auto& track : tracks->items()) t.model.initial_tracks.push_back(read_mixture(track));
   }
   return t;
 }
@@ -380,7 +380,7 @@ ExperimentConfig read(const ConfigNode& root, const std::filesystem::path& file,
   for (const auto& platform : cfg.scenario.platforms) {
     std::vector<double> rates;
     for (const auto& sensor : platform.sensors) rates.push_back(sensor.arrival.fixed_rate ? 1.0 / sensor.arrival.period_s : 0.0);
-    cfg.tracker.receiver_pulse_rate_hz.push_back(std::move(rates));
+    cfg.tracker.model.receiver_pulse_rate_hz.push_back(std::move(rates));
   }
 
   const ConfigNode policies = root.require("policies");

@@ -35,7 +35,7 @@ double clutter_ratio(double false_alarm_rate_hz, const MeasurementMatrix& r, con
 }  // namespace
 
 std::vector<int> match_initial_tracks(const Truth& truth, const TrackerOptions& tracker) {
-  const auto& tracks = tracker.initial_tracks;
+  const auto& tracks = tracker.model.initial_tracks;
   const auto& targets = truth.targets();
   std::vector<int> target_of(tracks.size(), -1);
   // Greedy on the squared Mahalanobis distance of each present target's true
@@ -75,7 +75,7 @@ std::vector<std::vector<double>> position_bound_mse(const Scenario& scenario, co
   const std::size_t n = scenario.targets.size();
   std::vector<std::vector<double>> out(times.size(), std::vector<double>(n, nan));
   const std::vector<int> initial_target = match_initial_tracks(truth, tracker);
-  const bool birth_on = tracker.birth_rate_hz > 0.0;
+  const bool birth_on = tracker.model.birth_rate_hz > 0.0;
   for (std::size_t i = 0; i < n; ++i) {
     const TargetTrajectory& target = truth.targets()[i];
     const double q = target.spec().process_noise_q;
@@ -84,7 +84,7 @@ std::vector<std::vector<double>> position_bound_mse(const Scenario& scenario, co
     double t_p = 0.0;
     for (std::size_t a = 0; a < initial_target.size(); ++a) {
       if (initial_target[a] != static_cast<int>(i)) continue;
-      p = tracker.initial_tracks[a].covariance();
+      p = tracker.model.initial_tracks[a].covariance();
       started = true;
     }
     if (!started && !birth_on) continue;  // the tracker can never start it
@@ -108,7 +108,7 @@ std::vector<std::vector<double>> position_bound_mse(const Scenario& scenario, co
         if (!started) {
           if (!pulse.detected) continue;
           const MeasurementVector z = sensor.measure(x, pulse.pose, pulse.setting);
-          p = sensor.birth_density(z, pulse.pose, pulse.setting, tracker.birth).covariance();
+          p = sensor.birth_density(z, pulse.pose, pulse.setting, tracker.model.birth).covariance();
           started = true;
         } else {
           const StateMatrix pred = predict_covariance(p, q, pulse.time_s - t_p);

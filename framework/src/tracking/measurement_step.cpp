@@ -21,7 +21,7 @@ MhtTracker::MeasurementStep::MeasurementStep(MhtTracker& tracker, const Measurem
       false_alarm_rate_hz_(false_alarm_rate_hz) {
   const MeasurementSpace space = sensor.measurement_space(m.pose, m.setting);
   log_uniform_ = -std::log(space.volume());
-  pulse_rate_ = options_.pulse_rate_at(m.platform, m.sensor);
+  pulse_rate_ = options_.model.pulse_rate_at(m.platform, m.sensor);
   beam_reading_ = tracker.beam_reading_of(m, sensor);
   min_beam_rate_ = options_.min_beam_rate();
   max_beam_rate_ = options_.max_beam_rate();
@@ -30,12 +30,12 @@ MhtTracker::MeasurementStep::MeasurementStep(MhtTracker& tracker, const Measurem
   // tentative tracks that may have produced it). A sensor that does not
   // initiate tracks only updates existing ones: what no track explains is a
   // false alarm.
-  const bool may_start = options_.birth_rate_hz > 0.0 && sensor.initiates_tracks();
-  unexplained_rate_ = (may_start ? options_.birth_rate_hz : 0.0) + false_alarm_rate_hz;
-  if (may_start && options_.birth_rate_hz / unexplained_rate_ >= options_.existence_prune_threshold) {
+  const bool may_start = options_.model.birth_rate_hz > 0.0 && sensor.initiates_tracks();
+  unexplained_rate_ = (may_start ? options_.model.birth_rate_hz : 0.0) + false_alarm_rate_hz;
+  if (may_start && options_.model.birth_rate_hz / unexplained_rate_ >= options_.budgets.existence_prune_threshold) {
     birth_id_ = tracker.next_id_++;
     try {
-      birth_density_ = sensor.birth_density(m.value, m.pose, m.setting, options_.birth);
+      birth_density_ = sensor.birth_density(m.value, m.pose, m.setting, options_.model.birth);
     } catch (const DegenerateGeometryError&) {
       // The measurement cannot start a target (e.g. beyond a TDOA limit).
     }
@@ -45,10 +45,10 @@ MhtTracker::MeasurementStep::MeasurementStep(MhtTracker& tracker, const Measurem
   // A track whose child would fall far below the hypothesis ratio of its
   // unexplained sibling (the parent's weight cancels in that ratio) is not
   // updated at all.
-  log_gate_ = options_.hypothesis_ratio > 0.0 ? std::log(options_.hypothesis_ratio)
+  log_gate_ = options_.budgets.hypothesis_ratio > 0.0 ? std::log(options_.budgets.hypothesis_ratio)
                                               : -std::numeric_limits<double>::infinity();
-  gating_ = base_rate_ > 0.0 && options_.gate_margin > 0.0 && std::isfinite(log_gate_);
-  log_gated_below_ = log_unexplained_ + log_gate_ + std::log(options_.gate_margin);
+  gating_ = base_rate_ > 0.0 && options_.association.gate_margin > 0.0 && std::isfinite(log_gate_);
+  log_gated_below_ = log_unexplained_ + log_gate_ + std::log(options_.association.gate_margin);
   bearing_ = tracker.ray_receiver(m, sensor);
 }
 
@@ -121,7 +121,7 @@ TrackPtr MhtTracker::MeasurementStep::absorb(const TrackPtr& prior, const Detect
   const double updated_share = p / existence;
   // The update's components would be pruned, and the existence moves by
   // less than that share of itself.
-  if (!(updated_share >= options_.component_prune_weight)) return prior;
+  if (!(updated_share >= options_.budgets.component_prune_weight)) return prior;
   auto out = std::make_shared<Track>(*prior);
   out->density = taken_with_share(updated.density.components(), prior->density, updated_share);
   tracker_.tidy(out->density);
@@ -149,8 +149,8 @@ std::vector<TrackPtr> MhtTracker::MeasurementStep::surviving(const Hypothesis& p
   for (const auto& t : parent.tracks) {
     const Advanced& a = advance_once(t);
     log_parent += a.log_likelihood;
-    if (a.track->existence < options_.existence_prune_threshold) continue;
-    if (m_.time_s - a.track->last_update_s > options_.death_after_s) continue;
+    if (a.track->existence < options_.budgets.existence_prune_threshold) continue;
+    if (m_.time_s - a.track->last_update_s > options_.budgets.death_after_s) continue;
     tracks.push_back(a.track);
   }
   return tracks;
@@ -180,10 +180,10 @@ MhtTracker::MeasurementStep::Birth MhtTracker::MeasurementStep::birth(const Shar
   // start (no clutter), it is held by those children; tentative, it is shared
   // by every hypothesis (share_tentative).
   Birth b;
-  b.existence_unexplained = birth_density_ ? options_.birth_rate_hz / shared.unexplained_total : 0.0;
+  b.existence_unexplained = birth_density_ ? options_.model.birth_rate_hz / shared.unexplained_total : 0.0;
   b.tentative = birth_density_ && tracker_.marginal_tentative_ &&
                 b.existence_unexplained < options_.existence_report_threshold;
-  if (birth_density_ && !b.tentative && b.existence_unexplained >= options_.existence_prune_threshold) {
+  if (birth_density_ && !b.tentative && b.existence_unexplained >= options_.budgets.existence_prune_threshold) {
     b.branching = new_track(b.existence_unexplained);
   }
   return b;
@@ -245,7 +245,7 @@ void MhtTracker::MeasurementStep::share_tentative(Children& children, const Shar
   }
   const double birth_existence = p_unexplained * birth.existence_unexplained;
   const TrackPtr born =
-      birth.tentative && birth_existence >= options_.existence_prune_threshold ? new_track(birth_existence) : nullptr;
+      birth.tentative && birth_existence >= options_.budgets.existence_prune_threshold ? new_track(birth_existence) : nullptr;
   for (Hypothesis& h : children.hypotheses) {
     for (TrackPtr& t : h.tracks) {
       if (const auto it = absorbed.find(t.get()); it != absorbed.end()) t = it->second;
@@ -272,7 +272,7 @@ void MhtTracker::MeasurementStep::merge_uncontested(Children& children) {
     const double p = std::exp(with_track.log_weight - log_total);
     // The track's share of not having produced it is dropped where its
     // child would have been (below the hypothesis ratio of its sibling).
-    const bool certain = options_.hypothesis_ratio > 0.0 && 1.0 - p < options_.hypothesis_ratio * p;
+    const bool certain = options_.budgets.hypothesis_ratio > 0.0 && 1.0 - p < options_.budgets.hypothesis_ratio * p;
     // The sibling without it holds the track as it was (confirmed tracks
     // are not among the shared tentative ones replaced above).
     TrackPtr& held = without.tracks[u.track];

@@ -41,12 +41,12 @@ TrackerOptions validated(TrackerOptions options) {
 MhtTracker::MhtTracker(TrackerOptions options)
     : options_(validated(std::move(options))),
       ut_(options_.unscented),
-      marginal_tentative_(options_.tentative_update == AssociationUpdate::kMarginal),
-      marginal_uncontested_(options_.uncontested_update == AssociationUpdate::kMarginal),
-      undetected_(options_.undetected, options_.target_lifetime_s),
+      marginal_tentative_(options_.association.tentative == AssociationUpdate::kMarginal),
+      marginal_uncontested_(options_.association.uncontested == AssociationUpdate::kMarginal),
+      undetected_(options_.undetected, options_.model.target_lifetime_s),
       report_(options_.existence_report_threshold) {
   Hypothesis start{0.0, {}};
-  for (const auto& mixture : options_.initial_tracks) {
+  for (const auto& mixture : options_.model.initial_tracks) {
     auto t = std::make_shared<Track>();
     t->id = next_id_++;
     t->density = mixture;
@@ -57,7 +57,7 @@ MhtTracker::MhtTracker(TrackerOptions options)
 }
 
 std::optional<BeamObservation> MhtTracker::beam_reading_of(const Measurement& m, const SensorModel& sensor) const {
-  return beam_reading(options_.scan_timing, options_.fixed_rate_at(m.platform, m.sensor), sensor, m);
+  return beam_reading(options_.scan_timing, options_.model.fixed_rate_at(m.platform, m.sensor), sensor, m);
 }
 
 std::optional<BearingGeometry> MhtTracker::ray_receiver(const Measurement& m, const SensorModel& sensor) const {
@@ -122,7 +122,7 @@ std::optional<GaussianMixture> MhtTracker::run_again(const std::vector<const Ear
   const Measurement& b = birth.measurement;
   GaussianMixture density;
   try {
-    density = birth.sensor->birth_density(b.value, b.pose, b.setting, options_.birth);
+    density = birth.sensor->birth_density(b.value, b.pose, b.setting, options_.model.birth);
   } catch (const DegenerateGeometryError&) {
     return std::nullopt;
   }
@@ -138,7 +138,7 @@ std::optional<GaussianMixture> MhtTracker::run_again(const std::vector<const Ear
     if (!kept[k]) continue;
     const EarlyUpdate& e = *chain[k];
     const Measurement& m = e.measurement;
-    for (auto& c : density.components()) c = predict_component(c, options_.process_noise_q, m.time_s - time);
+    for (auto& c : density.components()) c = predict_component(c, options_.model.process_noise_q, m.time_s - time);
     time = m.time_s;
     Posterior posterior = update_components(density, m, *e.sensor, ray_receiver(m, *e.sensor));
     if (!std::isfinite(posterior.log_position)) continue;
@@ -151,7 +151,7 @@ std::optional<GaussianMixture> MhtTracker::run_again(const std::vector<const Ear
     density = taken_with_share(std::move(posterior.components), density, share);
     tidy(density);
   }
-  for (auto& c : density.components()) c = predict_component(c, options_.process_noise_q, until_s - time);
+  for (auto& c : density.components()) c = predict_component(c, options_.model.process_noise_q, until_s - time);
   return density;
 }
 
@@ -215,13 +215,13 @@ void MhtTracker::take_back_off_beam(Track& track) {
         const Measurement& b = birth.measurement;
         GaussianMixture back = *later;
         for (auto& c : back.components()) {
-          c = retrodict_component(c, options_.process_noise_q, track.time_s - b.time_s);
+          c = retrodict_component(c, options_.model.process_noise_q, track.time_s - b.time_s);
         }
         const double log_position =
             update_components(back, b, *birth.sensor, ray_receiver(b, *birth.sensor)).log_position;
         const double volume = birth.sensor->measurement_space(b.pose, b.setting).volume();
-        const double log_odds = std::log(options_.pulse_rate_at(b.platform, b.sensor)) + log_position + log_timing[0] -
-                                std::log((birth.false_alarm_rate_hz + options_.birth_rate_hz) / volume);
+        const double log_odds = std::log(options_.model.pulse_rate_at(b.platform, b.sensor)) + log_position + log_timing[0] -
+                                std::log((birth.false_alarm_rate_hz + options_.model.birth_rate_hz) / volume);
         if (!(log_odds >= 0.0)) {
           track.density = std::move(*later);
           counts_.taken_back += taken_back + 1;
@@ -238,7 +238,7 @@ MhtTracker::Advanced MhtTracker::advance(const TrackPtr& track, double t) const 
   const double tau = t - track->time_s;
   auto out = std::make_shared<Track>(*track);
   auto& components = out->density.components();
-  for (auto& c : components) c = predict_component(c, options_.process_noise_q, tau);
+  for (auto& c : components) c = predict_component(c, options_.model.process_noise_q, tau);
   out->time_s = t;
   // Detection rate of each component (at mid-interval) at the known receivers.
   const StateMatrix to_mid = cv_transition(0.5 * tau);
@@ -250,7 +250,7 @@ MhtTracker::Advanced MhtTracker::advance(const TrackPtr& track, double t) const 
     rates.push_back(detection_rate_at(to_mid * track->density.components()[a].mean));
   }
   const SilentIntervalResult silent =
-      silent_interval(track->existence, 1.0 / options_.target_lifetime_s, weights, rates, tau, posterior);
+      silent_interval(track->existence, 1.0 / options_.model.target_lifetime_s, weights, rates, tau, posterior);
   for (std::size_t a = 0; a < components.size(); ++a) components[a].weight = posterior[a];
   out->existence = silent.existence;
   return {out, silent.log_likelihood};
@@ -284,7 +284,7 @@ std::vector<double> MhtTracker::undetected_detection_rates() const {
 void MhtTracker::add_undetected(BeliefView& view, double t) const {
   std::vector<double> expected(undetected_.cells());
   undetected_.predicted(t - time_s_, undetected_detection_rates(), expected);
-  const double velocity_variance = options_.birth.velocity_std_mps * options_.birth.velocity_std_mps;
+  const double velocity_variance = options_.model.birth.velocity_std_mps * options_.model.birth.velocity_std_mps;
   for (std::size_t c = 0; c < expected.size(); ++c) {
     if (!(expected[c] > 0.0)) continue;
     BeliefComponent b;
@@ -307,9 +307,9 @@ void MhtTracker::add_undetected(BeliefView& view, double t) const {
 
 void MhtTracker::tidy(GaussianMixture& density) const {
   density.normalise();
-  density.prune(options_.component_prune_weight);
-  if (options_.component_merge_distance > 0.0) density.merge(options_.component_merge_distance);
-  density.reduce(static_cast<std::size_t>(options_.max_components));
+  density.prune(options_.budgets.component_prune_weight);
+  if (options_.merge.component_distance > 0.0) density.merge(options_.merge.component_distance);
+  density.reduce(static_cast<std::size_t>(options_.budgets.max_components));
 }
 
 bool MhtTracker::is_tentative(const Track& track) const { return marginal_tentative_ && !track.confirmed; }
@@ -325,7 +325,7 @@ void MhtTracker::remember_receiver(const Measurement& m, const SensorModel& sens
   r.setting = m.setting;
   r.pose = m.pose;
   r.pose.time_s = m.time_s;
-  r.pulse_rate_hz = options_.pulse_rate_at(m.platform, m.sensor);
+  r.pulse_rate_hz = options_.model.pulse_rate_at(m.platform, m.sensor);
 }
 
 void MhtTracker::update(const Measurement& m, const SensorModel& sensor, double false_alarm_rate_hz) {
@@ -359,13 +359,13 @@ void MhtTracker::prune_hypotheses() {
   std::stable_sort(hypotheses_.begin(), hypotheses_.end(),
                    [](const Hypothesis& a, const Hypothesis& b) { return a.log_weight > b.log_weight; });
   counts_.merged_hypotheses += static_cast<std::int64_t>(merge_similar_hypotheses(
-      hypotheses_, options_.hypothesis_merge_distance, options_.hypothesis_merge_existence,
+      hypotheses_, options_.merge.hypothesis_distance, options_.merge.hypothesis_existence,
       [this](GaussianMixture& density) { tidy(density); }));
-  if (hypotheses_.size() > static_cast<std::size_t>(options_.max_hypotheses)) {
-    hypotheses_.resize(static_cast<std::size_t>(options_.max_hypotheses));
+  if (hypotheses_.size() > static_cast<std::size_t>(options_.budgets.max_hypotheses)) {
+    hypotheses_.resize(static_cast<std::size_t>(options_.budgets.max_hypotheses));
   }
-  if (options_.hypothesis_ratio > 0.0) {
-    const double floor = hypotheses_.front().log_weight + std::log(options_.hypothesis_ratio);
+  if (options_.budgets.hypothesis_ratio > 0.0) {
+    const double floor = hypotheses_.front().log_weight + std::log(options_.budgets.hypothesis_ratio);
     std::erase_if(hypotheses_, [&](const Hypothesis& h) { return h.log_weight < floor; });
   }
   logs.clear();
@@ -377,7 +377,7 @@ void MhtTracker::prune_hypotheses() {
 BeliefView MhtTracker::belief(double t) const {
   BeliefView view;
   view.time_s = t;
-  view.process_noise_q = options_.process_noise_q;
+  view.process_noise_q = options_.model.process_noise_q;
   // Hypotheses share unchanged tracks; a shared track's components appear once
   // with the summed share (rewards are linear in the component weights), under
   // the hypothesis and target index of its first occurrence. A track's share
@@ -397,12 +397,12 @@ BeliefView MhtTracker::belief(double t) const {
     view.hypothesis_probabilities.push_back(p);
     double expected_targets = 0.0;
     for (const auto& track : hyp.tracks) {
-      if (track->existence >= options_.belief_min_existence) expected_targets += track->existence;
+      if (track->existence >= options_.belief.min_existence) expected_targets += track->existence;
     }
     int target = 0;
     for (const auto& track_ptr : hyp.tracks) {
       const Track* track = track_ptr.get();
-      if (track->existence < options_.belief_min_existence) continue;
+      if (track->existence < options_.belief.min_existence) continue;
       const double share = target_share(p, track->existence, expected_targets);
       const int index = target++;
       const auto [it, first] = index_of.try_emplace(track, seen.size());
@@ -417,8 +417,8 @@ BeliefView MhtTracker::belief(double t) const {
   for (const Entry& entry : seen) {
     for (const auto& c : entry.track->density.components()) {
       const double weight = c.weight * entry.share;
-      if (weight < options_.belief_min_weight) continue;
-      const GaussianComponent pc = predict_component(c, options_.process_noise_q, t - entry.track->time_s);
+      if (weight < options_.belief.min_weight) continue;
+      const GaussianComponent pc = predict_component(c, options_.model.process_noise_q, t - entry.track->time_s);
       view.components.push_back(
           BeliefComponent{weight, pc.mean, pc.covariance, entry.hypothesis, entry.target, entry.track->existence});
     }
@@ -426,7 +426,7 @@ BeliefView MhtTracker::belief(double t) const {
   // A bounded belief, so a decision costs about the same whatever the
   // clutter (the rewards are sums over components): negligible components
   // left out above, then each target's merged down to its share of the cap.
-  reduce_belief(view, static_cast<std::size_t>(options_.belief_max_components));
+  reduce_belief(view, static_cast<std::size_t>(options_.belief.max_components));
   if (undetected_.cells() > 0) add_undetected(view, t);
   return view;
 }

@@ -24,53 +24,53 @@ const std::vector<std::pair<std::string, AssociationUpdate>> kAssociationUpdates
 std::vector<Key> declare() {
   return {
       key("", Real("process_noise_q", "m^2/s^3", "q of the constant-velocity model").at_least(0.0),
-          [](auto& o) -> auto& { return o.process_noise_q; }),
+          [](auto& o) -> auto& { return o.model.process_noise_q; }),
       key("birth", Integer("components", "", "N_r: components of the range-parameterised birth (paper §III)").at_least(1).at_most(1000),
-          [](auto& o) -> auto& { return o.birth.components; }),
+          [](auto& o) -> auto& { return o.model.birth.components; }),
       key("birth", Real("min_range_m", "m", "r_min of the birth").greater_than(0.0),
-          [](auto& o) -> auto& { return o.birth.min_range_m; }),
+          [](auto& o) -> auto& { return o.model.birth.min_range_m; }),
       key("birth", Real("max_range_m", "m", "r_max of the birth; greater than min_range_m").greater_than(0.0),
-          [](auto& o) -> auto& { return o.birth.max_range_m; }),
+          [](auto& o) -> auto& { return o.model.birth.max_range_m; }),
       key("birth", Real("velocity_std_mps", "m/s", "velocity std per axis of a new track").greater_than(0.0),
-          [](auto& o) -> auto& { return o.birth.velocity_std_mps; }),
+          [](auto& o) -> auto& { return o.model.birth.velocity_std_mps; }),
       key("birth",
           Real("rate_hz", "1/s",
                "prior rate of measurements from untracked targets, per receiver; a new track starts with existence "
                "rate_hz / (rate_hz + false-alarm rate); 0: no birth")
               .at_least(0.0),
-          [](auto& o) -> auto& { return o.birth_rate_hz; }),
+          [](auto& o) -> auto& { return o.model.birth_rate_hz; }),
       key("", Integer("max_hypotheses", "", "K: hypotheses kept").at_least(1).at_most(100000),
-          [](auto& o) -> auto& { return o.max_hypotheses; }),
+          [](auto& o) -> auto& { return o.budgets.max_hypotheses; }),
       key("",
           Real("hypothesis_merge_distance", "",
                "merge hypotheses with the same tracks whose versions of each track are this close (squared "
                "Mahalanobis distance of the means in the heavier one's covariance) before keeping the K best; 0: no "
                "merging")
               .at_least(0.0),
-          [](auto& o) -> auto& { return o.hypothesis_merge_distance; }),
+          [](auto& o) -> auto& { return o.merge.hypothesis_distance; }),
       key("",
           Real("hypothesis_merge_existence", "", "... and whose existences differ by at most this")
               .at_least(0.0)
               .at_most(1.0),
-          [](auto& o) -> auto& { return o.hypothesis_merge_existence; }),
+          [](auto& o) -> auto& { return o.merge.hypothesis_existence; }),
       key("", Real("hypothesis_ratio", "", "drop hypotheses below this ratio of the best").at_least(0.0).less_than(1.0),
-          [](auto& o) -> auto& { return o.hypothesis_ratio; }),
+          [](auto& o) -> auto& { return o.budgets.hypothesis_ratio; }),
       key("", Real("component_prune_weight", "", "drop components lighter than this").at_least(0.0).less_than(1.0),
-          [](auto& o) -> auto& { return o.component_prune_weight; }),
+          [](auto& o) -> auto& { return o.budgets.component_prune_weight; }),
       key("",
           Real("component_merge_distance", "",
                "merge components this close after each update (squared Mahalanobis distance in the heavier one's "
                "covariance); 0: no merging")
               .at_least(0.0),
-          [](auto& o) -> auto& { return o.component_merge_distance; }),
+          [](auto& o) -> auto& { return o.merge.component_distance; }),
       key("", Integer("max_components", "", "components per track").at_least(1).at_most(100000),
-          [](auto& o) -> auto& { return o.max_components; }),
+          [](auto& o) -> auto& { return o.budgets.max_components; }),
       key("", Real("death_after_s", "s", "a track unobserved this long is removed whatever its existence").greater_than(0.0),
-          [](auto& o) -> auto& { return o.death_after_s; }),
+          [](auto& o) -> auto& { return o.budgets.death_after_s; }),
       key("",
           Real("target_lifetime_s", "s", "mean target lifetime: survival over tau is exp(-tau / lifetime)")
               .greater_than(0.0),
-          [](auto& o) -> auto& { return o.target_lifetime_s; }),
+          [](auto& o) -> auto& { return o.model.target_lifetime_s; }),
       key("",
           Real("existence_report_threshold", "",
                "report tracks whose existence (marginalised over hypotheses) reaches this; at least "
@@ -83,26 +83,26 @@ std::vector<Key> declare() {
                                  "how a measurement updates tracks whose existence has never reached "
                                  "existence_report_threshold: marginal (one Bernoulli per track absorbs the chance the "
                                  "measurement came from it; no hypotheses) or branch (a hypothesis per association)"),
-          [](auto& o) -> auto& { return o.tentative_update; }, kAssociationUpdates),
+          [](auto& o) -> auto& { return o.association.tentative; }, kAssociationUpdates),
       key("",
           Parameter<std::string>("uncontested_update",
                                  "how a confirmed track takes a measurement no other confirmed track of its hypothesis "
                                  "may have produced: marginal (the track becomes the mixture of its update and itself, "
                                  "weighted by the probability it produced it; no hypotheses) or branch (a hypothesis "
                                  "each)"),
-          [](auto& o) -> auto& { return o.uncontested_update; }, kAssociationUpdates),
+          [](auto& o) -> auto& { return o.association.uncontested; }, kAssociationUpdates),
       key("",
           Real("existence_prune_threshold", "", "remove tracks whose existence falls below this")
               .greater_than(0.0)
               .at_most(0.5),
-          [](auto& o) -> auto& { return o.existence_prune_threshold; }),
+          [](auto& o) -> auto& { return o.budgets.existence_prune_threshold; }),
       key("",
           Real("gate_margin", "",
                "skip updating a track whose first-order likelihood puts its child below gate_margin x "
                "hypothesis_ratio of the unexplained one; 0: update every track")
               .at_least(0.0)
               .at_most(1.0),
-          [](auto& o) -> auto& { return o.gate_margin; }),
+          [](auto& o) -> auto& { return o.association.gate_margin; }),
       key("split",
           Real("nonlinearity_threshold", "",
                "split a component before an update where the measurement's second-order term exceeds this many "
@@ -171,11 +171,11 @@ std::vector<Key> declare() {
           Integer("max_components", "", "the rewards see about this many components: each target merged down to its share")
               .at_least(1)
               .at_most(1000000),
-          [](auto& o) -> auto& { return o.belief_max_components; }),
+          [](auto& o) -> auto& { return o.belief.max_components; }),
       key("belief", Real("min_weight", "", "and none lighter than this (weights sum to 1)").at_least(0.0).less_than(1.0),
-          [](auto& o) -> auto& { return o.belief_min_weight; }),
+          [](auto& o) -> auto& { return o.belief.min_weight; }),
       key("belief", Real("min_existence", "", "tracks below this existence are left out").at_least(0.0).less_than(1.0),
-          [](auto& o) -> auto& { return o.belief_min_existence; }),
+          [](auto& o) -> auto& { return o.belief.min_existence; }),
       key("undetected", Real("x_min_m", "m", "the region where targets not yet detected are looked for: its least x"),
           [](auto& o) -> auto& { return o.undetected.x_min_m; }),
       key("undetected", Real("x_max_m", "m", "... its greatest x; at most x_min_m: no undetected intensity"),

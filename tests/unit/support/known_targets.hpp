@@ -12,14 +12,14 @@ namespace infosched::test_support {
 
 inline TrackerOptions known_targets(AssociationUpdate uncontested, std::vector<GaussianMixture> targets) {
   TrackerOptions o;
-  o.birth_rate_hz = 0.0;
-  o.pulse_rate_hz = 0.5;
-  o.component_prune_weight = 0.0;
-  o.component_merge_distance = 0.0;
-  o.hypothesis_ratio = 0.0;
-  o.hypothesis_merge_distance = 0.0;
-  o.uncontested_update = uncontested;
-  o.initial_tracks = std::move(targets);
+  o.model.birth_rate_hz = 0.0;
+  o.model.pulse_rate_hz = 0.5;
+  o.budgets.component_prune_weight = 0.0;
+  o.merge.component_distance = 0.0;
+  o.budgets.hypothesis_ratio = 0.0;
+  o.merge.hypothesis_distance = 0.0;
+  o.association.uncontested = uncontested;
+  o.model.initial_tracks = std::move(targets);
   return o;
 }
 

@@ -133,8 +133,8 @@ class MhtTracker final : public Estimator {
 
   TrackerOptions options_;
   UnscentedTransform ut_;
-  bool marginal_tentative_ = true;  // TrackerOptions::tentative_update
-  bool marginal_uncontested_ = true;  // TrackerOptions::uncontested_update
+  bool marginal_tentative_ = true;  // TrackerOptions::association.tentative
+  bool marginal_uncontested_ = true;  // TrackerOptions::association.uncontested
   std::vector<Hypothesis> hypotheses_;
   std::vector<Receiver> receivers_;
   UndetectedDensity undetected_;

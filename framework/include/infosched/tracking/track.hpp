@@ -21,7 +21,7 @@ struct Track {
   // are held per hypothesis and branch it on an association another
   // confirmed track contests (on every one with uncontested_update
   // "branch"); tentative ones are shared by every hypothesis
-  // (TrackerOptions::tentative_update).
+  // (TrackerOptions::association.tentative).
   bool confirmed = true;
   // What the bearings it took say about its emitter's beam (scan_timing.hpp).
   BeamEstimate beam;

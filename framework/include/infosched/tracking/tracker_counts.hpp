@@ -14,11 +14,11 @@ struct TrackerCounts {
   // component (TrackerOptions::ray_update).
   std::int64_t ray_updates = 0;
   // Measurements one confirmed track alone could explain that it took as a
-  // mixture instead of a hypothesis each (TrackerOptions::uncontested_update);
+  // mixture instead of a hypothesis each (TrackerOptions::association.uncontested);
   // one per parent hypothesis.
   std::int64_t uncontested_mixtures = 0;
   // Hypotheses merged into a heavier one that says the same
-  // (TrackerOptions::hypothesis_merge_distance).
+  // (TrackerOptions::merge.hypothesis_distance).
   std::int64_t merged_hypotheses = 0;
   // Track versions whose emitter's beam was fitted (TrackerOptions::scan_timing).
   std::int64_t beams_fitted = 0;
