@@ -13,10 +13,10 @@
 #include "infosched/config/experiment_config.hpp"
 #include "infosched/conformance/load_plugin.hpp"
 #include "infosched/policy/reward_objective.hpp"
-#include "infosched/sim/decision_problem.hpp"
 #include "infosched/search/action_search.hpp"
+#include "infosched/sim/decision_problem.hpp"
 #include "infosched/sim/engine.hpp"
-#include "infosched/tracking/mht_tracker.hpp"
+#include "infosched/tracking/multi_bernoulli_mixture_tracker.hpp"
 
 namespace {
 
@@ -77,7 +77,7 @@ struct Decision {
   ExperimentConfig config;
   Scenario scenario;
   std::vector<Policy> policies;
-  std::unique_ptr<MhtTracker> tracker;
+  std::unique_ptr<MultiBernoulliMixtureTracker> tracker;
   double time_s = 0.0;
   // The platforms' motions with the run's commands up to time_s.
   std::vector<PlatformMotion> motions;
@@ -94,10 +94,10 @@ std::unique_ptr<Decision> decision_at(const char* config_name, const char* polic
   for (const auto& candidate : d->policies)
     if (candidate.name == policy) p = &candidate;
   const Truth truth(d->scenario, 1, 0);
-  d->tracker = std::make_unique<MhtTracker>(d->config.tracker);
+  d->tracker = std::make_unique<MultiBernoulliMixtureTracker>(d->config.tracker);
   const RunRecord record = run_policy(d->scenario, truth, *p, d->tracker.get(), Probe{});
   // Replay into a fresh tracker up to the decision time.
-  d->tracker = std::make_unique<MhtTracker>(d->config.tracker);
+  d->tracker = std::make_unique<MultiBernoulliMixtureTracker>(d->config.tracker);
   for (const auto& m : record.measurements) {
     if (m.time_s > until_s) break;
     const auto& sensor = d->scenario.platforms[static_cast<std::size_t>(m.platform)].sensors[static_cast<std::size_t>(m.sensor)];

@@ -5,7 +5,7 @@
 
 #include "infosched/config/experiment_config.hpp"
 #include "infosched/sim/engine.hpp"
-#include "infosched/tracking/mht_tracker.hpp"
+#include "infosched/tracking/multi_bernoulli_mixture_tracker.hpp"
 
 namespace {
 
@@ -21,7 +21,7 @@ void BM_TrackerUpdates(benchmark::State& state, const char* config_name) {
   const RunRecord record = run_policy(scenario, truth, policies.front(), nullptr);
   std::size_t hypotheses = 0, components = 0;
   for (auto _ : state) {
-    MhtTracker tracker(config.tracker);
+    MultiBernoulliMixtureTracker tracker(config.tracker);
     for (const auto& m : record.measurements) {
       const auto& sensor = scenario.platforms[static_cast<std::size_t>(m.platform)].sensors[static_cast<std::size_t>(m.sensor)];
       tracker.update(m, *sensor.model, sensor.false_alarm_rate_hz);

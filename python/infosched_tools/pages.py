@@ -308,7 +308,7 @@ def python_rewards(study):
 
 
 def callgrind(study):
-    parts = [("tracker updates (MhtTracker::update)", "infosched::MhtTracker::update("),
+    parts = [("tracker updates (MultiBernoulliMixtureTracker::update)", "infosched::MultiBernoulliMixtureTracker::update("),
              ("  of which UKF updates", "ukf_update.cpp:infosched::ukf_update("),
              ("  of which the nonlinearity test and splitting", "infosched::split_for_update("),
              ("  of which mixture reduction", "gaussian_mixture.cpp:infosched::GaussianMixture::reduce("),

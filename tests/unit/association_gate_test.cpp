@@ -3,17 +3,18 @@
 // bearings scenario (the gate may only spare updates whose children the
 // hypothesis ratio drops anyway, so the hypotheses must not change).
 
+#include "infosched/tracking/association_gate.hpp"
+
 #include <gtest/gtest.h>
-#include <random>
 
 #include <Eigen/LU>
 #include <cmath>
+#include <random>
 
 #include "infosched/conformance/linear_position_sensor.hpp"
 #include "infosched/math/angles.hpp"
 #include "infosched/sensing/measurement.hpp"
-#include "infosched/tracking/association_gate.hpp"
-#include "infosched/tracking/mht_tracker.hpp"
+#include "infosched/tracking/multi_bernoulli_mixture_tracker.hpp"
 #include "support/bearing_sensor.hpp"
 
 namespace infosched {
@@ -79,7 +80,7 @@ TEST(AssociationGate, TheTrackerKeepsTheSameHypothesesWithFewerUpdates) {
   }
   TrackerOptions ungated_options = options;
   ungated_options.association.gate_margin = 0.0;
-  MhtTracker gated(options), ungated(ungated_options);
+  MultiBernoulliMixtureTracker gated(options), ungated(ungated_options);
   RandomGenerator rng(17);
   std::uniform_real_distribution<double> uniform(-kPi, kPi);
   for (int k = 1; k <= 120; ++k) {

@@ -12,7 +12,7 @@ namespace {
 
 using conformance::LinearPositionSensor;
 
-BestAssociation update(MhtTracker& tracker, double t, double x, double y, double false_alarm_rate) {
+BestAssociation update(MultiBernoulliMixtureTracker& tracker, double t, double x, double y, double false_alarm_rate) {
   static const LinearPositionSensor sensor(10.0);
   Measurement m;
   m.time_s = t;
@@ -27,7 +27,7 @@ TEST(AssociationProbe, NamesTheTrackThatTookTheMeasurementOrTheOneItStarted) {
   TrackerOptions o;
   o.model.birth_rate_hz = 1.0;
   o.budgets.max_hypotheses = 50;
-  MhtTracker tracker(o);
+  MultiBernoulliMixtureTracker tracker(o);
   // No false alarms: the first measurement starts a track.
   const BestAssociation first = update(tracker, 0.0, 0.0, 0.0, 0.0);
   EXPECT_FALSE(first.track);
@@ -53,7 +53,7 @@ TEST(AssociationProbe, NamesTheTrackThatTookTheMeasurementOrTheOneItStarted) {
   // A new tracker, heavy clutter and a tiny birth rate: the measurement is a
   // false alarm, and the track it would start (existence 1e-7) is below the
   // prune threshold, so it starts none.
-  MhtTracker cluttered([] {
+  MultiBernoulliMixtureTracker cluttered([] {
     TrackerOptions c;
     c.model.birth_rate_hz = 1e-6;
     return c;

@@ -11,7 +11,7 @@
 #include "infosched/model/tabulated_trajectory.hpp"
 #include "infosched/model/target_trajectory.hpp"
 #include "infosched/sim/engine.hpp"
-#include "infosched/tracking/mht_tracker.hpp"
+#include "infosched/tracking/multi_bernoulli_mixture_tracker.hpp"
 
 namespace infosched {
 namespace {
@@ -139,7 +139,7 @@ TEST(InitialTracks, StartTheTrackerWithoutBirth) {
   c.mean << 100, 0, 200, 0;
   c.covariance = StateMatrix::Identity() * 400.0;
   o.model.initial_tracks.push_back(GaussianMixture({c}));
-  MhtTracker tracker(o);
+  MultiBernoulliMixtureTracker tracker(o);
   ASSERT_EQ(tracker.estimates(0.0).size(), 1u);
   const conformance::LinearPositionSensor sensor(10.0);
   Measurement m;

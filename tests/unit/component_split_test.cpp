@@ -3,6 +3,8 @@
 // posterior and the plain UKF posterior against a Monte Carlo posterior
 // (importance sampling from the prior); the split's own moments exactly.
 
+#include "infosched/tracking/component_split.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -11,9 +13,8 @@
 #include "infosched/math/angles.hpp"
 #include "infosched/math/gaussian.hpp"
 #include "infosched/math/random.hpp"
-#include "infosched/tracking/component_split.hpp"
-#include "infosched/tracking/mht_tracker.hpp"
 #include "infosched/sensing/ukf_update.hpp"
+#include "infosched/tracking/multi_bernoulli_mixture_tracker.hpp"
 #include "support/bearing_sensor.hpp"
 
 namespace infosched {
@@ -127,7 +128,7 @@ TEST(ComponentSplit, MatchesAMonteCarloPosteriorWhereOneUkfUpdateDoesNot) {
   EXPECT_LT(split, 0.2);
 }
 
-TEST(MhtTracker, ARefusedComponentUpdateIsCountedAndTheOthersStillUpdate) {
+TEST(MultiBernoulliMixtureTracker, ARefusedComponentUpdateIsCountedAndTheOthersStillUpdate) {
   // A known track with one component at the receiver (no bearing there) and
   // one 1000 m away: the measurement updates the second and counts the first.
   const BearingSensor sensor(M_PI / 180.0);
@@ -139,7 +140,7 @@ TEST(MhtTracker, ARefusedComponentUpdateIsCountedAndTheOthersStillUpdate) {
   TrackerOptions o;
   o.model.birth_rate_hz = 0.0;
   o.model.initial_tracks = {GaussianMixture({at_receiver, away})};
-  MhtTracker tracker(o);
+  MultiBernoulliMixtureTracker tracker(o);
   Measurement m;
   m.value = MeasurementVector::Constant(1, 0.001);
   tracker.update(m, sensor, 0.0);

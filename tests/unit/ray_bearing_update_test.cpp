@@ -3,6 +3,8 @@
 // by importance sampling of the whole 4-D prior, and the unscented update
 // where the receiver is far and both must agree.
 
+#include "infosched/tracking/ray_bearing_update.hpp"
+
 #include <gtest/gtest.h>
 
 #include <Eigen/Cholesky>
@@ -19,9 +21,8 @@
 #include "infosched/math/random.hpp"
 #include "infosched/math/spd.hpp"
 #include "infosched/model/constant_velocity.hpp"
-#include "infosched/tracking/mht_tracker.hpp"
-#include "infosched/tracking/ray_bearing_update.hpp"
 #include "infosched/sensing/ukf_update.hpp"
+#include "infosched/tracking/multi_bernoulli_mixture_tracker.hpp"
 #include "support/bearing_sensor.hpp"
 
 namespace infosched {
@@ -246,7 +247,7 @@ TEST(RayBearingUpdate, TheTrackerUsesItWhereAComponentHoldsADeclaredReceiver) {
     o.model.birth_rate_hz = 0.0;
     o.model.initial_tracks = {GaussianMixture({c})};
     o.ray_update.enabled = enabled;
-    MhtTracker tracker(o);
+    MultiBernoulliMixtureTracker tracker(o);
     Measurement m;
     m.pose.position = receiver;
     m.value = MeasurementVector::Constant(1, 0.7);
@@ -299,7 +300,7 @@ TEST(RayBearingUpdate, TheTrackersDefaultUpdateIsTheIntegratedPosteriorWhereTheB
       TrackerOptions o = base;
       o.model.birth_rate_hz = 0.0;
       o.model.initial_tracks = {GaussianMixture({c})};
-      MhtTracker tracker(o);
+      MultiBernoulliMixtureTracker tracker(o);
       Measurement m;
       m.pose.position = k.receiver;
       m.value = MeasurementVector::Constant(1, k.z);
@@ -344,7 +345,7 @@ TEST(RayBearingUpdate, ItsReachFollowsTheBearingsNoise) {
     TrackerOptions options;
     options.model.birth_rate_hz = 0.0;
     options.model.initial_tracks = {GaussianMixture({c})};
-    MhtTracker tracker(options);
+    MultiBernoulliMixtureTracker tracker(options);
     Measurement m;
     m.pose.position = Vector2(-7.0 * 4.4, 0.0);
     m.value = MeasurementVector::Constant(1, 0.01);

@@ -13,7 +13,7 @@
 
 #include "infosched/conformance/load_plugin.hpp"
 #include "infosched/math/angles.hpp"
-#include "infosched/tracking/mht_tracker.hpp"
+#include "infosched/tracking/multi_bernoulli_mixture_tracker.hpp"
 #include "support/bearing_sensor.hpp"
 #include "support/gaussian_track.hpp"
 #include "support/known_targets.hpp"
@@ -55,7 +55,7 @@ TrackerOptions options(bool timing) {
 // Three scans of the beam's pulses at the three receivers, told the
 // receivers' false-alarm rate (none: one hypothesis throughout). Returns the
 // time of the last pulse.
-double feed_pulses(MhtTracker& tracker, const SensorModel& sensor, double false_alarm_rate_hz = 0.0) {
+double feed_pulses(MultiBernoulliMixtureTracker& tracker, const SensorModel& sensor, double false_alarm_rate_hz = 0.0) {
   std::vector<std::pair<double, int>> pulses;
   for (int scan = 0; scan < 3; ++scan) {
     for (int j = 0; j < 3; ++j) {
@@ -69,7 +69,7 @@ double feed_pulses(MhtTracker& tracker, const SensorModel& sensor, double false_
 
 // The odds that the last measurement came from the track, against a false
 // alarm: the two hypotheses' weights.
-double odds_of_track(const MhtTracker& tracker) {
+double odds_of_track(const MultiBernoulliMixtureTracker& tracker) {
   EXPECT_EQ(tracker.hypotheses().size(), 2u);
   double with = 0.0, without = 0.0;
   for (const auto& h : tracker.hypotheses()) {
@@ -95,7 +95,7 @@ double timing_factor_by_hand(const BeamEstimate& beam, double t, double angle, d
 TEST(ScanTimingTracker, OddsOfTheTrackAreThoseWithoutTimingTimesTheTimingFactor) {
   const test::BearingSensor sensor(kSigma, 1.0, /*declares_geometry=*/true);
   for (const double when : {0.0, 0.25, 0.5}) {  // on the beam, a quarter and half a scan later
-    MhtTracker timed(options(true)), plain(options(false));
+    MultiBernoulliMixtureTracker timed(options(true)), plain(options(false));
     const double last = feed_pulses(timed, sensor);
     feed_pulses(plain, sensor);
     const BeamEstimate beam = timed.hypotheses()[0].tracks[0]->beam;
@@ -131,7 +131,7 @@ TEST(ScanTimingTracker, ATrackTakingBearingsAsMixturesKeepsItsBeam) {
   const test::BearingSensor sensor(kSigma, 1.0, true);
   TrackerOptions o = options(true);
   o.association.uncontested = AssociationUpdate::kMarginal;
-  MhtTracker tracker(o);
+  MultiBernoulliMixtureTracker tracker(o);
   feed_pulses(tracker, sensor, 0.5);
   ASSERT_EQ(tracker.hypotheses().size(), 1u);
   EXPECT_GT(tracker.counts().uncontested_mixtures, 0);
@@ -148,7 +148,7 @@ TEST(ScanTimingTracker, ATrackStartedByABearingKeepsItForTheTakeBackOrElseForIts
     TrackerOptions o;  // birth on, no initial tracks
     o.model.pulse_rate_hz = 1.0 / kPeriod;
     o.scan_timing.take_back = take_back;
-    MhtTracker tracker(o);
+    MultiBernoulliMixtureTracker tracker(o);
     tracker.update(bearing_at(0, 0.3), *sensor, 0.5);
     ASSERT_EQ(tracker.hypotheses().size(), 1u);
     ASSERT_EQ(tracker.hypotheses()[0].tracks.size(), 1u);
@@ -166,11 +166,11 @@ TEST(ScanTimingTracker, NoTimingAtAFixedRateReceiverNorForASensorDeclaringNoBear
   // Fixed-rate receivers: their sampling times say nothing of the beam.
   TrackerOptions fixed = options(true);
   fixed.model.receiver_pulse_rate_hz = {{1.0}, {1.0}, {1.0}};
-  MhtTracker sampled(fixed);
+  MultiBernoulliMixtureTracker sampled(fixed);
   feed_pulses(sampled, declared);
   EXPECT_FALSE(sampled.hypotheses()[0].tracks[0]->beam.locked());
   EXPECT_EQ(sampled.hypotheses()[0].tracks[0]->beam.pending(), 0);
-  MhtTracker blind(options(true));
+  MultiBernoulliMixtureTracker blind(options(true));
   feed_pulses(blind, undeclared);
   EXPECT_EQ(blind.hypotheses()[0].tracks[0]->beam.pending(), 0);
 }

@@ -12,12 +12,12 @@
 #include <limits>
 #include <map>
 
-#include "infosched/conformance/load_plugin.hpp"
 #include "infosched/conformance/checks.hpp"
+#include "infosched/conformance/load_plugin.hpp"
 #include "infosched/errors.hpp"
 #include "infosched/math/angles.hpp"
 #include "infosched/sensing/range_parameterisation.hpp"
-#include "infosched/tracking/mht_tracker.hpp"
+#include "infosched/tracking/multi_bernoulli_mixture_tracker.hpp"
 
 namespace infosched {
 namespace {
@@ -373,7 +373,7 @@ TEST(SensorDefaults, TheTrackerStartsNoTrackFromASensorThatDoesNotInitiateThem) 
   options.model.birth_rate_hz = 0.01;
   const RangeRateWithBirth doppler;  // even one that would return a density
   const MinimalBearing bearing;
-  const auto feed = [&](const SensorModel& sensor, MhtTracker& tracker) {
+  const auto feed = [&](const SensorModel& sensor, MultiBernoulliMixtureTracker& tracker) {
     PlatformPose pose;
     const StateVector x{2000, -10, 1500, 5};
     auto rng = make_keyed_generator(9);
@@ -386,10 +386,10 @@ TEST(SensorDefaults, TheTrackerStartsNoTrackFromASensorThatDoesNotInitiateThem) 
       tracker.update(m, sensor, 0.1);
     }
   };
-  MhtTracker from_doppler(options);
+  MultiBernoulliMixtureTracker from_doppler(options);
   feed(doppler, from_doppler);
   for (const auto& h : from_doppler.hypotheses()) EXPECT_TRUE(h.tracks.empty());
-  MhtTracker from_bearings(options);  // the control: bearings do start one
+  MultiBernoulliMixtureTracker from_bearings(options);  // the control: bearings do start one
   feed(bearing, from_bearings);
   EXPECT_FALSE(from_bearings.estimates(10.0).empty());
 }

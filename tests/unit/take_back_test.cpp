@@ -1,5 +1,5 @@
 // Taking back, on the fit of a track's beam, what it took before
-// (TrackerOptions::scan_timing.take_back; MhtTracker::take_back_off_beam):
+// (TrackerOptions::scan_timing.take_back; MultiBernoulliMixtureTracker::take_back_off_beam):
 // a track born from a false alarm is born again from its first bearing on
 // the beam, and ends where a track that never saw the false alarm does.
 
@@ -12,7 +12,7 @@
 
 #include "infosched/conformance/load_plugin.hpp"
 #include "infosched/math/angles.hpp"
-#include "infosched/tracking/mht_tracker.hpp"
+#include "infosched/tracking/multi_bernoulli_mixture_tracker.hpp"
 
 namespace infosched {
 namespace {
@@ -53,7 +53,7 @@ TrackEstimate estimate_after(const SensorModel& sensor, bool take_back, double f
   o.model.pulse_rate_hz = 1.0 / kPeriod;
   o.model.process_noise_q = 0.01;
   o.scan_timing.take_back = take_back;
-  MhtTracker tracker(o);
+  MultiBernoulliMixtureTracker tracker(o);
   if (false_alarm_off != 0.0) tracker.update(bearing_at(0, 0.02, false_alarm_off), sensor, 0.5);
   double last = 0.0;
   for (const auto& m : pulses(5)) {

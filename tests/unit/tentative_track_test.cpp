@@ -10,7 +10,7 @@
 
 #include "infosched/conformance/linear_position_sensor.hpp"
 #include "infosched/math/gaussian.hpp"
-#include "infosched/tracking/mht_tracker.hpp"
+#include "infosched/tracking/multi_bernoulli_mixture_tracker.hpp"
 #include "support/position_measurement.hpp"
 
 namespace infosched {
@@ -34,7 +34,7 @@ TrackerOptions hand_case_options() {
 }
 
 TEST(TentativeTrack, AbsorbsAMeasurementAsOneBernoulliAsComputedByHand) {
-  // The case of MhtTracker.HypothesisProbabilitiesAndExistenceMatchAHand-
+  // The case of MultiBernoulliMixtureTracker.HypothesisProbabilitiesAndExistenceMatchAHand-
   // Computation, with the second measurement 64 m off, where it is about as
   // likely from the first track as not: branching gives two hypotheses,
   // marginal one.
@@ -42,7 +42,7 @@ TEST(TentativeTrack, AbsorbsAMeasurementAsOneBernoulliAsComputedByHand) {
   const LinearPositionSensor sensor(sigma);
   TrackerOptions o = hand_case_options();
   o.budgets.hypothesis_ratio = 0.0;
-  MhtTracker tracker(o);
+  MultiBernoulliMixtureTracker tracker(o);
   tracker.update(position_at(0.0, 0.0, 0.0), sensor, lambda);
   const double r1 = beta / (beta + lambda);
   ASSERT_EQ(tracker.hypotheses().size(), 1u);
@@ -91,7 +91,7 @@ TEST(TentativeTrack, IsSharedByEveryHypothesisAndTakesTheMeasurementWithItsProba
   a.mean << 0.0, 0.0, 0.0, 0.0;
   a.covariance = StateMatrix::Identity() * sigma * sigma;
   o.model.initial_tracks = {GaussianMixture({a})};
-  MhtTracker tracker(o);
+  MultiBernoulliMixtureTracker tracker(o);
   tracker.update(position_at(0.0, 120.0, 0.0), sensor, lambda);
   ASSERT_EQ(tracker.hypotheses().size(), 1u);
   const double r1 = beta / (beta + lambda);
@@ -133,7 +133,7 @@ TEST(TentativeTrack, AMeasurementIsItsLastUpdateOnlyIfItMoreLikelyCameFromItThan
     o.model.target_lifetime_s = 1e6;
     o.existence_report_threshold = 0.99;
     o.budgets.existence_prune_threshold = 1e-6;
-    MhtTracker tracker(o);
+    MultiBernoulliMixtureTracker tracker(o);
     tracker.update(position_at(0.0, 0.0, 0.0), sensor, kLambda);
     const double r1 = tracker.hypotheses()[0].tracks[0]->existence;
     tracker.update(position_at(5.0, d, 0.0), sensor, kLambda);
@@ -157,7 +157,7 @@ TEST(TentativeTrack, KeepsEveryMeasurementItTookForTheTakeBackHoweverSmallItsSha
   const LinearPositionSensor sensor(kSigma);
   int small_shares = 0;
   for (double d = 0.0; d <= 200.0; d += 5.0) {
-    MhtTracker tracker(hand_case_options());
+    MultiBernoulliMixtureTracker tracker(hand_case_options());
     tracker.update(position_at(0.0, 0.0, 0.0), sensor, kLambda);
     const double r1 = tracker.hypotheses()[0].tracks[0]->existence;
     tracker.update(position_at(0.0, d, 0.0), sensor, kLambda);
@@ -188,7 +188,7 @@ std::vector<TrackEstimate> track_after_clutter(AssociationUpdate tentative_updat
   o.model.pulse_rate_hz = 0.5;
   o.budgets.max_hypotheses = max_hypotheses;
   o.association.tentative = tentative_update;
-  MhtTracker tracker(o);
+  MultiBernoulliMixtureTracker tracker(o);
   const double lambda = 1.0;
   // r pulse_rate N(d; 0, 2 sigma^2) = 0.8 (beta + lambda) / V at d = 55.1 m.
   for (int pair = 0; pair < 4; ++pair) {

@@ -15,9 +15,9 @@
 #include "infosched/metrics/score.hpp"
 #include "infosched/model/constant_velocity.hpp"
 #include "infosched/sensing/range_parameterisation.hpp"
-#include "infosched/tracking/mht_tracker.hpp"
-#include "infosched/tracking/silent_interval.hpp"
 #include "infosched/sensing/ukf_update.hpp"
+#include "infosched/tracking/multi_bernoulli_mixture_tracker.hpp"
+#include "infosched/tracking/silent_interval.hpp"
 
 namespace infosched {
 namespace {
@@ -81,7 +81,7 @@ TEST(RangeParameterisation, FollowsTheSpecFormulas) {
   EXPECT_NEAR(r[1].range_std_m, (400.0 - 200.0) / std::sqrt(12.0), 1e-9);
 }
 
-TEST(MhtTracker, HypothesisProbabilitiesAndExistenceMatchAHandComputation) {
+TEST(MultiBernoulliMixtureTracker, HypothesisProbabilitiesAndExistenceMatchAHandComputation) {
   // Two measurements at t = 0 from a linear position sensor with false alarms.
   const double sigma = 10.0, beta = 0.01, lambda = 0.2, pulse_rate = 0.5;
   const LinearPositionSensor sensor(sigma);
@@ -92,7 +92,7 @@ TEST(MhtTracker, HypothesisProbabilitiesAndExistenceMatchAHandComputation) {
   o.budgets.hypothesis_ratio = 0.0;
   o.budgets.component_prune_weight = 0.0;
   o.association.tentative = AssociationUpdate::kBranch;  // the first track is tentative (TentativeTrack tests "marginal")
-  MhtTracker tracker(o);
+  MultiBernoulliMixtureTracker tracker(o);
   Measurement m1;
   m1.value = MeasurementVector::Zero(2);
   tracker.update(m1, sensor, lambda);
@@ -127,7 +127,7 @@ TEST(MhtTracker, HypothesisProbabilitiesAndExistenceMatchAHandComputation) {
   EXPECT_NEAR(other.tracks[1]->existence, r1, 1e-15);
 }
 
-TEST(MhtTracker, ASilentIntervalLowersExistenceAndWeighsHypotheses) {
+TEST(MultiBernoulliMixtureTracker, ASilentIntervalLowersExistenceAndWeighsHypotheses) {
   // A track detected at t = 0 by one receiver (P_D = 1, pulse rate 0.5) and
   // silent until t = 4: its existence follows silent_interval.
   const LinearPositionSensor sensor(10.0);
@@ -138,7 +138,7 @@ TEST(MhtTracker, ASilentIntervalLowersExistenceAndWeighsHypotheses) {
   o.model.target_lifetime_s = 20.0;
   o.budgets.hypothesis_ratio = 1e-6;
   o.budgets.death_after_s = 100.0;
-  MhtTracker tracker(o);
+  MultiBernoulliMixtureTracker tracker(o);
   Measurement m;
   m.value = MeasurementVector::Zero(2);
   tracker.update(m, sensor, 0.0);  // no clutter: the track exists
@@ -156,7 +156,7 @@ TEST(MhtTracker, ASilentIntervalLowersExistenceAndWeighsHypotheses) {
   EXPECT_NEAR(tracker.hypotheses()[0].tracks[0]->existence, r, 1e-12);
 }
 
-TEST(MhtTracker, AReportedCovarianceCountsTheAssociationUncertainty) {
+TEST(MultiBernoulliMixtureTracker, AReportedCovarianceCountsTheAssociationUncertainty) {
   // Two measurements d apart: the first track either took the second
   // (one hypothesis) or did not (another, with a second track). Its reported
   // mean is the best hypothesis'; its covariance is that mean's expected
@@ -167,7 +167,7 @@ TEST(MhtTracker, AReportedCovarianceCountsTheAssociationUncertainty) {
   o.model.birth_rate_hz = 0.3;
   o.budgets.max_hypotheses = 10;
   o.budgets.hypothesis_ratio = 0.0;
-  MhtTracker tracker(o);
+  MultiBernoulliMixtureTracker tracker(o);
   Measurement m;
   m.value = MeasurementVector::Zero(2);
   tracker.update(m, sensor, 0.01);
@@ -205,12 +205,12 @@ TEST(MhtTracker, AReportedCovarianceCountsTheAssociationUncertainty) {
   EXPECT_GT(reported->covariance(kX, kX), best.tracks[0]->density.covariance()(kX, kX) + 0.2 * d * d / 4.0);
 }
 
-TEST(MhtTracker, KeepsTheBestKAndDropsUnlikelyHypotheses) {
+TEST(MultiBernoulliMixtureTracker, KeepsTheBestKAndDropsUnlikelyHypotheses) {
   const LinearPositionSensor sensor(10.0);
   TrackerOptions o;
   o.budgets.max_hypotheses = 3;
   o.budgets.hypothesis_ratio = 0.05;
-  MhtTracker tracker(o);
+  MultiBernoulliMixtureTracker tracker(o);
   Measurement m;
   m.value = MeasurementVector::Zero(2);
   for (int k = 0; k < 5; ++k) {
@@ -226,11 +226,11 @@ TEST(MhtTracker, KeepsTheBestKAndDropsUnlikelyHypotheses) {
   }
 }
 
-TEST(MhtTracker, TracksDieWhenUnobserved) {
+TEST(MultiBernoulliMixtureTracker, TracksDieWhenUnobserved) {
   const LinearPositionSensor sensor(10.0);
   TrackerOptions o;
   o.budgets.death_after_s = 5.0;
-  MhtTracker tracker(o);
+  MultiBernoulliMixtureTracker tracker(o);
   Measurement m;
   m.value = MeasurementVector::Zero(2);
   tracker.update(m, sensor, 0.0);
@@ -258,7 +258,7 @@ TEST(TrackerOptions, ExistenceAndBeliefSettingsAreValidated) {
             std::string::npos);
   EXPECT_NE(problem([](TrackerOptions& o) { o.model.receiver_pulse_rate_hz = {{0.5, -1.0}}; }).find("receiver_pulse_rate_hz"),
             std::string::npos);
-  EXPECT_THROW(MhtTracker([] {
+  EXPECT_THROW(MultiBernoulliMixtureTracker([] {
                  TrackerOptions o;
                  o.belief.min_existence = 1.0;
                  return o;
@@ -272,7 +272,7 @@ BeliefView confirmed_and_tentative(TrackerOptions o) {
   const LinearPositionSensor sensor(10.0);
   o.model.birth_rate_hz = 0.05;
   o.budgets.hypothesis_ratio = 1e-6;
-  MhtTracker tracker(o);
+  MultiBernoulliMixtureTracker tracker(o);
   Measurement m;
   m.value = MeasurementVector::Zero(2);
   tracker.update(m, sensor, 0.0);
@@ -281,7 +281,7 @@ BeliefView confirmed_and_tentative(TrackerOptions o) {
   return tracker.belief(0.0);
 }
 
-TEST(MhtTracker, TheBeliefIsBoundedAndWeighsTracksByExistence) {
+TEST(MultiBernoulliMixtureTracker, TheBeliefIsBoundedAndWeighsTracksByExistence) {
   const double r = 0.05 / 0.25;
   TrackerOptions o;
   o.belief.min_existence = 0.0;
@@ -306,9 +306,9 @@ TEST(MhtTracker, TheBeliefIsBoundedAndWeighsTracksByExistence) {
   EXPECT_NEAR(confirmed.components[0].weight, 1.0, 1e-12);
 }
 
-TEST(MhtTracker, RejectsOutOfOrderAndNonFiniteMeasurements) {
+TEST(MultiBernoulliMixtureTracker, RejectsOutOfOrderAndNonFiniteMeasurements) {
   const LinearPositionSensor sensor(10.0);
-  MhtTracker tracker(TrackerOptions{});
+  MultiBernoulliMixtureTracker tracker(TrackerOptions{});
   Measurement m;
   m.time_s = 5.0;
   m.value = MeasurementVector::Zero(2);

@@ -9,7 +9,7 @@
 #include <cmath>
 
 #include "infosched/conformance/linear_position_sensor.hpp"
-#include "infosched/tracking/mht_tracker.hpp"
+#include "infosched/tracking/multi_bernoulli_mixture_tracker.hpp"
 #include "support/gaussian_track.hpp"
 #include "support/known_targets.hpp"
 #include "support/position_measurement.hpp"
@@ -32,7 +32,7 @@ struct Marginal {
   StateMatrix covariance = StateMatrix::Zero();
 };
 
-Marginal marginal_of(const MhtTracker& tracker, int id) {
+Marginal marginal_of(const MultiBernoulliMixtureTracker& tracker, int id) {
   std::vector<std::pair<double, const Track*>> held;
   Marginal out;
   for (const auto& h : tracker.hypotheses()) {
@@ -61,9 +61,10 @@ TEST(UncontestedUpdate, OneHypothesisHoldsWhatTheTwoBranchesHeld) {
   const double volume = sensor.measurement_space(PlatformPose{}, SensorSetting{}).volume();
   const double s = 400.0 + 1.0 + 1.0 / 3.0 + 100.0;  // predicted over 1 s (unit velocity variance, q = 1) plus R
   const double d = std::sqrt(2.0 * s * std::log(0.5 * volume / (false_alarms * 2.0 * M_PI * s)));
-  MhtTracker branching(known_targets(AssociationUpdate::kBranch, {target_at(0.0, 0.0)}));
-  MhtTracker marginal(known_targets(AssociationUpdate::kMarginal, {target_at(0.0, 0.0)}));
-  for (MhtTracker* t : {&branching, &marginal}) t->update(position_at(1.0, d, 0.0), sensor, false_alarms);
+  MultiBernoulliMixtureTracker branching(known_targets(AssociationUpdate::kBranch, {target_at(0.0, 0.0)}));
+  MultiBernoulliMixtureTracker marginal(known_targets(AssociationUpdate::kMarginal, {target_at(0.0, 0.0)}));
+  for (MultiBernoulliMixtureTracker* t : {&branching, &marginal})
+    t->update(position_at(1.0, d, 0.0), sensor, false_alarms);
   ASSERT_EQ(branching.hypotheses().size(), 2u);
   const double p_track = std::exp(branching.hypotheses()[0].log_weight);
   ASSERT_GT(p_track, 0.1);
@@ -80,7 +81,8 @@ TEST(UncontestedUpdate, OneHypothesisHoldsWhatTheTwoBranchesHeld) {
   EXPECT_LT((got.mean - expected.mean).norm(), 1e-9);
   EXPECT_LT((got.covariance - expected.covariance).norm(), 1e-9 * expected.covariance.norm());
   // The next measurement sees the same: another, nearer the first.
-  for (MhtTracker* t : {&branching, &marginal}) t->update(position_at(2.0, 10.0, 5.0), sensor, false_alarms);
+  for (MultiBernoulliMixtureTracker* t : {&branching, &marginal})
+    t->update(position_at(2.0, 10.0, 5.0), sensor, false_alarms);
   const Marginal expected2 = marginal_of(branching, 0), got2 = marginal_of(marginal, 0);
   EXPECT_NEAR(got2.existence, expected2.existence, 1e-12);
   EXPECT_LT((got2.mean - expected2.mean).norm(), 1e-9);
@@ -89,7 +91,8 @@ TEST(UncontestedUpdate, OneHypothesisHoldsWhatTheTwoBranchesHeld) {
 
 TEST(UncontestedUpdate, AMeasurementTwoTracksMayHaveProducedStillBranches) {
   const LinearPositionSensor sensor(10.0);
-  MhtTracker marginal(known_targets(AssociationUpdate::kMarginal, {target_at(-15.0, 0.0), target_at(15.0, 0.0)}));
+  MultiBernoulliMixtureTracker marginal(
+      known_targets(AssociationUpdate::kMarginal, {target_at(-15.0, 0.0), target_at(15.0, 0.0)}));
   marginal.update(position_at(1.0, 0.0, 0.0), sensor, 0.2);
   // The first track took it, the second did, or neither.
   EXPECT_EQ(marginal.hypotheses().size(), 3u);
@@ -102,7 +105,7 @@ TEST(UncontestedUpdate, ABranchingBirthKeepsTheHypothesesApart) {
   const LinearPositionSensor sensor(10.0);
   TrackerOptions o = known_targets(AssociationUpdate::kMarginal, {target_at(0.0, 0.0)});
   o.model.birth_rate_hz = 0.01;
-  MhtTracker tracker(o);
+  MultiBernoulliMixtureTracker tracker(o);
   tracker.update(position_at(1.0, 45.0, 0.0), sensor, 0.0);
   EXPECT_EQ(tracker.hypotheses().size(), 2u);
   EXPECT_EQ(tracker.counts().uncontested_mixtures, 0);

@@ -3,9 +3,9 @@
 // receivers, and the reward term a policy adds for it (by hand, and against
 // the Monte Carlo reward).
 
-#include <gtest/gtest.h>
+#include "infosched/tracking/undetected_density.hpp"
 
-#include "support/config_error.hpp"
+#include <gtest/gtest.h>
 
 #include <cmath>
 
@@ -15,9 +15,9 @@
 #include "infosched/errors.hpp"
 #include "infosched/math/random.hpp"
 #include "infosched/policy/reward_objective.hpp"
-#include "infosched/tracking/mht_tracker.hpp"
-#include "infosched/tracking/undetected_density.hpp"
+#include "infosched/tracking/multi_bernoulli_mixture_tracker.hpp"
 #include "support/bearing_sensor.hpp"
+#include "support/config_error.hpp"
 
 namespace infosched {
 namespace {
@@ -159,7 +159,7 @@ Measurement position_measurement(double t, Vector2 receiver, Vector2 target) {
   return m;
 }
 
-TEST(MhtTracker, ThinsTheUndetectedIntensityAtItsReceiversAndLeavesTheTracksAlone) {
+TEST(MultiBernoulliMixtureTracker, ThinsTheUndetectedIntensityAtItsReceiversAndLeavesTheTracksAlone) {
   TrackerOptions options;
   options.model.pulse_rate_hz = 0.5;
   options.model.target_lifetime_s = 200.0;
@@ -173,9 +173,9 @@ TEST(MhtTracker, ThinsTheUndetectedIntensityAtItsReceiversAndLeavesTheTracksAlon
   options.model.initial_tracks = {track};
   TrackerOptions with_undetected = options;
   with_undetected.undetected = region(2000, 1000, 1000, 1.0, 0.0);
-  MhtTracker plain(options), tracker(with_undetected);
+  MultiBernoulliMixtureTracker plain(options), tracker(with_undetected);
   const conformance::LinearPositionSensor sensor(10.0, 0.8);
-  for (MhtTracker* t : {&plain, &tracker}) {
+  for (MultiBernoulliMixtureTracker* t : {&plain, &tracker}) {
     t->update(position_measurement(1.0, {0, 0}, {505, 498}), sensor, 0.0);
     t->update(position_measurement(5.0, {0, 0}, {503, 501}), sensor, 0.0);
   }

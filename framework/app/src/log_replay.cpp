@@ -12,7 +12,7 @@
 #include "infosched/io/tracks_csv.hpp"
 #include "infosched/metrics/position_bound.hpp"
 #include "infosched/metrics/score.hpp"
-#include "infosched/tracking/mht_tracker.hpp"
+#include "infosched/tracking/multi_bernoulli_mixture_tracker.hpp"
 
 namespace infosched::app {
 
@@ -28,7 +28,7 @@ ReplayReport replay_log(const ReplayOptions& o) {
   std::vector<AssociationRecord> associations;
   std::size_t count = 0;
   for (const auto& [realisation, measurements] : log) {
-    MhtTracker tracker(config.tracker);
+    MultiBernoulliMixtureTracker tracker(config.tracker);
     const Truth truth(scenario, config.experiment.seed, realisation);
     PolicyEvaluation evaluation;
     std::size_t next = 0;

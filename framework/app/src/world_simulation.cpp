@@ -6,7 +6,7 @@
 #include "infosched/io/atomic_file.hpp"
 #include "infosched/io/simulation_csv.hpp"
 #include "infosched/sim/parallel_runner.hpp"
-#include "infosched/tracking/mht_tracker.hpp"
+#include "infosched/tracking/multi_bernoulli_mixture_tracker.hpp"
 
 namespace infosched::app {
 
@@ -27,7 +27,7 @@ SimulationReport simulate_world(const SimulationOptions& o) {
           RunRecord record = run_policy(scenario, truth, *policy, nullptr);
           return SimulatedRealisation{r, std::move(truth), std::move(record), {}};
         }
-        MhtTracker tracker(config.tracker);
+        MultiBernoulliMixtureTracker tracker(config.tracker);
         std::vector<TrackSnapshot> snapshots;
         Probe probe;
         probe.times = config.metrics.times(scenario.duration_s);

@@ -4,9 +4,9 @@
 
 #include <cmath>
 
-#include "infosched/metrics/score.hpp"
 #include "infosched/metrics/position_bound.hpp"
-#include "infosched/tracking/mht_tracker.hpp"
+#include "infosched/metrics/score.hpp"
+#include "infosched/tracking/multi_bernoulli_mixture_tracker.hpp"
 
 namespace infosched {
 
@@ -22,7 +22,7 @@ PolicyEvaluation evaluate_policy(const Scenario& scenario, const Truth& truth, c
                                  const TrackerOptions& tracker_options, const MetricOptions& metrics) {
   const double cpu_start = thread_cpu_s();
   PolicyEvaluation out;
-  MhtTracker tracker(tracker_options);
+  MultiBernoulliMixtureTracker tracker(tracker_options);
   Probe probe;
   probe.times = metrics.times(scenario.duration_s);
   out.bins.resize(probe.times.size());

@@ -5,7 +5,7 @@
 
 namespace infosched {
 
-AssociationProbe::AssociationProbe(const MhtTracker& before) {
+AssociationProbe::AssociationProbe(const MultiBernoulliMixtureTracker& before) {
   for (const auto& h : before.hypotheses()) {
     for (const auto& t : h.tracks) {
       held_.push_back(t);
@@ -17,7 +17,7 @@ AssociationProbe::AssociationProbe(const MhtTracker& before) {
   held_.erase(std::unique(held_.begin(), held_.end()), held_.end());
 }
 
-BestAssociation AssociationProbe::after(const MhtTracker& tracker, double time_s) const {
+BestAssociation AssociationProbe::after(const MultiBernoulliMixtureTracker& tracker, double time_s) const {
   BestAssociation out;
   if (tracker.hypotheses().empty()) return out;
   // Hypotheses are kept sorted by weight, the most probable first.

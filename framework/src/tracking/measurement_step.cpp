@@ -12,13 +12,10 @@
 
 namespace infosched {
 
-MhtTracker::MeasurementStep::MeasurementStep(MhtTracker& tracker, const Measurement& m, const SensorModel& sensor,
-                                             double false_alarm_rate_hz)
-    : tracker_(tracker),
-      options_(tracker.options_),
-      m_(m),
-      sensor_(sensor),
-      false_alarm_rate_hz_(false_alarm_rate_hz) {
+MultiBernoulliMixtureTracker::MeasurementStep::MeasurementStep(MultiBernoulliMixtureTracker& tracker,
+                                                               const Measurement& m, const SensorModel& sensor,
+                                                               double false_alarm_rate_hz)
+    : tracker_(tracker), options_(tracker.options_), m_(m), sensor_(sensor), false_alarm_rate_hz_(false_alarm_rate_hz) {
   const MeasurementSpace space = sensor.measurement_space(m.pose, m.setting);
   log_uniform_ = -std::log(space.volume());
   pulse_rate_ = options_.model.pulse_rate_at(m.platform, m.sensor);
@@ -52,11 +49,11 @@ MhtTracker::MeasurementStep::MeasurementStep(MhtTracker& tracker, const Measurem
   bearing_ = tracker.ray_receiver(m, sensor);
 }
 
-BeamEstimate MhtTracker::MeasurementStep::beam_after(const BeamEstimate& beam) const {
+BeamEstimate MultiBernoulliMixtureTracker::MeasurementStep::beam_after(const BeamEstimate& beam) const {
   return beam_reading_ ? beam.observed(*beam_reading_, min_beam_rate_, max_beam_rate_, options_.scan_timing) : beam;
 }
 
-TrackPtr MhtTracker::MeasurementStep::new_track(double existence) {
+TrackPtr MultiBernoulliMixtureTracker::MeasurementStep::new_track(double existence) {
   auto t = std::make_shared<Track>();
   t->id = birth_id_;
   t->existence = existence;
@@ -73,13 +70,15 @@ TrackPtr MhtTracker::MeasurementStep::new_track(double existence) {
   return TrackPtr(std::move(t));
 }
 
-const MhtTracker::Advanced& MhtTracker::MeasurementStep::advance_once(const TrackPtr& t) {
+const MultiBernoulliMixtureTracker::Advanced& MultiBernoulliMixtureTracker::MeasurementStep::advance_once(
+    const TrackPtr& t) {
   auto it = advanced_.find(t.get());
   if (it == advanced_.end()) it = advanced_.emplace(t.get(), tracker_.advance(t, m_.time_s)).first;
   return it->second;
 }
 
-const MhtTracker::MeasurementStep::Detected& MhtTracker::MeasurementStep::detect_once(const TrackPtr& t) {
+const MultiBernoulliMixtureTracker::MeasurementStep::Detected&
+MultiBernoulliMixtureTracker::MeasurementStep::detect_once(const TrackPtr& t) {
   auto it = detected_.find(t.get());
   if (it != detected_.end()) return it->second;
   Detected d;
@@ -115,7 +114,8 @@ const MhtTracker::MeasurementStep::Detected& MhtTracker::MeasurementStep::detect
   return detected_.emplace(t.get(), std::move(d)).first->second;
 }
 
-TrackPtr MhtTracker::MeasurementStep::absorb(const TrackPtr& prior, const Detected& detection, double p) {
+TrackPtr MultiBernoulliMixtureTracker::MeasurementStep::absorb(const TrackPtr& prior, const Detected& detection,
+                                                               double p) {
   const Track& updated = *detection.track;
   const double existence = p + (1.0 - p) * prior->existence;
   const double updated_share = p / existence;
@@ -142,7 +142,8 @@ TrackPtr MhtTracker::MeasurementStep::absorb(const TrackPtr& prior, const Detect
   return out;
 }
 
-std::vector<TrackPtr> MhtTracker::MeasurementStep::surviving(const Hypothesis& parent, double& log_parent) {
+std::vector<TrackPtr> MultiBernoulliMixtureTracker::MeasurementStep::surviving(const Hypothesis& parent,
+                                                                               double& log_parent) {
   log_parent = parent.log_weight;
   std::vector<TrackPtr> tracks;
   tracks.reserve(parent.tracks.size() + 1);
@@ -156,7 +157,8 @@ std::vector<TrackPtr> MhtTracker::MeasurementStep::surviving(const Hypothesis& p
   return tracks;
 }
 
-MhtTracker::MeasurementStep::SharedTentative MhtTracker::MeasurementStep::shared_tentative() {
+MultiBernoulliMixtureTracker::MeasurementStep::SharedTentative
+MultiBernoulliMixtureTracker::MeasurementStep::shared_tentative() {
   // Tentative tracks are the same objects in every hypothesis, so their
   // rates, and the total rate of the explanations other than a confirmed
   // track, are the same for every parent: they are read from the first.
@@ -174,7 +176,8 @@ MhtTracker::MeasurementStep::SharedTentative MhtTracker::MeasurementStep::shared
   return shared;
 }
 
-MhtTracker::MeasurementStep::Birth MhtTracker::MeasurementStep::birth(const SharedTentative& shared) {
+MultiBernoulliMixtureTracker::MeasurementStep::Birth MultiBernoulliMixtureTracker::MeasurementStep::birth(
+    const SharedTentative& shared) {
   // The new track's existence where the measurement came from no confirmed
   // track: a new target against every other explanation. Confirmed from the
   // start (no clutter), it is held by those children; tentative, it is shared
@@ -189,8 +192,8 @@ MhtTracker::MeasurementStep::Birth MhtTracker::MeasurementStep::birth(const Shar
   return b;
 }
 
-MhtTracker::MeasurementStep::Children MhtTracker::MeasurementStep::children(const SharedTentative& shared,
-                                                                            const Birth& birth) {
+MultiBernoulliMixtureTracker::MeasurementStep::Children MultiBernoulliMixtureTracker::MeasurementStep::children(
+    const SharedTentative& shared, const Birth& birth) {
   Children out;
   const bool unexplained_possible = shared.unexplained_total > 0.0;
   for (const Hypothesis& parent : tracker_.hypotheses_) {
@@ -226,8 +229,8 @@ MhtTracker::MeasurementStep::Children MhtTracker::MeasurementStep::children(cons
   return out;
 }
 
-void MhtTracker::MeasurementStep::share_tentative(Children& children, const SharedTentative& shared,
-                                                  const Birth& birth) {
+void MultiBernoulliMixtureTracker::MeasurementStep::share_tentative(Children& children, const SharedTentative& shared,
+                                                                    const Birth& birth) {
   if (shared.tracks.empty() && !birth.tentative) return;
   // The shared tentative tracks take the measurement with its probability
   // over all hypotheses: P(no confirmed track produced it) x their share
@@ -254,7 +257,7 @@ void MhtTracker::MeasurementStep::share_tentative(Children& children, const Shar
   }
 }
 
-void MhtTracker::MeasurementStep::merge_uncontested(Children& children) {
+void MultiBernoulliMixtureTracker::MeasurementStep::merge_uncontested(Children& children) {
   if (children.uncontested.empty()) return;
   // Where one confirmed track is the only one that may have produced the
   // measurement, its two children become one: the track is the mixture of
@@ -289,7 +292,7 @@ void MhtTracker::MeasurementStep::merge_uncontested(Children& children) {
   children.hypotheses = std::move(kept);
 }
 
-void MhtTracker::MeasurementStep::keep_prediction() {
+void MultiBernoulliMixtureTracker::MeasurementStep::keep_prediction() {
   for (auto& h : tracker_.hypotheses_) {
     for (auto& t : h.tracks) {
       const Advanced& a = advance_once(t);

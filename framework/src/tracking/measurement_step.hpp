@@ -1,6 +1,6 @@
 #pragma once
 // One measurement's pass through the tracker, as named stages
-// (MhtTracker::update runs them in order):
+// (MultiBernoulliMixtureTracker::update runs them in order):
 //
 //   1. the context: the measurement's space, pulse rate and beam reading, the
 //      track it may start and the rate of the explanations other than a
@@ -22,13 +22,14 @@
 #include <unordered_map>
 #include <vector>
 
-#include "infosched/tracking/mht_tracker.hpp"
+#include "infosched/tracking/multi_bernoulli_mixture_tracker.hpp"
 
 namespace infosched {
 
-class MhtTracker::MeasurementStep {
+class MultiBernoulliMixtureTracker::MeasurementStep {
  public:
-  MeasurementStep(MhtTracker& tracker, const Measurement& m, const SensorModel& sensor, double false_alarm_rate_hz);
+  MeasurementStep(MultiBernoulliMixtureTracker& tracker, const Measurement& m, const SensorModel& sensor,
+                  double false_alarm_rate_hz);
 
   // A track's update by the measurement (null track: it cannot have produced
   // it, or the gate spared it).
@@ -96,7 +97,7 @@ class MhtTracker::MeasurementStep {
   TrackPtr new_track(double existence);
   BeamEstimate beam_after(const BeamEstimate& beam) const;
 
-  MhtTracker& tracker_;
+  MultiBernoulliMixtureTracker& tracker_;
   const TrackerOptions& options_;
   const Measurement& m_;
   const SensorModel& sensor_;

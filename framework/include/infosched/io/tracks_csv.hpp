@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "infosched/tracking/mht_tracker.hpp"
+#include "infosched/tracking/multi_bernoulli_mixture_tracker.hpp"
 
 namespace infosched {
 

@@ -7,7 +7,7 @@
 #include "infosched/metrics/metric_options.hpp"
 #include "infosched/metrics/policy_evaluation.hpp"
 #include "infosched/sim/truth.hpp"
-#include "infosched/tracking/mht_tracker.hpp"
+#include "infosched/tracking/multi_bernoulli_mixture_tracker.hpp"
 
 namespace infosched {
 

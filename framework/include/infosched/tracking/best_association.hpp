@@ -8,7 +8,7 @@
 #include <optional>
 #include <vector>
 
-#include "infosched/tracking/mht_tracker.hpp"
+#include "infosched/tracking/multi_bernoulli_mixture_tracker.hpp"
 
 namespace infosched {
 
@@ -23,8 +23,8 @@ struct BestAssociation {
 // track updated by an earlier measurement of the same time is told apart.
 class AssociationProbe {
  public:
-  explicit AssociationProbe(const MhtTracker& before);
-  BestAssociation after(const MhtTracker& tracker, double time_s) const;
+  explicit AssociationProbe(const MultiBernoulliMixtureTracker& before);
+  BestAssociation after(const MultiBernoulliMixtureTracker& tracker, double time_s) const;
 
  private:
   std::vector<TrackPtr> held_;  // sorted by address

@@ -5,7 +5,7 @@
 // was born from) can set its motion wrong for good: later bearings only
 // refine it. Once the beam is fitted, the tracker runs the track again from
 // these without the bearings that arrived when the beam was not pointing
-// along them (MhtTracker: "taken back").
+// along them (MultiBernoulliMixtureTracker: "taken back").
 //
 // A chain shared between the versions of a track (each version adds one link
 // and copies none), newest first.

@@ -34,21 +34,20 @@
 #include <optional>
 #include <vector>
 
-#include "infosched/tracking/tracker_counts.hpp"
 #include "infosched/tracking/estimator.hpp"
 #include "infosched/tracking/track.hpp"
 #include "infosched/tracking/track_report.hpp"
+#include "infosched/tracking/tracker_counts.hpp"
 #include "infosched/tracking/tracker_options.hpp"
 
 namespace infosched {
 
-class MhtTracker final : public Estimator {
+class MultiBernoulliMixtureTracker final : public Estimator {
  public:
   // Throws ParameterError if the options are invalid.
-  explicit MhtTracker(TrackerOptions options);
+  explicit MultiBernoulliMixtureTracker(TrackerOptions options);
 
-  void update(const Measurement& m, const SensorModel& sensor,
-              double false_alarm_rate_hz) override;
+  void update(const Measurement& m, const SensorModel& sensor, double false_alarm_rate_hz) override;
 
   BeliefView belief(double t) const override;
 
@@ -115,9 +114,8 @@ class MhtTracker final : public Estimator {
   void take_back_off_beam(Track& track);
   // The density from chain[from]'s birth and the later ones kept, at until_s
   // (none if chain[from] cannot start one).
-  std::optional<GaussianMixture> run_again(const std::vector<const EarlyUpdate*>& chain,
-                                           const std::vector<bool>& kept, const std::vector<double>& log_timing,
-                                           std::size_t from, double until_s);
+  std::optional<GaussianMixture> run_again(const std::vector<const EarlyUpdate*>& chain, const std::vector<bool>& kept,
+                                           const std::vector<double>& log_timing, std::size_t from, double until_s);
   void prune_hypotheses();
   // Normalised, pruned, merged and reduced as after every update.
   void tidy(GaussianMixture& density) const;
@@ -133,7 +131,7 @@ class MhtTracker final : public Estimator {
 
   TrackerOptions options_;
   UnscentedTransform ut_;
-  bool marginal_tentative_ = true;  // TrackerOptions::association.tentative
+  bool marginal_tentative_ = true;    // TrackerOptions::association.tentative
   bool marginal_uncontested_ = true;  // TrackerOptions::association.uncontested
   std::vector<Hypothesis> hypotheses_;
   std::vector<Receiver> receivers_;

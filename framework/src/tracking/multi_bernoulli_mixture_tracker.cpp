@@ -1,18 +1,19 @@
-#include "infosched/tracking/mht_tracker.hpp"
+#include "infosched/tracking/multi_bernoulli_mixture_tracker.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <optional>
-#include <utility>
 #include <unordered_map>
+#include <utility>
 
+#include "infosched/belief/target_share.hpp"
 #include "infosched/errors.hpp"
 #include "infosched/math/angles.hpp"
 #include "infosched/math/log_sum_exp.hpp"
 #include "infosched/math/spd.hpp"
 #include "infosched/model/constant_velocity.hpp"
-#include "infosched/belief/target_share.hpp"
+#include "infosched/sensing/ukf_update.hpp"
 #include "infosched/tracking/belief_reduction.hpp"
 #include "infosched/tracking/component_split.hpp"
 #include "infosched/tracking/hypothesis_merge.hpp"
@@ -20,7 +21,6 @@
 #include "infosched/tracking/retrodict_component.hpp"
 #include "infosched/tracking/silent_interval.hpp"
 #include "infosched/tracking/timed_bearing.hpp"
-#include "infosched/sensing/ukf_update.hpp"
 #include "measurement_step.hpp"
 #include "taken_with_share.hpp"
 
@@ -38,7 +38,7 @@ TrackerOptions validated(TrackerOptions options) {
 
 }  // namespace
 
-MhtTracker::MhtTracker(TrackerOptions options)
+MultiBernoulliMixtureTracker::MultiBernoulliMixtureTracker(TrackerOptions options)
     : options_(validated(std::move(options))),
       ut_(options_.unscented),
       marginal_tentative_(options_.association.tentative == AssociationUpdate::kMarginal),
@@ -56,17 +56,19 @@ MhtTracker::MhtTracker(TrackerOptions options)
   hypotheses_.push_back(std::move(start));
 }
 
-std::optional<BeamObservation> MhtTracker::beam_reading_of(const Measurement& m, const SensorModel& sensor) const {
+std::optional<BeamObservation> MultiBernoulliMixtureTracker::beam_reading_of(const Measurement& m,
+                                                                             const SensorModel& sensor) const {
   return beam_reading(options_.scan_timing, options_.model.fixed_rate_at(m.platform, m.sensor), sensor, m);
 }
 
-std::optional<BearingGeometry> MhtTracker::ray_receiver(const Measurement& m, const SensorModel& sensor) const {
+std::optional<BearingGeometry> MultiBernoulliMixtureTracker::ray_receiver(const Measurement& m,
+                                                                          const SensorModel& sensor) const {
   return options_.ray_update.enabled ? sensor.bearing_geometry(m.pose, m.setting) : std::nullopt;
 }
 
-MhtTracker::Posterior MhtTracker::update_components(const GaussianMixture& density, const Measurement& m,
-                                                    const SensorModel& sensor,
-                                                    const std::optional<BearingGeometry>& bearing) {
+MultiBernoulliMixtureTracker::Posterior MultiBernoulliMixtureTracker::update_components(
+    const GaussianMixture& density, const Measurement& m, const SensorModel& sensor,
+    const std::optional<BearingGeometry>& bearing) {
   std::vector<double> log_terms;
   Posterior out;
   const double total_weight = density.total_weight();
@@ -85,7 +87,8 @@ MhtTracker::Posterior MhtTracker::update_components(const GaussianMixture& densi
   };
   for (const auto& c : density.components()) {
     try {
-      if (bearing && holds_receiver(c, bearing->receiver, ray_update_reach(options_.ray_update, bearing->noise_std_rad))) {
+      if (bearing &&
+          holds_receiver(c, bearing->receiver, ray_update_reach(options_.ray_update, bearing->noise_std_rad))) {
         const double pd = sensor.detection_probability(c.mean, m.pose, m.setting);
         if (pd > 0.0) {
           add(c, ray_bearing_update(c, m.value[0], bearing->noise_std_rad, bearing->receiver, options_.ray_update.rays),
@@ -114,10 +117,10 @@ MhtTracker::Posterior MhtTracker::update_components(const GaussianMixture& densi
   return out;
 }
 
-std::optional<GaussianMixture> MhtTracker::run_again(const std::vector<const EarlyUpdate*>& chain,
-                                                    const std::vector<bool>& kept,
-                                                    const std::vector<double>& log_timing, std::size_t from,
-                                                    double until_s) {
+std::optional<GaussianMixture> MultiBernoulliMixtureTracker::run_again(const std::vector<const EarlyUpdate*>& chain,
+                                                                       const std::vector<bool>& kept,
+                                                                       const std::vector<double>& log_timing,
+                                                                       std::size_t from, double until_s) {
   const EarlyUpdate& birth = *chain[from];
   const Measurement& b = birth.measurement;
   GaussianMixture density;
@@ -155,7 +158,7 @@ std::optional<GaussianMixture> MhtTracker::run_again(const std::vector<const Ear
   return density;
 }
 
-void MhtTracker::take_back_off_beam(Track& track) {
+void MultiBernoulliMixtureTracker::take_back_off_beam(Track& track) {
   // Held here: the track lets go of it.
   const EarlyUpdates latest = std::move(track.early);
   track.early = nullptr;
@@ -181,8 +184,8 @@ void MhtTracker::take_back_off_beam(Track& track) {
   // cannot check (TDOA) is as doubtful as the birth it would replace.
   const auto next_start = [&](std::size_t from) {
     std::size_t k = from;
-    while (k < chain.size() && !(kept[k] && readings[k] && chain[k]->share >= 0.5 &&
-                                 chain[k]->sensor->initiates_tracks())) {
+    while (k < chain.size() &&
+           !(kept[k] && readings[k] && chain[k]->share >= 0.5 && chain[k]->sensor->initiates_tracks())) {
       ++k;
     }
     return k;
@@ -220,7 +223,8 @@ void MhtTracker::take_back_off_beam(Track& track) {
         const double log_position =
             update_components(back, b, *birth.sensor, ray_receiver(b, *birth.sensor)).log_position;
         const double volume = birth.sensor->measurement_space(b.pose, b.setting).volume();
-        const double log_odds = std::log(options_.model.pulse_rate_at(b.platform, b.sensor)) + log_position + log_timing[0] -
+        const double log_odds = std::log(options_.model.pulse_rate_at(b.platform, b.sensor)) + log_position +
+                                log_timing[0] -
                                 std::log((birth.false_alarm_rate_hz + options_.model.birth_rate_hz) / volume);
         if (!(log_odds >= 0.0)) {
           track.density = std::move(*later);
@@ -233,7 +237,7 @@ void MhtTracker::take_back_off_beam(Track& track) {
   if (taken_back > 0) born_again(0, taken_back);
 }
 
-MhtTracker::Advanced MhtTracker::advance(const TrackPtr& track, double t) const {
+MultiBernoulliMixtureTracker::Advanced MultiBernoulliMixtureTracker::advance(const TrackPtr& track, double t) const {
   if (t <= track->time_s) return {track, 0.0};
   const double tau = t - track->time_s;
   auto out = std::make_shared<Track>(*track);
@@ -256,7 +260,7 @@ MhtTracker::Advanced MhtTracker::advance(const TrackPtr& track, double t) const 
   return {out, silent.log_likelihood};
 }
 
-double MhtTracker::detection_rate_at(const StateVector& x) const {
+double MultiBernoulliMixtureTracker::detection_rate_at(const StateVector& x) const {
   double rate = 0.0;
   for (const Receiver& r : receivers_) {
     if (r.model == nullptr) continue;
@@ -269,7 +273,7 @@ double MhtTracker::detection_rate_at(const StateVector& x) const {
   return rate;
 }
 
-std::vector<double> MhtTracker::undetected_detection_rates() const {
+std::vector<double> MultiBernoulliMixtureTracker::undetected_detection_rates() const {
   std::vector<double> rates;
   rates.reserve(undetected_.cells());
   for (const Vector2& centre : undetected_.centres()) {
@@ -281,7 +285,7 @@ std::vector<double> MhtTracker::undetected_detection_rates() const {
   return rates;
 }
 
-void MhtTracker::add_undetected(BeliefView& view, double t) const {
+void MultiBernoulliMixtureTracker::add_undetected(BeliefView& view, double t) const {
   std::vector<double> expected(undetected_.cells());
   undetected_.predicted(t - time_s_, undetected_detection_rates(), expected);
   const double velocity_variance = options_.model.birth.velocity_std_mps * options_.model.birth.velocity_std_mps;
@@ -305,16 +309,18 @@ void MhtTracker::add_undetected(BeliefView& view, double t) const {
   }
 }
 
-void MhtTracker::tidy(GaussianMixture& density) const {
+void MultiBernoulliMixtureTracker::tidy(GaussianMixture& density) const {
   density.normalise();
   density.prune(options_.budgets.component_prune_weight);
   if (options_.merge.component_distance > 0.0) density.merge(options_.merge.component_distance);
   density.reduce(static_cast<std::size_t>(options_.budgets.max_components));
 }
 
-bool MhtTracker::is_tentative(const Track& track) const { return marginal_tentative_ && !track.confirmed; }
+bool MultiBernoulliMixtureTracker::is_tentative(const Track& track) const {
+  return marginal_tentative_ && !track.confirmed;
+}
 
-void MhtTracker::remember_receiver(const Measurement& m, const SensorModel& sensor) {
+void MultiBernoulliMixtureTracker::remember_receiver(const Measurement& m, const SensorModel& sensor) {
   if (m.platform < 0) return;
   const auto p = static_cast<std::size_t>(m.platform);
   if (receivers_.size() <= p) receivers_.resize(p + 1);
@@ -328,7 +334,7 @@ void MhtTracker::remember_receiver(const Measurement& m, const SensorModel& sens
   r.pulse_rate_hz = options_.model.pulse_rate_at(m.platform, m.sensor);
 }
 
-void MhtTracker::update(const Measurement& m, const SensorModel& sensor, double false_alarm_rate_hz) {
+void MultiBernoulliMixtureTracker::update(const Measurement& m, const SensorModel& sensor, double false_alarm_rate_hz) {
   if (m.time_s < time_s_) throw ParameterError("tracker: measurements must come in time order");
   if (!m.value.allFinite()) throw NumericalError("tracker: measurement value is not finite");
   if (undetected_.cells() > 0) undetected_.advance(m.time_s - time_s_, undetected_detection_rates());
@@ -350,7 +356,7 @@ void MhtTracker::update(const Measurement& m, const SensorModel& sensor, double 
   prune_hypotheses();
 }
 
-void MhtTracker::prune_hypotheses() {
+void MultiBernoulliMixtureTracker::prune_hypotheses() {
   std::vector<double> logs;
   for (const auto& h : hypotheses_) logs.push_back(h.log_weight);
   const double total = log_sum_exp(logs);
@@ -358,9 +364,9 @@ void MhtTracker::prune_hypotheses() {
   for (auto& h : hypotheses_) h.log_weight -= total;
   std::stable_sort(hypotheses_.begin(), hypotheses_.end(),
                    [](const Hypothesis& a, const Hypothesis& b) { return a.log_weight > b.log_weight; });
-  counts_.merged_hypotheses += static_cast<std::int64_t>(merge_similar_hypotheses(
-      hypotheses_, options_.merge.hypothesis_distance, options_.merge.hypothesis_existence,
-      [this](GaussianMixture& density) { tidy(density); }));
+  counts_.merged_hypotheses += static_cast<std::int64_t>(
+      merge_similar_hypotheses(hypotheses_, options_.merge.hypothesis_distance, options_.merge.hypothesis_existence,
+                               [this](GaussianMixture& density) { tidy(density); }));
   if (hypotheses_.size() > static_cast<std::size_t>(options_.budgets.max_hypotheses)) {
     hypotheses_.resize(static_cast<std::size_t>(options_.budgets.max_hypotheses));
   }
@@ -374,7 +380,7 @@ void MhtTracker::prune_hypotheses() {
   for (auto& h : hypotheses_) h.log_weight -= kept;
 }
 
-BeliefView MhtTracker::belief(double t) const {
+BeliefView MultiBernoulliMixtureTracker::belief(double t) const {
   BeliefView view;
   view.time_s = t;
   view.process_noise_q = options_.model.process_noise_q;
@@ -431,7 +437,7 @@ BeliefView MhtTracker::belief(double t) const {
   return view;
 }
 
-std::vector<TrackEstimate> MhtTracker::estimates(double t) const {
+std::vector<TrackEstimate> MultiBernoulliMixtureTracker::estimates(double t) const {
   if (hypotheses_.empty()) return {};
   // The silent interval to t may reorder the hypotheses.
   std::vector<double> log_weights(hypotheses_.size());
@@ -450,7 +456,7 @@ std::vector<TrackEstimate> MhtTracker::estimates(double t) const {
   return report_.report(log_weights, advanced);
 }
 
-double MhtTracker::best_probability() const {
+double MultiBernoulliMixtureTracker::best_probability() const {
   return hypotheses_.empty() ? 0.0 : std::exp(hypotheses_.front().log_weight);
 }
 
