@@ -60,6 +60,26 @@ std::string good_with(const std::string& from, const std::string& to) {
   return s.replace(at, from.size(), to);
 }
 
+TEST(ExperimentConfig, RefusesClutterThatEveryBirthWouldStartBelowThePruneThreshold) {
+  // birth 0.01 / (0.01 + 20) = 5e-4 < 1e-3: every new track is removed at once.
+  const ConfigError e = error_of(good_with("        params: {sigma_deg: 2.5}",
+                                           "        params: {sigma_deg: 2.5}\n        false_alarm_rate_hz: 20"));
+  EXPECT_EQ(e.where().key_path, "platforms[0].sensors[0].false_alarm_rate_hz") << e.what();
+  EXPECT_NE(e.problem().find("existence_prune_threshold"), std::string::npos) << e.problem();
+  EXPECT_NE(e.problem().find("at least 0.02"), std::string::npos) << e.problem();
+  // At 9.9 false alarms per second a birth starts just above it.
+  PluginRegistry r = registry();
+  EXPECT_NO_THROW(load_experiment_config_from_string(
+      good_with("        params: {sigma_deg: 2.5}", "        params: {sigma_deg: 2.5}\n        false_alarm_rate_hz: 9.9"),
+      "good.yaml", r));
+  // A lower threshold accepts the 20.
+  EXPECT_NO_THROW(load_experiment_config_from_string(
+      good_with("        params: {sigma_deg: 2.5}",
+                "        params: {sigma_deg: 2.5}\n        false_alarm_rate_hz: 20") +
+          "tracker:\n  existence_prune_threshold: 1e-4\n  existence_report_threshold: 0.5\n",
+      "good.yaml", r));
+}
+
 TEST(ExperimentConfig, AFalseAlarmRateNeedsAMeasurementSpaceToDrawThemOver) {
   const ConfigError e = error_of(good_with("      - plugin: aoa\n        params: {sigma_deg: 2.5}",
                                            "      - plugin: point_space\n        false_alarm_rate_hz: 0.1"));

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 #include <set>
+#include <sstream>
 
 #include "config/config_node.hpp"
 #include "config/shared_readers.hpp"
@@ -368,6 +369,23 @@ ExperimentConfig read(const ConfigNode& root, const std::filesystem::path& file,
                     std::to_string(volume) +
                     "; false alarms are drawn uniformly over it, so they need a finite, positive volume (use 0 "
                     "false alarms for this sensor, or fix its measurement_space())");
+        }
+      }
+      // A new track from this receiver starts with existence at most
+      // birth_rate / (birth_rate + false_alarm_rate); below the prune
+      // threshold it is removed at once, and the receiver can start nothing.
+      const TrackerModel& model = cfg.tracker.model;
+      const double prune = cfg.tracker.budgets.existence_prune_threshold;
+      if (model.birth_rate_hz > 0.0 && sc.false_alarm_rate_hz > 0.0 && sc.model->initiates_tracks()) {
+        const double start = model.birth_rate_hz / (model.birth_rate_hz + sc.false_alarm_rate_hz);
+        if (start < prune) {
+          std::ostringstream why;
+          why << "with tracker.birth.rate_hz " << model.birth_rate_hz << " against " << sc.false_alarm_rate_hz
+              << " false alarms per second, a new track from this sensor starts with existence at most " << start
+              << ", below tracker.existence_prune_threshold " << prune
+              << ", and is removed at once: nothing it sees would be tracked. Raise birth.rate_hz to at least "
+              << prune * sc.false_alarm_rate_hz / (1.0 - prune) << ", or lower existence_prune_threshold";
+          s.require("false_alarm_rate_hz").fail(why.str());
         }
       }
       platform.sensors.push_back(std::move(sc));
