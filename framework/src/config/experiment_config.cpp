@@ -280,6 +280,82 @@ PolicyConfig read_policy(const ConfigNode& p, std::set<std::string>& names,
   return policy;
 }
 
+// A new track from a receiver starts with existence at most
+// birth_rate / (birth_rate + false_alarm_rate); below the prune threshold it
+// is removed at once, and the receiver can start nothing.
+void check_births_survive_clutter(const ConfigNode& s, const SensorInstance& sc, const TrackerOptions& tracker) {
+  const TrackerModel& model = tracker.model;
+  const double prune = tracker.budgets.existence_prune_threshold;
+  if (!(model.birth_rate_hz > 0.0 && sc.false_alarm_rate_hz > 0.0 && sc.model->initiates_tracks())) return;
+  const double start = model.birth_rate_hz / (model.birth_rate_hz + sc.false_alarm_rate_hz);
+  if (start >= prune) return;
+  std::ostringstream why;
+  why << "with tracker.birth.rate_hz " << model.birth_rate_hz << " against " << sc.false_alarm_rate_hz
+      << " false alarms per second, a new track from this sensor starts with existence at most " << start
+      << ", below tracker.existence_prune_threshold " << prune
+      << ", and is removed at once: nothing it sees would be tracked. Raise birth.rate_hz to at least "
+      << prune * sc.false_alarm_rate_hz / (1.0 - prune) << ", or lower existence_prune_threshold";
+  s.require("false_alarm_rate_hz").fail(why.str());
+}
+
+// The platforms and their sensors, into cfg.scenario.platforms and
+// cfg.sensor_plugins (the tracker options already read).
+void read_platforms(const ConfigNode& root, PluginRegistry& registry, const std::filesystem::path& base,
+                    ExperimentConfig& cfg) {
+  const ConfigNode platforms = root.require("platforms");
+  std::set<std::string> platform_names;
+  const auto platform_items = platforms.items();
+  if (platform_items.empty()) platforms.fail("at least one platform is required");
+  for (const auto& p : platform_items) {
+    p.expect_map();
+    p.allow_keys({"name", "motion", "sensors"});
+    PlatformSpec platform;
+    std::vector<PluginReference> plugins;
+    platform.name = unique_name(p, platform_names, "platform");
+    platform.motion = read_motion(p.require("motion"));
+    const ConfigNode sensors = p.require("sensors");
+    const auto sensor_items = sensors.items();
+    if (sensor_items.empty()) sensors.fail("a platform needs at least one sensor");
+    std::set<std::string> sensor_names;
+    for (const auto& s : sensor_items) {
+      SensorInstance sc;
+      read_options(s, sensor_entry_keys(), "", sc, {"name", "plugin", "params", "arrival"});
+      const PluginReference plugin = read_plugin_reference(s, PluginKind::kSensor, registry, base, true);
+      if (auto arrival = s.get("arrival")) sc.arrival = read_arrival(*arrival);
+      sc.name = s.get("name") ? s.require("name").as_string() : plugin.plugin.descriptor->name;
+      if (!sensor_names.insert(sc.name).second) {
+        (s.get("name") ? s.require("name") : s.require("plugin"))
+            .fail("platform '" + platform.name + "' already has a sensor named '" + sc.name +
+                  "'; give each a distinct `name`");
+      }
+      try {
+        sc.model = PluginRegistry::create_sensor(plugin.plugin, plugin.parameters);
+      } catch (const PluginError& e) {
+        throw ConfigError(plugin.where, e.what());
+      }
+      if (sc.false_alarm_rate_hz > 0.0) {
+        // False alarms are uniform over the sensor's measurement space: the
+        // tracker's clutter density is 1 / its volume, which must exist.
+        SensorSetting defaults;
+        for (const auto& spec : sc.model->settings()) defaults.push_back(spec.default_value);
+        const double volume = sc.model->measurement_space(platform.motion.pose(0.0), defaults).volume();
+        if (!(std::isfinite(volume) && volume > 0.0)) {
+          s.require("false_alarm_rate_hz")
+              .fail("sensor plugin '" + plugin.plugin.descriptor->name + "' declares a measurement space of volume " +
+                    std::to_string(volume) +
+                    "; false alarms are drawn uniformly over it, so they need a finite, positive volume (use 0 "
+                    "false alarms for this sensor, or fix its measurement_space())");
+        }
+      }
+      check_births_survive_clutter(s, sc, cfg.tracker);
+      platform.sensors.push_back(std::move(sc));
+      plugins.push_back(plugin);
+    }
+    cfg.scenario.platforms.push_back(std::move(platform));
+    cfg.sensor_plugins.push_back(std::move(plugins));
+  }
+}
+
 ExperimentConfig read(const ConfigNode& root, const std::filesystem::path& file,
                       PluginRegistry& registry) {
   ExperimentConfig cfg;
@@ -326,74 +402,7 @@ ExperimentConfig read(const ConfigNode& root, const std::filesystem::path& file,
   cfg.tracker = read_tracker(root.get("tracker"), cfg.scan_period_s);
   cfg.metrics = read_metrics(root.get("metrics"));
 
-  const ConfigNode platforms = root.require("platforms");
-  std::set<std::string> platform_names;
-  const auto platform_items = platforms.items();
-  if (platform_items.empty()) platforms.fail("at least one platform is required");
-  for (const auto& p : platform_items) {
-    p.expect_map();
-    p.allow_keys({"name", "motion", "sensors"});
-    PlatformSpec platform;
-    std::vector<PluginReference> plugins;
-    platform.name = unique_name(p, platform_names, "platform");
-    platform.motion = read_motion(p.require("motion"));
-    const ConfigNode sensors = p.require("sensors");
-    const auto sensor_items = sensors.items();
-    if (sensor_items.empty()) sensors.fail("a platform needs at least one sensor");
-    std::set<std::string> sensor_names;
-    for (const auto& s : sensor_items) {
-      SensorInstance sc;
-      read_options(s, sensor_entry_keys(), "", sc, {"name", "plugin", "params", "arrival"});
-      const PluginReference plugin = read_plugin_reference(s, PluginKind::kSensor, registry, base, true);
-      if (auto arrival = s.get("arrival")) sc.arrival = read_arrival(*arrival);
-      sc.name = s.get("name") ? s.require("name").as_string() : plugin.plugin.descriptor->name;
-      if (!sensor_names.insert(sc.name).second) {
-        (s.get("name") ? s.require("name") : s.require("plugin"))
-            .fail("platform '" + platform.name + "' already has a sensor named '" + sc.name +
-                  "'; give each a distinct `name`");
-      }
-      try {
-        sc.model = PluginRegistry::create_sensor(plugin.plugin, plugin.parameters);
-      } catch (const PluginError& e) {
-        throw ConfigError(plugin.where, e.what());
-      }
-      if (sc.false_alarm_rate_hz > 0.0) {
-        // False alarms are uniform over the sensor's measurement space: the
-        // tracker's clutter density is 1 / its volume, which must exist.
-        SensorSetting defaults;
-        for (const auto& spec : sc.model->settings()) defaults.push_back(spec.default_value);
-        const double volume = sc.model->measurement_space(platform.motion.pose(0.0), defaults).volume();
-        if (!(std::isfinite(volume) && volume > 0.0)) {
-          s.require("false_alarm_rate_hz")
-              .fail("sensor plugin '" + plugin.plugin.descriptor->name + "' declares a measurement space of volume " +
-                    std::to_string(volume) +
-                    "; false alarms are drawn uniformly over it, so they need a finite, positive volume (use 0 "
-                    "false alarms for this sensor, or fix its measurement_space())");
-        }
-      }
-      // A new track from this receiver starts with existence at most
-      // birth_rate / (birth_rate + false_alarm_rate); below the prune
-      // threshold it is removed at once, and the receiver can start nothing.
-      const TrackerModel& model = cfg.tracker.model;
-      const double prune = cfg.tracker.budgets.existence_prune_threshold;
-      if (model.birth_rate_hz > 0.0 && sc.false_alarm_rate_hz > 0.0 && sc.model->initiates_tracks()) {
-        const double start = model.birth_rate_hz / (model.birth_rate_hz + sc.false_alarm_rate_hz);
-        if (start < prune) {
-          std::ostringstream why;
-          why << "with tracker.birth.rate_hz " << model.birth_rate_hz << " against " << sc.false_alarm_rate_hz
-              << " false alarms per second, a new track from this sensor starts with existence at most " << start
-              << ", below tracker.existence_prune_threshold " << prune
-              << ", and is removed at once: nothing it sees would be tracked. Raise birth.rate_hz to at least "
-              << prune * sc.false_alarm_rate_hz / (1.0 - prune) << ", or lower existence_prune_threshold";
-          s.require("false_alarm_rate_hz").fail(why.str());
-        }
-      }
-      platform.sensors.push_back(std::move(sc));
-      plugins.push_back(plugin);
-    }
-    cfg.scenario.platforms.push_back(std::move(platform));
-    cfg.sensor_plugins.push_back(std::move(plugins));
-  }
+  read_platforms(root, registry, base, cfg);
   // A fixed-rate receiver sees each target once per period.
   for (const auto& platform : cfg.scenario.platforms) {
     std::vector<double> rates;

@@ -535,68 +535,75 @@ void ClosedFormReward::joint_alternatives(const BeliefView& belief, std::span<co
 }
 
 double ClosedFormReward::joint(const BeliefView& belief, std::span<const PlannedMeasurement> plan) const {
-  // Two scalar measurements (the common plan of two platforms) vectorised
-  // over the components: the whitened 2 x 2 Psi of every component from the
-  // sensors' linearise_scalar, and the expectation over which of the two
-  // detect in closed form, P1 P2 f(Psi) + P1 (1 - P2) f(a) + (1 - P1) P2 f(c).
-  // More scalar measurements: joint_scalar_kernel.
-  const bool arrays = joint_in_arrays(plan);
-  if (arrays && plan.size() != 2) return joint_scalar_kernel(belief, plan);
-  if (arrays) {
-    gather(belief);
-    KernelScratch& k = scratch;
-    const std::size_t n = k.means.size();
-    if (n == 0) return 0.0;
-    plan[0].model->linearise_scalar(k.means, plan[0].pose, plan[0].setting, k.linearisations);
-    plan[1].model->linearise_scalar(k.means, plan[1].pose, plan[1].setting, k.second);
-    const ScalarLinearisations &first = k.linearisations, &second = k.second;
-    const bool position_block_only = position_only(first) && position_only(second);
-    gather_for(k, position_block_only);
-    whitened_form(k, first, first, position_block_only, k.psi);
-    whitened_form(k, second, second, position_block_only, k.psi_second);
-    whitened_form(k, first, second, position_block_only, k.cross);
-    scalar_divergences(*form_, k.psi, k.log_a, k.log_p, k.value);
-    scalar_divergences(*form_, k.psi_second, k.log_a, k.log_p, k.value_second);
-    // The pair's divergence in passes too: its log arguments, their logs,
-    // and each component's weighted expectation (into `value`, which is
-    // read in the same iteration); then their sum in order.
-    const double alpha = form_->alpha;
-    const bool renyi = form_->kind == DivergenceForm::Kind::kRenyi;
-    k.log_a.resize(n);
-    k.log_p.resize(n);
+  // Scalar measurements vectorised over the components: two (the common plan
+  // of two platforms) in closed form, more over their detection patterns.
+  if (joint_in_arrays(plan)) {
+    return plan.size() == 2 ? joint_pair_kernel(belief, plan) : joint_scalar_kernel(belief, plan);
+  }
+  return joint_per_component(belief, plan);
+}
+
+double ClosedFormReward::joint_pair_kernel(const BeliefView& belief, std::span<const PlannedMeasurement> plan) const {
+  // The whitened 2 x 2 Psi of every component from the sensors'
+  // linearise_scalar, and the expectation over which of the two detect in
+  // closed form, P1 P2 f(Psi) + P1 (1 - P2) f(a) + (1 - P1) P2 f(c).
+  gather(belief);
+  KernelScratch& k = scratch;
+  const std::size_t n = k.means.size();
+  if (n == 0) return 0.0;
+  plan[0].model->linearise_scalar(k.means, plan[0].pose, plan[0].setting, k.linearisations);
+  plan[1].model->linearise_scalar(k.means, plan[1].pose, plan[1].setting, k.second);
+  const ScalarLinearisations &first = k.linearisations, &second = k.second;
+  const bool position_block_only = position_only(first) && position_only(second);
+  gather_for(k, position_block_only);
+  whitened_form(k, first, first, position_block_only, k.psi);
+  whitened_form(k, second, second, position_block_only, k.psi_second);
+  whitened_form(k, first, second, position_block_only, k.cross);
+  scalar_divergences(*form_, k.psi, k.log_a, k.log_p, k.value);
+  scalar_divergences(*form_, k.psi_second, k.log_a, k.log_p, k.value_second);
+  // The pair's divergence in passes too: its log arguments, their logs,
+  // and each component's weighted expectation (into `value`, which is
+  // read in the same iteration); then their sum in order.
+  const double alpha = form_->alpha;
+  const bool renyi = form_->kind == DivergenceForm::Kind::kRenyi;
+  k.log_a.resize(n);
+  k.log_p.resize(n);
+#pragma omp simd
+  for (std::size_t i = 0; i < n; ++i) {
+    const PairDeterminants d = pair_determinants(alpha, k.psi[i], k.cross[i], k.psi_second[i]);
+    k.log_p[i] = 1.0 + d.db;
+    k.log_a[i] = 1.0 + d.da;
+  }
+  for (std::size_t i = 0; i < n; ++i) k.log_p[i] = std::log(k.log_p[i]);
+  if (renyi) {
+    for (std::size_t i = 0; i < n; ++i) k.log_a[i] = std::log(k.log_a[i]);
+  }
+  // No branch on which sensors can detect: where a P_D is 0 so is that
+  // sensor's linearisation, its Psi entries and so its terms.
+  const auto expectations = [&](auto pair) {
 #pragma omp simd
     for (std::size_t i = 0; i < n; ++i) {
+      const double p1 = first.detection[i], p2 = second.detection[i];
       const PairDeterminants d = pair_determinants(alpha, k.psi[i], k.cross[i], k.psi_second[i]);
-      k.log_p[i] = 1.0 + d.db;
-      k.log_a[i] = 1.0 + d.da;
+      const double expected = p1 * (1.0 - p2) * k.value[i] + (1.0 - p1) * p2 * k.value_second[i] +
+                              p1 * p2 * pair(d, k.log_p[i], k.log_a[i]);
+      k.value[i] = k.weight[i] * expected;
     }
-    for (std::size_t i = 0; i < n; ++i) k.log_p[i] = std::log(k.log_p[i]);
-    if (renyi) {
-      for (std::size_t i = 0; i < n; ++i) k.log_a[i] = std::log(k.log_a[i]);
-    }
-    // No branch on which sensors can detect: where a P_D is 0 so is that
-    // sensor's linearisation, its Psi entries and so its terms.
-    const auto expectations = [&](auto pair) {
-#pragma omp simd
-      for (std::size_t i = 0; i < n; ++i) {
-        const double p1 = first.detection[i], p2 = second.detection[i];
-        const PairDeterminants d = pair_determinants(alpha, k.psi[i], k.cross[i], k.psi_second[i]);
-        const double expected = p1 * (1.0 - p2) * k.value[i] + (1.0 - p1) * p2 * k.value_second[i] +
-                                p1 * p2 * pair(d, k.log_p[i], k.log_a[i]);
-        k.value[i] = k.weight[i] * expected;
-      }
-    };
-    if (renyi) {
-      expectations([alpha](const PairDeterminants& d, double log_ub, double log_ua) {
-        return pair_renyi(alpha, d, log_ub, log_ua);
-      });
-    } else {
-      expectations([](const PairDeterminants& d, double log_ub, double) { return pair_kullback_leibler(d, log_ub); });
-    }
-    double total = 0.0;
-    for (std::size_t i = 0; i < n; ++i) total += k.value[i];
-    return total;
+  };
+  if (renyi) {
+    expectations([alpha](const PairDeterminants& d, double log_ub, double log_ua) {
+      return pair_renyi(alpha, d, log_ub, log_ua);
+    });
+  } else {
+    expectations([](const PairDeterminants& d, double log_ub, double) { return pair_kullback_leibler(d, log_ub); });
   }
+  double total = 0.0;
+  for (std::size_t i = 0; i < n; ++i) total += k.value[i];
+  return total;
+}
+
+double ClosedFormReward::joint_per_component(const BeliefView& belief,
+                                             std::span<const PlannedMeasurement> plan) const {
   double total = 0.0;
   StackedJacobian hw(kMaxStackedDim, kStateDim);
   for (const BeliefComponent& c : belief.components) {

@@ -34,12 +34,12 @@ bool unique_ids(const std::vector<const Track*>& by_id) {
                             [](const Track* a, const Track* b) { return a->id == b->id; }) == by_id.end();
 }
 
-}  // namespace
-
-std::size_t merge_similar_hypotheses(std::vector<Hypothesis>& hypotheses, double max_distance_sq,
-                                     double max_existence_difference,
-                                     const std::function<void(GaussianMixture&)>& tidy) {
-  if (hypotheses.size() < 2 || !(max_distance_sq > 0.0)) return 0;
+// The hypotheses grouped by similarity: each group a kept hypothesis and the
+// ones that say the same (the same tracks by id, each version within
+// max_distance_sq of the kept one's and its existence within
+// max_existence_difference).
+std::vector<Kept> similar_groups(const std::vector<Hypothesis>& hypotheses, double max_distance_sq,
+                                 double max_existence_difference) {
   // Moments of each distinct track, computed once.
   struct Moments {
     StateVector mean;
@@ -60,7 +60,6 @@ std::size_t merge_similar_hypotheses(std::vector<Hypothesis>& hypotheses, double
     const StateVector d = mean_of(other).mean - k.mean;
     return d.dot(k.covariance->solve(d)) <= max_distance_sq;
   };
-
   std::vector<Kept> kept;
   for (std::size_t h = 0; h < hypotheses.size(); ++h) {
     std::vector<const Track*> by_id = sorted_by_id(hypotheses[h]);
@@ -79,58 +78,75 @@ std::size_t merge_similar_hypotheses(std::vector<Hypothesis>& hypotheses, double
     }
     if (!merged) kept.push_back({h, std::move(by_id), {}});
   }
-  if (kept.size() == hypotheses.size()) return 0;
+  return kept;
+}
 
+// One track from its versions in a group's hypotheses, each with its
+// hypothesis' share of the group's weight: existence the weighted mean, the
+// density the existence-weighted mixture of the versions'.
+TrackPtr combined_track(const Track& track, const std::vector<std::pair<const Track*, double>>& versions,
+                        const std::function<void(GaussianMixture&)>& tidy) {
+  double mass = 0.0, weight = 0.0, last_update = track.last_update_s;
+  bool confirmed = false;
+  std::vector<GaussianComponent> mixture;
+  for (const auto& [t, w] : versions) {
+    mass += w * t->existence;
+    weight += w;
+    last_update = std::max(last_update, t->last_update_s);
+    confirmed = confirmed || t->confirmed;
+    for (GaussianComponent c : t->density.components()) {
+      c.weight *= w * t->existence;
+      mixture.push_back(std::move(c));
+    }
+  }
+  auto combined = std::make_shared<Track>(track);
+  combined->density = GaussianMixture(std::move(mixture));
+  tidy(combined->density);
+  combined->existence = std::min(1.0, mass / weight);
+  combined->last_update_s = last_update;
+  combined->confirmed = confirmed;
+  return combined;
+}
+
+// A group's hypotheses as one, with their total weight.
+Hypothesis merged_group(const std::vector<Hypothesis>& hypotheses, const Kept& k,
+                        const std::function<void(GaussianMixture&)>& tidy) {
+  Hypothesis merged = hypotheses[k.index];
+  if (k.merged.empty()) return merged;
+  std::vector<std::size_t> members{k.index};
+  members.insert(members.end(), k.merged.begin(), k.merged.end());
+  std::vector<double> logs;
+  for (const std::size_t m : members) logs.push_back(hypotheses[m].log_weight);
+  const double log_total = log_sum_exp(logs);
+  for (TrackPtr& track : merged.tracks) {
+    // This track's versions in the members, with their weights.
+    std::vector<std::pair<const Track*, double>> versions;
+    bool all_same = true;
+    for (const std::size_t m : members) {
+      for (const auto& t : hypotheses[m].tracks) {
+        if (t->id != track->id) continue;
+        versions.emplace_back(t.get(), std::exp(hypotheses[m].log_weight - log_total));
+        all_same = all_same && t.get() == track.get();
+        break;
+      }
+    }
+    if (!all_same) track = combined_track(*track, versions, tidy);
+  }
+  merged.log_weight = log_total;
+  return merged;
+}
+
+}  // namespace
+
+std::size_t merge_similar_hypotheses(std::vector<Hypothesis>& hypotheses, double max_distance_sq,
+                                     double max_existence_difference,
+                                     const std::function<void(GaussianMixture&)>& tidy) {
+  if (hypotheses.size() < 2 || !(max_distance_sq > 0.0)) return 0;
+  const std::vector<Kept> kept = similar_groups(hypotheses, max_distance_sq, max_existence_difference);
+  if (kept.size() == hypotheses.size()) return 0;
   std::vector<Hypothesis> out;
   out.reserve(kept.size());
-  for (const Kept& k : kept) {
-    Hypothesis merged = hypotheses[k.index];
-    if (k.merged.empty()) {
-      out.push_back(std::move(merged));
-      continue;
-    }
-    std::vector<std::size_t> members{k.index};
-    members.insert(members.end(), k.merged.begin(), k.merged.end());
-    std::vector<double> logs;
-    for (const std::size_t m : members) logs.push_back(hypotheses[m].log_weight);
-    const double log_total = log_sum_exp(logs);
-    for (TrackPtr& track : merged.tracks) {
-      // This track's versions in the members, with their weights.
-      std::vector<std::pair<const Track*, double>> versions;
-      bool all_same = true;
-      for (const std::size_t m : members) {
-        for (const auto& t : hypotheses[m].tracks) {
-          if (t->id != track->id) continue;
-          versions.emplace_back(t.get(), std::exp(hypotheses[m].log_weight - log_total));
-          all_same = all_same && t.get() == track.get();
-          break;
-        }
-      }
-      if (all_same) continue;
-      double mass = 0.0, weight = 0.0, last_update = track->last_update_s;
-      bool confirmed = false;
-      std::vector<GaussianComponent> mixture;
-      for (const auto& [t, w] : versions) {
-        mass += w * t->existence;
-        weight += w;
-        last_update = std::max(last_update, t->last_update_s);
-        confirmed = confirmed || t->confirmed;
-        for (GaussianComponent c : t->density.components()) {
-          c.weight *= w * t->existence;
-          mixture.push_back(std::move(c));
-        }
-      }
-      auto combined = std::make_shared<Track>(*track);
-      combined->density = GaussianMixture(std::move(mixture));
-      tidy(combined->density);
-      combined->existence = std::min(1.0, mass / weight);
-      combined->last_update_s = last_update;
-      combined->confirmed = confirmed;
-      track = std::move(combined);
-    }
-    merged.log_weight = log_total;
-    out.push_back(std::move(merged));
-  }
+  for (const Kept& k : kept) out.push_back(merged_group(hypotheses, k, tidy));
   const std::size_t merged_away = hypotheses.size() - out.size();
   std::stable_sort(out.begin(), out.end(),
                    [](const Hypothesis& a, const Hypothesis& b) { return a.log_weight > b.log_weight; });

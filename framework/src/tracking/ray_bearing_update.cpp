@@ -195,21 +195,12 @@ bool holds_receiver(const GaussianComponent& c, const Vector2& receiver, double 
   return d.dot(llt.solve(d)) <= within_std * within_std;
 }
 
-UkfUpdate ray_bearing_update(const GaussianComponent& prior, double bearing, double sigma_rad,
-                             const Vector2& receiver, int nodes) {
-  if (nodes < 2) throw ParameterError("ray bearing update: nodes must be >= 2, got " + std::to_string(nodes));
-  if (!(sigma_rad > 0.0) || !std::isfinite(bearing)) {
-    throw ParameterError("ray bearing update: the bearing must be finite and its std positive");
-  }
-  const Vector2 mean_p = position_of(prior.mean);
-  const Matrix2 p_pp = position_block(prior.covariance);
-  const auto llt = checked_cholesky(p_pp, "position covariance");
-  PositionPrior position;
-  position.information = llt.solve(Matrix2::Identity());
-  position.log_det = 2.0 * std::log(llt.matrixL()(0, 0) * llt.matrixL()(1, 1));
-  position.offset = mean_p - receiver;
-  position.c = position.offset.dot(position.information * position.offset);
+namespace {
 
+// The Gaussian the rays sit on: fitted at the mode of the exact posterior
+// over the ray's angle, searched from the product of the likelihood and the
+// prior's linearised angle, and again from the bearing if that is likelier.
+AngleProposal angle_proposal(const PositionPrior& position, const Matrix2& p_pp, double bearing, double sigma_rad) {
   // The posterior over the ray's angle, up to p(z)'s constant: the
   // likelihood N(theta; z, sigma^2) over angles unwrapped about z, times the
   // prior's mass along the ray.
@@ -217,8 +208,6 @@ UkfUpdate ray_bearing_update(const GaussianComponent& prior, double bearing, dou
     const double off = (theta - bearing) / sigma_rad;
     return -0.5 * off * off - std::log(std::sqrt(2.0 * kPi) * sigma_rad) + ray_at(theta, position).log_mass;
   };
-  // The search starts at the product of the likelihood and the prior's
-  // linearised angle, and again at the bearing if that is likelier.
   const Vector2& d = position.offset;
   const double prior_angle = bearing + wrap_angle(std::atan2(d.y(), d.x()) - bearing);
   const double likelihood_information = 1.0 / (sigma_rad * sigma_rad);
@@ -231,9 +220,20 @@ UkfUpdate ray_bearing_update(const GaussianComponent& prior, double bearing, dou
     const AngleProposal from_bearing = fitted_angle_proposal(log_density, bearing, sigma_rad);
     if (from_bearing.log_density > proposal.log_density) proposal = from_bearing;
   }
+  return proposal;
+}
 
-  // Each ray a Gauss-Hermite node of the proposal, weighted by the
-  // posterior's density over the proposal's.
+// The posterior of the position, relative to the receiver, and log p(z).
+struct PositionPosterior {
+  Vector2 mean_from_receiver;
+  Matrix2 covariance;
+  double log_likelihood = 0.0;
+};
+
+// Each ray a Gauss-Hermite node of the proposal, weighted by the posterior's
+// density over the proposal's.
+PositionPosterior along_the_rays(const PositionPrior& position, const AngleProposal& proposal, double bearing,
+                                 double sigma_rad, int nodes) {
   const HermiteRule& rule = hermite_rule(nodes);
   std::vector<double> log_weight(static_cast<std::size_t>(nodes));
   std::vector<Ray> rays(static_cast<std::size_t>(nodes));
@@ -261,10 +261,16 @@ UkfUpdate ray_bearing_update(const GaussianComponent& prior, double bearing, dou
     mean_r += w * ray.tau * ray.along.m2_over_m1 * ray.direction;
     second += w * ray.tau * ray.tau * ray.along.m3_over_m1 * ray.direction * ray.direction.transpose();
   }
-  const Matrix2 sigma_pp = symmetrised(Matrix2(second - mean_r * mean_r.transpose()));
-  const Vector2 mean_post_p = receiver + mean_r;
+  // p(z): the rays' prior mass (a density over the bearing), averaged over
+  // the likelihood's nodes.
+  return {mean_r, symmetrised(Matrix2(second - mean_r * mean_r.transpose())), largest + std::log(total)};
+}
 
-  // Velocity from position: x_v | x_p ~ N(m_v + G (x_p - m_p), P_vv - G P_pv).
+// The whole state's posterior from the position's: x_v | x_p ~
+// N(m_v + G (x_p - m_p), P_vv - G P_pv).
+GaussianComponent with_velocity(const GaussianComponent& prior, const PositionPrior& position,
+                                const Vector2& mean_post_p, const Matrix2& sigma_pp) {
+  const Vector2 mean_p = position_of(prior.mean);
   Matrix2 p_vp, p_vv;
   p_vp << prior.covariance(kVx, kX), prior.covariance(kVx, kY), prior.covariance(kVy, kX), prior.covariance(kVy, kY);
   p_vv << prior.covariance(kVx, kVx), prior.covariance(kVx, kVy), prior.covariance(kVy, kVx),
@@ -273,21 +279,42 @@ UkfUpdate ray_bearing_update(const GaussianComponent& prior, double bearing, dou
   const Vector2 mean_post_v = velocity_of(prior.mean) + gain * (mean_post_p - mean_p);
   const Matrix2 sigma_vv = symmetrised(Matrix2(p_vv - gain * p_vp.transpose() + gain * sigma_pp * gain.transpose()));
   const Matrix2 sigma_vp = gain * sigma_pp;
-
-  UkfUpdate out;
-  out.posterior.weight = prior.weight;
-  out.posterior.mean << mean_post_p.x(), mean_post_v.x(), mean_post_p.y(), mean_post_v.y();
+  GaussianComponent out;
+  out.weight = prior.weight;
+  out.mean << mean_post_p.x(), mean_post_v.x(), mean_post_p.y(), mean_post_v.y();
   const int pos[2] = {kX, kY}, vel[2] = {kVx, kVy};
   for (int i = 0; i < 2; ++i) {
     for (int j = 0; j < 2; ++j) {
-      out.posterior.covariance(pos[i], pos[j]) = sigma_pp(i, j);
-      out.posterior.covariance(vel[i], vel[j]) = sigma_vv(i, j);
-      out.posterior.covariance(vel[i], pos[j]) = out.posterior.covariance(pos[j], vel[i]) = sigma_vp(i, j);
+      out.covariance(pos[i], pos[j]) = sigma_pp(i, j);
+      out.covariance(vel[i], vel[j]) = sigma_vv(i, j);
+      out.covariance(vel[i], pos[j]) = out.covariance(pos[j], vel[i]) = sigma_vp(i, j);
     }
   }
-  // p(z): the rays' prior mass (a density over the bearing), averaged over
-  // the likelihood's nodes.
-  out.log_likelihood = largest + std::log(total);
+  return out;
+}
+
+}  // namespace
+
+UkfUpdate ray_bearing_update(const GaussianComponent& prior, double bearing, double sigma_rad,
+                             const Vector2& receiver, int nodes) {
+  if (nodes < 2) throw ParameterError("ray bearing update: nodes must be >= 2, got " + std::to_string(nodes));
+  if (!(sigma_rad > 0.0) || !std::isfinite(bearing)) {
+    throw ParameterError("ray bearing update: the bearing must be finite and its std positive");
+  }
+  const Vector2 mean_p = position_of(prior.mean);
+  const Matrix2 p_pp = position_block(prior.covariance);
+  const auto llt = checked_cholesky(p_pp, "position covariance");
+  PositionPrior position;
+  position.information = llt.solve(Matrix2::Identity());
+  position.log_det = 2.0 * std::log(llt.matrixL()(0, 0) * llt.matrixL()(1, 1));
+  position.offset = mean_p - receiver;
+  position.c = position.offset.dot(position.information * position.offset);
+
+  const AngleProposal proposal = angle_proposal(position, p_pp, bearing, sigma_rad);
+  const PositionPosterior posterior = along_the_rays(position, proposal, bearing, sigma_rad, nodes);
+  UkfUpdate out;
+  out.posterior = with_velocity(prior, position, receiver + posterior.mean_from_receiver, posterior.covariance);
+  out.log_likelihood = posterior.log_likelihood;
   if (!out.posterior.mean.allFinite() || !out.posterior.covariance.allFinite()) {
     throw NumericalError("ray bearing update produced a non-finite posterior");
   }

@@ -65,6 +65,11 @@ class ClosedFormReward : public Reward {
   // each component's exact expectation over the detection patterns
   // (detection_patterns.hpp).
   bool joint_in_arrays(std::span<const PlannedMeasurement> plan) const;
+  // Two such measurements in closed form over which of them detect.
+  double joint_pair_kernel(const BeliefView& belief, std::span<const PlannedMeasurement> plan) const;
+  // Any plan, component by component (2-D measurements, the unscented
+  // linearisation, the marginals).
+  double joint_per_component(const BeliefView& belief, std::span<const PlannedMeasurement> plan) const;
   double joint_scalar_kernel(const BeliefView& belief, std::span<const PlannedMeasurement> plan) const;
   // evaluate_alternatives' hot path, for a plan joint_in_arrays accepts and
   // scalar candidates.
