@@ -11,7 +11,7 @@ packages=(
   libyaml-cpp-dev                # config files
   libcli11-dev                   # command line
   libnlopt-cxx-dev               # continuous velocity search (nlopt plugin)
-  libceres-dev                   # long-horizon planner (horizon plugin: L-BFGS, automatic differentiation)
+  libceres-dev                   # long-horizon planner (horizon plugin: L-BFGS)
   nlohmann-json3-dev             # JSON output (plugins list --json, summary.json)
   googletest libgtest-dev libgmock-dev  # tests and the conformance suites
   libbenchmark-dev               # benchmarks
