@@ -70,7 +70,8 @@ TEST(ExperimentConfig, RefusesClutterThatEveryBirthWouldStartBelowThePruneThresh
   // At 9.9 false alarms per second a birth starts just above it.
   PluginRegistry r = registry();
   EXPECT_NO_THROW(load_experiment_config_from_string(
-      good_with("        params: {sigma_deg: 2.5}", "        params: {sigma_deg: 2.5}\n        false_alarm_rate_hz: 9.9"),
+      good_with("        params: {sigma_deg: 2.5}",
+                "        params: {sigma_deg: 2.5}\n        false_alarm_rate_hz: 9.9"),
       "good.yaml", r));
   // A lower threshold accepts the 20.
   EXPECT_NO_THROW(load_experiment_config_from_string(

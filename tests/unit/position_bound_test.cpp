@@ -172,7 +172,7 @@ TEST(PositionBound, MatchesInitialTracksToTheNearestTargetsOneToOne) {
   const StateMatrix p = StateMatrix::Identity() * 100.0;
   tracker.model.initial_tracks.push_back(gaussian_track(StateVector(1990, 0, 5, 0), p));
   tracker.model.initial_tracks.push_back(gaussian_track(StateVector(20, 0, 0, 0), p));
-  tracker.model.initial_tracks.push_back(gaussian_track(StateVector(30, 0, 0, 0), p));  // second nearest to T0
+  tracker.model.initial_tracks.push_back(gaussian_track(StateVector(30, 0, 0, 0), p));     // second nearest to T0
   tracker.model.initial_tracks.push_back(gaussian_track(StateVector(-9000, 0, 0, 0), p));  // left over: none
   const std::vector<int> matched = match_initial_tracks(truth, tracker);
   EXPECT_EQ(matched, (std::vector<int>{2, 0, 1, -1}));

@@ -85,8 +85,8 @@ TEST(TentativeTrack, IsSharedByEveryHypothesisAndTakesTheMeasurementWithItsProba
   const double sigma = kSigma, beta = kBeta, lambda = kLambda, pulse_rate = kPulseRate;
   const LinearPositionSensor sensor(sigma);
   TrackerOptions o = hand_case_options();
-  o.budgets.existence_prune_threshold = 1e-9;  // keeps the new track, to check it
-  o.association.uncontested = AssociationUpdate::kBranch;      // A's two children as hypotheses
+  o.budgets.existence_prune_threshold = 1e-9;              // keeps the new track, to check it
+  o.association.uncontested = AssociationUpdate::kBranch;  // A's two children as hypotheses
   GaussianComponent a;
   a.mean << 0.0, 0.0, 0.0, 0.0;
   a.covariance = StateMatrix::Identity() * sigma * sigma;

@@ -91,7 +91,8 @@ TEST(MultiBernoulliMixtureTracker, HypothesisProbabilitiesAndExistenceMatchAHand
   o.budgets.max_hypotheses = 100;
   o.budgets.hypothesis_ratio = 0.0;
   o.budgets.component_prune_weight = 0.0;
-  o.association.tentative = AssociationUpdate::kBranch;  // the first track is tentative (TentativeTrack tests "marginal")
+  // The first track is tentative (TentativeTrack tests "marginal").
+  o.association.tentative = AssociationUpdate::kBranch;
   MultiBernoulliMixtureTracker tracker(o);
   Measurement m1;
   m1.value = MeasurementVector::Zero(2);
@@ -175,7 +176,8 @@ TEST(MultiBernoulliMixtureTracker, AReportedCovarianceCountsTheAssociationUncert
   // target or false alarm does: r pulse_rate N(d; 0, 2 sigma^2) = (beta + lambda) / V.
   const double volume = sensor.measurement_space(PlatformPose{}, SensorSetting{}).volume();
   const double r = 0.3 / 0.31, variance = 2.0 * 100.0;
-  const double d = std::sqrt(-2.0 * variance * std::log(0.31 / volume * 2.0 * kPi * variance / (r * o.model.pulse_rate_hz)));
+  const double d =
+      std::sqrt(-2.0 * variance * std::log(0.31 / volume * 2.0 * kPi * variance / (r * o.model.pulse_rate_hz)));
   m.value << d, 0.0;
   tracker.update(m, sensor, 0.01);
   ASSERT_EQ(tracker.hypotheses().size(), 2u);
@@ -249,14 +251,18 @@ TEST(TrackerOptions, ExistenceAndBeliefSettingsAreValidated) {
     return o.validate();
   };
   EXPECT_EQ(problem([](TrackerOptions&) {}), "");
-  EXPECT_NE(problem([](TrackerOptions& o) { o.model.target_lifetime_s = 0.0; }).find("target_lifetime_s"), std::string::npos);
-  EXPECT_NE(problem([](TrackerOptions& o) { o.budgets.existence_prune_threshold = 0.0; }).find("existence_prune_threshold"),
+  EXPECT_NE(problem([](TrackerOptions& o) { o.model.target_lifetime_s = 0.0; }).find("target_lifetime_s"),
             std::string::npos);
+  EXPECT_NE(
+      problem([](TrackerOptions& o) { o.budgets.existence_prune_threshold = 0.0; }).find("existence_prune_threshold"),
+      std::string::npos);
   EXPECT_NE(problem([](TrackerOptions& o) { o.existence_report_threshold = 1e-4; }).find("existence_report_threshold"),
             std::string::npos);
   EXPECT_NE(problem([](TrackerOptions& o) { o.belief.max_components = 0; }).find("belief.max_components"),
             std::string::npos);
-  EXPECT_NE(problem([](TrackerOptions& o) { o.model.receiver_pulse_rate_hz = {{0.5, -1.0}}; }).find("receiver_pulse_rate_hz"),
+  EXPECT_NE(problem([](TrackerOptions& o) {
+              o.model.receiver_pulse_rate_hz = {{0.5, -1.0}};
+            }).find("receiver_pulse_rate_hz"),
             std::string::npos);
   EXPECT_THROW(MultiBernoulliMixtureTracker([] {
                  TrackerOptions o;

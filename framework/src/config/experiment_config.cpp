@@ -9,15 +9,15 @@
 
 #include "config/config_node.hpp"
 #include "config/shared_readers.hpp"
+#include "infosched/config/entry_option_keys.hpp"
+#include "infosched/config/experiment_option_keys.hpp"
+#include "infosched/math/angles.hpp"
+#include "infosched/math/spd.hpp"
+#include "infosched/metrics/metric_option_keys.hpp"
 #include "infosched/reward/reward.hpp"
 #include "infosched/search/action_search.hpp"
 #include "infosched/sensing/sensor_model.hpp"
-#include "infosched/config/entry_option_keys.hpp"
-#include "infosched/config/experiment_option_keys.hpp"
-#include "infosched/metrics/metric_option_keys.hpp"
 #include "infosched/tracking/tracker_option_keys.hpp"
-#include "infosched/math/angles.hpp"
-#include "infosched/math/spd.hpp"
 #include "infosched/util/suggest.hpp"
 
 namespace infosched {
@@ -356,26 +356,23 @@ void read_platforms(const ConfigNode& root, PluginRegistry& registry, const std:
   }
 }
 
-ExperimentConfig read(const ConfigNode& root, const std::filesystem::path& file,
-                      PluginRegistry& registry) {
+ExperimentConfig read(const ConfigNode& root, const std::filesystem::path& file, PluginRegistry& registry) {
   ExperimentConfig cfg;
   cfg.file = file;
-  const auto base = file.has_parent_path() ? std::filesystem::absolute(file).parent_path()
-                                           : std::filesystem::current_path();
-  root.allow_keys({"description", "experiment", "plugin_paths", "scenario", "tracker", "metrics",
-                   "platforms", "policies"});
+  const auto base =
+      file.has_parent_path() ? std::filesystem::absolute(file).parent_path() : std::filesystem::current_path();
+  root.allow_keys(
+      {"description", "experiment", "plugin_paths", "scenario", "tracker", "metrics", "platforms", "policies"});
   cfg.description = root.string("description", "");
 
   const ConfigNode exp = root.require("experiment");
   read_options(exp, experiment_option_keys(), "experiment", cfg, {"name", "output_dir"});
   cfg.experiment.name = exp.require("name").as_string();
-  if (cfg.experiment.name.empty() ||
-      cfg.experiment.name.find_first_of("/\\ ") != std::string::npos) {
+  if (cfg.experiment.name.empty() || cfg.experiment.name.find_first_of("/\\ ") != std::string::npos) {
     exp.require("name").fail("must be a non-empty name without '/', '\\' or spaces");
   }
-  cfg.experiment.output_dir =
-      exp.get("output_dir") ? std::filesystem::path(exp.require("output_dir").as_string())
-                            : std::filesystem::path("results") / cfg.experiment.name;
+  cfg.experiment.output_dir = exp.get("output_dir") ? std::filesystem::path(exp.require("output_dir").as_string())
+                                                    : std::filesystem::path("results") / cfg.experiment.name;
 
   if (auto paths = root.get("plugin_paths")) {
     for (const auto& item : paths->items()) {

@@ -43,7 +43,7 @@ MultiBernoulliMixtureTracker::MeasurementStep::MeasurementStep(MultiBernoulliMix
   // unexplained sibling (the parent's weight cancels in that ratio) is not
   // updated at all.
   log_gate_ = options_.budgets.hypothesis_ratio > 0.0 ? std::log(options_.budgets.hypothesis_ratio)
-                                              : -std::numeric_limits<double>::infinity();
+                                                      : -std::numeric_limits<double>::infinity();
   gating_ = base_rate_ > 0.0 && options_.association.gate_margin > 0.0 && std::isfinite(log_gate_);
   log_gated_below_ = log_unexplained_ + log_gate_ + std::log(options_.association.gate_margin);
   bearing_ = tracker.ray_receiver(m, sensor);
@@ -247,8 +247,9 @@ void MultiBernoulliMixtureTracker::MeasurementStep::share_tentative(Children& ch
     if (now != t.prior) absorbed.emplace(t.prior.get(), std::move(now));
   }
   const double birth_existence = p_unexplained * birth.existence_unexplained;
-  const TrackPtr born =
-      birth.tentative && birth_existence >= options_.budgets.existence_prune_threshold ? new_track(birth_existence) : nullptr;
+  const TrackPtr born = birth.tentative && birth_existence >= options_.budgets.existence_prune_threshold
+                            ? new_track(birth_existence)
+                            : nullptr;
   for (Hypothesis& h : children.hypotheses) {
     for (TrackPtr& t : h.tracks) {
       if (const auto it = absorbed.find(t.get()); it != absorbed.end()) t = it->second;

@@ -53,9 +53,9 @@ struct TrackerModel {
 
 // How much the tracker keeps.
 struct TrackerBudgets {
-  int max_hypotheses = 10;          // K
-  double hypothesis_ratio = 1e-3;   // drop hypotheses below this ratio of the best
-  int max_components = 24;          // per track
+  int max_hypotheses = 10;         // K
+  double hypothesis_ratio = 1e-3;  // drop hypotheses below this ratio of the best
+  int max_components = 24;         // per track
   double component_prune_weight = 1e-4;
   // Tracks whose existence falls below this are removed.
   double existence_prune_threshold = 1e-3;
