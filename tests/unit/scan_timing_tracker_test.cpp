@@ -98,10 +98,10 @@ TEST(ScanTimingTracker, OddsOfTheTrackAreThoseWithoutTimingTimesTheTimingFactor)
     MultiBernoulliMixtureTracker timed(options(true)), plain(options(false));
     const double last = feed_pulses(timed, sensor);
     feed_pulses(plain, sensor);
-    const BeamEstimate beam = timed.hypotheses()[0].tracks[0]->beam;
+    const BeamEstimate beam = timed.hypotheses()[0].tracks[0]->emitter.beam;
     ASSERT_TRUE(beam.locked());
     EXPECT_NEAR(beam.rate(), kRate, 1e-3);
-    ASSERT_FALSE(plain.hypotheses()[0].tracks[0]->beam.locked());
+    ASSERT_FALSE(plain.hypotheses()[0].tracks[0]->emitter.beam.locked());
     // The next pulse at receiver 0, `when` scans late, bearing on the target.
     const double t = last + std::fmod(kDirections[0] - kPhase - kRate * last + 8.0 * kPi, 2.0 * kPi) / kRate +
                      when * kPeriod + 0.002;
@@ -135,7 +135,7 @@ TEST(ScanTimingTracker, ATrackTakingBearingsAsMixturesKeepsItsBeam) {
   feed_pulses(tracker, sensor, 0.5);
   ASSERT_EQ(tracker.hypotheses().size(), 1u);
   EXPECT_GT(tracker.counts().uncontested_mixtures, 0);
-  const BeamEstimate& beam = tracker.hypotheses()[0].tracks[0]->beam;
+  const BeamEstimate& beam = tracker.hypotheses()[0].tracks[0]->emitter.beam;
   ASSERT_TRUE(beam.locked());
   EXPECT_NEAR(beam.rate(), kRate, 1e-3);
 }
@@ -155,9 +155,9 @@ TEST(ScanTimingTracker, ATrackStartedByABearingKeepsItForTheTakeBackOrElseForIts
     const Track& track = *tracker.hypotheses()[0].tracks[0];
     // Kept to be tested against the beam once fitted (early_updates.hpp),
     // the birth does not shape the fit; without the take-back it does.
-    EXPECT_EQ(track.beam.pending(), take_back ? 0 : 1);
-    EXPECT_EQ(track.early != nullptr, take_back);
-    if (take_back) EXPECT_EQ(track.early->measurement.time_s, 0.3);
+    EXPECT_EQ(track.emitter.beam.pending(), take_back ? 0 : 1);
+    EXPECT_EQ(track.emitter.early != nullptr, take_back);
+    if (take_back) EXPECT_EQ(track.emitter.early->measurement.time_s, 0.3);
   }
 }
 
@@ -168,11 +168,11 @@ TEST(ScanTimingTracker, NoTimingAtAFixedRateReceiverNorForASensorDeclaringNoBear
   fixed.model.receiver_pulse_rate_hz = {{1.0}, {1.0}, {1.0}};
   MultiBernoulliMixtureTracker sampled(fixed);
   feed_pulses(sampled, declared);
-  EXPECT_FALSE(sampled.hypotheses()[0].tracks[0]->beam.locked());
-  EXPECT_EQ(sampled.hypotheses()[0].tracks[0]->beam.pending(), 0);
+  EXPECT_FALSE(sampled.hypotheses()[0].tracks[0]->emitter.beam.locked());
+  EXPECT_EQ(sampled.hypotheses()[0].tracks[0]->emitter.beam.pending(), 0);
   MultiBernoulliMixtureTracker blind(options(true));
   feed_pulses(blind, undeclared);
-  EXPECT_EQ(blind.hypotheses()[0].tracks[0]->beam.pending(), 0);
+  EXPECT_EQ(blind.hypotheses()[0].tracks[0]->emitter.beam.pending(), 0);
 }
 
 }  // namespace

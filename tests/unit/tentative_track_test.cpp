@@ -165,9 +165,9 @@ TEST(TentativeTrack, KeepsEveryMeasurementItTookForTheTakeBackHoweverSmallItsSha
     const Track& t = *tracker.hypotheses()[0].tracks[0];
     const double p = (t.existence - r1) / (1.0 - r1);
     if (!(p > 1e-6)) continue;  // not taken at all
-    ASSERT_TRUE(t.early) << "d = " << d;
-    EXPECT_EQ(t.early->count, 2) << "d = " << d << " m, p = " << p;
-    EXPECT_NEAR(t.early->share, p / t.existence, 1e-9 * p / t.existence) << "d = " << d;
+    ASSERT_TRUE(t.emitter.early) << "d = " << d;
+    EXPECT_EQ(t.emitter.early->count, 2) << "d = " << d << " m, p = " << p;
+    EXPECT_NEAR(t.emitter.early->share, p / t.existence, 1e-9 * p / t.existence) << "d = " << d;
     if (p / t.existence < 0.01) ++small_shares;
   }
   EXPECT_GE(small_shares, 2);  // the case reaches small shares

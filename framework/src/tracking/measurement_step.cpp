@@ -63,9 +63,9 @@ TrackPtr MultiBernoulliMixtureTracker::MeasurementStep::new_track(double existen
   // A track that can take its birth back on the fit of its beam keeps it out
   // of the fit, to test it against a beam it did not shape.
   if (options_.scan_timing.enabled && options_.scan_timing.take_back) {
-    t->early = appended(nullptr, m_, sensor_, false_alarm_rate_hz_, 1.0, 0.0);
+    t->emitter.early = appended(nullptr, m_, sensor_, false_alarm_rate_hz_, 1.0, 0.0);
   } else {
-    t->beam = beam_after(BeamEstimate{});
+    t->emitter.beam = beam_after(BeamEstimate{});
   }
   return TrackPtr(std::move(t));
 }
@@ -83,7 +83,7 @@ MultiBernoulliMixtureTracker::MeasurementStep::detect_once(const TrackPtr& t) {
   if (it != detected_.end()) return it->second;
   Detected d;
   const double log_timing =
-      beam_reading_ ? t->beam.log_timing_factor(*beam_reading_, options_.scan_timing.outlier_share) : 0.0;
+      beam_reading_ ? t->emitter.beam.log_timing_factor(*beam_reading_, options_.scan_timing.outlier_share) : 0.0;
   if (gating_) {
     const std::optional<double> log_detect = linearised_log_detection(
         t->density, m_.value, sensor_, m_.pose, m_.setting, options_.split.nonlinearity_threshold);
@@ -101,9 +101,12 @@ MultiBernoulliMixtureTracker::MeasurementStep::detect_once(const TrackPtr& t) {
     updated->existence = 1.0;
     updated->confirmed = true;
     updated->last_update_s = m_.time_s;
-    updated->beam = beam_after(t->beam);
-    if (t->early) updated->early = appended(t->early, m_, sensor_, false_alarm_rate_hz_, 1.0, posterior.log_position);
-    if (updated->beam.locked() && !t->beam.locked()) {
+    updated->emitter.beam = beam_after(t->emitter.beam);
+    if (t->emitter.early) {
+      updated->emitter.early =
+          appended(t->emitter.early, m_, sensor_, false_alarm_rate_hz_, 1.0, posterior.log_position);
+    }
+    if (updated->emitter.beam.locked() && !t->emitter.beam.locked()) {
       ++tracker_.counts_.beams_fitted;
       tracker_.take_back_off_beam(*updated);
     }
@@ -130,14 +133,15 @@ TrackPtr MultiBernoulliMixtureTracker::MeasurementStep::absorb(const TrackPtr& p
   out->confirmed = prior->confirmed || existence >= options_.existence_report_threshold;
   // Kept whatever its share, so that the run again on the fit sees all the
   // track took, each measurement with its share.
-  if (prior->early) {
-    out->early = appended(prior->early, m_, sensor_, false_alarm_rate_hz_, updated_share, detection.log_position);
+  if (prior->emitter.early) {
+    out->emitter.early =
+        appended(prior->emitter.early, m_, sensor_, false_alarm_rate_hz_, updated_share, detection.log_position);
   }
   // The measurement is its last update if it more likely came from it than not.
   if (p >= 0.5) {
     out->last_update_s = m_.time_s;
-    out->beam = updated.beam;
-    if (out->beam.locked() && !prior->beam.locked()) tracker_.take_back_off_beam(*out);
+    out->emitter.beam = updated.emitter.beam;
+    if (out->emitter.beam.locked() && !prior->emitter.beam.locked()) tracker_.take_back_off_beam(*out);
   }
   return out;
 }

@@ -160,8 +160,8 @@ std::optional<GaussianMixture> MultiBernoulliMixtureTracker::run_again(const std
 
 void MultiBernoulliMixtureTracker::take_back_off_beam(Track& track) {
   // Held here: the track lets go of it.
-  const EarlyUpdates latest = std::move(track.early);
-  track.early = nullptr;
+  const EarlyUpdates latest = std::move(track.emitter.early);
+  track.emitter.early = nullptr;
   if (!latest) return;
   std::vector<const EarlyUpdate*> chain;  // oldest first below
   for (const EarlyUpdate* link = latest.get(); link != nullptr; link = link->previous.get()) chain.push_back(link);
@@ -175,8 +175,8 @@ void MultiBernoulliMixtureTracker::take_back_off_beam(Track& track) {
   for (std::size_t k = 0; k < chain.size(); ++k) {
     readings[k] = beam_reading_of(chain[k]->measurement, *chain[k]->sensor);
     if (!readings[k]) continue;
-    kept[k] = track.beam.follows(*readings[k]);
-    log_timing[k] = track.beam.log_timing_factor(*readings[k], options_.scan_timing.outlier_share);
+    kept[k] = track.emitter.beam.follows(*readings[k]);
+    log_timing[k] = track.emitter.beam.log_timing_factor(*readings[k], options_.scan_timing.outlier_share);
     if (!kept[k]) ++taken_back;
   }
   // A track is born again only from a bearing the beam confirms and that it

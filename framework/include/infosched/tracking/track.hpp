@@ -6,8 +6,7 @@
 #include <vector>
 
 #include "infosched/math/gaussian_mixture.hpp"
-#include "infosched/tracking/early_updates.hpp"
-#include "infosched/tracking/scan_timing.hpp"
+#include "infosched/tracking/emitter_timing.hpp"
 
 namespace infosched {
 
@@ -23,11 +22,9 @@ struct Track {
   // "branch"); tentative ones are shared by every hypothesis
   // (TrackerOptions::association.tentative).
   bool confirmed = true;
-  // What the bearings it took say about its emitter's beam (scan_timing.hpp).
-  BeamEstimate beam;
-  // Until the beam is known, the measurements since its birth (null for a
-  // track given in the options, or once the beam is known).
-  EarlyUpdates early;
+  // What it knows of its emitter's beam, and the measurements it may take
+  // back on the beam's fit (emitter_timing.hpp).
+  EmitterTiming emitter;
 };
 
 // Hypotheses share tracks they did not change.
