@@ -10,18 +10,23 @@
 namespace infosched {
 namespace {
 
-Measurement at(double t) {
-  Measurement m;
-  m.time_s = t;
-  m.value = MeasurementVector::Constant(1, 0.1 * t);
-  return m;
+EarlyUpdate at(double t, const SensorModel& sensor, double false_alarm_rate_hz, double share, double log_position) {
+  EarlyUpdate e;
+  e.measurement.time_s = t;
+  e.measurement.value = MeasurementVector::Constant(1, 0.1 * t);
+  e.sensor = &sensor;
+  e.false_alarm_rate_hz = false_alarm_rate_hz;
+  e.share = share;
+  e.log_position = log_position;
+  e.count = 7;  // set by appended()
+  return e;
 }
 
 TEST(EarlyUpdates, EachVersionAddsOneLinkToTheChainItShares) {
   const test::BearingSensor sensor(0.01, 1.0, true);
-  const EarlyUpdates birth = appended(nullptr, at(0.0), sensor, 0.5, 1.0, 0.0);
-  const EarlyUpdates a = appended(birth, at(1.0), sensor, 0.5, 0.3, -2.0);
-  const EarlyUpdates b = appended(birth, at(1.5), sensor, 0.2, 1.0, -1.0);  // another version
+  const EarlyUpdates birth = appended(nullptr, at(0.0, sensor, 0.5, 1.0, 0.0));
+  const EarlyUpdates a = appended(birth, at(1.0, sensor, 0.5, 0.3, -2.0));
+  const EarlyUpdates b = appended(birth, at(1.5, sensor, 0.2, 1.0, -1.0));  // another version
   ASSERT_TRUE(birth && a && b);
   EXPECT_EQ(birth->count, 1);
   EXPECT_EQ(birth->previous, nullptr);
@@ -39,11 +44,11 @@ TEST(EarlyUpdates, AChainLongerThanKeptIsDropped) {
   const test::BearingSensor sensor(0.01, 1.0, true);
   EarlyUpdates chain;
   for (int k = 0; k < EarlyUpdate::kMaxKept; ++k) {
-    chain = appended(chain, at(k), sensor, 0.5, 1.0, 0.0);
+    chain = appended(chain, at(k, sensor, 0.5, 1.0, 0.0));
     ASSERT_TRUE(chain);
     EXPECT_EQ(chain->count, k + 1);
   }
-  EXPECT_EQ(appended(chain, at(100.0), sensor, 0.5, 1.0, 0.0), nullptr);
+  EXPECT_EQ(appended(chain, at(100.0, sensor, 0.5, 1.0, 0.0)), nullptr);
 }
 
 }  // namespace

@@ -1,5 +1,5 @@
 // Taking back, on the fit of a track's beam, what it took before
-// (TrackerOptions::scan_timing.take_back; MultiBernoulliMixtureTracker::take_back_off_beam):
+// (TrackerOptions::scan_timing.take_back; EmitterOrigin, through the tracker):
 // a track born from a false alarm is born again from its first bearing on
 // the beam, and ends where a track that never saw the false alarm does.
 

@@ -7,7 +7,6 @@
 
 #include "infosched/math/log_sum_exp.hpp"
 #include "infosched/tracking/association_gate.hpp"
-#include "infosched/tracking/early_updates.hpp"
 #include "taken_with_share.hpp"
 
 namespace infosched {
@@ -15,13 +14,15 @@ namespace infosched {
 MultiBernoulliMixtureTracker::MeasurementStep::MeasurementStep(MultiBernoulliMixtureTracker& tracker,
                                                                const Measurement& m, const SensorModel& sensor,
                                                                double false_alarm_rate_hz)
-    : tracker_(tracker), options_(tracker.options_), m_(m), sensor_(sensor), false_alarm_rate_hz_(false_alarm_rate_hz) {
+    : tracker_(tracker),
+      options_(tracker.options_),
+      m_(m),
+      sensor_(sensor),
+      false_alarm_rate_hz_(false_alarm_rate_hz),
+      emitter_reading_(tracker.emitter_.read(m, sensor, false_alarm_rate_hz)) {
   const MeasurementSpace space = sensor.measurement_space(m.pose, m.setting);
   log_uniform_ = -std::log(space.volume());
   pulse_rate_ = options_.model.pulse_rate_at(m.platform, m.sensor);
-  beam_reading_ = tracker.beam_reading_of(m, sensor);
-  min_beam_rate_ = options_.min_beam_rate();
-  max_beam_rate_ = options_.max_beam_rate();
   // A measurement not from a tracked target starts a track whose existence is
   // the odds of a new target against a false alarm (and against the
   // tentative tracks that may have produced it). A sensor that does not
@@ -49,10 +50,6 @@ MultiBernoulliMixtureTracker::MeasurementStep::MeasurementStep(MultiBernoulliMix
   bearing_ = tracker.ray_receiver(m, sensor);
 }
 
-BeamEstimate MultiBernoulliMixtureTracker::MeasurementStep::beam_after(const BeamEstimate& beam) const {
-  return beam_reading_ ? beam.observed(*beam_reading_, min_beam_rate_, max_beam_rate_, options_.scan_timing) : beam;
-}
-
 TrackPtr MultiBernoulliMixtureTracker::MeasurementStep::new_track(double existence) {
   auto t = std::make_shared<Track>();
   t->id = birth_id_;
@@ -60,13 +57,7 @@ TrackPtr MultiBernoulliMixtureTracker::MeasurementStep::new_track(double existen
   t->density = *birth_density_;
   t->time_s = t->last_update_s = m_.time_s;
   t->confirmed = existence >= options_.existence_report_threshold;
-  // A track that can take its birth back on the fit of its beam keeps it out
-  // of the fit, to test it against a beam it did not shape.
-  if (options_.scan_timing.enabled && options_.scan_timing.take_back) {
-    t->emitter.early = appended(nullptr, m_, sensor_, false_alarm_rate_hz_, 1.0, 0.0);
-  } else {
-    t->emitter.beam = beam_after(BeamEstimate{});
-  }
+  t->emitter = tracker_.emitter_.born(emitter_reading_);
   return TrackPtr(std::move(t));
 }
 
@@ -82,8 +73,7 @@ MultiBernoulliMixtureTracker::MeasurementStep::detect_once(const TrackPtr& t) {
   auto it = detected_.find(t.get());
   if (it != detected_.end()) return it->second;
   Detected d;
-  const double log_timing =
-      beam_reading_ ? t->emitter.beam.log_timing_factor(*beam_reading_, options_.scan_timing.outlier_share) : 0.0;
+  const double log_timing = tracker_.emitter_.log_timing_factor(*t, emitter_reading_);
   if (gating_) {
     const std::optional<double> log_detect = linearised_log_detection(
         t->density, m_.value, sensor_, m_.pose, m_.setting, options_.split.nonlinearity_threshold);
@@ -92,7 +82,7 @@ MultiBernoulliMixtureTracker::MeasurementStep::detect_once(const TrackPtr& t) {
       return detected_.emplace(t.get(), std::move(d)).first->second;
     }
   }
-  Posterior posterior = tracker_.update_components(t->density, m_, sensor_, bearing_);
+  MixtureUpdate posterior = tracker_.update_components(t->density, m_, sensor_, bearing_);
   const double log_detect = posterior.log_position + log_timing;
   if (std::isfinite(log_detect)) {
     auto updated = std::make_shared<Track>(*t);
@@ -101,15 +91,7 @@ MultiBernoulliMixtureTracker::MeasurementStep::detect_once(const TrackPtr& t) {
     updated->existence = 1.0;
     updated->confirmed = true;
     updated->last_update_s = m_.time_s;
-    updated->emitter.beam = beam_after(t->emitter.beam);
-    if (t->emitter.early) {
-      updated->emitter.early =
-          appended(t->emitter.early, m_, sensor_, false_alarm_rate_hz_, 1.0, posterior.log_position);
-    }
-    if (updated->emitter.beam.locked() && !t->emitter.beam.locked()) {
-      ++tracker_.counts_.beams_fitted;
-      tracker_.take_back_off_beam(*updated);
-    }
+    tracker_.emitter_.detected(*t, *updated, emitter_reading_, posterior.log_position, tracker_, tracker_.counts_);
     d.track = std::move(updated);
     d.log_likelihood = log_detect;
     d.log_position = posterior.log_position;
@@ -131,18 +113,10 @@ TrackPtr MultiBernoulliMixtureTracker::MeasurementStep::absorb(const TrackPtr& p
   out->existence = existence;
   // A confirmed track stays confirmed (and held per hypothesis).
   out->confirmed = prior->confirmed || existence >= options_.existence_report_threshold;
-  // Kept whatever its share, so that the run again on the fit sees all the
-  // track took, each measurement with its share.
-  if (prior->emitter.early) {
-    out->emitter.early =
-        appended(prior->emitter.early, m_, sensor_, false_alarm_rate_hz_, updated_share, detection.log_position);
-  }
   // The measurement is its last update if it more likely came from it than not.
-  if (p >= 0.5) {
-    out->last_update_s = m_.time_s;
-    out->emitter.beam = updated.emitter.beam;
-    if (out->emitter.beam.locked() && !prior->emitter.beam.locked()) tracker_.take_back_off_beam(*out);
-  }
+  if (p >= 0.5) out->last_update_s = m_.time_s;
+  tracker_.emitter_.absorbed(*prior, updated, *out, emitter_reading_, p, updated_share, detection.log_position,
+                             tracker_, tracker_.counts_);
   return out;
 }
 

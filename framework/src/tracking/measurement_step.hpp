@@ -95,7 +95,6 @@ class MultiBernoulliMixtureTracker::MeasurementStep {
   std::vector<TrackPtr> surviving(const Hypothesis& parent, double& log_parent);
   // The measurement's new track: the same density and id wherever it is held.
   TrackPtr new_track(double existence);
-  BeamEstimate beam_after(const BeamEstimate& beam) const;
 
   MultiBernoulliMixtureTracker& tracker_;
   const TrackerOptions& options_;
@@ -104,10 +103,9 @@ class MultiBernoulliMixtureTracker::MeasurementStep {
   double false_alarm_rate_hz_;
   double log_uniform_;
   double pulse_rate_;
-  // The bearing's reading of an emitter's beam, where its arrival time is the
-  // beam's (scan_timing.hpp).
-  std::optional<BeamObservation> beam_reading_;
-  double min_beam_rate_, max_beam_rate_;
+  // The measurement as the emitter extension reads it (its arrival time
+  // against each track's beam).
+  EmitterOrigin::Reading emitter_reading_;
   std::optional<GaussianMixture> birth_density_;
   int birth_id_ = -1;
   double unexplained_rate_;

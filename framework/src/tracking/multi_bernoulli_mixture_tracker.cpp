@@ -9,7 +9,6 @@
 
 #include "infosched/belief/target_share.hpp"
 #include "infosched/errors.hpp"
-#include "infosched/math/angles.hpp"
 #include "infosched/math/log_sum_exp.hpp"
 #include "infosched/math/spd.hpp"
 #include "infosched/model/constant_velocity.hpp"
@@ -18,11 +17,8 @@
 #include "infosched/tracking/component_split.hpp"
 #include "infosched/tracking/hypothesis_merge.hpp"
 #include "infosched/tracking/ray_bearing_update.hpp"
-#include "infosched/tracking/retrodict_component.hpp"
 #include "infosched/tracking/silent_interval.hpp"
-#include "infosched/tracking/timed_bearing.hpp"
 #include "measurement_step.hpp"
-#include "taken_with_share.hpp"
 
 namespace infosched {
 
@@ -41,6 +37,7 @@ TrackerOptions validated(TrackerOptions options) {
 MultiBernoulliMixtureTracker::MultiBernoulliMixtureTracker(TrackerOptions options)
     : options_(validated(std::move(options))),
       ut_(options_.unscented),
+      emitter_(options_),
       marginal_tentative_(options_.association.tentative == AssociationUpdate::kMarginal),
       marginal_uncontested_(options_.association.uncontested == AssociationUpdate::kMarginal),
       undetected_(options_.undetected, options_.model.target_lifetime_s),
@@ -56,21 +53,16 @@ MultiBernoulliMixtureTracker::MultiBernoulliMixtureTracker(TrackerOptions option
   hypotheses_.push_back(std::move(start));
 }
 
-std::optional<BeamObservation> MultiBernoulliMixtureTracker::beam_reading_of(const Measurement& m,
-                                                                             const SensorModel& sensor) const {
-  return beam_reading(options_.scan_timing, options_.model.fixed_rate_at(m.platform, m.sensor), sensor, m);
-}
-
 std::optional<BearingGeometry> MultiBernoulliMixtureTracker::ray_receiver(const Measurement& m,
                                                                           const SensorModel& sensor) const {
   return options_.ray_update.enabled ? sensor.bearing_geometry(m.pose, m.setting) : std::nullopt;
 }
 
-MultiBernoulliMixtureTracker::Posterior MultiBernoulliMixtureTracker::update_components(
-    const GaussianMixture& density, const Measurement& m, const SensorModel& sensor,
-    const std::optional<BearingGeometry>& bearing) {
+MixtureUpdate MultiBernoulliMixtureTracker::update_components(const GaussianMixture& density, const Measurement& m,
+                                                              const SensorModel& sensor,
+                                                              const std::optional<BearingGeometry>& bearing) {
   std::vector<double> log_terms;
-  Posterior out;
+  MixtureUpdate out;
   const double total_weight = density.total_weight();
   const auto add = [&](const GaussianComponent& prior, const UkfUpdate& u, double pd) {
     const double term = std::log(prior.weight) + std::log(pd) + u.log_likelihood;
@@ -117,124 +109,9 @@ MultiBernoulliMixtureTracker::Posterior MultiBernoulliMixtureTracker::update_com
   return out;
 }
 
-std::optional<GaussianMixture> MultiBernoulliMixtureTracker::run_again(const std::vector<const EarlyUpdate*>& chain,
-                                                                       const std::vector<bool>& kept,
-                                                                       const std::vector<double>& log_timing,
-                                                                       std::size_t from, double until_s) {
-  const EarlyUpdate& birth = *chain[from];
-  const Measurement& b = birth.measurement;
-  GaussianMixture density;
-  try {
-    density = birth.sensor->birth_density(b.value, b.pose, b.setting, options_.model.birth);
-  } catch (const DegenerateGeometryError&) {
-    return std::nullopt;
-  }
-  density.normalise();
-  double time = b.time_s;
-  // Each later one kept. A measurement the track took as a mixture (share
-  // below 1) is taken again with the odds it had then, times the ratio of
-  // its likelihood under this run to that under the track then, times its
-  // timing factor (the beam was not known then). (The prediction leaves out
-  // the silent intervals' missed detections: the receivers' positions then
-  // are not kept.)
-  for (std::size_t k = from + 1; k < chain.size(); ++k) {
-    if (!kept[k]) continue;
-    const EarlyUpdate& e = *chain[k];
-    const Measurement& m = e.measurement;
-    for (auto& c : density.components()) c = predict_component(c, options_.model.process_noise_q, m.time_s - time);
-    time = m.time_s;
-    Posterior posterior = update_components(density, m, *e.sensor, ray_receiver(m, *e.sensor));
-    if (!std::isfinite(posterior.log_position)) continue;
-    double share = e.share;
-    if (share < 1.0) {
-      const double log_odds =
-          std::log(share) - std::log1p(-share) + posterior.log_position - e.log_position + log_timing[k];
-      share = 1.0 / (1.0 + std::exp(-log_odds));
-    }
-    density = taken_with_share(std::move(posterior.components), density, share);
-    tidy(density);
-  }
-  for (auto& c : density.components()) c = predict_component(c, options_.model.process_noise_q, until_s - time);
-  return density;
-}
-
-void MultiBernoulliMixtureTracker::take_back_off_beam(Track& track) {
-  // Held here: the track lets go of it.
-  const EarlyUpdates latest = std::move(track.emitter.early);
-  track.emitter.early = nullptr;
-  if (!latest) return;
-  std::vector<const EarlyUpdate*> chain;  // oldest first below
-  for (const EarlyUpdate* link = latest.get(); link != nullptr; link = link->previous.get()) chain.push_back(link);
-  std::reverse(chain.begin(), chain.end());
-  // The bearings that arrived when the beam was not pointing along them are
-  // taken back.
-  std::vector<bool> kept(chain.size(), true);
-  std::vector<std::optional<BeamObservation>> readings(chain.size());
-  std::vector<double> log_timing(chain.size(), 0.0);
-  int taken_back = 0;
-  for (std::size_t k = 0; k < chain.size(); ++k) {
-    readings[k] = beam_reading_of(chain[k]->measurement, *chain[k]->sensor);
-    if (!readings[k]) continue;
-    kept[k] = track.emitter.beam.follows(*readings[k]);
-    log_timing[k] = track.emitter.beam.log_timing_factor(*readings[k], options_.scan_timing.outlier_share);
-    if (!kept[k]) ++taken_back;
-  }
-  // A track is born again only from a bearing the beam confirms and that it
-  // more likely took than not (given that it exists): a measurement the beam
-  // cannot check (TDOA) is as doubtful as the birth it would replace.
-  const auto next_start = [&](std::size_t from) {
-    std::size_t k = from;
-    while (k < chain.size() &&
-           !(kept[k] && readings[k] && chain[k]->share >= 0.5 && chain[k]->sensor->initiates_tracks())) {
-      ++k;
-    }
-    return k;
-  };
-  const auto born_again = [&](std::size_t from, int count) {
-    if (from >= chain.size()) return;
-    if (auto density = run_again(chain, kept, log_timing, from, track.time_s)) {
-      track.density = std::move(*density);
-      counts_.taken_back += count;
-    }
-  };
-  if (!kept[0]) {
-    born_again(next_start(1), taken_back);
-    return;
-  }
-  // The birth passed the beam's gate (or is no bearing, and stands). No gate
-  // of the track chose it, and under clutter most births are false alarms.
-  // Where its timing factor says it is less likely the emitter's than not
-  // (below 1), it is weighed against the track run from the next
-  // measurement and predicted back to it: the odds pulse rate x likelihood
-  // x timing factor against (false-alarm rate + birth rate) / volume. Below
-  // 1 the track is that run. With a factor of 1 or more the timing is
-  // trusted and nothing is run (before the shares were re-weighed, such a
-  // run lost a track whose next measurement was a false alarm).
-  if (readings[0]) {
-    const std::size_t next = next_start(1);
-    if (log_timing[0] < 0.0 && next < chain.size()) {
-      if (auto later = run_again(chain, kept, log_timing, next, track.time_s)) {
-        const EarlyUpdate& birth = *chain[0];
-        const Measurement& b = birth.measurement;
-        GaussianMixture back = *later;
-        for (auto& c : back.components()) {
-          c = retrodict_component(c, options_.model.process_noise_q, track.time_s - b.time_s);
-        }
-        const double log_position =
-            update_components(back, b, *birth.sensor, ray_receiver(b, *birth.sensor)).log_position;
-        const double volume = birth.sensor->measurement_space(b.pose, b.setting).volume();
-        const double log_odds = std::log(options_.model.pulse_rate_at(b.platform, b.sensor)) + log_position +
-                                log_timing[0] -
-                                std::log((birth.false_alarm_rate_hz + options_.model.birth_rate_hz) / volume);
-        if (!(log_odds >= 0.0)) {
-          track.density = std::move(*later);
-          counts_.taken_back += taken_back + 1;
-          return;
-        }
-      }
-    }
-  }
-  if (taken_back > 0) born_again(0, taken_back);
+MixtureUpdate MultiBernoulliMixtureTracker::update_density(const GaussianMixture& density, const Measurement& m,
+                                                           const SensorModel& sensor) {
+  return update_components(density, m, sensor, ray_receiver(m, sensor));
 }
 
 MultiBernoulliMixtureTracker::Advanced MultiBernoulliMixtureTracker::advance(const TrackPtr& track, double t) const {

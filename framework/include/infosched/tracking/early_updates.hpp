@@ -5,14 +5,17 @@
 // was born from) can set its motion wrong for good: later bearings only
 // refine it. Once the beam is fitted, the tracker runs the track again from
 // these without the bearings that arrived when the beam was not pointing
-// along them (MultiBernoulliMixtureTracker: "taken back").
+// along them (EmitterOrigin, emitter_origin.hpp: "taken back").
 //
 // A chain shared between the versions of a track (each version adds one link
 // and copies none), newest first.
 
 #include <memory>
+#include <optional>
+#include <utility>
 
 #include "infosched/sensing/measurement.hpp"
+#include "infosched/tracking/scan_timing.hpp"
 
 namespace infosched {
 
@@ -23,6 +26,10 @@ struct EarlyUpdate {
 
   Measurement measurement;
   const SensorModel* sensor = nullptr;  // owned by the scenario, outlives the run
+  // Its reading of the emitter's beam, where the timing applies, and its
+  // receiver's pulse rate, as the tracker had them.
+  std::optional<BeamObservation> beam_reading;
+  double pulse_rate_hz = 0.0;
   // The share of the track's density that took it: 1 for the track's own
   // update, p / r' for a Bernoulli that took it with probability p.
   double share = 1.0;
@@ -36,21 +43,13 @@ struct EarlyUpdate {
 
 using EarlyUpdates = std::shared_ptr<const EarlyUpdate>;
 
-// The chain with one more measurement; null once it would hold more than
-// kMaxKept (the track is then kept as it is).
-inline EarlyUpdates appended(const EarlyUpdates& chain, const Measurement& m, const SensorModel& sensor,
-                             double false_alarm_rate_hz, double share, double log_position) {
-  const int count = chain ? chain->count + 1 : 1;
-  if (count > EarlyUpdate::kMaxKept) return nullptr;
-  auto link = std::make_shared<EarlyUpdate>();
-  link->measurement = m;
-  link->sensor = &sensor;
-  link->share = share;
-  link->false_alarm_rate_hz = false_alarm_rate_hz;
-  link->log_position = log_position;
-  link->count = count;
-  link->previous = chain;
-  return link;
+// The chain with `link` added (its count and previous set here); null once
+// it would hold more than kMaxKept (the track is then kept as it is).
+inline EarlyUpdates appended(const EarlyUpdates& chain, EarlyUpdate link) {
+  link.count = chain ? chain->count + 1 : 1;
+  if (link.count > EarlyUpdate::kMaxKept) return nullptr;
+  link.previous = chain;
+  return std::make_shared<const EarlyUpdate>(std::move(link));
 }
 
 }  // namespace infosched

@@ -34,7 +34,9 @@
 #include <optional>
 #include <vector>
 
+#include "infosched/tracking/emitter_origin.hpp"
 #include "infosched/tracking/estimator.hpp"
+#include "infosched/tracking/mixture_update.hpp"
 #include "infosched/tracking/track.hpp"
 #include "infosched/tracking/track_report.hpp"
 #include "infosched/tracking/tracker_counts.hpp"
@@ -42,7 +44,9 @@
 
 namespace infosched {
 
-class MultiBernoulliMixtureTracker final : public Estimator {
+// (The tracker lends its component update to the emitter extension's
+// take-back: EmitterOrigin::Filter.)
+class MultiBernoulliMixtureTracker final : public Estimator, private EmitterOrigin::Filter {
  public:
   // Throws ParameterError if the options are invalid.
   explicit MultiBernoulliMixtureTracker(TrackerOptions options);
@@ -90,35 +94,22 @@ class MultiBernoulliMixtureTracker final : public Estimator {
   // One measurement's update as named stages (measurement_step.hpp).
   class MeasurementStep;
 
-  // The measurement's reading of its emitter's beam, where the timing applies
-  // (timed_bearing.hpp).
-  std::optional<BeamObservation> beam_reading_of(const Measurement& m, const SensorModel& sensor) const;
   // A bearing's receiver, for the exact update of components that hold it
   // (options.ray_update); none where that is off or the sensor is no bearing.
   std::optional<BearingGeometry> ray_receiver(const Measurement& m, const SensorModel& sensor) const;
-  // The components' updates by one measurement, weights normalised, and the
-  // log of their total before normalising (sum_a w_a P_D,a N(z; ...)): -inf
-  // if no component can have produced it. `bearing`: the receiver's, for the
-  // exact update of components that hold it (options.ray_update).
-  struct Posterior {
-    std::vector<GaussianComponent> components;
-    double log_position = 0.0;
-  };
-  Posterior update_components(const GaussianMixture& density, const Measurement& m, const SensorModel& sensor,
-                              const std::optional<BearingGeometry>& bearing);
+  // The component update chain: the density's components updated by one
+  // measurement. `bearing`: the receiver's, for the exact update of
+  // components that hold it (options.ray_update).
+  MixtureUpdate update_components(const GaussianMixture& density, const Measurement& m, const SensorModel& sensor,
+                                  const std::optional<BearingGeometry>& bearing);
+  // EmitterOrigin::Filter: the same, with the measurement's own receiver.
+  MixtureUpdate update_density(const GaussianMixture& density, const Measurement& m,
+                               const SensorModel& sensor) override;
   // The track predicted to t through a silent interval of the known receivers.
   Advanced advance(const TrackPtr& track, double t) const;
-  // On the fit of its beam: the track's density run again from its early
-  // updates without the bearings off the beam, if there are any (and if one
-  // that can start a track is left); the early updates are then dropped.
-  void take_back_off_beam(Track& track);
-  // The density from chain[from]'s birth and the later ones kept, at until_s
-  // (none if chain[from] cannot start one).
-  std::optional<GaussianMixture> run_again(const std::vector<const EarlyUpdate*>& chain, const std::vector<bool>& kept,
-                                           const std::vector<double>& log_timing, std::size_t from, double until_s);
   void prune_hypotheses();
   // Normalised, pruned, merged and reduced as after every update.
-  void tidy(GaussianMixture& density) const;
+  void tidy(GaussianMixture& density) const override;
   bool is_tentative(const Track& track) const;
   void remember_receiver(const Measurement& m, const SensorModel& sensor);
   // Lambda(x): the rate at which the known receivers detect a target at x
@@ -131,6 +122,7 @@ class MultiBernoulliMixtureTracker final : public Estimator {
 
   TrackerOptions options_;
   UnscentedTransform ut_;
+  EmitterOrigin emitter_;
   bool marginal_tentative_ = true;    // TrackerOptions::association.tentative
   bool marginal_uncontested_ = true;  // TrackerOptions::association.uncontested
   std::vector<Hypothesis> hypotheses_;

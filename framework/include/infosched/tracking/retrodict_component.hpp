@@ -2,7 +2,7 @@
 // A component back in time, given only what it holds now (the constant-
 // velocity model run backwards): x(t - tau) = F(-tau) (x(t) - w),
 // w ~ N(0, Q(tau)). Where a track is weighed against a measurement it took
-// before the later ones (MultiBernoulliMixtureTracker, taking back a birth).
+// before the later ones (EmitterOrigin, taking back a birth).
 
 #include "infosched/math/gaussian_mixture.hpp"
 

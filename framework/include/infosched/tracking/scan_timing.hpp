@@ -39,7 +39,7 @@ struct ScanTimingOptions {
   double outlier_share = 0.01;    // chance a pulse does not follow the fitted beam
   double lock_margin = 25.0;      // least chi-square gap to the second-best rate
   // On the fit, the track is run again without the bearings it took off the
-  // beam (MultiBernoulliMixtureTracker; early_updates.hpp).
+  // beam (EmitterOrigin, emitter_origin.hpp; early_updates.hpp).
   bool take_back = true;
   // Ranges: tracker_option_keys.cpp (the scan_timing section).
 };
