@@ -61,12 +61,12 @@ void print_run_report(const app::RunReport& report, bool resume) {
               report.out.string().c_str());
   // Measurements that did not reach the tracker whole are reported, once per run.
   for (const auto& s : report.summaries) {
-    if (s.rejected_updates > 0 || s.degenerate_pulses > 0) {
+    if (s.tracker_counts.rejected_updates > 0 || s.degenerate_pulses > 0) {
       std::fprintf(stderr,
                    "infosched: warning: policy '%s': %lld component updates refused for numerical trouble (a sigma "
                    "point at the receiver, a covariance not positive definite) and %lld pulses not measured for "
-                   "degenerate geometry, over all realisations (summary.json: rejected_updates, degenerate_pulses)\n",
-                   s.name.c_str(), static_cast<long long>(s.rejected_updates),
+                   "degenerate geometry, over all realisations (summary.json: tracker_counts.rejected_updates, degenerate_pulses)\n",
+                   s.name.c_str(), static_cast<long long>(s.tracker_counts.rejected_updates),
                    static_cast<long long>(s.degenerate_pulses));
     }
     if (s.nees_refused > 0 || s.tracker_counts.covariance_repairs > 0) {

@@ -74,22 +74,22 @@ TEST(RealisationRecord, EveryBinFieldSurvivesTheRecord) {
 TEST(RealisationRecord, TrackerCountsSurviveTheRecordAndOldRecordsReadAsZero) {
   PolicyEvaluation e;
   e.bins = {distinct_bin(0)};
-  e.tracker_counts = {11, 12, 13, 14, 15};
+  std::int64_t value = 11;
+  for (const auto& f : TrackerCounts::fields()) e.tracker_counts.*f.value = value++;
   const std::string text = record_text({"f", {e}});
   const TrackerCounts c = parse_record(text, "f", "test").policies[0].tracker_counts;
-  EXPECT_EQ(c.ray_updates, 11);
-  EXPECT_EQ(c.uncontested_mixtures, 12);
-  EXPECT_EQ(c.merged_hypotheses, 13);
-  EXPECT_EQ(c.beams_fitted, 14);
-  EXPECT_EQ(c.taken_back, 15);
+  value = 11;
+  for (const auto& f : TrackerCounts::fields()) EXPECT_EQ(c.*f.value, value++) << f.name;
   // A record written before the counters: the same text without them.
   auto old = nlohmann::json::parse(text);
   for (auto& policy : old.at("policies")) policy.erase("tracker_counts");
   ASSERT_NE(old.dump().find("\"cpu_s\""), std::string::npos);
   const TrackerCounts none = parse_record(old.dump(), "f", "test").policies[0].tracker_counts;
-  EXPECT_EQ(none.ray_updates + none.uncontested_mixtures + none.merged_hypotheses + none.beams_fitted +
-                none.taken_back,
-            0);
+  for (const auto& f : TrackerCounts::fields()) EXPECT_EQ(none.*f.value, 0) << f.name;
+  // One written before the refused updates were a count holds them beside
+  // the counts.
+  for (auto& policy : old.at("policies")) policy["rejected_updates"] = 9;
+  EXPECT_EQ(parse_record(old.dump(), "f", "test").policies[0].tracker_counts.rejected_updates, 9);
 }
 
 TEST(PolicyAccumulator, EverySeriesIsItsHandComputationOverRealisations) {
@@ -101,11 +101,10 @@ TEST(PolicyAccumulator, EverySeriesIsItsHandComputationOverRealisations) {
   r0.cpu_s = 1.0, r1.cpu_s = 2.0;
   r0.track_breaks = 1, r1.track_breaks = 2;
   r0.label_switches = 0, r1.label_switches = 1;
-  r0.rejected_updates = 3, r1.rejected_updates = 4;
   r0.degenerate_pulses = 5, r1.degenerate_pulses = 6;
   r0.stand_off_corrections = 7, r1.stand_off_corrections = 8;
-  r0.tracker_counts = {1, 2, 3, 4, 5};
-  r1.tracker_counts = {10, 20, 30, 40, 50};
+  r0.tracker_counts = {1, 2, 3, 4, 5, 0, 3};
+  r1.tracker_counts = {10, 20, 30, 40, 50, 0, 4};
   r0.final_cardinality = 2, r0.final_true_cardinality = 2;  // right
   r1.final_cardinality = 2, r1.final_true_cardinality = 5;  // wrong
   r0.decision_us = {10.0};
@@ -129,7 +128,7 @@ TEST(PolicyAccumulator, EverySeriesIsItsHandComputationOverRealisations) {
   EXPECT_DOUBLE_EQ(s.cpu_s, 3.0);
   EXPECT_DOUBLE_EQ(s.track_breaks, 1.5);
   EXPECT_DOUBLE_EQ(s.label_switches, 0.5);
-  EXPECT_EQ(s.rejected_updates, 7);
+  EXPECT_EQ(s.tracker_counts.rejected_updates, 7);
   EXPECT_EQ(s.degenerate_pulses, 11);
   EXPECT_EQ(s.stand_off_corrections, 15);
   EXPECT_EQ(s.tracker_counts.ray_updates, 11);

@@ -100,8 +100,8 @@ TEST(AssociationGate, TheTrackerKeepsTheSameHypothesesWithFewerUpdates) {
     gated.update(m, sensor, clutter_rate);
     ungated.update(m, sensor, clutter_rate);
   }
-  EXPECT_GT(gated.gated_updates(), 100);
-  EXPECT_EQ(ungated.gated_updates(), 0);
+  EXPECT_GT(gated.counts().gated_updates, 100);
+  EXPECT_EQ(ungated.counts().gated_updates, 0);
   ASSERT_EQ(gated.hypotheses().size(), ungated.hypotheses().size());
   for (std::size_t h = 0; h < gated.hypotheses().size(); ++h) {
     const Hypothesis& a = gated.hypotheses()[h];

@@ -144,7 +144,7 @@ TEST(MultiBernoulliMixtureTracker, ARefusedComponentUpdateIsCountedAndTheOthersS
   Measurement m;
   m.value = MeasurementVector::Constant(1, 0.001);
   tracker.update(m, sensor, 0.0);
-  EXPECT_EQ(tracker.rejected_updates(), 1);
+  EXPECT_EQ(tracker.counts().rejected_updates, 1);
   ASSERT_EQ(tracker.hypotheses().size(), 1u);
   const auto& density = tracker.hypotheses()[0].tracks[0]->density;
   ASSERT_EQ(density.size(), 1u);

@@ -1,8 +1,9 @@
 // A run's tracker counters (PolicyEvaluation::tracker_counts) are the
 // tracker's own, each zero with its option off: a platform over a target in
 // clutter (configs/stress/vanishing_under_platform.yaml) makes ray updates,
-// uncontested mixtures, fitted beams and measurements taken back; paper B's two targets merged
-// hypotheses.
+// uncontested mixtures, fitted beams, measurements taken back and gated
+// updates; paper B's two targets merged hypotheses. (A refused update is
+// numerical trouble: tests/unit/component_split_test.cpp makes one.)
 
 #include <gtest/gtest.h>
 
@@ -35,6 +36,7 @@ TEST(TrackerCounts, EachCountsWhatItsOptionDoes) {
   EXPECT_GT(all.uncontested_mixtures, 0);
   EXPECT_GT(all.beams_fitted, 0);
   EXPECT_GT(all.taken_back, 0);
+  EXPECT_GT(all.gated_updates, 0);
 
   TrackerOptions off = v.config.tracker;
   off.ray_update.enabled = false;
@@ -50,6 +52,9 @@ TEST(TrackerCounts, EachCountsWhatItsOptionDoes) {
   const TrackerCounts kept = v.counts(off);
   EXPECT_GT(kept.beams_fitted, 0);
   EXPECT_EQ(kept.taken_back, 0);
+  off = v.config.tracker;
+  off.association.gate_margin = 0.0;
+  EXPECT_EQ(v.counts(off).gated_updates, 0);
 
   const ConfigRun b("configs/paper/trajectory.yaml");
   ASSERT_EQ(b.policies.at(1).name, "scheduled");

@@ -60,7 +60,6 @@ ReplayReport replay_log(const ReplayOptions& o) {
       add_position_bound(position_bound_mse(scenario, truth, pulses, times, config.tracker), evaluation.bins);
       count_track_continuity(truth, times, evaluation);
       time_to_first_track(truth, times, evaluation);
-      evaluation.rejected_updates = tracker.rejected_updates();
       evaluation.final_cardinality = static_cast<int>(evaluation.bins.back().cardinality);
       evaluation.final_true_cardinality = static_cast<int>(evaluation.bins.back().true_cardinality);
       scored.push_back(std::move(evaluation));

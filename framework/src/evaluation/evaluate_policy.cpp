@@ -44,7 +44,6 @@ PolicyEvaluation evaluate_policy(const Scenario& scenario, const Truth& truth, c
   }
   count_track_continuity(truth, probe.times, out);
   time_to_first_track(truth, probe.times, out);
-  out.rejected_updates = tracker.rejected_updates();
   out.tracker_counts = tracker.counts();
   out.degenerate_pulses = record.degenerate_pulses;
   out.stand_off_corrections = record.stand_off_corrections;

@@ -52,7 +52,6 @@ json to_json(const PolicyEvaluation& e) {
           {"track_breaks", e.track_breaks},
           {"label_switches", e.label_switches},
           {"first_track_delay_s", delays_json(e.first_track_delay_s)},
-          {"rejected_updates", e.rejected_updates},
           {"degenerate_pulses", e.degenerate_pulses},
           {"stand_off_corrections", e.stand_off_corrections},
           {"tracker_counts", tracker_counts_json(e.tracker_counts)},
@@ -82,13 +81,15 @@ PolicyEvaluation from_json(const json& j) {
   if (const auto d = j.find("first_track_delay_s"); d != j.end()) {
     for (const auto& v : *d) e.first_track_delay_s.push_back(v.is_number() ? v.get<double>() : kNoDelay);
   }
-  e.rejected_updates = j.at("rejected_updates").get<std::int64_t>();
   e.degenerate_pulses = j.at("degenerate_pulses").get<int>();
   e.stand_off_corrections = j.at("stand_off_corrections").get<int>();
   // Records written before the counters existed hold none: zero.
   if (const auto c = j.find("tracker_counts"); c != j.end()) {
     for (const auto& f : TrackerCounts::fields()) e.tracker_counts.*f.value = c->value(f.name, std::int64_t{0});
   }
+  // Records written before the refused updates were a tracker count hold
+  // them beside the counts.
+  if (const auto r = j.find("rejected_updates"); r != j.end()) e.tracker_counts.rejected_updates = r->get<std::int64_t>();
   for (const auto& row : j.at("platforms")) {
     std::vector<PlatformSnapshot> bin;
     for (const auto& p : row) {

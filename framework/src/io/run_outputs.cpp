@@ -242,7 +242,6 @@ std::string summary_json(const RunDescription& run, const std::vector<PolicySumm
   for (const auto& s : policies) {
     nlohmann::json p = tracking_figures(s);
     p["name"] = s.name;
-    p["rejected_updates"] = s.rejected_updates;
     p["degenerate_pulses"] = s.degenerate_pulses;
     p["stand_off_corrections"] = s.stand_off_corrections;
     p["tracker_counts"] = tracker_counts_json(s.tracker_counts);

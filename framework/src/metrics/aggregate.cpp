@@ -152,7 +152,6 @@ void PolicyAccumulator::add(const PolicyEvaluation& run) {
   totals_.cpu_s += run.cpu_s;
   totals_.track_breaks += run.track_breaks / runs_;
   totals_.label_switches += run.label_switches / runs_;
-  totals_.rejected_updates += run.rejected_updates;
   totals_.degenerate_pulses += run.degenerate_pulses;
   totals_.stand_off_corrections += run.stand_off_corrections;
   totals_.tracker_counts += run.tracker_counts;

@@ -78,7 +78,7 @@ MultiBernoulliMixtureTracker::MeasurementStep::detect_once(const TrackPtr& t) {
     const std::optional<double> log_detect = linearised_log_detection(
         t->density, m_.value, sensor_, m_.pose, m_.setting, options_.split.nonlinearity_threshold);
     if (log_detect && std::log(t->existence) + std::log(pulse_rate_) + *log_detect + log_timing < log_gated_below_) {
-      ++tracker_.gated_updates_;
+      ++tracker_.counts_.gated_updates;
       return detected_.emplace(t.get(), std::move(d)).first->second;
     }
   }

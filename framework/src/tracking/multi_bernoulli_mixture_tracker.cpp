@@ -99,7 +99,7 @@ MixtureUpdate MultiBernoulliMixtureTracker::update_components(const GaussianMixt
       // A component the sensor cannot see (sigma point at the sensor,
       // degenerate covariance) cannot have produced the measurement; the
       // density's other components still can.
-      ++rejected_updates_;
+      ++counts_.rejected_updates;
     }
   }
   out.log_position = out.components.empty() ? kMinusInfinity : log_sum_exp(log_terms);

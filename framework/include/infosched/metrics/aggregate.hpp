@@ -93,9 +93,9 @@ struct PolicySummary {
   int appearing_targets = 0;
   double first_track_delay_s = 0.0, first_track_delay_ci95_s = 0.0;
   double never_tracked_share = 0.0;
-  // Over all realisations: component updates refused, pulses not measured
-  // (degenerate geometry), search results moved to keep the stand-off.
-  std::int64_t rejected_updates = 0, degenerate_pulses = 0, stand_off_corrections = 0;
+  // Over all realisations: pulses not measured (degenerate geometry), search
+  // results moved to keep the stand-off.
+  std::int64_t degenerate_pulses = 0, stand_off_corrections = 0;
   TrackerCounts tracker_counts;  // over all realisations
   // Paired estimates, over all realisations and bins, left out of the NEES
   // because their covariance is not positive definite (a tracker defect).

@@ -75,9 +75,8 @@ struct PolicyEvaluation {
   // at which a reported track is assigned to it; NaN if none ever is while
   // it is present (metrics/score.hpp).
   std::vector<double> first_track_delay_s;
-  std::int64_t rejected_updates = 0;  // component updates the tracker refused
-  int degenerate_pulses = 0;          // pulses not measured: degenerate geometry (target at the receiver)
-  int stand_off_corrections = 0;      // search results moved to keep the policy's stand-off
+  int degenerate_pulses = 0;      // pulses not measured: degenerate geometry (target at the receiver)
+  int stand_off_corrections = 0;  // search results moved to keep the policy's stand-off
   TrackerCounts tracker_counts;
   std::vector<Decision> decisions;   // for action statistics
   std::vector<std::vector<PlatformSnapshot>> platforms;  // [bin][platform]

@@ -67,11 +67,6 @@ class MultiBernoulliMixtureTracker final : public Estimator, private EmitterOrig
 
   const std::vector<Hypothesis>& hypotheses() const { return hypotheses_; }
   double time_s() const { return time_s_; }
-  // Component updates refused for numerical trouble (a sigma point at the
-  // receiver, a covariance that is not positive definite) since construction.
-  std::int64_t rejected_updates() const { return rejected_updates_; }
-  // (track, measurement) pairs the gate spared a full update.
-  std::int64_t gated_updates() const { return gated_updates_; }
   // What the tracker did since construction (tracker_counts.hpp).
   const TrackerCounts& counts() const { return counts_; }
   // The targets not yet detected, at the last measurement's time (no cells
@@ -130,8 +125,6 @@ class MultiBernoulliMixtureTracker final : public Estimator, private EmitterOrig
   UndetectedDensity undetected_;
   double time_s_ = 0.0;
   int next_id_ = 0;
-  std::int64_t rejected_updates_ = 0;
-  std::int64_t gated_updates_ = 0;
   TrackerCounts counts_;
   // Remembers the labels reported. Mutable: naming what estimates() reports
   // does not change the belief.

@@ -29,18 +29,27 @@ struct TrackerCounts {
   // Non-zero means an update lost its numerical accuracy somewhere: a
   // figure to look at, not a routine event.
   std::int64_t covariance_repairs = 0;
+  // Component updates refused for numerical trouble (a sigma point at the
+  // receiver, a covariance that is not positive definite); the density's
+  // other components still took the measurement.
+  std::int64_t rejected_updates = 0;
+  // (track, measurement) pairs the association gate spared a full update
+  // (TrackerOptions::association.gate_margin).
+  std::int64_t gated_updates = 0;
 
   struct Field {
     std::string_view name;
     std::int64_t TrackerCounts::*value;
   };
-  static constexpr std::array<Field, 6> fields() {
+  static constexpr std::array<Field, 8> fields() {
     return {{{"ray_updates", &TrackerCounts::ray_updates},
              {"uncontested_mixtures", &TrackerCounts::uncontested_mixtures},
              {"merged_hypotheses", &TrackerCounts::merged_hypotheses},
              {"beams_fitted", &TrackerCounts::beams_fitted},
              {"taken_back", &TrackerCounts::taken_back},
-             {"covariance_repairs", &TrackerCounts::covariance_repairs}}};
+             {"covariance_repairs", &TrackerCounts::covariance_repairs},
+             {"rejected_updates", &TrackerCounts::rejected_updates},
+             {"gated_updates", &TrackerCounts::gated_updates}}};
   }
 
   TrackerCounts& operator+=(const TrackerCounts& o) {
