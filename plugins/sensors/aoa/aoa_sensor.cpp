@@ -191,7 +191,7 @@ class AoaSensor final : public SensorModel {
 
 std::vector<PluginDescriptor> plugins() {
   ParameterSchema schema = RangeDetectionModel::parameters({kSigmaDeg});
-  return {sensor_plugin<AoaSensor>("aoa", "1.0.0", "Passive bearings (angle-of-arrival) receiver",
+  return {sensor_plugin<AoaSensor>("aoa", "1.1.0", "Passive bearings (angle-of-arrival) receiver",
                                    std::move(schema))};
 }
 

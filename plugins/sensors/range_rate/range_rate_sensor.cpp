@@ -80,7 +80,7 @@ class RangeRateSensor final : public SensorModel {
 
 std::vector<PluginDescriptor> plugins() {
   ParameterSchema schema = RangeDetectionModel::parameters({kSigmaMps, kMaxRateMps});
-  return {sensor_plugin<RangeRateSensor>("range_rate", "1.0.0",
+  return {sensor_plugin<RangeRateSensor>("range_rate", "1.1.0",
                                          "Range rate (Doppler/FDOA); updates tracks, does not start them",
                                          std::move(schema))};
 }

@@ -239,7 +239,7 @@ class TdoaSensor final : public SensorModel {
 
 std::vector<PluginDescriptor> plugins() {
   ParameterSchema schema = RangeDetectionModel::parameters({kSigmaNs, kHalfSeparationM, kSpeedOfLightMps});
-  return {sensor_plugin<TdoaSensor>("tdoa", "1.0.0",
+  return {sensor_plugin<TdoaSensor>("tdoa", "1.1.0",
                                     "Compound TDOA receiver: two sub-sensors, settable orientation",
                                     std::move(schema))};
 }

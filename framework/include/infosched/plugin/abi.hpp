@@ -8,7 +8,7 @@
 // Bump on any change to an interface header, the manifest or ParameterSet
 // (the test abi.fingerprint_matches_version enforces it:
 // tests/abi/abi_fingerprint.py).
-#define INFOSCHED_PLUGIN_ABI_VERSION 15
+#define INFOSCHED_PLUGIN_ABI_VERSION 16
 
 #define INFOSCHED_DETAIL_STR2(x) #x
 #define INFOSCHED_DETAIL_STR(x) INFOSCHED_DETAIL_STR2(x)
