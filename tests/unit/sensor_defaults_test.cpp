@@ -139,6 +139,48 @@ class PositionFix final : public SensorModel {
   }
 };
 
+// Bearing and range out to 800 m, whose birth is one Gaussian at the
+// measured position; it refuses a measurement beyond its reach.
+class ShortRangeFix final : public SensorModel {
+ public:
+  static constexpr double kReachM = 800.0, kSigmaRad = 0.01, kSigmaM = 2.0;
+  MeasurementSpace measurement_space(const PlatformPose&, const SensorSetting&) const override {
+    return MeasurementSpace{2, {{{true, -kPi, kPi}, {false, 0.0, kReachM}}}};
+  }
+  MeasurementVector measure(const StateVector& x, const PlatformPose& pose, const SensorSetting&) const override {
+    const Vector2 d = offset_of(x, pose);
+    return Vector2(std::atan2(d.y(), d.x()), d.norm());
+  }
+  MeasurementMatrix noise_covariance(const StateVector&, const PlatformPose&, const SensorSetting&) const override {
+    return Vector2(kSigmaRad * kSigmaRad, kSigmaM * kSigmaM).asDiagonal();
+  }
+  GaussianMixture birth_density(const MeasurementVector& z, const PlatformPose& pose, const SensorSetting&,
+                                const BirthOptions& o) const override {
+    if (!(z[1] > 0.0 && z[1] <= kReachM)) throw DegenerateGeometryError("short-range fix: beyond its reach");
+    const Vector2 along(std::cos(z[0]), std::sin(z[0])), across(-along.y(), along.x());
+    const Matrix2 cov = kSigmaM * kSigmaM * along * along.transpose() +
+                        (z[1] * kSigmaRad) * (z[1] * kSigmaRad) * across * across.transpose();
+    GaussianMixture m;
+    m.add(birth_component(1.0, pose.position + z[1] * along, cov, o.velocity_std_mps));
+    return m;
+  }
+};
+
+TEST(SensorDefaults, TheBirthCheckDrawsTargetsWhereTheSensorMeasures) {
+  // The check's targets lie at 200 m - 10 km: without keeping to the
+  // declared space a quarter of them would be within reach, too few to judge.
+  const conformance::CheckResult r = conformance::check_sensor_birth(ShortRangeFix{});
+  EXPECT_TRUE(r.passed) << r.detail;
+  EXPECT_NE(r.detail.find("of 200 geometries"), std::string::npos) << r.detail;
+  EXPECT_NE(r.detail.find("outside the measurement space not drawn"), std::string::npos) << r.detail;
+  // A reach the check's ranges never come to: the failure says why.
+  conformance::SensorCheckOptions far;
+  far.birth.min_range_m = 1000.0;
+  const conformance::CheckResult none = conformance::check_sensor_birth(ShortRangeFix{}, far);
+  EXPECT_FALSE(none.passed);
+  EXPECT_NE(none.detail.find("fell outside the declared measurement space"), std::string::npos) << none.detail;
+}
+
 TEST(SensorDefaults, TheScalarLinearisationIsDetectionJacobianAndNoisePerState) {
   const MinimalBearing sensor;
   StateVector away, at_sensor = StateVector::Zero();

@@ -324,6 +324,27 @@ CheckResult check_sensor_sampling(const SensorModel& sensor, const SensorCheckOp
   return CheckResult::pass(name, "mean statistics: " + summary.str());
 }
 
+namespace {
+// Whether the target's noiseless measurement lies in the sensor's declared
+// space (its bounded components; angles always do): a birth is asked of
+// what the sensor can measure. A geometry the sensor cannot measure at all
+// counts as inside, for the caller to skip.
+bool measurable(const SensorModel& sensor, const Geometry& g) {
+  const MeasurementSpace space = sensor.measurement_space(g.pose, g.setting);
+  MeasurementVector z;
+  try {
+    z = sensor.measure(g.state, g.pose, g.setting);
+  } catch (const DegenerateGeometryError&) {
+    return true;
+  }
+  for (int i = 0; i < space.dimension && i < z.size(); ++i) {
+    const auto& c = space.components[static_cast<std::size_t>(i)];
+    if (!c.is_angle && !(z[i] >= c.min && z[i] <= c.max)) return false;
+  }
+  return true;
+}
+}  // namespace
+
 CheckResult check_sensor_birth(const SensorModel& sensor, const SensorCheckOptions& o) {
   const std::string name = "birth_density_covers_truth";
   auto rng = make_keyed_generator(o.seed, 5);
@@ -355,9 +376,17 @@ CheckResult check_sensor_birth(const SensorModel& sensor, const SensorCheckOptio
     return CheckResult::pass(name, "does not initiate tracks; birth_density refused all " +
                                        std::to_string(o.geometries) + " geometries");
   }
-  for (int k = 0; k < o.geometries; ++k) {
+  // Targets at ranges the birth options span, kept where the sensor can
+  // measure them (a short-range sensor sees only the nearest).
+  int drawn = 0, outside = 0;
+  for (int k = 0; k < o.geometries && drawn < 20 * o.geometries; ++drawn) {
     const Geometry g =
         random_geometry(sensor, rng, 2.0 * o.birth.min_range_m, 0.5 * o.birth.max_range_m);
+    if (!measurable(sensor, g)) {
+      ++outside;
+      continue;
+    }
+    ++k;
     GaussianMixture birth;
     try {
       const MeasurementVector z = sensor.sample(g.state, g.pose, g.setting, rng);
@@ -402,16 +431,23 @@ CheckResult check_sensor_birth(const SensorModel& sensor, const SensorCheckOptio
     }
   }
   if (tested < o.geometries / 2) {
-    return CheckResult::fail(name, "only " + std::to_string(tested) + " geometries could be used");
+    std::ostringstream s;
+    s << "only " << tested << " geometries could be used";
+    if (outside > 0) {
+      s << " (" << outside << " of " << drawn << " targets drawn at " << 2.0 * o.birth.min_range_m << "-"
+        << 0.5 * o.birth.max_range_m << " m fell outside the declared measurement space: give the check birth "
+        << "options whose ranges the sensor measures, SensorCheckOptions::birth)";
+    }
+    return CheckResult::fail(name, s.str());
   }
   const double share = static_cast<double>(covered) / tested;
   std::ostringstream s;
-  s << covered << " of " << tested << " geometries covered (" << 100.0 * share << "%); components' mean 1-sigma area "
-    << "at most " << 100.0 * worst_area_share << "% of the annulus";
-  if (share < o.birth_coverage) {
-    return CheckResult::fail(name, s.str() + ", required " + std::to_string(100 * o.birth_coverage) +
-                                       "%; first miss: " + first_miss);
-  }
+  s << "the truth inside a component's 99.9% ellipse in " << covered << " of " << tested << " geometries ("
+    << 100.0 * share << "%, at least " << 100.0 * o.birth_coverage << "% required); components' mean 1-sigma area "
+    << "at most " << 100.0 * worst_area_share << "% of the annulus (at most " << 100.0 * o.birth_max_area_share
+    << "% allowed)";
+  if (outside > 0) s << "; " << outside << " targets outside the measurement space not drawn";
+  if (share < o.birth_coverage) return CheckResult::fail(name, s.str() + "; first miss: " + first_miss);
   return CheckResult::pass(name, s.str());
 }
 

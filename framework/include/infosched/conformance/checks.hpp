@@ -80,7 +80,9 @@ CheckResult check_sensor_noise_and_detection(const SensorModel& sensor,
 CheckResult check_sensor_sampling(const SensorModel& sensor, const SensorCheckOptions& o = {});
 // The birth density from a noisy measurement of a target at a range inside
 // [2 r_min, r_max / 2] has a component whose 99.9% position ellipse holds the
-// truth, in at least birth_coverage of the geometries; weights are normalised,
+// truth, in at least birth_coverage of the geometries; targets whose
+// measurement falls outside the sensor's declared space are not drawn (a
+// short-range sensor is checked where it measures); weights are normalised,
 // covariances SPD, and the components' mean 1-sigma area at most
 // birth_max_area_share of the annulus (a birth diffuse enough covers anything).
 CheckResult check_sensor_birth(const SensorModel& sensor, const SensorCheckOptions& o = {});
