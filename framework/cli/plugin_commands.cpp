@@ -154,9 +154,9 @@ int check(const std::string& library, const std::vector<std::string>& params) {
   return ok ? 0 : 1;
 }
 
-int new_plugin(const std::string& kind, const std::string& name, const std::string& dir) {
+int new_plugin(const std::string& kind, const std::string& name, const std::string& dir, int dimension) {
   const std::filesystem::path folder = dir.empty() ? std::filesystem::path(name) : std::filesystem::path(dir);
-  const auto files = app::write_plugin_project(kind, name, folder);
+  const auto files = app::write_plugin_project(kind, name, folder, dimension);
   std::cout << "wrote " << kind << " plugin '" << name << "' in " << folder.string() << ":";
   for (const auto& f : files) std::cout << " " << f.path;
   std::cout << "\nbuild and check it against the installed infosched:\n"
@@ -203,8 +203,13 @@ void add_plugin_commands(CLI::App& app, Command& selected) {
       ->check(CLI::IsMember({"sensor", "reward", "search"}));
   new_cmd->add_option("NAME", *new_name, "the plugin's name (lower case, digits, underscores)")->required();
   new_cmd->add_option("DIR", *new_dir, "folder to write (default: NAME); must not hold the files yet");
-  new_cmd->callback([&selected, new_kind, new_name, new_dir] {
-    selected = [new_kind, new_name, new_dir] { return new_plugin(*new_kind, *new_name, *new_dir); };
+  auto new_dimension = std::make_shared<int>(1);
+  new_cmd->add_option("--dimension", *new_dimension,
+                      "a sensor's measurement dimension: 1, a bearing (default); 2, bearing and range");
+  new_cmd->callback([&selected, new_kind, new_name, new_dir, new_dimension] {
+    selected = [new_kind, new_name, new_dir, new_dimension] {
+      return new_plugin(*new_kind, *new_name, *new_dir, *new_dimension);
+    };
   });
 
   auto params = std::make_shared<std::vector<std::string>>();

@@ -15,6 +15,13 @@ infosched_add_plugin(infosched_guide_sensor SOURCES ${SNIPPETS}/my_sensor.cpp
   OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 infosched_add_plugin_test(infosched_guide_sensor SOURCES ${SNIPPETS}/my_conformance_test.cpp
   PARAMS sigma_deg=0.5)
+# The guide's sensor of two dimensions, with the one-line conformance test
+# the guide shows for the first.
+file(CONFIGURE OUTPUT ${SNIPPETS}/my_range_bearing_conformance_test.cpp
+  CONTENT "#include \"infosched/conformance/gtest/conformance_suites.hpp\"\n\nINFOSCHED_SENSOR_CONFORMANCE(MyRangeBearing, \"my_range_bearing\");\n")
+infosched_add_plugin(infosched_guide_range_bearing SOURCES ${SNIPPETS}/my_range_bearing.cpp
+  OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+infosched_add_plugin_test(infosched_guide_range_bearing SOURCES ${SNIPPETS}/my_range_bearing_conformance_test.cpp)
 
 # README, CHANGELOG, docs/, configs and sources say what the software is, not
 # how it was made (tests/docs/check_words.py lists the words it refuses).

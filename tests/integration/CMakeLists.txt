@@ -279,6 +279,14 @@ add_test(NAME abi.sdk_headers_closed
   COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/abi/sdk_headers.py ${PROJECT_SOURCE_DIR}/framework/include
           ${PROJECT_SOURCE_DIR}/framework/sdk_headers.txt)
 
+# The guide's sensor of two dimensions, tracked and scheduled in a run.
+add_test(NAME run.guide_range_bearing
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/guide_range_bearing.py --infosched $<TARGET_FILE:infosched>
+          --config ${PROJECT_SOURCE_DIR}/tests/configs/guide_range_bearing.yaml
+          --out ${CMAKE_CURRENT_BINARY_DIR}/guide_range_bearing)
+set_tests_properties(run.guide_range_bearing PROPERTIES
+  ENVIRONMENT "INFOSCHED_PLUGIN_PATH=${CMAKE_BINARY_DIR}/tests/docs")
+
 add_test(NAME cli.plugins_new
   COMMAND ${CMAKE_COMMAND} -DINFOSCHED=$<TARGET_FILE:infosched> -DDIR=${CMAKE_CURRENT_BINARY_DIR}/plugins_new
           -P ${CMAKE_CURRENT_SOURCE_DIR}/plugins_new.cmake)

@@ -1,5 +1,6 @@
-# `infosched plugins new`: writes the three files of each kind, refuses to
-# overwrite any of them, and refuses a bad name. (CI builds the generated
+# `infosched plugins new`: writes the three files of each kind (and the
+# sensor of two dimensions), refuses to overwrite any of them, and refuses a
+# bad name or dimension. (CI builds the generated
 # projects against the installed package and runs their checks: .ci/run.)
 #   cmake -DINFOSCHED=<program> -DDIR=<scratch folder> -P plugins_new.cmake
 file(REMOVE_RECURSE ${DIR})
@@ -24,6 +25,22 @@ foreach(kind sensor reward search)
   file(READ ${folder}/my_${kind}.cpp kept)
   if(NOT code EQUAL 2 OR NOT err MATCHES "exists; nothing was written" OR NOT kept STREQUAL "// edited\n")
     message(FATAL_ERROR "plugins new over existing files: exit ${code}, '${err}'")
+  endif()
+endforeach()
+# A sensor of two dimensions: bearing and range.
+execute_process(COMMAND ${INFOSCHED} plugins new sensor my_fix ${DIR}/fix --dimension 2 RESULT_VARIABLE code OUTPUT_VARIABLE out)
+if(NOT code EQUAL 0 OR NOT EXISTS ${DIR}/fix/my_fix.cpp)
+  message(FATAL_ERROR "plugins new sensor --dimension 2: exit ${code}: ${out}")
+endif()
+file(READ ${DIR}/fix/my_fix.cpp source)
+if(NOT source MATCHES "\"my_fix\"" OR NOT source MATCHES "MeasurementSpace\\{2," OR NOT source MATCHES "class MyFixSensor")
+  message(FATAL_ERROR "plugins new sensor --dimension 2: not the two-dimensional sensor named my_fix")
+endif()
+foreach(bad "sensor my_three ${DIR}/three --dimension 3" "reward my_two ${DIR}/two --dimension 2")
+  separate_arguments(args UNIX_COMMAND "${bad}")
+  execute_process(COMMAND ${INFOSCHED} plugins new ${args} RESULT_VARIABLE code ERROR_VARIABLE err)
+  if(NOT code EQUAL 2 OR NOT err MATCHES "--dimension")
+    message(FATAL_ERROR "plugins new ${bad}: exit ${code}, '${err}'")
   endif()
 endforeach()
 execute_process(COMMAND ${INFOSCHED} plugins new sensor My-Sensor ${DIR}/bad RESULT_VARIABLE code ERROR_VARIABLE err)

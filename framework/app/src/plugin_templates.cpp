@@ -12,24 +12,30 @@ namespace infosched::app {
 namespace {
 
 // Placeholders: @NAME@ (the plugin name) and @CLASS@ (it in CamelCase).
-// The sensor is the plugin guide's (guide_sensor.hpp), with its name and
-// class replaced; this comment goes first.
+// The sensors are the plugin guide's (guide_sensor.hpp), with their name and
+// class replaced; these comments go first.
 constexpr const char* kSensorIntro = R"TEMPLATE(// Sensor plugin `@NAME@`, from `infosched plugins new sensor`: a bearings
 // receiver to start from (the one docs/writing-a-plugin.md walks through). A
 // sensor writes measurement_space, measure, noise_covariance and
 // birth_density; SensorModel's defaults give the rest (Jacobian by central
 // differences, residual, sampling), and you override one when you can do better.
 )TEMPLATE";
+constexpr const char* kRangeBearingIntro = R"TEMPLATE(// Sensor plugin `@NAME@`, from `infosched plugins new sensor --dimension 2`:
+// a bearing and range receiver to start from (docs/writing-a-plugin.md). A
+// sensor writes measurement_space, measure, noise_covariance and
+// birth_density; SensorModel's defaults give the rest (Jacobian by central
+// differences, residual, sampling), and you override one when you can do better.
+)TEMPLATE";
 
-// The guide's sensor without its "extracted from" line, named @NAME@/@CLASS@.
-std::string sensor_source() {
-  std::string text = kGuideSensor;
+// A guide's sensor without its "extracted from" line, named @NAME@/@CLASS@.
+std::string sensor_source(const std::string& intro, std::string text, const std::string& guide_class,
+                          const std::string& guide_name) {
   text.erase(0, text.find('\n') + 1);
-  for (const auto& [from, to] : {std::pair<std::string, std::string>{"MySensor", "@CLASS@"}, {"my_sensor", "@NAME@"}}) {
+  for (const auto& [from, to] : {std::pair<std::string, std::string>{guide_class, "@CLASS@"}, {guide_name, "@NAME@"}}) {
     for (std::size_t at = text.find(from); at != std::string::npos; at = text.find(from, at + to.size()))
       text.replace(at, from.size(), to);
   }
-  return kSensorIntro + text;
+  return intro + text;
 }
 
 constexpr const char* kReward = R"TEMPLATE(// Reward plugin `@NAME@`, from `infosched plugins new reward`: a closed-form
@@ -154,7 +160,7 @@ std::string fill(std::string text, const std::string& name, const std::string& c
 
 }  // namespace
 
-std::vector<TemplateFile> plugin_template(const std::string& kind, const std::string& name) {
+std::vector<TemplateFile> plugin_template(const std::string& kind, const std::string& name, int dimension) {
   if (!std::regex_match(name, std::regex("[a-z][a-z0-9_]*"))) {
     throw ParameterError("plugin name '" + name +
                          "': use lower-case letters, digits and underscores, starting with a letter");
@@ -162,7 +168,15 @@ std::vector<TemplateFile> plugin_template(const std::string& kind, const std::st
   if (kind != "sensor" && kind != "reward" && kind != "search") {
     throw ParameterError("plugin kind '" + kind + "': expected sensor, reward or search");
   }
-  const std::string source = kind == "sensor" ? sensor_source() : kind == "reward" ? kReward : kSearch;
+  if (dimension != 1 && (kind != "sensor" || dimension != 2)) {
+    throw ParameterError("plugins new: --dimension " + std::to_string(dimension) +
+                         (kind == "sensor" ? ": a sensor template has 1 or 2 dimensions" : ": only a sensor has one"));
+  }
+  std::string source = kind == "reward" ? kReward : kSearch;
+  if (kind == "sensor") {
+    source = dimension == 2 ? sensor_source(kRangeBearingIntro, kGuideRangeBearing, "MyRangeBearing", "my_range_bearing")
+                            : sensor_source(kSensorIntro, kGuideSensor, "MySensor", "my_sensor");
+  }
   std::string upper_kind = kind;
   for (char& c : upper_kind) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
   const std::string cls = camel_case(name) + (kind == "sensor" ? "Sensor" : kind == "reward" ? "Reward" : "Search");
@@ -172,8 +186,8 @@ std::vector<TemplateFile> plugin_template(const std::string& kind, const std::st
 }
 
 std::vector<TemplateFile> write_plugin_project(const std::string& kind, const std::string& name,
-                                               const std::filesystem::path& folder) {
-  const auto files = plugin_template(kind, name);
+                                               const std::filesystem::path& folder, int dimension) {
+  const auto files = plugin_template(kind, name, dimension);
   // Nothing is overwritten: an author's edits are not lost to a second run.
   for (const auto& f : files) {
     if (std::filesystem::exists(folder / f.path)) {
