@@ -249,6 +249,9 @@ add_test(NAME track.round_trip_type_orientation
 add_test(NAME track.round_trip_trajectory
   COMMAND ${CMAKE_COMMAND} -DINFOSCHED=$<TARGET_FILE:infosched> -DCONFIG=${PAPER}/trajectory.yaml -DPOLICY=scheduled
           -DOUT=${RUN_OUT}/round_trip_b -P ${CMAKE_CURRENT_SOURCE_DIR}/track_round_trip.cmake)
+add_test(NAME track.truth_file
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/track_truth_file.py $<TARGET_FILE:infosched>
+          ${PAPER}/trajectory.yaml scheduled ${RUN_OUT}/truth_file)
 cli_test(track_bad_log 2 "bad_log\\.csv:2:[0-9]+: no platform named 'nowhere' in the config" ARGS track ${PAPER}/type_orientation.yaml --measurements ${CMAKE_CURRENT_SOURCE_DIR}/../configs/csv/bad_log.csv --out ${RUN_OUT}/bad_log)
 cli_test(track_bad_origin 2 "bad_origin\\.csv:2:[0-9]+: origin: unknown 'T9'; allowed: clutter, T1" ARGS track ${PAPER}/type_orientation.yaml --measurements ${CMAKE_CURRENT_SOURCE_DIR}/../configs/csv/bad_origin.csv --out ${RUN_OUT}/bad_origin)
 cli_test(track_fractional_realisation 2 "bad_realisation\\.csv:2:1: realisation: expected a whole number >= 0, got '0\\.5'" ARGS track ${PAPER}/type_orientation.yaml --measurements ${CMAKE_CURRENT_SOURCE_DIR}/../configs/csv/bad_realisation.csv --out ${RUN_OUT}/bad_realisation)

@@ -223,11 +223,12 @@ nlohmann::json tracking_figures(const PolicySummary& s) {
 
 }  // namespace
 
-std::string replay_summary_json(const std::string& config, const std::string& measurements, std::size_t realisations,
-                                double averages_from_s, const PolicySummary& replay) {
+std::string replay_summary_json(const std::string& config, const std::string& measurements, const std::string& truth,
+                                std::size_t realisations, double averages_from_s, const PolicySummary& replay) {
   nlohmann::json summary = tracking_figures(replay);
   summary["config"] = config;
   summary["measurements"] = measurements;
+  summary["truth"] = truth.empty() ? nlohmann::json("config") : nlohmann::json(truth);
   summary["realisations"] = realisations;
   summary["averages_from_s"] = averages_from_s;
   return summary.dump(2) + "\n";

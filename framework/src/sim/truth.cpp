@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 #include "infosched/math/angles.hpp"
 
@@ -12,6 +13,9 @@ RandomGenerator Truth::generator(Stream stream, std::uint64_t a, std::uint64_t b
   return make_keyed_generator(seed_, realisation_, static_cast<std::uint64_t>(stream), a,
                               b * 0x100000001b3ull + c);
 }
+
+Truth::Truth(std::uint64_t seed, std::uint64_t realisation, std::vector<TargetTrajectory> targets)
+    : seed_(seed), realisation_(realisation), targets_(std::move(targets)) {}
 
 Truth::Truth(const Scenario& scenario, std::uint64_t seed, std::uint64_t realisation)
     : seed_(seed), realisation_(realisation) {

@@ -100,8 +100,9 @@ struct RunDescription {
 std::string summary_json(const RunDescription& run, const std::vector<PolicySummary>& policies);
 
 // summary.json of `infosched track --score`: the replay's tracking figures
-// (those of a run's policy) and what was replayed.
-std::string replay_summary_json(const std::string& config, const std::string& measurements, std::size_t realisations,
-                                double averages_from_s, const PolicySummary& replay);
+// (those of a run's policy), what was replayed, and the truth it was scored
+// against (`truth`: a truth file's path; empty: the config's, written "config").
+std::string replay_summary_json(const std::string& config, const std::string& measurements, const std::string& truth,
+                                std::size_t realisations, double averages_from_s, const PolicySummary& replay);
 
 }  // namespace infosched

@@ -29,6 +29,10 @@ enum class Stream : std::uint64_t {
 class Truth {
  public:
   Truth(const Scenario& scenario, std::uint64_t seed, std::uint64_t realisation);
+  // A truth given as its targets' trajectories (io/truth_file.hpp): what
+  // scoring reads; no emitters and no clutter, so it cannot drive a
+  // simulation.
+  Truth(std::uint64_t seed, std::uint64_t realisation, std::vector<TargetTrajectory> targets);
 
   std::uint64_t seed() const { return seed_; }
   std::uint64_t realisation() const { return realisation_; }

@@ -23,6 +23,10 @@ struct ReplayOptions {
   std::string out;
   std::vector<std::string> sets;  // key.path=value changes, as for a run
   bool score = false;
+  // Scores against this truth file (io/truth_file.hpp) instead of the
+  // config's simulated truth; implies score. Its targets need not be the
+  // config's, so no bound is computed.
+  std::string truth;
   bool associations = false;
 };
 
@@ -30,7 +34,10 @@ struct ReplayReport {
   std::filesystem::path tracks;      // OUT/tracks.csv
   std::size_t measurements = 0;
   std::size_t realisations = 0;
-  std::optional<PolicySummary> score;  // with ReplayOptions::score
+  std::optional<PolicySummary> score;  // with ReplayOptions::score or truth
+  // With ReplayOptions::truth: the log's realisations the file has no row of,
+  // scored as having no target present.
+  std::vector<std::size_t> without_truth_rows;
 };
 
 ReplayReport replay_log(const ReplayOptions& options);
