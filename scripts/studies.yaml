@@ -119,12 +119,14 @@ studies:
     table: vanishing_seeds
 
   tracker_options:
-    about: The tracker's close-range and hypothesis options switched off one at a time on paper B and the hard stress cases, 100 realisations, averages from 20 s
+    about: The tracker's close-range and hypothesis options switched off one at a time, and the beam fit leaving out up to three, on paper B and the hard stress cases, 100 realisations, averages from 20 s
     page: docs/data/tracker_options.md
     steps:
       - sweep: [configs/paper/trajectory.yaml, configs/stress/crossing.yaml, configs/stress/mixed.yaml,
                 configs/stress/low_detection.yaml, configs/stress/vanishing_under_platform.yaml,
-                configs/stress/heavy_clutter.yaml]
+                configs/stress/heavy_clutter.yaml, configs/stress/moving_sensor_choice.yaml,
+                configs/stress/close_side_by_side.yaml, configs/stress/close_crossing_slowly.yaml,
+                configs/stress/close_converging.yaml]
         runs: 100
         threads: 2
         variants:
@@ -136,6 +138,7 @@ studies:
           no_ray: {tracker.ray_update.enabled: false, metrics.average_from_s: 20}
           no_timing: {tracker.scan_timing.enabled: false, metrics.average_from_s: 20}
           no_take_back: {tracker.scan_timing.take_back: false, metrics.average_from_s: 20}
+          leave_out_3: {tracker.scan_timing.fit_may_leave_out: 3, metrics.average_from_s: 20}
     table: variants
 
   undetected_weight:

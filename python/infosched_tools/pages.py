@@ -191,15 +191,23 @@ def paired_comparison(base_dir, new_dir, label):
            "|---|---|---|---|---|---|---|---|"]
     for b in base["policies"]:
         n = policy_summary(new, b["name"])
-        cells = [f"{format(b[k], style)} → {format(n[k], style)}"
+        # A figure without a value (no target to pair, as under clutter alone) is a dash.
+        shown = lambda v, style: "–" if v is None else format(v, style)  # noqa: E731
+        cells = [f"{shown(b[k], style)} → {shown(n[k], style)}"
                  for k, style in (("rms_over_pcrlb_paired", ".3f"), ("nees_mean", ".2f"), ("rms_position_m", ".2f"),
                                  ("gospa_m", ".2f"), ("final_cardinality_correct", ".3f"))]
-        before = {r["realisation"]: float(r["mean_squared_position_error_m2"]) for r in runs_rows(base_dir, b["name"])}
-        after = {r["realisation"]: float(r["mean_squared_position_error_m2"]) for r in runs_rows(new_dir, b["name"])}
+        # Realisations without an error to pair (no target present) are left out.
+        before = {r["realisation"]: float(r["mean_squared_position_error_m2"]) for r in runs_rows(base_dir, b["name"])
+                  if r["mean_squared_position_error_m2"]}
+        after = {r["realisation"]: float(r["mean_squared_position_error_m2"]) for r in runs_rows(new_dir, b["name"])
+                 if r["mean_squared_position_error_m2"]}
         diff = [after[k] - before[k] for k in before if k in after]
-        mean, half = mean_interval(diff)
+        paired = "–"
+        if diff:
+            mean, half = mean_interval(diff)
+            paired = f"{mean:+.1f} ± {half:.1f}"
         changed = sum(1 for d in diff if abs(d) > 1e-9)
-        out.append(f"| {b['name']} | " + " | ".join(cells) + f" | {mean:+.1f} ± {half:.1f} | {changed} / {len(diff)} |")
+        out.append(f"| {b['name']} | " + " | ".join(cells) + f" | {paired} | {changed} / {len(diff)} |")
     return "\n".join(out) + "\n"
 
 

@@ -2,8 +2,9 @@
 // (tracking/scan_timing.hpp): the fit against a Monte Carlo of noisy
 // bearings, its refusal where one receiver cannot tell the rate from its
 // multiples, the timing factor against a numerical integral over the scan,
-// the Kalman update and forgetting, a false alarm left out of the fit, and
-// the gate a bearing follows the beam within.
+// the Kalman update and forgetting, a false alarm left out of the fit, one
+// of two close emitters fitted from its own pulses, and the gate a bearing
+// follows the beam within.
 
 #include "infosched/tracking/scan_timing.hpp"
 
@@ -170,6 +171,60 @@ TEST(ScanTiming, OneFalseAlarmAmongTheBearingsIsLeftOut) {
   ASSERT_TRUE(b.locked());
   EXPECT_NEAR(b.rate(), kPi, 4.0 * std::sqrt(b.covariance()(1, 1)));
   EXPECT_NEAR(wrap_angle(b.angle() - (1.1 + kPi * b.time_s())), 0.0, 4.0 * std::sqrt(b.covariance()(0, 0)));
+}
+
+TEST(ScanTiming, OneOfTwoCloseEmittersIsFittedFromItsOwnPulses) {
+  // Two emitters at one place (2 s and 2.5 s beams) heard at two receivers,
+  // whose pulses a track takes before either beam is known, as side by side
+  // targets give: among the 8 kept bearings about half are the other
+  // emitter's. Leaving out one
+  // finds no beam; leaving out up to 3 fits the emitter with 5 of them,
+  // whose beam then follows its own pulses and refuses the other's.
+  RandomGenerator rng(13);
+  const std::vector<double> directions{0.3, 2.0};
+  const auto a = pulses(1.1, 2.0, directions, 10, rng);
+  const auto b = pulses(0.2, 2.5, directions, 8, rng);
+  std::vector<BeamObservation> both(a);
+  both.insert(both.end(), b.begin(), b.end());
+  std::sort(both.begin(), both.end(), [](const auto& x, const auto& y) { return x.time_s < y.time_s; });
+  const double lo = 2.0 * kPi / 3.0, hi = 2.0 * kPi / 1.33;
+  for (const int may_leave_out : {1, 3}) {
+    ScanTimingOptions options;
+    options.fit_may_leave_out = may_leave_out;
+    BeamEstimate beam;
+    std::size_t k = 0;
+    for (; k < both.size() && !beam.locked(); ++k) beam = beam.observed(both[k], lo, hi, options);
+    if (may_leave_out == 1) {
+      EXPECT_FALSE(beam.locked()) << "locked at bearing " << k << " of " << both.size();
+      continue;
+    }
+    ASSERT_TRUE(beam.locked()) << "no beam from " << both.size() << " bearings";
+    const double rate_std = std::sqrt(beam.covariance()(1, 1)), angle_std = std::sqrt(beam.covariance()(0, 0));
+    const bool is_a = std::abs(beam.rate() - kPi) < 4.0 * rate_std;
+    const double rate = is_a ? kPi : 2.0 * kPi / 2.5, phase = is_a ? 1.1 : 0.2;
+    EXPECT_NEAR(beam.rate(), rate, 4.0 * rate_std);
+    EXPECT_NEAR(wrap_angle(beam.angle() - (phase + rate * beam.time_s())), 0.0, 4.0 * angle_std);
+    // Each later pulse is judged by the beam: its own emitter's follow it,
+    // nearly all of the other's do not.
+    int own = 0, own_follow = 0, other = 0, other_follow = 0;
+    for (; k < both.size(); ++k) {
+      const bool from_a = std::find_if(a.begin(), a.end(), [&](const BeamObservation& o) {
+                            return o.time_s == both[k].time_s;
+                          }) != a.end();
+      const bool follows = beam.follows(both[k]);
+      if (from_a == is_a) {
+        ++own;
+        own_follow += follows;
+      } else {
+        ++other;
+        other_follow += follows;
+      }
+      beam = beam.observed(both[k], lo, hi, options);
+    }
+    ASSERT_GT(own, 3);
+    EXPECT_EQ(own_follow, own);
+    EXPECT_LE(other_follow, other / 4);
+  }
 }
 
 TEST(ScanTiming, ABearingFollowsTheBeamWithinFourStdAtItsTimeBeforeOrAfter) {

@@ -1,6 +1,7 @@
 #include "infosched/tracking/scan_timing.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <vector>
 
@@ -208,20 +209,23 @@ BeamEstimate BeamEstimate::observed(const BeamObservation& o, double min_rate, d
   const int n = out.pending_count_;
   if (n < options.lock_after) return out;
   if (auto f = fit(out.pending_.data(), n, min_rate, max_rate, options.lock_margin)) return f->beam;
-  if (n - 1 < options.lock_after) return out;
-  // One false alarm among them spoils the fit: each left out in turn, the
-  // best of the fits that hold.
-  std::optional<Fitted> best;
-  std::array<BeamObservation, kMaxPending> others{};
-  for (int skip = 0; skip < n; ++skip) {
-    int m = 0;
-    for (int k = 0; k < n; ++k) {
-      if (k != skip) others[static_cast<std::size_t>(m++)] = out.pending_[static_cast<std::size_t>(k)];
+  // A false alarm among them, or a second emitter's pulses, spoils the fit:
+  // the largest subsets that leave out up to fit_may_leave_out, the best of
+  // those that hold at the largest size any does.
+  std::array<BeamObservation, kMaxPending> subset{};
+  for (int left_out = 1; left_out <= options.fit_may_leave_out && n - left_out >= options.lock_after; ++left_out) {
+    std::optional<Fitted> best;
+    for (unsigned mask = 0; mask < (1u << n); ++mask) {
+      if (std::popcount(mask) != n - left_out) continue;
+      int m = 0;
+      for (int k = 0; k < n; ++k) {
+        if (mask & (1u << k)) subset[static_cast<std::size_t>(m++)] = out.pending_[static_cast<std::size_t>(k)];
+      }
+      auto f = fit(subset.data(), m, min_rate, max_rate, options.lock_margin);
+      if (f && (!best || f->cost < best->cost)) best = std::move(f);
     }
-    auto f = fit(others.data(), m, min_rate, max_rate, options.lock_margin);
-    if (f && (!best || f->cost < best->cost)) best = std::move(f);
+    if (best) return best->beam;
   }
-  if (best) return best->beam;
   return out;
 }
 

@@ -155,6 +155,13 @@ std::vector<Key> declare() {
               BeamEstimate::kMaxPending),
           [](auto& o) -> auto& { return o.scan_timing.lock_after; }),
       key("scan_timing",
+          Integer("fit_may_leave_out", "",
+                  "bearings of those kept that the beam's fit may leave out (false alarms, a close emitter's "
+                  "pulses): the largest subset that fits")
+              .at_least(0)
+              .at_most(BeamEstimate::kMaxPending - 3),
+          [](auto& o) -> auto& { return o.scan_timing.fit_may_leave_out; }),
+      key("scan_timing",
           Real("outlier_share", "", "chance that a pulse does not follow its track's fitted beam")
               .greater_than(0.0)
               .at_most(1.0),

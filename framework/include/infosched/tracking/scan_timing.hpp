@@ -36,6 +36,11 @@ struct ScanTimingOptions {
   double min_period_s = 0.0;
   double max_period_s = 0.0;
   int lock_after = 5;             // bearings before the beam is fitted
+  // Bearings of those kept that a fit may leave out: a false alarm, or the
+  // pulses of a second emitter close by that the track took before either
+  // beam was known (the fit is of the largest subset that holds, of at
+  // least lock_after bearings).
+  int fit_may_leave_out = 1;
   double outlier_share = 0.01;    // chance a pulse does not follow the fitted beam
   double lock_margin = 25.0;      // least chi-square gap to the second-best rate
   // On the fit, the track is run again without the bearings it took off the
@@ -79,8 +84,8 @@ class BeamEstimate {
   // The estimate after the track took the bearing. Locked: a Kalman update
   // (a bearing more than 4 std off the beam is not used, and three of them in
   // a row forget the beam). Otherwise it is kept, and the beam fitted
-  // (fit_beam) once there are lock_after of them, leaving out one where all
-  // do not fit.
+  // (fit_beam) once there are lock_after of them, leaving out up to
+  // fit_may_leave_out where all do not fit (the largest subset that fits).
   BeamEstimate observed(const BeamObservation& o, double min_rate, double max_rate,
                         const ScanTimingOptions& options) const;
 
