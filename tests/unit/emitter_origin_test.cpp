@@ -16,36 +16,15 @@
 
 #include "infosched/conformance/load_plugin.hpp"
 #include "infosched/math/angles.hpp"
+#include "support/beam_pulses.hpp"
 
 namespace infosched {
 namespace {
 
-constexpr double kPhase = 1.1, kPeriod = 2.0, kRate = 2.0 * kPi / kPeriod;
-constexpr double kDirections[3] = {0.3, 2.0, 3.7};  // of the receivers, from the target at the origin
+using test::bearing_at;
+constexpr double kPeriod = test::kBeamPeriod;
 
-Measurement bearing_at(int j, double t, double off = 0.0) {
-  Measurement m;
-  m.time_s = t;
-  m.platform = j;
-  m.sensor = 0;
-  m.pose.position = 1000.0 * Vector2(std::cos(kDirections[j]), std::sin(kDirections[j]));
-  m.pose.time_s = t;
-  m.value = MeasurementVector::Constant(1, wrap_angle(kDirections[j] + kPi + off));
-  return m;
-}
-
-// The beam's pulses at the three receivers over `scans` turns, in time order.
-std::vector<Measurement> pulses(int scans) {
-  std::vector<Measurement> out;
-  for (int scan = 0; scan < scans; ++scan) {
-    for (int j = 0; j < 3; ++j) {
-      out.push_back(
-          bearing_at(j, (std::fmod(kDirections[j] - kPhase + 4.0 * kPi, 2.0 * kPi) + 2.0 * kPi * scan) / kRate));
-    }
-  }
-  std::sort(out.begin(), out.end(), [](const auto& a, const auto& b) { return a.time_s < b.time_s; });
-  return out;
-}
+std::vector<Measurement> pulses(int scans) { return test::beam_pulses(scans); }
 
 // Leaves every density as it is and remembers when it was asked.
 class RecordingFilter final : public EmitterOrigin::Filter {
