@@ -85,7 +85,7 @@ void EmitterOrigin::absorbed(const Track& prior, const Track& detection, Track& 
 EarlyUpdates EmitterOrigin::kept(const EarlyUpdates& chain, const Reading& r, double share, double log_position) const {
   EarlyUpdate link;
   link.measurement = r.m_;
-  link.sensor = &r.sensor_;
+  link.sensor = r.sensor_;
   link.beam_reading = r.beam_;
   link.pulse_rate_hz = r.pulse_rate_hz_;
   link.share = share;

@@ -47,7 +47,8 @@ class EmitterOrigin {
   };
 
   // One measurement as the extension reads it, the same for every track it
-  // may update. Holds references to the measurement and its sensor.
+  // may update: a copy of the measurement, and its sensor (owned by the
+  // scenario, which outlives the run).
   class Reading {
    public:
     // The bearing's reading of an emitter's beam, where its arrival time is
@@ -56,9 +57,9 @@ class EmitterOrigin {
 
    private:
     friend class EmitterOrigin;
-    Reading(const Measurement& m, const SensorModel& sensor) : m_(m), sensor_(sensor) {}
-    const Measurement& m_;
-    const SensorModel& sensor_;
+    Reading(const Measurement& m, const SensorModel& sensor) : m_(m), sensor_(&sensor) {}
+    Measurement m_;
+    const SensorModel* sensor_;
     std::optional<BeamObservation> beam_;
     double pulse_rate_hz_ = 0.0;
     double false_alarm_rate_hz_ = 0.0;
