@@ -343,6 +343,25 @@ bool measurable(const SensorModel& sensor, const Geometry& g) {
   }
   return true;
 }
+
+// A sensor that says it starts no track must refuse every measurement.
+CheckResult check_refuses_births(const SensorModel& sensor, const SensorCheckOptions& o, const std::string& name,
+                                 RandomGenerator& rng) {
+  for (int k = 0; k < o.geometries; ++k) {
+    const Geometry g = random_geometry(sensor, rng, 2.0 * o.birth.min_range_m, 0.5 * o.birth.max_range_m);
+    try {
+      const MeasurementVector z = sensor.sample(g.state, g.pose, g.setting, rng);
+      sensor.birth_density(z, g.pose, g.setting, o.birth);
+    } catch (const DegenerateGeometryError&) {
+      continue;
+    }
+    return CheckResult::fail(name, "initiates_tracks() is false, yet birth_density returned a density at " +
+                                       describe(g) + " (the tracker would never use it: remove it, or return "
+                                       "true from initiates_tracks())");
+  }
+  return CheckResult::pass(name, "does not initiate tracks; birth_density refused all " +
+                                     std::to_string(o.geometries) + " geometries");
+}
 }  // namespace
 
 CheckResult check_sensor_birth(const SensorModel& sensor, const SensorCheckOptions& o) {
@@ -358,24 +377,7 @@ CheckResult check_sensor_birth(const SensorModel& sensor, const SensorCheckOptio
   // diffuse enough.)
   const double annulus = kPi * (o.birth.max_range_m * o.birth.max_range_m - o.birth.min_range_m * o.birth.min_range_m);
   double worst_area_share = 0.0;
-  if (!sensor.initiates_tracks()) {
-    // It says it starts no track: it must refuse every measurement.
-    for (int k = 0; k < o.geometries; ++k) {
-      const Geometry g =
-          random_geometry(sensor, rng, 2.0 * o.birth.min_range_m, 0.5 * o.birth.max_range_m);
-      try {
-        const MeasurementVector z = sensor.sample(g.state, g.pose, g.setting, rng);
-        sensor.birth_density(z, g.pose, g.setting, o.birth);
-      } catch (const DegenerateGeometryError&) {
-        continue;
-      }
-      return CheckResult::fail(name, "initiates_tracks() is false, yet birth_density returned a density at " +
-                                         describe(g) + " (the tracker would never use it: remove it, or return "
-                                         "true from initiates_tracks())");
-    }
-    return CheckResult::pass(name, "does not initiate tracks; birth_density refused all " +
-                                       std::to_string(o.geometries) + " geometries");
-  }
+  if (!sensor.initiates_tracks()) return check_refuses_births(sensor, o, name, rng);
   // Targets at ranges the birth options span, kept where the sensor can
   // measure them (a short-range sensor sees only the nearest).
   int drawn = 0, outside = 0;
