@@ -44,9 +44,9 @@ std::map<std::size_t, std::vector<TruthFileTarget>> read_truth_file(const std::f
   RandomGenerator unused = make_keyed_generator(0);  // a tabulated trajectory draws nothing
   for (auto& [r, targets] : read) {
     for (Rows& t : targets) {
-      TargetSpec spec;
-      spec.appear_s = t.rows.front().time_s;
-      spec.disappear_s = t.rows.back().time_s;
+      TargetSpec described;
+      described.appear_s = t.rows.front().time_s;
+      described.disappear_s = t.rows.back().time_s;
       // A target seen at one time only moves on at its velocity (the table
       // needs two rows); it is present at that time alone.
       if (t.rows.size() == 1) {
@@ -54,9 +54,9 @@ std::map<std::size_t, std::vector<TruthFileTarget>> read_truth_file(const std::f
         t.rows.push_back({only.time_s + 1.0, only.position + only.velocity, only.velocity});
       }
       const TabulatedTrajectory::Row& first = t.rows.front();
-      spec.initial_state << first.position.x(), first.velocity.x(), first.position.y(), first.velocity.y();
-      spec.table = std::make_shared<const TabulatedTrajectory>(std::move(t.rows), true);
-      out[r].push_back({t.name, TargetTrajectory(spec, spec.disappear_s, 1.0, unused)});
+      described.initial_state << first.position.x(), first.velocity.x(), first.position.y(), first.velocity.y();
+      described.table = std::make_shared<const TabulatedTrajectory>(std::move(t.rows), true);
+      out[r].push_back({t.name, TargetTrajectory(described, described.disappear_s, 1.0, unused)});
     }
   }
   return out;
