@@ -23,6 +23,7 @@ namespace {
 
 using test::bearing_at;
 constexpr double kPeriod = test::kBeamPeriod;
+constexpr double kBirthRate = TrackerModel{}.birth_rate_hz;
 
 std::vector<Measurement> pulses(int scans) { return test::beam_pulses(scans); }
 
@@ -54,7 +55,7 @@ class EmitterOriginTest : public ::testing::Test {
     Track t;
     t.density = sensor_->birth_density(m.value, m.pose, m.setting, BirthOptions{});
     t.time_s = m.time_s;
-    t.emitter = origin.born(origin.read(m, *sensor_, 0.5));
+    t.emitter = origin.born(origin.read(m, *sensor_, 0.5, kBirthRate));
     return t;
   }
   std::shared_ptr<const SensorModel> sensor_;
@@ -70,7 +71,7 @@ TEST_F(EmitterOriginTest, OnTheFitATrackBornOfAFalseAlarmIsRunAgainFromItsFirstP
   const std::vector<Measurement> beam = pulses(5);
   std::size_t fitted_at = beam.size();
   for (std::size_t k = 0; k < beam.size() && fitted_at == beam.size(); ++k) {
-    const EmitterOrigin::Reading r = origin.read(beam[k], *sensor_, 0.5);
+    const EmitterOrigin::Reading r = origin.read(beam[k], *sensor_, 0.5, kBirthRate);
     EXPECT_EQ(origin.log_timing_factor(track, r), 0.0) << "no beam known yet, at pulse " << k;
     Track updated = track;
     updated.time_s = beam[k].time_s;
@@ -96,10 +97,10 @@ TEST_F(EmitterOriginTest, OnTheFitATrackBornOfAFalseAlarmIsRunAgainFromItsFirstP
   // the emitter's more likely than Poisson arrivals say, one half a turn
   // later is not.
   const Measurement next = pulses(6).back();
-  EXPECT_GT(origin.log_timing_factor(track, origin.read(next, *sensor_, 0.5)), 0.0);
+  EXPECT_GT(origin.log_timing_factor(track, origin.read(next, *sensor_, 0.5, kBirthRate)), 0.0);
   Measurement late = next;
   late.time_s += 0.5 * kPeriod;
-  EXPECT_LT(origin.log_timing_factor(track, origin.read(late, *sensor_, 0.5)), std::log(0.1));
+  EXPECT_LT(origin.log_timing_factor(track, origin.read(late, *sensor_, 0.5, kBirthRate)), std::log(0.1));
 }
 
 TEST_F(EmitterOriginTest, WithoutTakeBackTheBirthIsTheBeamsFirstBearingAndNothingIsKept) {
@@ -119,7 +120,7 @@ TEST_F(EmitterOriginTest, AFixedRateReceiversTimesSayNothingOfTheBeam) {
   TrackerCounts counts;
   Track track = born_of(origin, bearing_at(1, 0.5));
   const int pending = track.emitter.beam.pending();
-  const EmitterOrigin::Reading fixed = origin.read(bearing_at(0, 1.0), *sensor_, 0.5);
+  const EmitterOrigin::Reading fixed = origin.read(bearing_at(0, 1.0), *sensor_, 0.5, kBirthRate);
   EXPECT_FALSE(fixed.beam());
   Track updated = track;
   origin.detected(track, updated, fixed, -1.0, filter, counts);
@@ -138,7 +139,7 @@ TEST_F(EmitterOriginTest, ATentativeTrackTakesTheBeamOfItsUpdateOnlyIfItMoreLike
   TrackerCounts counts;
   const std::vector<Measurement> beam = pulses(1);
   const Track prior = born_of(origin, beam[0]);
-  const EmitterOrigin::Reading r = origin.read(beam[1], *sensor_, 0.5);
+  const EmitterOrigin::Reading r = origin.read(beam[1], *sensor_, 0.5, kBirthRate);
   Track detection = prior;
   origin.detected(prior, detection, r, -2.0, filter, counts);
   ASSERT_EQ(detection.emitter.beam.pending(), prior.emitter.beam.pending() + 1);

@@ -135,6 +135,9 @@ TEST(UndetectedDensity, RefusesABadRegion) {
   EXPECT_NE(problem(o).find("cell_m"), std::string::npos) << "10^8 cells";
   o = region(0, 0, 100, 1.0, 0.0);
   EXPECT_NE(problem(o).find("need a region"), std::string::npos);
+  o = region(0, 0, 100, 0.0, 0.0);
+  o.births = true;
+  EXPECT_NE(problem(o).find("births need a region"), std::string::npos);
   o = region(1000, 1000, 100, -1.0, 0.0);
   EXPECT_NE(problem(o).find("expected_targets"), std::string::npos);
   EXPECT_THROW(UndetectedDensity(region(1000, 1000, 100, 1.0, 0.0), 0.0), ParameterError);

@@ -36,12 +36,13 @@ EmitterOrigin::EmitterOrigin(const TrackerOptions& options)
       max_beam_rate_(options.max_beam_rate()),
       model_(without_initial_tracks(options.model)) {}
 
-EmitterOrigin::Reading EmitterOrigin::read(const Measurement& m, const SensorModel& sensor,
-                                           double false_alarm_rate_hz) const {
+EmitterOrigin::Reading EmitterOrigin::read(const Measurement& m, const SensorModel& sensor, double false_alarm_rate_hz,
+                                           double birth_rate_hz) const {
   Reading r(m, sensor);
   r.beam_ = beam_reading(timing_, model_.fixed_rate_at(m.platform, m.sensor), sensor, m);
   r.pulse_rate_hz_ = model_.pulse_rate_at(m.platform, m.sensor);
   r.false_alarm_rate_hz_ = false_alarm_rate_hz;
+  r.birth_rate_hz_ = birth_rate_hz;
   return r;
 }
 
@@ -90,6 +91,7 @@ EarlyUpdates EmitterOrigin::kept(const EarlyUpdates& chain, const Reading& r, do
   link.pulse_rate_hz = r.pulse_rate_hz_;
   link.share = share;
   link.false_alarm_rate_hz = r.false_alarm_rate_hz_;
+  link.birth_rate_hz = r.birth_rate_hz_;
   link.log_position = log_position;
   return appended(chain, std::move(link));
 }
@@ -199,7 +201,7 @@ void EmitterOrigin::take_back(Track& track, Filter& filter, TrackerCounts& count
         const double log_position = filter.update_density(back, b, *birth.sensor).log_position;
         const double volume = birth.sensor->measurement_space(b.pose, b.setting).volume();
         const double log_odds = std::log(birth.pulse_rate_hz) + log_position + log_timing[0] -
-                                std::log((birth.false_alarm_rate_hz + model_.birth_rate_hz) / volume);
+                                std::log((birth.false_alarm_rate_hz + birth.birth_rate_hz) / volume);
         if (!(log_odds >= 0.0)) {
           track.density = std::move(*later);
           counts.taken_back += taken_back + 1;

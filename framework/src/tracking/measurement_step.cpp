@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <unordered_set>
 #include <utility>
 
 #include "infosched/math/log_sum_exp.hpp"
@@ -19,7 +20,8 @@ MultiBernoulliMixtureTracker::MeasurementStep::MeasurementStep(MultiBernoulliMix
       m_(m),
       sensor_(sensor),
       false_alarm_rate_hz_(false_alarm_rate_hz),
-      emitter_reading_(tracker.emitter_.read(m, sensor, false_alarm_rate_hz)) {
+      birth_rate_hz_(tracker.birth_rate_at(m, sensor)),
+      emitter_reading_(tracker.emitter_.read(m, sensor, false_alarm_rate_hz, birth_rate_hz_)) {
   const MeasurementSpace space = sensor.measurement_space(m.pose, m.setting);
   log_uniform_ = -std::log(space.volume());
   pulse_rate_ = options_.model.pulse_rate_at(m.platform, m.sensor);
@@ -28,9 +30,9 @@ MultiBernoulliMixtureTracker::MeasurementStep::MeasurementStep(MultiBernoulliMix
   // tentative tracks that may have produced it). A sensor that does not
   // initiate tracks only updates existing ones: what no track explains is a
   // false alarm.
-  const bool may_start = options_.model.birth_rate_hz > 0.0 && sensor.initiates_tracks();
-  unexplained_rate_ = (may_start ? options_.model.birth_rate_hz : 0.0) + false_alarm_rate_hz;
-  if (may_start && options_.model.birth_rate_hz / unexplained_rate_ >= options_.budgets.existence_prune_threshold) {
+  const bool may_start = birth_rate_hz_ > 0.0 && sensor.initiates_tracks();
+  unexplained_rate_ = (may_start ? birth_rate_hz_ : 0.0) + false_alarm_rate_hz;
+  if (may_start && birth_rate_hz_ / unexplained_rate_ >= options_.budgets.existence_prune_threshold) {
     birth_id_ = tracker.next_id_++;
     try {
       birth_density_ = sensor.birth_density(m.value, m.pose, m.setting, options_.model.birth);
@@ -136,14 +138,14 @@ std::vector<TrackPtr> MultiBernoulliMixtureTracker::MeasurementStep::surviving(c
 }
 
 MultiBernoulliMixtureTracker::MeasurementStep::SharedTentative
-MultiBernoulliMixtureTracker::MeasurementStep::shared_tentative() {
+MultiBernoulliMixtureTracker::MeasurementStep::shared_tentative(const std::vector<Hypothesis>& parents) {
   // Tentative tracks are the same objects in every hypothesis, so their
   // rates, and the total rate of the explanations other than a confirmed
   // track, are the same for every parent: they are read from the first.
   SharedTentative shared;
   shared.unexplained_total = base_rate_;
   double log_first_parent = 0.0;
-  for (const auto& t : surviving(tracker_.hypotheses_.front(), log_first_parent)) {
+  for (const auto& t : surviving(parents.front(), log_first_parent)) {
     if (!tracker_.is_tentative(*t)) continue;
     const Detected& d = detect_once(t);
     if (!d.track) continue;
@@ -161,7 +163,7 @@ MultiBernoulliMixtureTracker::MeasurementStep::Birth MultiBernoulliMixtureTracke
   // start (no clutter), it is held by those children; tentative, it is shared
   // by every hypothesis (share_tentative).
   Birth b;
-  b.existence_unexplained = birth_density_ ? options_.model.birth_rate_hz / shared.unexplained_total : 0.0;
+  b.existence_unexplained = birth_density_ ? birth_rate_hz_ / shared.unexplained_total : 0.0;
   b.tentative = birth_density_ && tracker_.marginal_tentative_ &&
                 b.existence_unexplained < options_.existence_report_threshold;
   if (birth_density_ && !b.tentative && b.existence_unexplained >= options_.budgets.existence_prune_threshold) {
@@ -171,10 +173,10 @@ MultiBernoulliMixtureTracker::MeasurementStep::Birth MultiBernoulliMixtureTracke
 }
 
 MultiBernoulliMixtureTracker::MeasurementStep::Children MultiBernoulliMixtureTracker::MeasurementStep::children(
-    const SharedTentative& shared, const Birth& birth) {
+    const std::vector<Hypothesis>& parents, const SharedTentative& shared, const Birth& birth) {
   Children out;
   const bool unexplained_possible = shared.unexplained_total > 0.0;
-  for (const Hypothesis& parent : tracker_.hypotheses_) {
+  for (const Hypothesis& parent : parents) {
     double log_parent = 0.0;
     std::vector<TrackPtr> tracks = surviving(parent, log_parent);
     const double log_unexplained_child = log_parent + (std::log(shared.unexplained_total) + log_uniform_);
@@ -221,7 +223,9 @@ void MultiBernoulliMixtureTracker::MeasurementStep::share_tentative(Children& ch
   const double p_unexplained = std::exp(log_sum_exp(unexplained) - log_sum_exp(all));
   std::unordered_map<const Track*, TrackPtr> absorbed;
   for (const Tentative& t : shared.tracks) {
-    TrackPtr now = absorb(t.prior, *t.detection, p_unexplained * t.rate / shared.unexplained_total);
+    const double p = p_unexplained * t.rate / shared.unexplained_total;
+    if (p >= options_.budgets.hypothesis_ratio) tentative_takers_.push_back(t.prior->id);
+    TrackPtr now = absorb(t.prior, *t.detection, p);
     if (now != t.prior) absorbed.emplace(t.prior.get(), std::move(now));
   }
   const double birth_existence = p_unexplained * birth.existence_unexplained;
@@ -271,8 +275,46 @@ void MultiBernoulliMixtureTracker::MeasurementStep::merge_uncontested(Children& 
   children.hypotheses = std::move(kept);
 }
 
-void MultiBernoulliMixtureTracker::MeasurementStep::keep_prediction() {
-  for (auto& h : tracker_.hypotheses_) {
+bool MultiBernoulliMixtureTracker::MeasurementStep::may_have_produced(const std::vector<Hypothesis>& hypotheses) {
+  const bool unexplained_possible = base_rate_ > 0.0;
+  for (const Hypothesis& parent : hypotheses) {
+    double log_parent = 0.0;
+    for (const TrackPtr& t : surviving(parent, log_parent)) {
+      const Detected& d = detect_once(t);
+      if (!d.track) continue;
+      const double log_rate = std::log(t->existence) + std::log(pulse_rate_) + d.log_likelihood;
+      if (!unexplained_possible || log_rate >= log_unexplained_ + log_gate_) return true;
+    }
+  }
+  return false;
+}
+
+std::vector<int> MultiBernoulliMixtureTracker::MeasurementStep::competitors(const std::vector<Hypothesis>& kept) const {
+  std::unordered_set<const Track*> updates;
+  for (const auto& [prior, d] : detected_) {
+    if (d.track) updates.insert(d.track.get());
+  }
+  std::vector<int> ids = tentative_takers_;
+  for (const Hypothesis& h : kept) {
+    for (const TrackPtr& t : h.tracks) {
+      if (t->id == birth_id_ || updates.contains(t.get())) ids.push_back(t->id);
+    }
+  }
+  std::sort(ids.begin(), ids.end());
+  ids.erase(std::unique(ids.begin(), ids.end()), ids.end());
+  return ids;
+}
+
+void MultiBernoulliMixtureTracker::MeasurementStep::predict_untouched(std::vector<Hypothesis>& hypotheses) {
+  for (Hypothesis& h : hypotheses) {
+    double log_weight = 0.0;
+    h.tracks = surviving(h, log_weight);
+    h.log_weight = log_weight;
+  }
+}
+
+void MultiBernoulliMixtureTracker::MeasurementStep::keep_prediction(std::vector<Hypothesis>& hypotheses) {
+  for (auto& h : hypotheses) {
     for (auto& t : h.tracks) {
       const Advanced& a = advance_once(t);
       h.log_weight += a.log_likelihood;

@@ -49,7 +49,7 @@ class MultiBernoulliMixtureTracker::MeasurementStep {
     std::vector<Tentative> tracks;
     double unexplained_total = 0.0;
   };
-  SharedTentative shared_tentative();
+  SharedTentative shared_tentative(const std::vector<Hypothesis>& parents);
 
   // Stage 3: the new track, held by the children where no confirmed track
   // produced it (branching) or shared by every hypothesis (tentative).
@@ -71,16 +71,28 @@ class MultiBernoulliMixtureTracker::MeasurementStep {
     };
     std::vector<Uncontested> uncontested;
   };
-  Children children(const SharedTentative& shared, const Birth& birth);
+  Children children(const std::vector<Hypothesis>& parents, const SharedTentative& shared, const Birth& birth);
 
   // Stage 5.
   void share_tentative(Children& children, const SharedTentative& shared, const Birth& birth);
   // Stage 6.
   void merge_uncontested(Children& children);
 
-  // The tracker's hypotheses as predicted to the measurement, where nothing
-  // can explain it.
-  void keep_prediction();
+  // The hypotheses as predicted to the measurement, where nothing can
+  // explain it.
+  void keep_prediction(std::vector<Hypothesis>& hypotheses);
+  // The same without the tracks that end, as in a child that did not take
+  // it: for a cluster none of whose tracks may have produced it.
+  void predict_untouched(std::vector<Hypothesis>& hypotheses);
+
+  // Whether a track of the hypotheses may have produced the measurement:
+  // one whose child would not fall below the hypothesis ratio of the
+  // unexplained one (without the tentative tracks' share of it).
+  bool may_have_produced(const std::vector<Hypothesis>& hypotheses);
+  // The ids of the tracks that may have produced the measurement in the
+  // hypotheses kept: those holding its update, its new track, and the
+  // tentative tracks that took at least the hypothesis ratio of it.
+  std::vector<int> competitors(const std::vector<Hypothesis>& kept) const;
 
  private:
   const Advanced& advance_once(const TrackPtr& t);
@@ -103,6 +115,9 @@ class MultiBernoulliMixtureTracker::MeasurementStep {
   double false_alarm_rate_hz_;
   double log_uniform_;
   double pulse_rate_;
+  // Of measurements like this one from targets not yet tracked (per second,
+  // relative to the uniform density): birth_rate_at.
+  double birth_rate_hz_;
   // The measurement as the emitter extension reads it (its arrival time
   // against each track's beam).
   EmitterOrigin::Reading emitter_reading_;
@@ -121,6 +136,7 @@ class MultiBernoulliMixtureTracker::MeasurementStep {
   // Hypotheses share tracks: each distinct track is advanced and updated once.
   std::unordered_map<const Track*, Advanced> advanced_;
   std::unordered_map<const Track*, Detected> detected_;
+  std::vector<int> tentative_takers_;
 };
 
 }  // namespace infosched

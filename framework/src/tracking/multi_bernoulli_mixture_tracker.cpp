@@ -15,6 +15,7 @@
 #include "infosched/sensing/ukf_update.hpp"
 #include "infosched/tracking/belief_reduction.hpp"
 #include "infosched/tracking/component_split.hpp"
+#include "infosched/tracking/first_detection.hpp"
 #include "infosched/tracking/hypothesis_merge.hpp"
 #include "infosched/tracking/ray_bearing_update.hpp"
 #include "infosched/tracking/silent_interval.hpp"
@@ -50,7 +51,10 @@ MultiBernoulliMixtureTracker::MultiBernoulliMixtureTracker(TrackerOptions option
     t->density.normalise();
     start.tracks.push_back(std::move(t));
   }
-  hypotheses_.push_back(std::move(start));
+  HypothesisCluster all;
+  all.hypotheses.push_back(std::move(start));
+  clusters_.push_back(std::move(all));
+  joint_ = clusters_.front().hypotheses;
 }
 
 std::optional<BearingGeometry> MultiBernoulliMixtureTracker::ray_receiver(const Measurement& m,
@@ -162,24 +166,26 @@ std::vector<double> MultiBernoulliMixtureTracker::undetected_detection_rates() c
   return rates;
 }
 
+double MultiBernoulliMixtureTracker::birth_rate_at(const Measurement& m, const SensorModel& sensor) const {
+  const double rate = options_.model.birth_rate_hz;
+  if (!options_.undetected.births || undetected_.cells() == 0 || !sensor.initiates_tracks()) return rate;
+  const double volume = sensor.measurement_space(m.pose, m.setting).volume();
+  const double first =
+      first_detection_density(undetected_, options_.model.birth.velocity_std_mps, m.value, sensor, m.pose, m.setting);
+  return rate + options_.model.pulse_rate_at(m.platform, m.sensor) * volume * first;
+}
+
 void MultiBernoulliMixtureTracker::add_undetected(BeliefView& view, double t) const {
   std::vector<double> expected(undetected_.cells());
   undetected_.predicted(t - time_s_, undetected_detection_rates(), expected);
-  const double velocity_variance = options_.model.birth.velocity_std_mps * options_.model.birth.velocity_std_mps;
   for (std::size_t c = 0; c < expected.size(); ++c) {
     if (!(expected[c] > 0.0)) continue;
-    BeliefComponent b;
-    b.weight = expected[c];
-    b.mean[kX] = undetected_.centres()[c].x();
-    b.mean[kY] = undetected_.centres()[c].y();
     // Uniform over the cell, at rest on average with the birth's velocity
     // spread.
-    const Vector2 size = undetected_.sizes()[c];
-    b.covariance = StateMatrix::Zero();
-    b.covariance(kX, kX) = size.x() * size.x() / 12.0;
-    b.covariance(kY, kY) = size.y() * size.y() / 12.0;
-    b.covariance(kVx, kVx) = velocity_variance;
-    b.covariance(kVy, kVy) = velocity_variance;
+    BeliefComponent b;
+    b.weight = expected[c];
+    b.mean = undetected_.cell_mean(c);
+    b.covariance = undetected_.cell_covariance(c, options_.model.birth.velocity_std_mps);
     b.target = static_cast<int>(c);
     b.existence = -std::expm1(-expected[c]);
     view.undetected.push_back(b);
@@ -217,44 +223,77 @@ void MultiBernoulliMixtureTracker::update(const Measurement& m, const SensorMode
   if (undetected_.cells() > 0) undetected_.advance(m.time_s - time_s_, undetected_detection_rates());
   time_s_ = m.time_s;
   MeasurementStep step(*this, m, sensor, false_alarm_rate_hz);
-  const MeasurementStep::SharedTentative shared = step.shared_tentative();
+  HypothesisCluster cluster = taking_cluster(step);
+  const MeasurementStep::SharedTentative shared = step.shared_tentative(cluster.hypotheses);
   const MeasurementStep::Birth birth = step.birth(shared);
-  MeasurementStep::Children children = step.children(shared, birth);
+  MeasurementStep::Children children = step.children(cluster.hypotheses, shared, birth);
   step.share_tentative(children, shared, birth);
   step.merge_uncontested(children);
   remember_receiver(m, sensor);
   if (children.hypotheses.empty()) {
     // Nothing can explain it (no birth, no clutter, no reachable track): keep
     // the prediction and ignore the measurement.
-    step.keep_prediction();
+    step.keep_prediction(cluster.hypotheses);
   } else {
-    hypotheses_ = std::move(children.hypotheses);
+    cluster.hypotheses = std::move(children.hypotheses);
   }
-  prune_hypotheses();
+  prune_hypotheses(cluster.hypotheses);
+  if (!options_.association.clusters) {
+    clusters_.push_back(std::move(cluster));
+    return;
+  }
+  cluster.competitions.push_back(Competition{m.time_s, step.competitors(cluster.hypotheses)});
+  for (HypothesisCluster& part : split(std::move(cluster), m.time_s - options_.association.cluster_window_s)) {
+    clusters_.push_back(std::move(part));
+  }
+  joint_ = best_of_product(clusters_, static_cast<std::size_t>(options_.budgets.max_hypotheses));
 }
 
-void MultiBernoulliMixtureTracker::prune_hypotheses() {
+HypothesisCluster MultiBernoulliMixtureTracker::taking_cluster(MeasurementStep& step) {
+  std::vector<HypothesisCluster> taking, others;
+  for (HypothesisCluster& c : clusters_) {
+    const bool holds_tracks =
+        std::any_of(c.hypotheses.begin(), c.hypotheses.end(), [](const Hypothesis& h) { return !h.tracks.empty(); });
+    if (options_.association.clusters && !holds_tracks) continue;  // the empty start, or all its tracks ended
+    if (!options_.association.clusters || step.may_have_produced(c.hypotheses)) {
+      taking.push_back(std::move(c));
+    } else {
+      step.predict_untouched(c.hypotheses);
+      prune_hypotheses(c.hypotheses);
+      others.push_back(std::move(c));
+    }
+  }
+  clusters_ = std::move(others);
+  if (taking.size() == 1) return std::move(taking.front());
+  return joined(taking, static_cast<std::size_t>(options_.budgets.max_hypotheses));
+}
+
+const std::vector<Hypothesis>& MultiBernoulliMixtureTracker::hypotheses() const {
+  return options_.association.clusters ? joint_ : clusters_.front().hypotheses;
+}
+
+void MultiBernoulliMixtureTracker::prune_hypotheses(std::vector<Hypothesis>& hypotheses) {
   std::vector<double> logs;
-  for (const auto& h : hypotheses_) logs.push_back(h.log_weight);
+  for (const auto& h : hypotheses) logs.push_back(h.log_weight);
   const double total = log_sum_exp(logs);
   if (!std::isfinite(total)) throw NumericalError("tracker: every hypothesis has zero probability");
-  for (auto& h : hypotheses_) h.log_weight -= total;
-  std::stable_sort(hypotheses_.begin(), hypotheses_.end(),
+  for (auto& h : hypotheses) h.log_weight -= total;
+  std::stable_sort(hypotheses.begin(), hypotheses.end(),
                    [](const Hypothesis& a, const Hypothesis& b) { return a.log_weight > b.log_weight; });
   counts_.merged_hypotheses += static_cast<std::int64_t>(
-      merge_similar_hypotheses(hypotheses_, options_.merge.hypothesis_distance, options_.merge.hypothesis_existence,
+      merge_similar_hypotheses(hypotheses, options_.merge.hypothesis_distance, options_.merge.hypothesis_existence,
                                [this](GaussianMixture& density) { tidy(density); }));
-  if (hypotheses_.size() > static_cast<std::size_t>(options_.budgets.max_hypotheses)) {
-    hypotheses_.resize(static_cast<std::size_t>(options_.budgets.max_hypotheses));
+  if (hypotheses.size() > static_cast<std::size_t>(options_.budgets.max_hypotheses)) {
+    hypotheses.resize(static_cast<std::size_t>(options_.budgets.max_hypotheses));
   }
   if (options_.budgets.hypothesis_ratio > 0.0) {
-    const double floor = hypotheses_.front().log_weight + std::log(options_.budgets.hypothesis_ratio);
-    std::erase_if(hypotheses_, [&](const Hypothesis& h) { return h.log_weight < floor; });
+    const double floor = hypotheses.front().log_weight + std::log(options_.budgets.hypothesis_ratio);
+    std::erase_if(hypotheses, [&](const Hypothesis& h) { return h.log_weight < floor; });
   }
   logs.clear();
-  for (const auto& h : hypotheses_) logs.push_back(h.log_weight);
+  for (const auto& h : hypotheses) logs.push_back(h.log_weight);
   const double kept = log_sum_exp(logs);
-  for (auto& h : hypotheses_) h.log_weight -= kept;
+  for (auto& h : hypotheses) h.log_weight -= kept;
 }
 
 BeliefView MultiBernoulliMixtureTracker::belief(double t) const {
@@ -274,8 +313,9 @@ BeliefView MultiBernoulliMixtureTracker::belief(double t) const {
   };
   std::vector<Entry> seen;
   std::unordered_map<const Track*, std::size_t> index_of;  // into seen
-  for (std::size_t h = 0; h < hypotheses_.size(); ++h) {
-    const Hypothesis& hyp = hypotheses_[h];
+  const std::vector<Hypothesis>& joint = hypotheses();
+  for (std::size_t h = 0; h < joint.size(); ++h) {
+    const Hypothesis& hyp = joint[h];
     const double p = std::exp(hyp.log_weight);
     view.hypothesis_probabilities.push_back(p);
     double expected_targets = 0.0;
@@ -315,14 +355,15 @@ BeliefView MultiBernoulliMixtureTracker::belief(double t) const {
 }
 
 std::vector<TrackEstimate> MultiBernoulliMixtureTracker::estimates(double t) const {
-  if (hypotheses_.empty()) return {};
+  const std::vector<Hypothesis>& joint = hypotheses();
+  if (joint.empty()) return {};
   // The silent interval to t may reorder the hypotheses.
-  std::vector<double> log_weights(hypotheses_.size());
-  std::vector<std::vector<TrackPtr>> advanced(hypotheses_.size());
+  std::vector<double> log_weights(joint.size());
+  std::vector<std::vector<TrackPtr>> advanced(joint.size());
   std::unordered_map<const Track*, Advanced> cache;
-  for (std::size_t h = 0; h < hypotheses_.size(); ++h) {
-    double log_w = hypotheses_[h].log_weight;
-    for (const auto& track : hypotheses_[h].tracks) {
+  for (std::size_t h = 0; h < joint.size(); ++h) {
+    double log_w = joint[h].log_weight;
+    for (const auto& track : joint[h].tracks) {
       auto it = cache.find(track.get());
       if (it == cache.end()) it = cache.emplace(track.get(), advance(track, t)).first;
       log_w += it->second.log_likelihood;
@@ -334,7 +375,10 @@ std::vector<TrackEstimate> MultiBernoulliMixtureTracker::estimates(double t) con
 }
 
 double MultiBernoulliMixtureTracker::best_probability() const {
-  return hypotheses_.empty() ? 0.0 : std::exp(hypotheses_.front().log_weight);
+  double log_best = 0.0;
+  for (const HypothesisCluster& c : clusters_)
+    log_best += c.hypotheses.empty() ? kMinusInfinity : c.hypotheses.front().log_weight;
+  return std::exp(log_best);
 }
 
 }  // namespace infosched

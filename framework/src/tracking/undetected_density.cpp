@@ -16,8 +16,9 @@ constexpr double kMaxCells = 10000.0;
 std::string UndetectedOptions::validate() const {
   if (!enabled()) {
     if (x_max_m != x_min_m || y_max_m != y_min_m) return "undetected.x_max_m must be greater than undetected.x_min_m";
-    if (expected_targets > 0.0 || appearance_rate_hz > 0.0) {
-      return "undetected: expected_targets and appearance_rate_hz need a region (x_min_m < x_max_m, y_min_m < y_max_m)";
+    if (expected_targets > 0.0 || appearance_rate_hz > 0.0 || births) {
+      return "undetected: expected_targets, appearance_rate_hz and births need a region (x_min_m < x_max_m, y_min_m < "
+             "y_max_m)";
     }
     return {};
   }
@@ -57,6 +58,23 @@ UndetectedDensity::UndetectedDensity(const UndetectedOptions& options, double ta
 }
 
 double UndetectedDensity::total() const { return std::accumulate(expected_.begin(), expected_.end(), 0.0); }
+
+StateVector UndetectedDensity::cell_mean(std::size_t c) const {
+  StateVector x = StateVector::Zero();
+  x[kX] = centres_.at(c).x();
+  x[kY] = centres_.at(c).y();
+  return x;
+}
+
+StateMatrix UndetectedDensity::cell_covariance(std::size_t c, double velocity_std_mps) const {
+  const Vector2 size = sizes_.at(c);
+  StateMatrix p = StateMatrix::Zero();
+  p(kX, kX) = size.x() * size.x() / 12.0;
+  p(kY, kY) = size.y() * size.y() / 12.0;
+  p(kVx, kVx) = velocity_std_mps * velocity_std_mps;
+  p(kVy, kVy) = velocity_std_mps * velocity_std_mps;
+  return p;
+}
 
 void UndetectedDensity::predicted(double tau_s, std::span<const double> detection_rates_hz,
                                   std::span<double> out) const {

@@ -34,6 +34,7 @@ struct EarlyUpdate {
   // update, p / r' for a Bernoulli that took it with probability p.
   double share = 1.0;
   double false_alarm_rate_hz = 0.0;  // its receiver's, as the tracker was told
+  double birth_rate_hz = 0.0;        // of a new target's measurements there, as the tracker had it
   // log sum_a w_a P_D,a N(z; ...) under the track when it took it (the
   // birth's: 0, unused).
   double log_position = 0.0;

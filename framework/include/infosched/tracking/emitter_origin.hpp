@@ -63,13 +63,16 @@ class EmitterOrigin {
     std::optional<BeamObservation> beam_;
     double pulse_rate_hz_ = 0.0;
     double false_alarm_rate_hz_ = 0.0;
+    double birth_rate_hz_ = 0.0;
   };
 
   // Reads the timing options and what the take-back runs a track with (the
   // birth's parameterisation, the motion, the birth and pulse rates).
   explicit EmitterOrigin(const TrackerOptions& options);
 
-  Reading read(const Measurement& m, const SensorModel& sensor, double false_alarm_rate_hz) const;
+  // `birth_rate_hz`: the rate the tracker gives measurements like m from
+  // targets not yet tracked (MultiBernoulliMixtureTracker::birth_rate_at).
+  Reading read(const Measurement& m, const SensorModel& sensor, double false_alarm_rate_hz, double birth_rate_hz) const;
 
   // log of the factor the measurement's arrival time puts on the odds that
   // the track produced it (0 where the timing says nothing:

@@ -23,7 +23,11 @@
 // "not from a confirmed track" children instead. With tentative_update
 // "branch" every track branches as a confirmed one does.
 // The best K hypotheses are kept and those below a ratio of the best dropped;
-// tracks whose existence falls below a threshold are removed.
+// tracks whose existence falls below a threshold are removed. With
+// association.clusters the hypotheses are those of independent clusters of
+// tracks, K each (hypothesis_clusters.hpp): a measurement is taken in the
+// cluster of the tracks that may have produced it, joined first where they
+// are in several.
 //
 // The tracker knows a receiver from its first measurement: a platform's last
 // reported position, sensor and setting stand for it until its next
@@ -36,6 +40,7 @@
 
 #include "infosched/tracking/emitter_origin.hpp"
 #include "infosched/tracking/estimator.hpp"
+#include "infosched/tracking/hypothesis_clusters.hpp"
 #include "infosched/tracking/mixture_update.hpp"
 #include "infosched/tracking/track.hpp"
 #include "infosched/tracking/track_report.hpp"
@@ -65,7 +70,12 @@ class MultiBernoulliMixtureTracker final : public Estimator, private EmitterOrig
   // Probability of the most probable hypothesis.
   double best_probability() const;
 
-  const std::vector<Hypothesis>& hypotheses() const { return hypotheses_; }
+  // The joint hypotheses: with clusters, the K most probable of their
+  // product.
+  const std::vector<Hypothesis>& hypotheses() const;
+  // How many independent clusters the belief is held in (1 without
+  // association.clusters).
+  std::size_t cluster_count() const { return clusters_.size(); }
   double time_s() const { return time_s_; }
   // What the tracker did since construction (tracker_counts.hpp).
   const TrackerCounts& counts() const { return counts_; }
@@ -102,7 +112,11 @@ class MultiBernoulliMixtureTracker final : public Estimator, private EmitterOrig
                                const SensorModel& sensor) override;
   // The track predicted to t through a silent interval of the known receivers.
   Advanced advance(const TrackPtr& track, double t) const;
-  void prune_hypotheses();
+  // Normalised and sorted, similar ones merged, the K best above the ratio kept.
+  void prune_hypotheses(std::vector<Hypothesis>& hypotheses);
+  // The cluster that takes the measurement: every cluster with a track that
+  // may have produced it, joined; the others are predicted to it.
+  HypothesisCluster taking_cluster(MeasurementStep& step);
   // Normalised, pruned, merged and reduced as after every update.
   void tidy(GaussianMixture& density) const override;
   bool is_tentative(const Track& track) const;
@@ -112,6 +126,12 @@ class MultiBernoulliMixtureTracker final : public Estimator, private EmitterOrig
   double detection_rate_at(const StateVector& x) const;
   // detection_rate_at each of the undetected density's cells.
   std::vector<double> undetected_detection_rates() const;
+  // The rate (per second, as if spread uniformly over the measurement
+  // space) of measurements like m from targets not yet tracked: the birth
+  // rate, plus, with options.undetected.births, the undetected intensity's
+  // first detections at m (first_detection.hpp) times the receiver's pulse
+  // rate and the space's volume.
+  double birth_rate_at(const Measurement& m, const SensorModel& sensor) const;
   // The undetected density predicted to t, as view.undetected.
   void add_undetected(BeliefView& view, double t) const;
 
@@ -120,7 +140,8 @@ class MultiBernoulliMixtureTracker final : public Estimator, private EmitterOrig
   EmitterOrigin emitter_;
   bool marginal_tentative_ = true;    // TrackerOptions::association.tentative
   bool marginal_uncontested_ = true;  // TrackerOptions::association.uncontested
-  std::vector<Hypothesis> hypotheses_;
+  std::vector<HypothesisCluster> clusters_;  // one without association.clusters
+  std::vector<Hypothesis> joint_;            // with clusters: the K best of their product
   std::vector<Receiver> receivers_;
   UndetectedDensity undetected_;
   double time_s_ = 0.0;

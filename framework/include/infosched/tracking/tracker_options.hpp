@@ -86,6 +86,12 @@ struct AssociationOptions {
   // produced the measurement (exact for the hypothesis). kBranch: a
   // hypothesis each, the track updated in one and not in the other.
   AssociationUpdate uncontested = AssociationUpdate::kMarginal;
+  // Whether the belief is held as independent clusters of tracks, each with
+  // its own max_hypotheses (hypothesis_clusters.hpp), rather than as one
+  // mixture of joint hypotheses. Tracks that have not competed for a
+  // measurement within cluster_window_s fall in different clusters.
+  bool clusters = false;
+  double cluster_window_s = 10.0;
 };
 
 // What the tracker merges after an update (hypothesis management and

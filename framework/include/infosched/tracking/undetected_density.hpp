@@ -31,6 +31,10 @@ struct UndetectedOptions {
   double cell_m = 500.0;            // side of a cell (the last row or column may be narrower)
   double expected_targets = 0.0;    // undetected targets in the region at t = 0
   double appearance_rate_hz = 0.0;  // targets appearing per second in the region
+  // Whether a measurement's weight of coming from a new target adds what the
+  // intensity expects a first detection there to be (first_detection.hpp),
+  // as in a Poisson multi-Bernoulli mixture, to the birth rate's.
+  bool births = false;
 
   bool enabled() const { return x_max_m > x_min_m; }
   // Empty if valid, else a message naming the field (as the config spells
@@ -50,6 +54,10 @@ class UndetectedDensity {
   // lambda_c: the expected number of undetected targets in each cell.
   std::span<const double> expected() const { return expected_; }
   double total() const;
+  // Cell c as a Gaussian: its centre at rest, its spread in position that of
+  // a uniform over it, and `velocity_std_mps` per velocity axis.
+  StateVector cell_mean(std::size_t c) const;
+  StateMatrix cell_covariance(std::size_t c, double velocity_std_mps) const;
 
   // Advances by tau_s >= 0 with each cell's detection rate Lambda_c >= 0
   // (one per cell) held over the interval.
