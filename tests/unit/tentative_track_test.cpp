@@ -7,10 +7,13 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
 
 #include "infosched/conformance/linear_position_sensor.hpp"
+#include "infosched/conformance/load_plugin.hpp"
 #include "infosched/math/gaussian.hpp"
 #include "infosched/tracking/multi_bernoulli_mixture_tracker.hpp"
+#include "support/beam_pulses.hpp"
 #include "support/position_measurement.hpp"
 
 namespace infosched {
@@ -217,6 +220,39 @@ TEST(TentativeTrack, WeakEvidenceForANewTargetOutlivesAHypothesisBudgetFilledByC
   EXPECT_NEAR(marginal[0].existence, full[0].existence, 0.02);
   EXPECT_NEAR(marginal[0].mean[kX], full[0].mean[kX], 1.5);
   EXPECT_NEAR(marginal[0].mean[kY], full[0].mean[kY], 1.5);
+}
+
+}  // namespace
+}  // namespace infosched
+
+namespace infosched {
+namespace {
+
+// association.tentative_until_beam: without clutter a new track's existence
+// is 1, so it would be confirmed (held per hypothesis) at once; with the
+// option it stays one shared Bernoulli until its beam is fitted, then is
+// confirmed.
+TEST(TentativeTrack, StaysTentativeUntilItsBeamIsFittedWhereAskedWhateverItsExistence) {
+  const auto sensor = conformance::load_sensor_plugin(
+      std::filesystem::path(INFOSCHED_BUILTIN_PLUGIN_DIR) / "infosched_sensor_aoa.so", "aoa");
+  for (const bool until_beam : {false, true}) {
+    TrackerOptions o;
+    o.model.pulse_rate_hz = 1.0 / test::kBeamPeriod;
+    o.association.tentative_until_beam = until_beam;
+    MultiBernoulliMixtureTracker tracker(o);
+    bool locked = false;
+    for (const Measurement& m : test::beam_pulses(5)) {
+      tracker.update(m, *sensor, 0.0);
+      // Shared, the young track and the new target each pulse may be do not
+      // branch; confirmed, they do.
+      if (until_beam && !locked) ASSERT_EQ(tracker.hypotheses().size(), 1u);
+      const Track& track = *tracker.hypotheses()[0].tracks[0];
+      EXPECT_GT(track.existence, o.existence_report_threshold);
+      EXPECT_EQ(track.confirmed, !until_beam || track.emitter.beam.locked()) << m.time_s;
+      locked = locked || track.emitter.beam.locked();
+    }
+    EXPECT_TRUE(locked) << "the scene fits its beam";
+  }
 }
 
 }  // namespace

@@ -58,8 +58,8 @@ TrackPtr MultiBernoulliMixtureTracker::MeasurementStep::new_track(double existen
   t->existence = existence;
   t->density = *birth_density_;
   t->time_s = t->last_update_s = m_.time_s;
-  t->confirmed = existence >= options_.existence_report_threshold;
   t->emitter = tracker_.emitter_.born(emitter_reading_);
+  t->confirmed = existence >= options_.existence_report_threshold && tracker_.may_confirm(*t);
   return TrackPtr(std::move(t));
 }
 
@@ -91,9 +91,9 @@ MultiBernoulliMixtureTracker::MeasurementStep::detect_once(const TrackPtr& t) {
     updated->density = GaussianMixture(std::move(posterior.components));
     tracker_.tidy(updated->density);
     updated->existence = 1.0;
-    updated->confirmed = true;
     updated->last_update_s = m_.time_s;
     tracker_.emitter_.detected(*t, *updated, emitter_reading_, posterior.log_position, tracker_, tracker_.counts_);
+    updated->confirmed = t->confirmed || tracker_.may_confirm(*updated);
     d.track = std::move(updated);
     d.log_likelihood = log_detect;
     d.log_position = posterior.log_position;
@@ -113,12 +113,12 @@ TrackPtr MultiBernoulliMixtureTracker::MeasurementStep::absorb(const TrackPtr& p
   out->density = taken_with_share(updated.density.components(), prior->density, updated_share);
   tracker_.tidy(out->density);
   out->existence = existence;
-  // A confirmed track stays confirmed (and held per hypothesis).
-  out->confirmed = prior->confirmed || existence >= options_.existence_report_threshold;
   // The measurement is its last update if it more likely came from it than not.
   if (p >= 0.5) out->last_update_s = m_.time_s;
   tracker_.emitter_.absorbed(*prior, updated, *out, emitter_reading_, p, updated_share, detection.log_position,
                              tracker_, tracker_.counts_);
+  // A confirmed track stays confirmed (and held per hypothesis).
+  out->confirmed = prior->confirmed || (existence >= options_.existence_report_threshold && tracker_.may_confirm(*out));
   return out;
 }
 
@@ -164,8 +164,9 @@ MultiBernoulliMixtureTracker::MeasurementStep::Birth MultiBernoulliMixtureTracke
   // by every hypothesis (share_tentative).
   Birth b;
   b.existence_unexplained = birth_density_ ? birth_rate_hz_ / shared.unexplained_total : 0.0;
-  b.tentative = birth_density_ && tracker_.marginal_tentative_ &&
-                b.existence_unexplained < options_.existence_report_threshold;
+  b.tentative =
+      birth_density_ && tracker_.marginal_tentative_ &&
+      (b.existence_unexplained < options_.existence_report_threshold || options_.association.tentative_until_beam);
   if (birth_density_ && !b.tentative && b.existence_unexplained >= options_.budgets.existence_prune_threshold) {
     b.branching = new_track(b.existence_unexplained);
   }

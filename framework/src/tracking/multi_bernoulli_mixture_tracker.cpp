@@ -203,6 +203,10 @@ bool MultiBernoulliMixtureTracker::is_tentative(const Track& track) const {
   return marginal_tentative_ && !track.confirmed;
 }
 
+bool MultiBernoulliMixtureTracker::may_confirm(const Track& track) const {
+  return !(marginal_tentative_ && options_.association.tentative_until_beam) || track.emitter.beam.locked();
+}
+
 void MultiBernoulliMixtureTracker::remember_receiver(const Measurement& m, const SensorModel& sensor) {
   if (m.platform < 0) return;
   const auto p = static_cast<std::size_t>(m.platform);

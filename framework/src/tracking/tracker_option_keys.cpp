@@ -108,6 +108,12 @@ std::vector<Key> declare() {
           [](auto& o) -> auto& { return o.association.tentative; }, kAssociationUpdates),
       key(
           "",
+          Parameter<bool>("tentative_until_beam",
+                          "with tentative_update marginal: a track stays tentative until its emitter's beam is "
+                          "fitted, whatever its existence (young tracks share measurements instead of branching)"),
+          [](auto& o) -> auto& { return o.association.tentative_until_beam; }),
+      key(
+          "",
           Parameter<std::string>("uncontested_update",
                                  "how a confirmed track takes a measurement no other confirmed track of its hypothesis "
                                  "may have produced: marginal (the track becomes the mixture of its update and itself, "

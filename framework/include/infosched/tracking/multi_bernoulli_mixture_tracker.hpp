@@ -13,7 +13,8 @@
 //    the track then exists (r = 1) with the updated density;
 //  - it did not come from a confirmed track: weight (birth_rate + fa_j) / V_j
 //    plus the tentative tracks' rates r_i * pulse_rate_j * likelihood_i.
-// Tentative tracks (existence never yet at the report threshold) are one
+// Tentative tracks (existence never yet at the report threshold; with
+// association.tentative_until_beam, or beam not yet fitted) are one
 // multi-Bernoulli shared by every hypothesis: once per measurement each takes
 // it with probability P(no confirmed track) x its share of that rate
 // (existence p + (1 - p) r, density the mixture of its update and itself), and
@@ -120,6 +121,10 @@ class MultiBernoulliMixtureTracker final : public Estimator, private EmitterOrig
   // Normalised, pruned, merged and reduced as after every update.
   void tidy(GaussianMixture& density) const override;
   bool is_tentative(const Track& track) const;
+  // Whether a track whose existence reaches the report threshold becomes
+  // confirmed now: always, or with association.tentative_until_beam once its
+  // beam is fitted.
+  bool may_confirm(const Track& track) const;
   void remember_receiver(const Measurement& m, const SensorModel& sensor);
   // Lambda(x): the rate at which the known receivers detect a target at x
   // (the sum of pulse rate x P_D).

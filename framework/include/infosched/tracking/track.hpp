@@ -16,7 +16,8 @@ struct Track {
   GaussianMixture density;     // weights normalised; given that it exists
   double time_s = 0.0;         // the time existence and density refer to
   double last_update_s = 0.0;  // last measurement assigned to it
-  // Its existence has reached the report threshold once. Confirmed tracks
+  // Its existence has reached the report threshold once (and, with
+  // association.tentative_until_beam, its beam is fitted). Confirmed tracks
   // are held per hypothesis and branch it on an association another
   // confirmed track contests (on every one with uncontested_update
   // "branch"); tentative ones are shared by every hypothesis

@@ -79,6 +79,13 @@ struct AssociationOptions {
   // alarms' tracks do not fill the hypothesis budget. kBranch: a hypothesis
   // per association, as for confirmed tracks.
   AssociationUpdate tentative = AssociationUpdate::kMarginal;
+  // Whether a track stays tentative, whatever its existence, until its
+  // emitter's beam is fitted (scan_timing): young tracks whose range is
+  // still open then share the measurements they may have produced instead of
+  // branching a hypothesis per association, and their mixtures sort out
+  // which crossing of bearings is the target. A track that never fits a beam
+  // stays tentative.
+  bool tentative_until_beam = false;
   // How a confirmed track takes a measurement that no other confirmed track
   // of its hypothesis may have produced (and that cannot start a confirmed
   // track). kMarginal: the hypothesis does not branch; the track becomes the
