@@ -119,7 +119,7 @@ studies:
     table: vanishing_seeds
 
   tracker_options:
-    about: The tracker's close-range and hypothesis options switched off one at a time, and the beam fit leaving out up to three, on paper B and the hard stress cases, 100 realisations, averages from 20 s
+    about: The tracker's close-range and hypothesis options switched off one at a time, the beam fit leaving out up to three, and tracks tentative until their beam is fitted, on paper B and the hard stress cases, 100 realisations, averages from 20 s
     page: docs/data/tracker_options.md
     steps:
       - sweep: [configs/paper/trajectory.yaml, configs/stress/crossing.yaml, configs/stress/mixed.yaml,
@@ -139,6 +139,21 @@ studies:
           no_timing: {tracker.scan_timing.enabled: false, metrics.average_from_s: 20}
           no_take_back: {tracker.scan_timing.take_back: false, metrics.average_from_s: 20}
           leave_out_3: {tracker.scan_timing.fit_may_leave_out: 3, metrics.average_from_s: 20}
+          tentative_until_beam: {tracker.tentative_until_beam: true, metrics.average_from_s: 20}
+    table: variants
+
+  many_targets:
+    about: The tracker alone on the many-target suite (4 to 32 emitters, eight static bearing receivers, P_D 1, no clutter) - as before (births at the fixed rate, young tracks confirmed at once), births weighed by the undetected intensity, then tracks tentative until their beam is fitted (the suite's configs), and that with clusters or with the beam fit leaving out three - 10 realisations each
+    page: docs/data/many_targets.md
+    steps:
+      - sweep: configs/stress/many_targets/targets_*_static.yaml
+        threads: 2
+        variants:
+          before: {tracker.undetected.births: false, tracker.tentative_until_beam: false}
+          intensity_births: {tracker.tentative_until_beam: false}
+          as_configured: {tracker.undetected.births: true}
+          clusters: {tracker.clusters: true}
+          leave_out_3: {tracker.scan_timing.fit_may_leave_out: 3}
     table: variants
 
   undetected_weight:
