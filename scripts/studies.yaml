@@ -143,10 +143,10 @@ studies:
     table: variants
 
   many_targets:
-    about: The tracker alone on the many-target suite (4 to 32 emitters, eight static bearing receivers, P_D 1, no clutter) - as before (births at the fixed rate, young tracks confirmed at once), births weighed by the undetected intensity, then tracks tentative until their beam is fitted (the suite's configs), and that with clusters or with the beam fit leaving out three - 10 realisations each
+    about: The tracker alone on the many-target suite (4 to 32 emitters, eight static bearing receivers, P_D 1, without and with 0.1 false alarms per second per receiver) - as before (births at the fixed rate, young tracks confirmed at once), births weighed by the undetected intensity, then tracks tentative until their beam is fitted (the suite's configs), and that with clusters or with the beam fit leaving out three - 10 realisations each
     page: docs/data/many_targets.md
     steps:
-      - sweep: configs/stress/many_targets/targets_*_static.yaml
+      - sweep: configs/stress/many_targets/targets_*_static*.yaml
         threads: 2
         variants:
           before: {tracker.undetected.births: false, tracker.tentative_until_beam: false}

@@ -249,6 +249,9 @@ add_test(NAME track.round_trip_type_orientation
 add_test(NAME track.round_trip_trajectory
   COMMAND ${CMAKE_COMMAND} -DINFOSCHED=$<TARGET_FILE:infosched> -DCONFIG=${PAPER}/trajectory.yaml -DPOLICY=scheduled
           -DOUT=${RUN_OUT}/round_trip_b -P ${CMAKE_CURRENT_SOURCE_DIR}/track_round_trip.cmake)
+add_test(NAME run.many_targets
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/many_targets.py $<TARGET_FILE:infosched>
+          ${PROJECT_SOURCE_DIR}/configs/stress/many_targets/targets_16_static_clutter.yaml ${RUN_OUT}/many_targets)
 add_test(NAME track.truth_file
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/track_truth_file.py $<TARGET_FILE:infosched>
           ${PAPER}/trajectory.yaml scheduled ${RUN_OUT}/truth_file)
