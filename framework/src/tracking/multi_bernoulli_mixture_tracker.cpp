@@ -157,12 +157,7 @@ double MultiBernoulliMixtureTracker::detection_rate_at(const StateVector& x) con
 std::vector<double> MultiBernoulliMixtureTracker::undetected_detection_rates() const {
   std::vector<double> rates;
   rates.reserve(undetected_.cells());
-  for (const Vector2& centre : undetected_.centres()) {
-    StateVector x = StateVector::Zero();
-    x[kX] = centre.x();
-    x[kY] = centre.y();
-    rates.push_back(detection_rate_at(x));
-  }
+  for (std::size_t c = 0; c < undetected_.cells(); ++c) rates.push_back(detection_rate_at(undetected_.cell_mean(c)));
   return rates;
 }
 
@@ -254,12 +249,17 @@ void MultiBernoulliMixtureTracker::update(const Measurement& m, const SensorMode
 }
 
 HypothesisCluster MultiBernoulliMixtureTracker::taking_cluster(MeasurementStep& step) {
+  if (!options_.association.clusters) {
+    HypothesisCluster all = std::move(clusters_.front());
+    clusters_.clear();
+    return all;
+  }
   std::vector<HypothesisCluster> taking, others;
   for (HypothesisCluster& c : clusters_) {
     const bool holds_tracks =
         std::any_of(c.hypotheses.begin(), c.hypotheses.end(), [](const Hypothesis& h) { return !h.tracks.empty(); });
-    if (options_.association.clusters && !holds_tracks) continue;  // the empty start, or all its tracks ended
-    if (!options_.association.clusters || step.may_have_produced(c.hypotheses)) {
+    if (!holds_tracks) continue;  // the empty start, or all its tracks ended
+    if (step.may_have_produced(c.hypotheses)) {
       taking.push_back(std::move(c));
     } else {
       step.predict_untouched(c.hypotheses);
