@@ -119,7 +119,7 @@ studies:
     table: vanishing_seeds
 
   tracker_options:
-    about: The tracker's close-range and hypothesis options switched off one at a time, the beam fit leaving out up to three, and tracks tentative until their beam is fitted, on paper B and the hard stress cases, 100 realisations, averages from 20 s
+    about: The tracker's close-range and hypothesis options switched off one at a time, the beam fit leaving out up to three, tracks tentative until their beam is fitted, and missed pulses counted at their beam's times, on paper B and the hard stress cases, 100 realisations, averages from 20 s
     page: docs/data/tracker_options.md
     steps:
       - sweep: [configs/paper/trajectory.yaml, configs/stress/crossing.yaml, configs/stress/mixed.yaml,
@@ -140,6 +140,7 @@ studies:
           no_take_back: {tracker.scan_timing.take_back: false, metrics.average_from_s: 20}
           leave_out_3: {tracker.scan_timing.fit_may_leave_out: 3, metrics.average_from_s: 20}
           tentative_until_beam: {tracker.tentative_until_beam: true, metrics.average_from_s: 20}
+          missed_pulses: {tracker.scan_timing.missed_pulses: true, metrics.average_from_s: 20}
     table: variants
 
   many_targets:

@@ -59,12 +59,14 @@ EmitterTiming EmitterOrigin::born(const Reading& r) const {
   } else {
     e.beam = beam_after(BeamEstimate{}, r.beam_, min_beam_rate_, max_beam_rate_, timing_);
   }
+  if (r.beam_) e.taken.add(r.m_.platform, r.m_.time_s);
   return e;
 }
 
 void EmitterOrigin::detected(const Track& prior, Track& updated, const Reading& r, double log_position, Filter& filter,
                              TrackerCounts& counts) const {
   updated.emitter.beam = beam_after(prior.emitter.beam, r.beam_, min_beam_rate_, max_beam_rate_, timing_);
+  if (r.beam_) updated.emitter.taken.add(r.m_.platform, r.m_.time_s);
   if (prior.emitter.early) updated.emitter.early = kept(prior.emitter.early, r, 1.0, log_position);
   if (learnt_beam(prior, updated)) {
     ++counts.beams_fitted;
@@ -79,6 +81,7 @@ void EmitterOrigin::absorbed(const Track& prior, const Track& detection, Track& 
   if (prior.emitter.early) out.emitter.early = kept(prior.emitter.early, r, share, log_position);
   if (p >= 0.5) {
     out.emitter.beam = detection.emitter.beam;
+    out.emitter.taken = detection.emitter.taken;
     if (learnt_beam(prior, out)) take_back(out, filter, counts);
   }
 }

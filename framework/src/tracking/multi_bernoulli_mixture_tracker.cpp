@@ -19,6 +19,7 @@
 #include "infosched/tracking/hypothesis_merge.hpp"
 #include "infosched/tracking/ray_bearing_update.hpp"
 #include "infosched/tracking/silent_interval.hpp"
+#include "infosched/tracking/timed_bearing.hpp"
 #include "measurement_step.hpp"
 
 namespace infosched {
@@ -125,20 +126,66 @@ MultiBernoulliMixtureTracker::Advanced MultiBernoulliMixtureTracker::advance(con
   auto& components = out->density.components();
   for (auto& c : components) c = predict_component(c, options_.model.process_noise_q, tau);
   out->time_s = t;
-  // Detection rate of each component (at mid-interval) at the known receivers.
+  // Detections of each component (at mid-interval) by the known receivers.
   const StateMatrix to_mid = cv_transition(0.5 * tau);
-  std::vector<double> weights, rates, posterior(components.size());
-  weights.reserve(components.size());
-  rates.reserve(components.size());
-  for (std::size_t a = 0; a < components.size(); ++a) {
-    weights.push_back(track->density.components()[a].weight);
-    rates.push_back(detection_rate_at(to_mid * track->density.components()[a].mean));
+  const auto& prior = track->density.components();
+  const std::size_t n = prior.size();
+  std::vector<double> weights(n), posterior(n);
+  std::vector<ComponentSilence> silence(n);
+  const bool timed = options_.scan_timing.missed_pulses && track->emitter.beam.locked();
+  std::vector<MissedPulse> pulses;
+  std::vector<std::size_t> first(n + 1, 0);
+  for (std::size_t a = 0; a < n; ++a) {
+    weights[a] = prior[a].weight;
+    first[a] = pulses.size();
+    if (!timed) {
+      silence[a].detection_rate_hz = detection_rate_at(to_mid * prior[a].mean);
+      continue;
+    }
+    silence[a].detection_rate_hz = detections_between(*track, prior[a], track->time_s, t, pulses);
+    std::sort(pulses.begin() + static_cast<std::ptrdiff_t>(first[a]), pulses.end(),
+              [](const MissedPulse& x, const MissedPulse& y) { return x.offset_s < y.offset_s; });
+  }
+  first[n] = pulses.size();
+  for (std::size_t a = 0; a < n; ++a) {
+    silence[a].pulses = std::span<const MissedPulse>(pulses.data() + first[a], first[a + 1] - first[a]);
   }
   const SilentIntervalResult silent =
-      silent_interval(track->existence, 1.0 / options_.model.target_lifetime_s, weights, rates, tau, posterior);
+      silent_interval(track->existence, 1.0 / options_.model.target_lifetime_s, weights, silence, tau, posterior);
   for (std::size_t a = 0; a < components.size(); ++a) components[a].weight = posterior[a];
   out->existence = silent.existence;
   return {out, silent.log_likelihood};
+}
+
+double MultiBernoulliMixtureTracker::detections_between(const Track& track, const GaussianComponent& component,
+                                                        double from_s, double to_s,
+                                                        std::vector<MissedPulse>& pulses) const {
+  double rate = 0.0;
+  const StateVector mid = cv_transition(0.5 * (to_s - from_s)) * component.mean;
+  const double outlier = options_.scan_timing.outlier_share;
+  for (const Receiver& r : receivers_) {
+    if (r.model == nullptr) continue;
+    double pd = 0.0;
+    try {
+      pd = r.model->detection_probability(mid, r.pose, r.setting);
+    } catch (const NumericalError&) {
+      continue;  // a target at the receiver: it cannot be detected there
+    }
+    const bool times = timed_bearing(options_.scan_timing, options_.model.fixed_rate_at(r.platform, r.sensor), *r.model,
+                                     r.pose, r.setting)
+                           .has_value();
+    // A pulse off the fitted beam (outlier_share) arrives as if at the pulse
+    // rate, as the timing factor of a detection has it.
+    PlatformPose moving = r.pose;
+    moving.velocity = r.velocity;
+    if (times && missed_pulses(track.emitter.beam, component, moving, r.velocity_change_mps, r.platform,
+                               track.emitter.taken, from_s, to_s, (1.0 - outlier) * pd, pulses)) {
+      rate += outlier * r.pulse_rate_hz * pd;
+      continue;
+    }
+    rate += r.pulse_rate_hz * pd;
+  }
+  return rate;
 }
 
 double MultiBernoulliMixtureTracker::detection_rate_at(const StateVector& x) const {
@@ -207,6 +254,15 @@ void MultiBernoulliMixtureTracker::remember_receiver(const Measurement& m, const
   const auto p = static_cast<std::size_t>(m.platform);
   if (receivers_.size() <= p) receivers_.resize(p + 1);
   Receiver& r = receivers_[p];
+  // Its velocity from its last two reports, which a replayed log holds too,
+  // and how much that has been changing (the largest change lately, fading
+  // by half every report).
+  if (r.model != nullptr && m.time_s > r.pose.time_s) {
+    const Vector2 velocity = (m.pose.position - r.pose.position) / (m.time_s - r.pose.time_s);
+    if (r.reports > 1) r.velocity_change_mps = std::max((velocity - r.velocity).norm(), 0.5 * r.velocity_change_mps);
+    r.velocity = velocity;
+  }
+  ++r.reports;
   r.platform = m.platform;
   r.sensor = m.sensor;
   r.model = &sensor;

@@ -237,6 +237,12 @@ std::vector<Key> declare() {
                           "arrived off the beam, and without its first one if that is more likely a false alarm"),
           [](auto& o) -> auto& { return o.scan_timing.take_back; }),
       key(
+          "scan_timing",
+          Parameter<bool>("missed_pulses",
+                          "once a track's beam is fitted, a pulse due at a receiver (the beam passing it) and not "
+                          "heard counts as missed, 1 - P_D, instead of Poisson arrivals at the pulse rate"),
+          [](auto& o) -> auto& { return o.scan_timing.missed_pulses; }),
+      key(
           "belief",
           Integer("max_components", "",
                   "the rewards see about this many components: each target merged down to its share")

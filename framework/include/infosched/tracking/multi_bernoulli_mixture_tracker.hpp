@@ -91,6 +91,11 @@ class MultiBernoulliMixtureTracker final : public Estimator, private EmitterOrig
     const SensorModel* model = nullptr;  // owned by the scenario, outlives the run
     SensorSetting setting;
     PlatformPose pose;
+    // From its last two reports (a measurement's pose may not carry one),
+    // and how much it has lately changed between reports.
+    Vector2 velocity = Vector2::Zero();
+    double velocity_change_mps = 0.0;
+    int reports = 0;
     double pulse_rate_hz = 0.0;
   };
   struct Advanced {
@@ -129,6 +134,12 @@ class MultiBernoulliMixtureTracker final : public Estimator, private EmitterOrig
   // Lambda(x): the rate at which the known receivers detect a target at x
   // (the sum of pulse rate x P_D).
   double detection_rate_at(const StateVector& x) const;
+  // The same for a component (at from_s) of a track whose beam is known
+  // (scan_timing.missed_pulses): the rate of the receivers it cannot time,
+  // and the pulses of those it can that the interval (from_s, to_s] judges
+  // missed, appended to `pulses`.
+  double detections_between(const Track& track, const GaussianComponent& component, double from_s, double to_s,
+                            std::vector<MissedPulse>& pulses) const;
   // detection_rate_at each of the undetected density's cells.
   std::vector<double> undetected_detection_rates() const;
   // The rate (per second, as if spread uniformly over the measurement

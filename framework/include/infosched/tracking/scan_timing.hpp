@@ -46,6 +46,10 @@ struct ScanTimingOptions {
   // On the fit, the track is run again without the bearings it took off the
   // beam (EmitterOrigin, emitter_origin.hpp; early_updates.hpp).
   bool take_back = true;
+  // Once the beam is known, a silent interval that holds the time the beam
+  // passed a receiver counts that pulse as missed (1 - P_D), instead of
+  // Poisson arrivals at the pulse rate (missed_pulses.hpp).
+  bool missed_pulses = false;
   // Ranges: tracker_option_keys.cpp (the scan_timing section).
 };
 
