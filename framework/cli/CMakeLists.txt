@@ -1,6 +1,7 @@
 # The command line: front-ends over the application layer (framework/app).
 add_library(infosched_commands STATIC plugin_commands.cpp validate_command.cpp reference_command.cpp
-  simulate_command.cpp run_command.cpp reward_command.cpp track_command.cpp plot_script.cpp sweep_command.cpp)
+  simulate_command.cpp run_command.cpp reward_command.cpp track_command.cpp plot_script.cpp sweep_command.cpp
+  serve_command.cpp)
 add_executable(infosched main.cpp)
 # MPI: `mpirun -n K infosched run` spreads realisations over the
 # ranks. On when Open MPI is found; a build without it runs as one process.

@@ -38,5 +38,6 @@ void add_run_command(CLI::App& app, Command& selected);
 void add_reward_command(CLI::App& app, Command& selected);
 void add_track_command(CLI::App& app, Command& selected);
 void add_reference_command(CLI::App& app, Command& selected);
+void add_serve_command(CLI::App& app, Command& selected);
 
 }  // namespace infosched::cli

@@ -20,6 +20,7 @@ int main(int argc, char** argv) {
   infosched::cli::add_reward_command(app, selected);
   infosched::cli::add_track_command(app, selected);
   infosched::cli::add_reference_command(app, selected);
+  infosched::cli::add_serve_command(app, selected);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -252,6 +252,12 @@ add_test(NAME track.round_trip_trajectory
 add_test(NAME run.many_targets
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/many_targets.py $<TARGET_FILE:infosched>
           ${PROJECT_SOURCE_DIR}/configs/stress/many_targets/targets_16_static_clutter.yaml ${RUN_OUT}/many_targets)
+# A live loop: the offline run's decisions from the same stream, bad lines refused, the journal restored.
+add_test(NAME serve.offline_stream
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/serve.py $<TARGET_FILE:infosched> ${PAPER}/trajectory.yaml
+          scheduled ${RUN_OUT}/serve)
+cli_test(serve_unknown_policy 2 "no policy named 'schedule' \\(did you mean 'scheduled'\\?\\)" ARGS serve ${PAPER}/trajectory.yaml --policy schedule)
+cli_test(serve_bad_restore 2 "serve: cannot read the journal" ARGS serve ${PAPER}/trajectory.yaml --restore ${RUN_OUT}/no_such_journal.jsonl)
 add_test(NAME track.truth_file
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/track_truth_file.py $<TARGET_FILE:infosched>
           ${PAPER}/trajectory.yaml scheduled ${RUN_OUT}/truth_file)

@@ -1,17 +1,13 @@
 #include "infosched/sim/engine.hpp"
 
 #include <algorithm>
-
-#include "infosched/sim/decision_problem.hpp"
-#include "infosched/sim/stand_off.hpp"
-
 #include <chrono>
 #include <cmath>
 #include <limits>
 
 #include "infosched/errors.hpp"
 #include "infosched/math/angles.hpp"
-#include "infosched/policy/reward_objective.hpp"
+#include "infosched/sim/decide.hpp"
 
 namespace infosched {
 
@@ -177,61 +173,18 @@ class Run {
 
   void decide(double t) {
     const auto started = std::chrono::steady_clock::now();
-    const std::size_t n = motions_.size();
-    // The belief at t + T: what the rewards score and the stand-off avoids.
-    const bool uses_belief = policy_.reward && estimator_ != nullptr;
-    const bool stand_off = policy_.stand_off_m > 0.0 && estimator_ != nullptr;
-    BeliefView belief;
-    if (uses_belief || stand_off) belief = estimator_->belief(t + policy_.lookahead_s);
-    const DecisionProblem problem =
-        decision_problem(scenario_, motions_, policy_, t, uses_belief || stand_off ? &belief : nullptr);
-    const std::vector<PlatformAtDecision>& at = problem.platforms;
-    const std::vector<std::vector<Vector2>>& allowed = problem.allowed;
-    std::vector<Vector2> targets;
-    for (const auto& track : problem.stand_off_targets) targets.push_back(track.position);
-    const ActionSpace space = problem.space();
-    if (current_.empty()) {
-      for (std::size_t p = 0; p < n; ++p) current_.push_back(space.platform(static_cast<int>(p)).action(0));
-    }
     auto rng = truth_.generator(Stream::kSearch, record_.decisions.size());
-    SearchResult result;
-    if (uses_belief) {
-      const DecisionContext context = problem.context(policy_, belief, plan_);
-      const RewardObjective objective(*policy_.reward, belief, at, policy_.lookahead_s, rng, &context);
-      result = policy_.search->search(objective, space, current_, rng);
-      plan_ = std::move(result.plan);
-    } else {
-      const ZeroObjective objective(static_cast<int>(n));
-      result = policy_.search->search(objective, space, current_, rng);
+    DecisionOutcome outcome = infosched::decide(scenario_, motions_, policy_, estimator_, t, current_, plan_, rng);
+    record_.stand_off_corrections += outcome.stand_off_corrections;
+    plan_ = std::move(outcome.plan);
+    for (std::size_t p = 0; p < motions_.size(); ++p) {
+      if (motions_[p].controllable()) motions_[p].command_velocity(t, outcome.action[p].velocity);
     }
-    std::string why;
-    if (!space.contains(result.action, 1e-6, &why)) {
-      throw Error("policy '" + policy_.name + "': the search returned an action outside the action space at t = " +
-                  std::to_string(t) + " s: " + why);
-    }
-    // The stand-off holds whatever the search: a velocity off the allowed
-    // grid that would break it becomes the allowed velocity nearest to it.
-    for (std::size_t p = 0; p < n && !targets.empty(); ++p) {
-      Vector2& v = result.action[p].velocity;
-      if (allowed[p].empty() || nearest_target_distance(at[p].now.position, v, policy_.lookahead_s, targets) >=
-                                    policy_.stand_off_m) {
-        continue;
-      }
-      const auto nearest = std::min_element(allowed[p].begin(), allowed[p].end(), [&](const Vector2& a, const Vector2& b) {
-        return (a - v).squaredNorm() < (b - v).squaredNorm();
-      });
-      v = *nearest;
-      result.reward.reset();
-      ++record_.stand_off_corrections;
-    }
-    for (std::size_t p = 0; p < n; ++p) {
-      if (motions_[p].controllable()) motions_[p].command_velocity(t, result.action[p].velocity);
-    }
-    current_ = result.action;
+    current_ = outcome.action;
     Decision d;
     d.time_s = t;
-    d.action = result.action;
-    d.reward = result.reward;
+    d.action = std::move(outcome.action);
+    d.reward = outcome.reward;
     d.wall_us = std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - started).count();
     record_.decisions.push_back(std::move(d));
   }
