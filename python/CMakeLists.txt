@@ -32,7 +32,7 @@ if(NOT pybind11_FOUND OR NOT Python3_Development.Module_FOUND)
 endif()
 message(STATUS "infosched: Python module on (pybind11 ${pybind11_VERSION})")
 # One process: the single-process group of a build without MPI.
-pybind11_add_module(infosched_python MODULE infosched_module.cpp evaluation_bindings.cpp
+pybind11_add_module(infosched_python MODULE infosched_module.cpp evaluation_bindings.cpp scheduler_bindings.cpp
                     ${PROJECT_SOURCE_DIR}/framework/app/src/process_group_single.cpp)
 set_target_properties(infosched_python PROPERTIES
   OUTPUT_NAME infosched

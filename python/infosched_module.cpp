@@ -232,4 +232,5 @@ PYBIND11_MODULE(infosched, m) {
         "Evaluate a reward case file, as `infosched reward CASE.json`: {rewards, std_errors}, and\n"
         "with top_k in the case the best joint actions (top).");
   bind_evaluation(m);
+  bind_scheduler(m);
 }

@@ -1,33 +1,23 @@
 #pragma once
-// A live loop of a config's tracker and one of its policies, as
-// `infosched serve` runs it (docs/serve.md): JSON Lines in, one object per
-// line, and a reply line for those that ask. Its scenario's platforms and
-// sensors are the config's; there is no simulated truth. What it decides is
-// what the simulated loop decides from the same inputs: the decision is
-// sim/decide.hpp's, its random stream keyed as a run's (seed, realisation,
-// decision count), and the controlled platforms fly the velocities it
-// chooses until telemetry says where they are.
+// A live loop of a config's tracker and one of its policies, as `infosched
+// serve` and the Python `Scheduler` run it (docs/serve.md). Its scenario's
+// platforms and sensors are the config's; there is no simulated truth. What
+// it decides is what the simulated loop decides from the same inputs: the
+// decision is sim/decide.hpp's, its random stream keyed as a run's (seed,
+// realisation, decision count), and the controlled platforms fly the
+// velocities it chooses until telemetry says where they are.
 //
-// Inputs (`type`):
-//   measurement  time_s, platform, sensor, setting (the sensor's settings'
-//                values, in order; may be left out where it has none),
-//                value; optionally position (else where the loop has the
-//                platform)
-//   platform     time_s, name, position, velocity: telemetry, as flown
-//   decide       time_s -> `actions`: each platform's sensor, setting and
-//                velocity, and the decision's latency
-//   tracks       time_s -> `tracks`: each reported track's id, mean,
-//                covariance (row-major, state [x, vx, y, vy]) and existence
-// A bad line gets an `error` reply naming it and the loop goes on; what
-// was accepted before is kept. Every reply carries the request's line
-// number. Measurements may arrive out of order within the reorder window:
-// they are held until the stream has moved that far past them, and applied
-// in time order.
+// Inputs come as calls (measurement, platform, decide, tracks) or as JSON
+// Lines (handle), one object per line with a `type` of the same names. A bad
+// input throws ParameterError (handle: an `error` reply naming its line)
+// before it changes anything. Measurements may arrive out of order within
+// the reorder window: they are held until the stream has moved that far past
+// them, and taken in time order.
 
 #include <cstdint>
 #include <functional>
 #include <map>
-#include <nlohmann/json_fwd.hpp>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -46,36 +36,71 @@ struct LiveLoopOptions {
   double reorder_window_s = 0.0;  // measurements may come this much late
 };
 
+// A detection or false alarm, as a row of a measurement log.
+struct MeasurementInput {
+  double time_s = 0.0;
+  std::string platform;
+  std::string sensor;
+  std::vector<double> setting;  // the sensor's settings' values, in order
+  std::vector<double> value;
+  // Where the platform was; unset: where the loop has it.
+  std::optional<Vector2> position;
+};
+
+// Telemetry: where a platform is and how it flies.
+struct TelemetryInput {
+  double time_s = 0.0;
+  std::string platform;
+  Vector2 position = Vector2::Zero();
+  Vector2 velocity = Vector2::Zero();
+};
+
+struct PlatformDecision {
+  std::string platform;
+  std::string sensor;
+  std::vector<double> setting;
+  Vector2 velocity = Vector2::Zero();
+};
+
+struct LiveDecision {
+  double time_s = 0.0;
+  std::vector<PlatformDecision> actions;  // one per platform, in config order
+  double latency_us = 0.0;
+  int stand_off_corrections = 0;
+};
+
 class LiveLoop {
  public:
+  // Called with each accepted input before it changes anything.
+  using Accept = std::function<void()>;
+
   // `experiment` must outlive the loop. Throws ConfigError for an unknown
-  // policy.
+  // policy, ParameterError for a negative window.
   LiveLoop(const LoadedExperiment& experiment, const LiveLoopOptions& options);
 
-  // Handles one input line (number `line_number`, from 1). A line that is
-  // accepted is handed to `journal` before it changes anything. Returns the
-  // reply line (without the newline), or an empty string where none is due.
+  void measurement(const MeasurementInput& input, const Accept& accept = {});
+  void platform(const TelemetryInput& input, const Accept& accept = {});
+  // Takes every held measurement at or before t first; nothing earlier than
+  // t is accepted after.
+  LiveDecision decide(double t, const Accept& accept = {});
+  std::vector<TrackEstimate> tracks(double t, const Accept& accept = {});
+
+  // One JSON line (number `line_number`, from 1): handed to `journal` once
+  // accepted, before it changes anything. Returns the reply line (without
+  // the newline), or an empty string where none is due.
   std::string handle(std::string_view line, std::size_t line_number,
                      const std::function<void(std::string_view)>& journal = {});
 
   const std::string& policy_name() const;
+  const Scenario& scenario() const;
   std::size_t decisions() const { return decisions_; }
-  std::size_t measurements_applied() const { return applied_; }
+  std::size_t measurements_taken() const { return taken_; }
 
  private:
-  struct Pending {
-    Measurement measurement;
-    std::size_t line = 0;
-  };
-  // Each returns the reply, or throws ParameterError with the message of an
-  // error reply (before anything is changed).
-  std::string on_measurement(const nlohmann::json& message, double t, const std::function<void()>& accept);
-  std::string on_platform(const nlohmann::json& message, double t, const std::function<void()>& accept);
-  std::string on_decide(double t, std::size_t line, const std::function<void()>& accept);
-  std::string on_tracks(double t, std::size_t line, const std::function<void()>& accept);
-  // Applies the held measurements at or before t, in time order.
-  void apply_until(double t);
   void check_time(double t) const;
+  // Takes the held measurements at or before t, in time order.
+  void take_until(double t);
+  void reached(double t);
 
   const LoadedExperiment& experiment_;
   const Policy* policy_;
@@ -84,11 +109,11 @@ class LiveLoop {
   std::vector<PlatformMotion> motions_;
   JointAction current_;
   std::vector<double> plan_;
-  std::multimap<double, Pending> held_;
-  double applied_until_s_ = 0.0;  // nothing before this can still be taken
-  double latest_s_ = 0.0;         // the latest time the stream has reached
+  std::multimap<double, Measurement> held_;
+  double processed_s_ = 0.0;  // nothing before this can still be taken
+  double latest_s_ = 0.0;     // the latest time the stream has reached
   std::size_t decisions_ = 0;
-  std::size_t applied_ = 0;
+  std::size_t taken_ = 0;
 };
 
 }  // namespace infosched::app
