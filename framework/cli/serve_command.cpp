@@ -1,5 +1,5 @@
 // `infosched serve CONFIG`: a live loop of the config's tracker and one of
-// its policies over standard input and output, JSON Lines
+// its policies over standard input and output or TCP (Boost.Asio), JSON Lines
 // (app/live_loop.hpp, docs/serve.md). With --journal every accepted line
 // is appended and flushed to disk before it is applied; --restore replays a
 // journal first, so a loop killed at any point comes back to the state it
@@ -7,10 +7,12 @@
 
 #include <unistd.h>
 
+#include <boost/asio.hpp>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
 #include <string>
+#include <utility>  // before Boost.Asio 1.74, whose awaitable.hpp uses std::exchange
 
 #include "commands.hpp"
 #include "infosched/app/live_loop.hpp"
@@ -24,6 +26,8 @@ struct ServeCommandOptions {
   app::LiveLoopOptions loop;
   std::string journal;
   std::string restore;
+  std::string listen;  // HOST:PORT; empty: standard input and output
+  int clients = 0;     // with listen: stop after this many connections (0: never)
 };
 
 // An append-only file each line of which is on disk before append returns.
@@ -50,6 +54,19 @@ class Journal {
   std::FILE* file_;
 };
 
+// Each line of `in` to the loop, each reply to `out`, until `in` ends; line
+// numbers count from 1 for each stream.
+void serve_lines(std::istream& in, std::ostream& out, app::LiveLoop& loop, Journal& journal) {
+  std::size_t n = 0;
+  for (std::string line; std::getline(in, line);) {
+    ++n;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (line.empty()) continue;
+    const std::string reply = loop.handle(line, n, [&](std::string_view accepted) { journal.append(accepted); });
+    if (!reply.empty()) out << reply << '\n' << std::flush;
+  }
+}
+
 int serve(const ServeCommandOptions& o) {
   const app::LoadedExperiment experiment(o.config);
   app::LiveLoop loop(experiment, o.loop);
@@ -68,13 +85,37 @@ int serve(const ServeCommandOptions& o) {
     std::cerr << "infosched serve: restored " << n << " line(s) from " << o.restore << "\n";
   }
   Journal journal(o.journal);
-  std::cerr << "infosched serve: policy '" << loop.policy_name() << "', JSON Lines on standard input\n";
-  std::size_t n = 0;
-  for (std::string line; std::getline(std::cin, line);) {
-    ++n;
-    if (line.empty()) continue;
-    const std::string reply = loop.handle(line, n, [&](std::string_view accepted) { journal.append(accepted); });
-    if (!reply.empty()) std::cout << reply << '\n' << std::flush;
+  if (o.listen.empty()) {
+    std::cerr << "infosched serve: policy '" << loop.policy_name() << "', JSON Lines on standard input\n";
+    serve_lines(std::cin, std::cout, loop, journal);
+    return 0;
+  }
+  namespace asio = boost::asio;
+  using asio::ip::tcp;
+  const auto colon = o.listen.rfind(':');
+  if (colon == std::string::npos) throw ParameterError("serve: --listen takes HOST:PORT, got '" + o.listen + "'");
+  boost::system::error_code bad;
+  const asio::ip::address host = asio::ip::make_address(o.listen.substr(0, colon), bad);
+  int port = -1;
+  try {
+    port = std::stoi(o.listen.substr(colon + 1));
+  } catch (const std::exception&) {
+  }
+  if (bad || port < 0 || port > 65535) {
+    throw ParameterError("serve: --listen takes HOST:PORT (an IP address and a port in [0, 65535]), got '" + o.listen +
+                         "'");
+  }
+  asio::io_context io;
+  tcp::acceptor acceptor(io, tcp::endpoint(host, static_cast<unsigned short>(port)));
+  // The port as bound (an ephemeral one for port 0), for the client to read.
+  std::cerr << "infosched serve: policy '" << loop.policy_name() << "', listening on " << host.to_string() << ":"
+            << acceptor.local_endpoint().port() << std::endl;
+  for (int served = 0; o.clients == 0 || served < o.clients; ++served) {
+    tcp::iostream client;
+    acceptor.accept(client.socket());
+    // The loop outlives the connection: a client that comes back finds it
+    // where it left it.
+    serve_lines(client, client, loop, journal);
   }
   return 0;
 }
@@ -93,6 +134,11 @@ void add_serve_command(CLI::App& app, Command& selected) {
       ->check(CLI::NonNegativeNumber);
   cmd->add_option("--journal", o->journal, "append every accepted line to this file, on disk before it is applied");
   cmd->add_option("--restore", o->restore, "replay this journal before reading standard input");
+  cmd->add_option("--listen", o->listen,
+                  "HOST:PORT: take clients over TCP instead of standard input, one at a time, the loop kept between "
+                  "them (port 0: any free port, printed on standard error)");
+  cmd->add_option("--clients", o->clients, "with --listen: stop after this many clients have come and gone (0: never)")
+      ->check(CLI::NonNegativeNumber);
   cmd->callback([&selected, o] { selected = [o] { return serve(*o); }; });
 }
 

@@ -11,12 +11,15 @@
    journal replies to the second half as one that never stopped.
 4. Measurements shuffled within the reorder window give the tracks of the
    ordered stream.
+5. Over TCP, a client that sends half the stream, goes, and comes back with
+   the rest gets the replies of the whole stream on standard input.
 
 usage: serve.py INFOSCHED CONFIG POLICY OUTDIR"""
 import csv
 import json
 import os
 import random
+import socket
 import subprocess
 import sys
 
@@ -167,9 +170,36 @@ def main():
     ordered_tracks["line"] = shuffled_tracks["line"]
     check(failures, ordered_tracks == shuffled_tracks, "a reordered stream gives other tracks")
 
+    # 5. Over TCP, with a client that goes and comes back.
+    server = subprocess.Popen([infosched, "serve", config, "--policy", policy, "--listen", "127.0.0.1:0",
+                               "--clients", "2"], stderr=subprocess.PIPE, text=True)
+    try:
+        banner = server.stderr.readline()
+        port = int(banner.rsplit(":", 1)[1])
+        over_tcp = []
+        for part in (whole[:half], whole[half:]):
+            with socket.create_connection(("127.0.0.1", port), timeout=60) as client:
+                client.sendall(("\n".join(part) + "\n").encode())
+                client.shutdown(socket.SHUT_WR)
+                received = b""
+                while chunk := client.recv(65536):
+                    received += chunk
+            over_tcp.append(without_latency([json.loads(r) for r in received.decode().splitlines()]))
+        server.wait(timeout=60)
+    finally:
+        if server.poll() is None:
+            server.kill()
+    stdin_replies = without_latency(serve(infosched, config, policy, whole))
+    first_half = [r for r in stdin_replies if r["line"] <= half]
+    second_half = [dict(r, line=r["line"] - half) for r in stdin_replies if r["line"] > half]
+    check(failures, over_tcp == [first_half, second_half] and server.returncode == 0,
+          f"over TCP: {len(over_tcp[0]) if over_tcp else 0} + {len(over_tcp[1]) if len(over_tcp) > 1 else 0} "
+          f"replies, exit {server.returncode}; on standard input {len(first_half)} + {len(second_half)}")
+
     if failures:
         sys.exit("serve: " + "; ".join(failures))
-    print("serve: the offline run's decisions and tracks, bad lines refused, journal restored, reorder window")
+    print("serve: the offline run's decisions and tracks, bad lines refused, journal restored, reorder window, "
+          "a TCP client that comes back")
 
 
 if __name__ == "__main__":
