@@ -7,12 +7,16 @@
 
 #include <unistd.h>
 
-#include <boost/asio.hpp>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
 #include <string>
-#include <utility>  // before Boost.Asio 1.74, whose awaitable.hpp uses std::exchange
+#include <utility>
+
+// clang-format off
+// After <utility>: Boost.Asio 1.74's awaitable.hpp uses std::exchange.
+#include <boost/asio.hpp>
+// clang-format on
 
 #include "commands.hpp"
 #include "infosched/app/live_loop.hpp"
