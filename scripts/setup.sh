@@ -7,7 +7,7 @@ set -euo pipefail
 packages=(
   cmake g++ make                 # toolchain
   libeigen3-dev                  # linear algebra (fixed-size hot paths)
-  libboost-dev libboost-filesystem-dev  # Boost.DLL plugin loading
+  libboost-dev libboost-filesystem-dev  # Boost.DLL plugin loading, Boost.Asio (serve --listen)
   libyaml-cpp-dev                # config files
   libcli11-dev                   # command line
   libnlopt-cxx-dev               # continuous velocity search (nlopt plugin)
