@@ -5,7 +5,7 @@
 add_library(infosched_app STATIC src/loaded_experiment.cpp src/experiment_runner.cpp src/sweep_runner.cpp
   src/changed_config.cpp src/distributed_run.cpp src/process_group_common.cpp src/plugin_catalogue.cpp
   src/reward_case_evaluation.cpp src/log_replay.cpp src/world_simulation.cpp src/plugin_templates.cpp
-  src/live_loop.cpp)
+  src/live_loop.cpp src/serve_stream.cpp)
 target_include_directories(infosched_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(infosched_app PUBLIC infosched::internal nlohmann_json::nlohmann_json Boost::filesystem
                                     PRIVATE infosched_warnings)

@@ -51,6 +51,9 @@ void add_simulate_command(CLI::App& app, Command& selected) {
                   "OUT/config.yaml)");
   cmd->add_flag("!--no-plot", o->plot, "skip the scenario plot");
   cmd->add_flag("--tracks", s.tracks, "run the tracker in the loop and write tracks.csv");
+  cmd->add_flag("--stream", s.stream,
+                "with the tracker in the loop, write each realisation as the stream `infosched serve` reads and "
+                "the actions the run took (streams/rNNNNNN.jsonl, rNNNNNN_actions.jsonl; docs/serve.md)");
   cmd->callback([&selected, o] { selected = [o] { return simulate(*o); }; });
 }
 

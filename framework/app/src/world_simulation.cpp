@@ -1,7 +1,10 @@
 #include "infosched/app/world_simulation.hpp"
 
+#include <cstdio>
+
 #include "infosched/app/changed_config.hpp"
 #include "infosched/app/loaded_experiment.hpp"
+#include "infosched/app/serve_stream.hpp"
 #include "infosched/config/experiment_config.hpp"
 #include "infosched/io/atomic_file.hpp"
 #include "infosched/io/simulation_csv.hpp"
@@ -23,7 +26,7 @@ SimulationReport simulate_world(const SimulationOptions& o) {
   const auto runs = run_realisations<SimulatedRealisation>(
       static_cast<std::size_t>(o.runs), threads, [&](std::size_t r) {
         Truth truth(scenario, seed, r);
-        if (!o.tracks) {
+        if (!o.tracks && !o.stream) {
           RunRecord record = run_policy(scenario, truth, *policy, nullptr);
           return SimulatedRealisation{r, std::move(truth), std::move(record), {}};
         }
@@ -39,7 +42,16 @@ SimulationReport simulate_world(const SimulationOptions& o) {
   write_file_atomically(out / "truth.csv", truth_csv(scenario, runs));
   write_file_atomically(out / "platforms.csv", platforms_csv(scenario, runs));
   write_file_atomically(out / "measurements.csv", measurements_csv(scenario, runs));
-  if (o.tracks) {
+  if (o.stream) {
+    for (const auto& r : runs) {
+      char name[32];
+      std::snprintf(name, sizeof name, "r%06zu", r.realisation);
+      write_file_atomically(out / "streams" / (std::string(name) + ".jsonl"), serve_stream(scenario, r.record));
+      write_file_atomically(out / "streams" / (std::string(name) + "_actions.jsonl"),
+                            served_actions(scenario, r.record));
+    }
+  }
+  if (o.tracks || o.stream) {
     std::vector<TrackSnapshot> all;
     for (const auto& r : runs) all.insert(all.end(), r.tracks.begin(), r.tracks.end());
     write_file_atomically(out / "tracks.csv", tracks_csv(all));

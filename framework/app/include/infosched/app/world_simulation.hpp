@@ -21,6 +21,10 @@ struct SimulationOptions {
   long long seed = -1;  // < 0: the config's
   std::vector<std::string> sets;  // key.path=value changes, as for a run
   bool tracks = false;
+  // With the tracker in the loop: each realisation's stream for `serve`
+  // and the actions it took, OUT/streams/rNNNNNN.jsonl and
+  // rNNNNNN_actions.jsonl (serve_stream.hpp).
+  bool stream = false;
 };
 
 struct SimulationReport {
