@@ -67,7 +67,7 @@ class PyScheduler {
                               py::arg("velocity") = std::vector<double>{a.velocity.x(), a.velocity.y()}));
     }
     return py::dict(py::arg("time_s") = d.time_s, py::arg("actions") = actions, py::arg("latency_us") = d.latency_us,
-                    py::arg("stand_off_corrections") = d.stand_off_corrections);
+                    py::arg("stand_off_corrections") = d.stand_off_corrections, py::arg("budget_cut") = d.budget_cut);
   }
 
   py::list tracks(double time_s) {

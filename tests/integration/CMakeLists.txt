@@ -262,6 +262,9 @@ add_test(NAME serve.check_stream_sensor_choice
 add_test(NAME serve.check_stream_random
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/serve_check.py $<TARGET_FILE:infosched>
           ${PAPER}/trajectory.yaml random ${RUN_OUT}/serve_check_random)
+add_test(NAME run.decision_budget
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/decision_budget.py $<TARGET_FILE:infosched>
+          ${PAPER}/trajectory.yaml scheduled ${RUN_OUT}/decision_budget)
 cli_test(serve_unknown_policy 2 "no policy named 'schedule' \\(did you mean 'scheduled'\\?\\)" ARGS serve ${PAPER}/trajectory.yaml --policy schedule)
 cli_test(serve_bad_listen 2 "serve: --listen takes HOST:PORT \\(an IP address and a port in \\[0, 65535\\]\\), got 'localhost:99999'" ARGS serve ${PAPER}/trajectory.yaml --listen localhost:99999)
 cli_test(serve_bad_restore 2 "serve: cannot read the journal" ARGS serve ${PAPER}/trajectory.yaml --restore ${RUN_OUT}/no_such_journal.jsonl)

@@ -232,7 +232,7 @@ LiveDecision LiveLoop::decide(double t, const Accept& accept) {
   const Truth keys(experiment_.config.experiment.seed, options_.realisation, {});
   auto rng = keys.generator(Stream::kSearch, decisions_);
   DecisionOutcome outcome =
-      infosched::decide(experiment_.scenario, motions_, *policy_, &tracker_, t, current_, plan_, rng);
+      infosched::decide(experiment_.scenario, motions_, *policy_, &tracker_, t, current_, plan_, rng, true);
   ++decisions_;
   plan_ = std::move(outcome.plan);
   for (std::size_t p = 0; p < motions_.size(); ++p) {
@@ -243,6 +243,7 @@ LiveDecision LiveLoop::decide(double t, const Accept& accept) {
   out.time_s = t;
   out.latency_us = std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - started).count();
   out.stand_off_corrections = outcome.stand_off_corrections;
+  out.budget_cut = outcome.budget_cut;
   for (std::size_t p = 0; p < current_.size(); ++p) {
     const PlatformSpec& platform = experiment_.scenario.platforms[p];
     const PlatformAction& a = current_[p];
@@ -329,11 +330,8 @@ std::string LiveLoop::handle(std::string_view line, std::size_t line_number,
                            {"setting", a.setting},
                            {"velocity", to_json(a.velocity)}});
       }
-      Reply reply{{"type", "actions"},
-                  {"line", line_number},
-                  {"time_s", t},
-                  {"actions", actions},
-                  {"latency_us", d.latency_us}};
+      Reply reply{{"type", "actions"},  {"line", line_number},        {"time_s", t},
+                  {"actions", actions}, {"latency_us", d.latency_us}, {"budget_cut", d.budget_cut}};
       if (d.stand_off_corrections > 0) reply["stand_off_corrections"] = d.stand_off_corrections;
       return reply.dump();
     }

@@ -62,18 +62,37 @@ std::vector<OptionKey<ArrivalModel>> declare_fixed_rate() {
 
 std::vector<OptionKey<PolicyConfig>> declare_policy() {
   return {
-      key<PolicyConfig>(Real("lookahead_s", "s", "T: rewards are evaluated at t_k + T").at_least(0.0).at_most(1e6),
-                        [](auto& o) -> auto& { return o.lookahead_s; }),
-      key<PolicyConfig>(Real("stand_off_m", "m", "keep this far from every target the belief holds; 0: off")
-                            .at_least(0.0)
-                            .at_most(1e7),
-                        [](auto& o) -> auto& { return o.stand_off_m; }),
-      key<PolicyConfig>(Real("undetected_weight", "",
-                             "what finding targets not yet detected is worth against the tracked belief: the reward "
-                             "of the tracker's undetected intensity (tracker.undetected) times this is added; 0: off")
-                            .at_least(0.0)
-                            .at_most(1e6),
-                        [](auto& o) -> auto& { return o.undetected_weight; }),
+      key<PolicyConfig>(
+          Real("lookahead_s", "s", "T: rewards are evaluated at t_k + T").at_least(0.0).at_most(1e6),
+          [](auto& o) -> auto& { return o.lookahead_s; }),
+      key<PolicyConfig>(
+          Real("stand_off_m", "m", "keep this far from every target the belief holds; 0: off")
+              .at_least(0.0)
+              .at_most(1e7),
+          [](auto& o) -> auto& { return o.stand_off_m; }),
+      key<PolicyConfig>(
+          Real("undetected_weight", "",
+               "what finding targets not yet detected is worth against the tracked belief: the reward "
+               "of the tracker's undetected intensity (tracker.undetected) times this is added; 0: off")
+              .at_least(0.0)
+              .at_most(1e6),
+          [](auto& o) -> auto& { return o.undetected_weight; }),
+      key<PolicyConfig>(
+          Integer("decision_budget_evaluations", "",
+                  "objective evaluations one decision may spend (a candidate action each); the search "
+                  "stops there and the best action evaluated is taken, the same in every run; 0: no "
+                  "limit")
+              .at_least(0)
+              .at_most(1000000000),
+          [](auto& o) -> auto& { return o.decision_budget_evaluations; }),
+      key<PolicyConfig>(
+          Real("decision_budget_ms", "ms",
+               "wall-clock time one decision may take in a live loop (`infosched serve`); the search "
+               "stops there and the best action evaluated is taken; simulated runs do not read it; "
+               "0: no limit")
+              .at_least(0.0)
+              .at_most(1e7),
+          [](auto& o) -> auto& { return o.decision_budget_ms; }),
   };
 }
 

@@ -526,6 +526,8 @@ std::vector<Policy> build_policies(const ExperimentConfig& config) {
     p.lookahead_s = pc.lookahead_s;
     p.stand_off_m = pc.stand_off_m;
     p.undetected_weight = pc.undetected_weight;
+    p.decision_budget.evaluations = pc.decision_budget_evaluations;
+    p.decision_budget.wall_ms = pc.decision_budget_ms;
     p.platforms = pc.platforms;
     if (pc.reward) p.reward = try_create(*pc.reward, &PluginRegistry::create_reward);
     p.search = try_create(pc.search, &PluginRegistry::create_search);

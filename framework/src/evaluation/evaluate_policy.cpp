@@ -47,6 +47,7 @@ PolicyEvaluation evaluate_policy(const Scenario& scenario, const Truth& truth, c
   out.tracker_counts = tracker.counts();
   out.degenerate_pulses = record.degenerate_pulses;
   out.stand_off_corrections = record.stand_off_corrections;
+  out.budget_cuts = record.budget_cuts;
   out.final_cardinality = out.bins.empty() ? 0 : static_cast<int>(out.bins.back().cardinality);
   out.final_true_cardinality = out.bins.empty() ? 0 : static_cast<int>(out.bins.back().true_cardinality);
   out.decisions = std::move(record.decisions);

@@ -54,6 +54,7 @@ json to_json(const PolicyEvaluation& e) {
           {"first_track_delay_s", delays_json(e.first_track_delay_s)},
           {"degenerate_pulses", e.degenerate_pulses},
           {"stand_off_corrections", e.stand_off_corrections},
+          {"budget_cuts", e.budget_cuts},
           {"tracker_counts", tracker_counts_json(e.tracker_counts)},
           {"platforms", platforms}};
 }
@@ -83,6 +84,7 @@ PolicyEvaluation from_json(const json& j) {
   }
   e.degenerate_pulses = j.at("degenerate_pulses").get<int>();
   e.stand_off_corrections = j.at("stand_off_corrections").get<int>();
+  e.budget_cuts = j.value("budget_cuts", 0);  // none in records written before the budget existed
   // Records written before the counters existed hold none: zero.
   if (const auto c = j.find("tracker_counts"); c != j.end()) {
     for (const auto& f : TrackerCounts::fields()) e.tracker_counts.*f.value = c->value(f.name, std::int64_t{0});

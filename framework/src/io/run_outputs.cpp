@@ -245,6 +245,7 @@ std::string summary_json(const RunDescription& run, const std::vector<PolicySumm
     p["name"] = s.name;
     p["degenerate_pulses"] = s.degenerate_pulses;
     p["stand_off_corrections"] = s.stand_off_corrections;
+    p["budget_cuts"] = s.budget_cuts;
     p["tracker_counts"] = tracker_counts_json(s.tracker_counts);
     p["nees_refused"] = s.nees_refused;
     p["decision_time_us"] = {{"median", number(s.decision_time_median_us)}, {"p99", number(s.decision_time_p99_us)}};

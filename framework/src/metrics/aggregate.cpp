@@ -154,6 +154,7 @@ void PolicyAccumulator::add(const PolicyEvaluation& run) {
   totals_.label_switches += run.label_switches / runs_;
   totals_.degenerate_pulses += run.degenerate_pulses;
   totals_.stand_off_corrections += run.stand_off_corrections;
+  totals_.budget_cuts += run.budget_cuts;
   totals_.tracker_counts += run.tracker_counts;
   for (const double d : run.first_track_delay_s) {
     ++totals_.appearing_targets;

@@ -82,19 +82,45 @@ double RewardObjective::evaluate(std::span<const PlatformAction> joint) const {
     throw ParameterError("joint action has " + std::to_string(joint.size()) + " entries for " +
                          std::to_string(platforms_.size()) + " platforms");
   }
+  if (meter_ != nullptr) meter_->spend(1);
+  double value = 0.0;
   if (separable_) {
     // The reward's own sum: (1/m) sum_j value({j}), in platform order.
     double total = 0.0;
     for (std::size_t p = 0; p < joint.size(); ++p) total += single_term(p, joint[p]);
-    return total / static_cast<double>(joint.size());
+    value = total / static_cast<double>(joint.size());
+  } else {
+    for (std::size_t p = 0; p < joint.size(); ++p) plan_[p] = planned(p, joint[p]);
+    value = reward_.evaluate(belief_, plan_, rng_).value;
   }
-  for (std::size_t p = 0; p < joint.size(); ++p) plan_[p] = planned(p, joint[p]);
-  return reward_.evaluate(belief_, plan_, rng_).value;
+  remember(value, joint);
+  return value;
+}
+
+void RewardObjective::remember(double value, std::span<const PlatformAction> joint) const {
+  if (meter_ == nullptr || (best_ && !(value > best_->first))) return;
+  best_.emplace(value, JointAction(joint.begin(), joint.end()));
 }
 
 void RewardObjective::evaluate_platform(int platform, std::span<const PlatformAction> base,
                                         std::span<const PlatformAction> candidates,
                                         std::span<double> rewards) const {
+  if (meter_ != nullptr) {
+    meter_->spend(static_cast<std::int64_t>(candidates.size()));
+    evaluate_platform_unmetered(platform, base, candidates, rewards);
+    JointAction joint(base.begin(), base.end());
+    for (std::size_t i = 0; i < candidates.size(); ++i) {
+      joint[static_cast<std::size_t>(platform)] = candidates[i];
+      remember(rewards[i], joint);
+    }
+    return;
+  }
+  evaluate_platform_unmetered(platform, base, candidates, rewards);
+}
+
+void RewardObjective::evaluate_platform_unmetered(int platform, std::span<const PlatformAction> base,
+                                                  std::span<const PlatformAction> candidates,
+                                                  std::span<double> rewards) const {
   if (!separable_) {
     // The reward's own: a joint reward computes the other platforms' part once.
     const auto p = static_cast<std::size_t>(platform);

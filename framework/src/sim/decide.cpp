@@ -1,6 +1,7 @@
 #include "infosched/sim/decide.hpp"
 
 #include <algorithm>
+#include <optional>
 #include <string>
 
 #include "infosched/errors.hpp"
@@ -12,7 +13,7 @@ namespace infosched {
 
 DecisionOutcome decide(const Scenario& scenario, std::span<const PlatformMotion> motions, const Policy& policy,
                        const Estimator* estimator, double t, const JointAction& current,
-                       std::span<const double> previous_plan, RandomGenerator& rng) {
+                       std::span<const double> previous_plan, RandomGenerator& rng, bool wall_clock) {
   const std::size_t n = motions.size();
   const bool uses_belief = policy.reward && estimator != nullptr;
   const bool stand_off = policy.stand_off_m > 0.0 && estimator != nullptr;
@@ -30,10 +31,30 @@ DecisionOutcome decide(const Scenario& scenario, std::span<const PlatformMotion>
     for (std::size_t p = 0; p < n; ++p) from.push_back(space.platform(static_cast<int>(p)).action(0));
   }
   SearchResult result;
+  DecisionOutcome out;
   if (uses_belief) {
     const DecisionContext context = problem.context(policy, belief, previous_plan);
-    const RewardObjective objective(*policy.reward, belief, at, policy.lookahead_s, rng, &context);
-    result = policy.search->search(objective, space, from, rng);
+    RewardObjective objective(*policy.reward, belief, at, policy.lookahead_s, rng, &context);
+    const DecisionBudget& budget = policy.decision_budget;
+    std::optional<BudgetMeter> meter;
+    if (budget.evaluations > 0 || (wall_clock && budget.wall_ms > 0.0)) {
+      meter.emplace(budget, wall_clock);
+      objective.charge_to(&*meter);
+    }
+    try {
+      result = policy.search->search(objective, space, from, rng);
+    } catch (const BudgetSpent&) {
+      // The best action the search had evaluated; the current one if none.
+      out.budget_cut = true;
+      result = SearchResult{};
+      if (objective.best()) {
+        result.action = objective.best()->second;
+        result.reward = objective.best()->first;
+      } else {
+        result.action = from;
+      }
+    }
+    if (meter) out.evaluations = meter->spent();
   } else {
     const ZeroObjective objective(static_cast<int>(n));
     result = policy.search->search(objective, space, from, rng);
@@ -43,7 +64,6 @@ DecisionOutcome decide(const Scenario& scenario, std::span<const PlatformMotion>
     throw Error("policy '" + policy.name +
                 "': the search returned an action outside the action space at t = " + std::to_string(t) + " s: " + why);
   }
-  DecisionOutcome out;
   // The stand-off holds whatever the search: a velocity off the allowed
   // grid that would break it becomes the allowed velocity nearest to it.
   for (std::size_t p = 0; p < n && !targets.empty(); ++p) {

@@ -176,6 +176,7 @@ class Run {
     auto rng = truth_.generator(Stream::kSearch, record_.decisions.size());
     DecisionOutcome outcome = infosched::decide(scenario_, motions_, policy_, estimator_, t, current_, plan_, rng);
     record_.stand_off_corrections += outcome.stand_off_corrections;
+    if (outcome.budget_cut) ++record_.budget_cuts;
     plan_ = std::move(outcome.plan);
     for (std::size_t p = 0; p < motions_.size(); ++p) {
       if (motions_[p].controllable()) motions_[p].command_velocity(t, outcome.action[p].velocity);

@@ -44,6 +44,8 @@ struct PolicyConfig {
   double lookahead_s = 2.0;
   double stand_off_m = 0.0;  // 0: off
   double undetected_weight = 0.0;  // 0: off
+  std::int64_t decision_budget_evaluations = 0;  // 0: no limit
+  double decision_budget_ms = 0.0;               // 0: no limit
   std::vector<PlatformChoices> platforms;  // one per platform, resolved from `actions`
 };
 

@@ -94,8 +94,9 @@ struct PolicySummary {
   double first_track_delay_s = 0.0, first_track_delay_ci95_s = 0.0;
   double never_tracked_share = 0.0;
   // Over all realisations: pulses not measured (degenerate geometry), search
-  // results moved to keep the stand-off.
-  std::int64_t degenerate_pulses = 0, stand_off_corrections = 0;
+  // results moved to keep the stand-off, decisions the decision budget
+  // stopped short.
+  std::int64_t degenerate_pulses = 0, stand_off_corrections = 0, budget_cuts = 0;
   TrackerCounts tracker_counts;  // over all realisations
   // Paired estimates, over all realisations and bins, left out of the NEES
   // because their covariance is not positive definite (a tracker defect).

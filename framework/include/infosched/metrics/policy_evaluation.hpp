@@ -77,6 +77,7 @@ struct PolicyEvaluation {
   std::vector<double> first_track_delay_s;
   int degenerate_pulses = 0;      // pulses not measured: degenerate geometry (target at the receiver)
   int stand_off_corrections = 0;  // search results moved to keep the policy's stand-off
+  int budget_cuts = 0;            // decisions the policy's decision budget stopped short
   TrackerCounts tracker_counts;
   std::vector<Decision> decisions;   // for action statistics
   std::vector<std::vector<PlatformSnapshot>> platforms;  // [bin][platform]

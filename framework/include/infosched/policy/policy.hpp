@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "infosched/policy/decision_budget.hpp"
 #include "infosched/reward/reward.hpp"
 #include "infosched/search/action_search.hpp"
 #include "infosched/search/action_space.hpp"
@@ -36,6 +37,8 @@ struct Policy {
   // times this, is added to that of its tracks: what finding a target not
   // yet detected is worth; 0: off. See DecisionContext::undetected_weight.
   double undetected_weight = 0.0;
+  // What one decision may spend (decision_budget.hpp); zeros: no limit.
+  DecisionBudget decision_budget;
   std::vector<PlatformChoices> platforms;  // one per scenario platform
 };
 

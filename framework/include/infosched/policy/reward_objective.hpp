@@ -5,13 +5,16 @@
 // undetected_weight w > 0, w times the reward of the same plan against the
 // belief's undetected cells is added.
 
+#include <optional>
 #include <span>
+#include <utility>
 #include <vector>
 
 #include "infosched/model/platform_pose.hpp"
+#include "infosched/policy/decision_budget.hpp"
 #include "infosched/reward/reward.hpp"
-#include "infosched/search/decision_context.hpp"
 #include "infosched/search/action_search.hpp"
+#include "infosched/search/decision_context.hpp"
 
 namespace infosched {
 
@@ -37,7 +40,19 @@ class RewardObjective final : public Objective {
                          std::span<double> rewards) const override;
   const DecisionContext* context() const override { return context_; }
 
+  // Every later evaluation is first charged to `meter` (may be null: no
+  // budget), which stops the search once it is spent.
+  void charge_to(BudgetMeter* meter) { meter_ = meter; }
+  // The best joint action evaluated so far and its value (none before the
+  // first evaluation).
+  const std::optional<std::pair<double, JointAction>>& best() const { return best_; }
+
  private:
+  BudgetMeter* meter_ = nullptr;
+  mutable std::optional<std::pair<double, JointAction>> best_;
+  void remember(double value, std::span<const PlatformAction> joint) const;
+  void evaluate_platform_unmetered(int platform, std::span<const PlatformAction> base,
+                                   std::span<const PlatformAction> candidates, std::span<double> rewards) const;
   const Reward& reward_;
   BeliefView combined_;  // declared before belief_, which may refer to it
   const BeliefView& belief_;

@@ -50,6 +50,7 @@ struct RunRecord {
   int missed_detections = 0;    // pulses that reached a receiver but were not detected
   int degenerate_pulses = 0;    // pulses dropped for degenerate geometry
   int stand_off_corrections = 0;  // search results moved to keep the stand-off
+  int budget_cuts = 0;            // decisions the policy's decision budget stopped short
 };
 
 // Runs `policy` on `truth`. `estimator` may be null (measurements are only

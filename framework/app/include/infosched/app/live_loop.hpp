@@ -67,6 +67,9 @@ struct LiveDecision {
   std::vector<PlatformDecision> actions;  // one per platform, in config order
   double latency_us = 0.0;
   int stand_off_corrections = 0;
+  // The policy's decision budget stopped the search short: the action is the
+  // best it had evaluated.
+  bool budget_cut = false;
 };
 
 class LiveLoop {
