@@ -246,6 +246,39 @@ studies:
       - {sweep: configs/paper/trajectory.yaml, runs: 200, threads: 2}
     table: whole_runs
 
+  serve_latency:
+    about: infosched serve fed over loopback TCP - decision latency (as serve measures it and as the client sees it) and input rate on paper B and moving_sensor_choice (four platforms, clutter) at 1x, 10x and as fast as it goes, and resident memory over a million measurements (about 8 minutes)
+    page: docs/data/serve_latency.md
+    steps:
+      - command: ["{bin}", simulate, configs/paper/trajectory.yaml, --policy, scheduled, --runs, "1", --stream,
+                  --no-plot, --out, "{out}/paper_b"]
+        name: stream_paper_b
+      - command: ["{bin}", simulate, configs/stress/moving_sensor_choice.yaml, --policy, renyi, --runs, "1",
+                  --stream, --no-plot, --out, "{out}/clutter"]
+        name: stream_clutter
+      - command: ["{python}", -m, infosched_tools.serve_latency, "{bin}", configs/paper/trajectory.yaml, scheduled,
+                  "{out}/paper_b/streams/r000000.jsonl", --speed, "1", --out, "{out}/paper_b_1x.json"]
+        name: paper_b_1x
+      - command: ["{python}", -m, infosched_tools.serve_latency, "{bin}", configs/paper/trajectory.yaml, scheduled,
+                  "{out}/paper_b/streams/r000000.jsonl", --speed, "10", --out, "{out}/paper_b_10x.json"]
+        name: paper_b_10x
+      - command: ["{python}", -m, infosched_tools.serve_latency, "{bin}", configs/paper/trajectory.yaml, scheduled,
+                  "{out}/paper_b/streams/r000000.jsonl", --out, "{out}/paper_b_max.json"]
+        name: paper_b_max
+      - command: ["{python}", -m, infosched_tools.serve_latency, "{bin}", configs/stress/moving_sensor_choice.yaml,
+                  renyi, "{out}/clutter/streams/r000000.jsonl", --speed, "1", --out, "{out}/clutter_1x.json"]
+        name: clutter_1x
+      - command: ["{python}", -m, infosched_tools.serve_latency, "{bin}", configs/stress/moving_sensor_choice.yaml,
+                  renyi, "{out}/clutter/streams/r000000.jsonl", --speed, "10", --out, "{out}/clutter_10x.json"]
+        name: clutter_10x
+      - command: ["{python}", -m, infosched_tools.serve_latency, "{bin}", configs/stress/moving_sensor_choice.yaml,
+                  renyi, "{out}/clutter/streams/r000000.jsonl", --out, "{out}/clutter_max.json"]
+        name: clutter_max
+      - command: ["{python}", -m, infosched_tools.serve_latency, "{bin}", configs/paper/trajectory.yaml, scheduled,
+                  "{out}/paper_b/streams/r000000.jsonl", --soak, "1000000", --out, "{out}/soak.json"]
+        name: soak
+    table: serve_latency
+
   peak_memory:
     about: Peak memory of a run against its realisations (paper A, 500 to 50 000; about 8 minutes and 4 GB of records)
     page: docs/data/peak_memory.md

@@ -117,6 +117,9 @@ int serve(const ServeCommandOptions& o) {
   for (int served = 0; o.clients == 0 || served < o.clients; ++served) {
     tcp::iostream client;
     acceptor.accept(client.socket());
+    // A reply goes out when it is written, not when Nagle's algorithm has
+    // gathered enough to fill a packet.
+    client.socket().set_option(tcp::no_delay(true));
     // The loop outlives the connection: a client that comes back finds it
     // where it left it.
     serve_lines(client, client, loop, journal);

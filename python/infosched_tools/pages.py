@@ -249,6 +249,35 @@ def whole_runs(study):
     return "\n".join(lines) + "\n"
 
 
+def serve_latency(study):
+    def result(name):
+        with open(os.path.join(study.out, name + ".json")) as f:
+            return json.load(f)
+    lines = ["`infosched serve` fed one realisation's stream (`simulate --stream`) by one client over loopback TCP "
+             "(python/infosched_tools/serve_latency.py), on this machine. Decision latency is serve's own "
+             "(`latency_us`); the round trip is the client's, from sending `decide` to reading its reply, which "
+             "as fast as it goes includes the queue of lines sent before it.", "",
+             "| stream | replay | decisions | latency median / p99 / max (µs) | round trip median / p99 (µs) | "
+             "lines / s | resident memory (MB) | errors |", "|---|---|---|---|---|---|---|---|"]
+    for case, label in (("paper_b", "paper B, scheduled"), ("clutter", "moving_sensor_choice, renyi")):
+        for speed, how in (("1x", "1×"), ("10x", "10×"), ("max", "as fast as it goes")):
+            r = result(f"{case}_{speed}")
+            memory = r["resident_mb"]
+            lines.append(f"| {label} | {how} | {r['decisions']} | {r['latency_us']['median']:.0f} / "
+                         f"{r['latency_us']['p99']:.0f} / {r['latency_us']['max']:.0f} | "
+                         f"{r['round_trip_us']['median']:.0f} / {r['round_trip_us']['p99']:.0f} | "
+                         f"{r['lines_per_s']:.0f} | {memory[0][1]:.1f} → {memory[-1][1]:.1f} | {r['errors']} |")
+    soak = result("soak")
+    memory = soak["resident_mb"]
+    tenth = memory[max(1, len(memory) // 10)]
+    lines += ["", f"Soak: paper B's stream repeated, shifted in time, until {soak['soak']} measurements went in "
+              f"({soak['lines']} lines, {soak['decisions']} decisions) in {soak['wall_s']:.0f} s: latency median "
+              f"{soak['latency_us']['median']:.0f} µs, p99 {soak['latency_us']['p99']:.0f} µs; resident memory "
+              f"{memory[0][1]:.1f} MB at the start, {tenth[1]:.1f} MB after {tenth[0]} lines, "
+              f"{memory[-1][1]:.1f} MB at the end."]
+    return "\n".join(lines) + "\n"
+
+
 def peak_memory(study):
     step = study.sweeps()[0]
     lines = [f"Peak memory of `infosched run {step.target} --threads 2` (every policy), from each run's "

@@ -236,7 +236,12 @@ LiveDecision LiveLoop::decide(double t, const Accept& accept) {
   ++decisions_;
   plan_ = std::move(outcome.plan);
   for (std::size_t p = 0; p < motions_.size(); ++p) {
-    if (motions_[p].controllable()) motions_[p].command_velocity(t, outcome.action[p].velocity);
+    if (!motions_[p].controllable()) continue;
+    // Only the path from now on: nothing earlier can come in any more, and
+    // a loop that runs for days must not keep every command it gave.
+    PlatformMotion flown = PlatformMotion::controlled(motions_[p].pose(t).position, motions_[p].max_speed_mps());
+    flown.command_velocity(t, outcome.action[p].velocity);
+    motions_[p] = std::move(flown);
   }
   current_ = outcome.action;
   LiveDecision out;
