@@ -259,6 +259,9 @@ add_test(NAME serve.offline_stream
 add_test(NAME serve.check_stream_sensor_choice
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/serve_check.py $<TARGET_FILE:infosched>
           ${PROJECT_SOURCE_DIR}/configs/stress/moving_sensor_choice.yaml renyi ${RUN_OUT}/serve_check_msc)
+add_test(NAME serve.check_stream_paper_a
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/serve_check.py $<TARGET_FILE:infosched>
+          ${PAPER}/type_orientation.yaml S2 ${RUN_OUT}/serve_check_paper_a)
 add_test(NAME serve.check_stream_random
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/serve_check.py $<TARGET_FILE:infosched>
           ${PAPER}/trajectory.yaml random ${RUN_OUT}/serve_check_random)

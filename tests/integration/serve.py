@@ -13,12 +13,15 @@
    ordered stream.
 5. Over TCP, a client that sends half the stream, goes, and comes back with
    the rest gets the replies of the whole stream on standard input.
+6. Killed (SIGKILL) at random points and restored from its journal each
+   time, a loop's next 100 replies are those of one never killed.
 
 usage: serve.py INFOSCHED CONFIG POLICY OUTDIR"""
 import csv
 import json
 import os
 import random
+import signal
 import socket
 import subprocess
 import sys
@@ -196,10 +199,37 @@ def main():
           f"over TCP: {len(over_tcp[0]) if over_tcp else 0} + {len(over_tcp[1]) if len(over_tcp) > 1 else 0} "
           f"replies, exit {server.returncode}; on standard input {len(first_half)} + {len(second_half)}")
 
+    # 6. kill -9 at random points, then restore: the next 100 replies.
+    kills = random.Random(7).sample(range(10, len(whole) - 220), 4)
+    for kill_at in kills:
+        journal = os.path.join(out, f"killed_{kill_at}.jsonl")
+        if os.path.exists(journal):
+            os.remove(journal)
+        victim = subprocess.Popen([infosched, "serve", config, "--policy", policy, "--journal", journal],
+                                  stdin=subprocess.PIPE, stdout=subprocess.PIPE, stderr=subprocess.DEVNULL, text=True)
+        # Up to the kill point, each decide's reply read back: those lines are in.
+        for line in whole[:kill_at]:
+            victim.stdin.write(line + "\n")
+            victim.stdin.flush()
+            if '"decide"' in line:
+                victim.stdout.readline()
+        victim.send_signal(signal.SIGKILL)
+        victim.wait()
+        # What it had accepted is in its journal; the client sends on from there.
+        with open(journal) as f:
+            kept = len(f.read().splitlines())
+        after = whole[kept:kept + 200]
+        restored = without_latency(serve(infosched, config, policy, after, "--restore", journal))[:100]
+        never = without_latency(serve(infosched, config, policy, whole[:kept + 200]))
+        never = [dict(r, line=r["line"] - kept) for r in never if r["line"] > kept][:100]
+        check(failures, kept >= kill_at - 1 and restored == never and len(restored) == 100,
+              f"killed after line {kill_at} (journal {kept} lines): the restored loop replies differently")
+    print(f"killed at lines {sorted(kills)} and restored: the next 100 replies as never killed")
+
     if failures:
         sys.exit("serve: " + "; ".join(failures))
     print("serve: the offline run's decisions and tracks, bad lines refused, journal restored, reorder window, "
-          "a TCP client that comes back")
+          "a TCP client that comes back, kill -9 and restore")
 
 
 if __name__ == "__main__":
