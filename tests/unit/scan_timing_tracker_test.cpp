@@ -110,8 +110,12 @@ TEST(ScanTimingTracker, OddsOfTheTrackAreThoseWithoutTimingTimesTheTimingFactor)
     plain.update(m, sensor, 0.5);
     const double factor = timing_factor_by_hand(beam, t, wrap_angle(m.value[0] - kPi), 0.01);
     EXPECT_NEAR(odds_of_track(timed) / odds_of_track(plain), factor, 1e-9 * factor) << when;
-    if (when == 0.0) EXPECT_GT(factor, 100.0);
-    if (when == 0.5) EXPECT_LT(factor, 0.02);
+    if (when == 0.0) {
+      EXPECT_GT(factor, 100.0);
+    }
+    if (when == 0.5) {
+      EXPECT_LT(factor, 0.02);
+    }
     // The state is the bearing's update alone: the same track with or without timing.
     for (const auto& h : timed.hypotheses()) {
       const auto& track = *h.tracks[0];
@@ -157,7 +161,9 @@ TEST(ScanTimingTracker, ATrackStartedByABearingKeepsItForTheTakeBackOrElseForIts
     // the birth does not shape the fit; without the take-back it does.
     EXPECT_EQ(track.emitter.beam.pending(), take_back ? 0 : 1);
     EXPECT_EQ(track.emitter.early != nullptr, take_back);
-    if (take_back) EXPECT_EQ(track.emitter.early->measurement.time_s, 0.3);
+    if (take_back) {
+      EXPECT_EQ(track.emitter.early->measurement.time_s, 0.3);
+    }
   }
 }
 

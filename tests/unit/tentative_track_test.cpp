@@ -245,7 +245,9 @@ TEST(TentativeTrack, StaysTentativeUntilItsBeamIsFittedWhereAskedWhateverItsExis
       tracker.update(m, *sensor, 0.0);
       // Shared, the young track and the new target each pulse may be do not
       // branch; confirmed, they do.
-      if (until_beam && !locked) ASSERT_EQ(tracker.hypotheses().size(), 1u);
+      if (until_beam && !locked) {
+        ASSERT_EQ(tracker.hypotheses().size(), 1u);
+      }
       const Track& track = *tracker.hypotheses()[0].tracks[0];
       EXPECT_GT(track.existence, o.existence_report_threshold);
       EXPECT_EQ(track.confirmed, !until_beam || track.emitter.beam.locked()) << m.time_s;
