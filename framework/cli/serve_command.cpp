@@ -90,6 +90,9 @@ int serve(const ServeCommandOptions& o) {
   }
   Journal journal(o.journal);
   if (o.listen.empty()) {
+    // Lines are read with iostreams only: no need to keep C stdio in step.
+    std::ios::sync_with_stdio(false);
+    std::cin.tie(nullptr);
     std::cerr << "infosched serve: policy '" << loop.policy_name() << "', JSON Lines on standard input\n";
     serve_lines(std::cin, std::cout, loop, journal);
     return 0;
