@@ -7,6 +7,7 @@
 
 #include "infosched/errors.hpp"
 #include "infosched/sim/decide.hpp"
+#include "infosched/sim/scenario_names.hpp"
 #include "infosched/sim/truth.hpp"
 
 namespace infosched::app {
@@ -16,24 +17,6 @@ namespace {
 using nlohmann::json;
 // Replies keep their keys in the order written: type and line first.
 using Reply = nlohmann::ordered_json;
-
-// A static or scripted platform reported away from where the config has it
-// (up to rounding of printed digits).
-double position_tolerance_m(const Vector2& p) { return std::max(1e-3, 1e-9 * p.norm()); }
-
-template <typename Named>
-int index_by_name(const std::vector<Named>& items, const std::string& name) {
-  for (std::size_t i = 0; i < items.size(); ++i)
-    if (items[i].name == name) return static_cast<int>(i);
-  return -1;
-}
-
-template <typename Named>
-std::string names_of(const std::vector<Named>& items) {
-  std::string out;
-  for (const auto& item : items) out += (out.empty() ? "" : ", ") + item.name;
-  return out;
-}
 
 void check_finite(double x, const std::string& what) {
   if (!std::isfinite(x)) throw ParameterError(what + " must be finite");

@@ -6,30 +6,13 @@
 
 #include "infosched/errors.hpp"
 #include "infosched/math/angles.hpp"
+#include "infosched/sim/scenario_names.hpp"
 #include "infosched/util/suggest.hpp"
 #include "io/csv_table.hpp"
 
 namespace infosched {
 
 namespace {
-
-// A receiver whose position the config fixes (static or scripted) must be
-// logged there, up to rounding of the printed digits.
-double position_tolerance_m(const Vector2& p) { return std::max(1e-3, 1e-9 * p.norm()); }
-
-template <typename Named>
-int index_by_name(const std::vector<Named>& items, const std::string& name) {
-  for (std::size_t i = 0; i < items.size(); ++i)
-    if (items[i].name == name) return static_cast<int>(i);
-  return -1;
-}
-
-template <typename Named>
-std::string names_of(const std::vector<Named>& items) {
-  std::vector<std::string> names;
-  for (const auto& item : items) names.push_back(item.name);
-  return join(names);
-}
 
 // The log's columns.
 struct Columns {
