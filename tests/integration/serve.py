@@ -11,7 +11,8 @@
    journal replies to the second half as one that never stopped.
 4. Measurements shuffled within the reorder window give the tracks of the
    ordered stream.
-5. Over TCP, a client that sends half the stream, goes, and comes back with
+5. Over TCP, the bad lines get the error replies they get on standard
+   input, and a client that sends half the stream, goes, and comes back with
    the rest gets the replies of the whole stream on standard input.
 6. Killed (SIGKILL) at random points and restored from its journal each
    time, a loop's next 100 replies are those of one never killed.
@@ -192,6 +193,23 @@ def main():
     finally:
         if server.poll() is None:
             server.kill()
+    # The bad lines over TCP: the same error replies as on standard input.
+    server = subprocess.Popen([infosched, "serve", config, "--policy", policy, "--listen", "127.0.0.1:0",
+                               "--clients", "1"], stderr=subprocess.PIPE, text=True)
+    try:
+        port = int(server.stderr.readline().rsplit(":", 1)[1])
+        with socket.create_connection(("127.0.0.1", port), timeout=60) as client:
+            client.sendall(("\n".join(mixed) + "\n").encode())
+            client.shutdown(socket.SHUT_WR)
+            received = b""
+            while chunk := client.recv(65536):
+                received += chunk
+        server.wait(timeout=60)
+    finally:
+        if server.poll() is None:
+            server.kill()
+    tcp_errors = [json.loads(r) for r in received.decode().splitlines() if '"error"' in r]
+    check(failures, tcp_errors == errors, "the bad lines over TCP got other replies than on standard input")
     stdin_replies = without_latency(serve(infosched, config, policy, whole))
     first_half = [r for r in stdin_replies if r["line"] <= half]
     second_half = [dict(r, line=r["line"] - half) for r in stdin_replies if r["line"] > half]
