@@ -40,6 +40,29 @@ def serve(infosched, config, policy, lines, *extra):
     return [json.loads(r) for r in out.splitlines()]
 
 
+def over_tcp(infosched, config, policy, parts):
+    """The replies of one `serve --listen` to each part, sent by a client of
+    its own one after the other; and serve's exit status."""
+    server = subprocess.Popen([infosched, "serve", config, "--policy", policy, "--listen", "127.0.0.1:0",
+                               "--clients", str(len(parts))], stderr=subprocess.PIPE, text=True)
+    replies = []
+    try:
+        port = int(server.stderr.readline().rsplit(":", 1)[1])
+        for part in parts:
+            with socket.create_connection(("127.0.0.1", port), timeout=60) as client:
+                client.sendall(("\n".join(part) + "\n").encode())
+                client.shutdown(socket.SHUT_WR)
+                received = b""
+                while chunk := client.recv(65536):
+                    received += chunk
+            replies.append([json.loads(r) for r in received.decode().splitlines()])
+        server.wait(timeout=60)
+    finally:
+        if server.poll() is None:
+            server.kill()
+    return replies, server.returncode
+
+
 def read_csv(path):
     with open(path) as f:
         return list(csv.DictReader(f))
@@ -174,48 +197,19 @@ def main():
     ordered_tracks["line"] = shuffled_tracks["line"]
     check(failures, ordered_tracks == shuffled_tracks, "a reordered stream gives other tracks")
 
-    # 5. Over TCP, with a client that goes and comes back.
-    server = subprocess.Popen([infosched, "serve", config, "--policy", policy, "--listen", "127.0.0.1:0",
-                               "--clients", "2"], stderr=subprocess.PIPE, text=True)
-    try:
-        banner = server.stderr.readline()
-        port = int(banner.rsplit(":", 1)[1])
-        over_tcp = []
-        for part in (whole[:half], whole[half:]):
-            with socket.create_connection(("127.0.0.1", port), timeout=60) as client:
-                client.sendall(("\n".join(part) + "\n").encode())
-                client.shutdown(socket.SHUT_WR)
-                received = b""
-                while chunk := client.recv(65536):
-                    received += chunk
-            over_tcp.append(without_latency([json.loads(r) for r in received.decode().splitlines()]))
-        server.wait(timeout=60)
-    finally:
-        if server.poll() is None:
-            server.kill()
-    # The bad lines over TCP: the same error replies as on standard input.
-    server = subprocess.Popen([infosched, "serve", config, "--policy", policy, "--listen", "127.0.0.1:0",
-                               "--clients", "1"], stderr=subprocess.PIPE, text=True)
-    try:
-        port = int(server.stderr.readline().rsplit(":", 1)[1])
-        with socket.create_connection(("127.0.0.1", port), timeout=60) as client:
-            client.sendall(("\n".join(mixed) + "\n").encode())
-            client.shutdown(socket.SHUT_WR)
-            received = b""
-            while chunk := client.recv(65536):
-                received += chunk
-        server.wait(timeout=60)
-    finally:
-        if server.poll() is None:
-            server.kill()
-    tcp_errors = [json.loads(r) for r in received.decode().splitlines() if '"error"' in r]
-    check(failures, tcp_errors == errors, "the bad lines over TCP got other replies than on standard input")
+    # 5. Over TCP: the bad lines, then a client that goes and comes back.
+    (tcp_mixed,), status_mixed = over_tcp(infosched, config, policy, [mixed])
+    tcp_errors = [r for r in tcp_mixed if r["type"] == "error"]
+    check(failures, tcp_errors == errors and status_mixed == 0,
+          "the bad lines over TCP got other replies than on standard input")
+    parts, status = over_tcp(infosched, config, policy, [whole[:half], whole[half:]])
+    over_tcp_replies = [without_latency(p) for p in parts]
     stdin_replies = without_latency(serve(infosched, config, policy, whole))
     first_half = [r for r in stdin_replies if r["line"] <= half]
     second_half = [dict(r, line=r["line"] - half) for r in stdin_replies if r["line"] > half]
-    check(failures, over_tcp == [first_half, second_half] and server.returncode == 0,
-          f"over TCP: {len(over_tcp[0]) if over_tcp else 0} + {len(over_tcp[1]) if len(over_tcp) > 1 else 0} "
-          f"replies, exit {server.returncode}; on standard input {len(first_half)} + {len(second_half)}")
+    check(failures, over_tcp_replies == [first_half, second_half] and status == 0,
+          f"over TCP: {len(parts[0])} + {len(parts[1])} replies, exit {status}; on standard input "
+          f"{len(first_half)} + {len(second_half)}")
 
     # 6. kill -9 at random points, then restore: the next 100 replies.
     kills = random.Random(7).sample(range(10, len(whole) - 220), 4)
