@@ -54,7 +54,6 @@ DecisionOutcome decide(const Scenario& scenario, std::span<const PlatformMotion>
         result.action = from;
       }
     }
-    if (meter) out.evaluations = meter->spent();
   } else {
     const ZeroObjective objective(static_cast<int>(n));
     result = policy.search->search(objective, space, from, rng);

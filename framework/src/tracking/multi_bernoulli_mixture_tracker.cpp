@@ -133,22 +133,27 @@ MultiBernoulliMixtureTracker::Advanced MultiBernoulliMixtureTracker::advance(con
   std::vector<double> weights(n), posterior(n);
   std::vector<ComponentSilence> silence(n);
   const bool timed = options_.scan_timing.missed_pulses && track->emitter.beam.locked();
+  for (std::size_t a = 0; a < n; ++a) weights[a] = prior[a].weight;
+  // With timed misses each component's pulses, sorted, one run after
+  // another in `pulses`; the spans are set once it no longer grows.
   std::vector<MissedPulse> pulses;
-  std::vector<std::size_t> first(n + 1, 0);
+  std::vector<std::size_t> first;
+  if (timed) first.resize(n + 1, 0);
   for (std::size_t a = 0; a < n; ++a) {
-    weights[a] = prior[a].weight;
-    first[a] = pulses.size();
     if (!timed) {
       silence[a].detection_rate_hz = detection_rate_at(to_mid * prior[a].mean);
       continue;
     }
+    first[a] = pulses.size();
     silence[a].detection_rate_hz = detections_between(*track, prior[a], track->time_s, t, pulses);
     std::sort(pulses.begin() + static_cast<std::ptrdiff_t>(first[a]), pulses.end(),
               [](const MissedPulse& x, const MissedPulse& y) { return x.offset_s < y.offset_s; });
   }
-  first[n] = pulses.size();
-  for (std::size_t a = 0; a < n; ++a) {
-    silence[a].pulses = std::span<const MissedPulse>(pulses.data() + first[a], first[a + 1] - first[a]);
+  if (timed) {
+    first[n] = pulses.size();
+    for (std::size_t a = 0; a < n; ++a) {
+      silence[a].pulses = std::span<const MissedPulse>(pulses.data() + first[a], first[a + 1] - first[a]);
+    }
   }
   const SilentIntervalResult silent =
       silent_interval(track->existence, 1.0 / options_.model.target_lifetime_s, weights, silence, tau, posterior);

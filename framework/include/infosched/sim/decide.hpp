@@ -26,7 +26,6 @@ struct DecisionOutcome {
   // The policy's decision budget stopped the search: the action is the best
   // it had evaluated (the current one if none).
   bool budget_cut = false;
-  std::int64_t evaluations = 0;  // objective evaluations charged to the budget
 };
 
 // `motions[p]`: platform p's motion with the velocities commanded so far;
